@@ -1,0 +1,3 @@
+/** quatlab's library: the only public surface (the npm package's export). */
+export * from './quat/index.ts';
+export * from './presets/index.ts';

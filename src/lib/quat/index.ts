@@ -1,0 +1,5 @@
+/** The math layer: quaternion algebra, exp/log/pow, rotations, conversions and calculus (report ch. 3, app. B). */
+export * from './types.ts';
+export * from './algebra.ts';
+export * from './explog.ts';
+export * from './rotation.ts';

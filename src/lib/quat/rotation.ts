@@ -1,0 +1,87 @@
+/** Quaternions as rotations of R³: report section 3.3.6 (props. 18–22, cor. 4). */
+import { mul } from './algebra.ts';
+import { log, exp } from './explog.ts';
+import type { Quat, Vec3 } from './types.ts';
+
+/**
+ * Rotates the vector r by q: the vector part of q [0, r] q⁻¹ (report prop. 21), a rotation of 2θ about n
+ * for q = [cos θ, sin θ n]. Expanded as
+ * r′ = ((w² − u·u) r + 2 (u·r) u + 2w (u × r)) / ‖q‖²,
+ * which is exact for unit q and, by prop. 18, gives the same rotation for any non-zero multiple of it.
+ */
+export function rotate(q: Quat, r: Vec3): Vec3 {
+  const [w, x, y, z] = q;
+  const [a, b, c] = r;
+  const n2 = w * w + x * x + y * y + z * z;
+  const uu = x * x + y * y + z * z;
+  const ur = x * a + y * b + z * c;
+  const k = w * w - uu;
+  const cx = y * c - z * b;
+  const cy = z * a - x * c;
+  const cz = x * b - y * a;
+  return [
+    (k * a + 2 * ur * x + 2 * w * cx) / n2,
+    (k * b + 2 * ur * y + 2 * w * cy) / n2,
+    (k * c + 2 * ur * z + 2 * w * cz) / n2,
+  ];
+}
+
+/**
+ * Unit quaternion [cos(θ/2), sin(θ/2) n] for a rotation of `angle` θ about `axis` (report cor. 4).
+ * The axis need not be unit length. A zero axis is accepted only with a zero angle (the identity);
+ * with a non-zero angle it is an error, since no rotation is described.
+ */
+export function fromAxisAngle(axis: Vec3, angle: number): Quat {
+  const n = Math.hypot(axis[0], axis[1], axis[2]);
+  if (!Number.isFinite(n) || !Number.isFinite(angle)) {
+    throw new RangeError(`fromAxisAngle: axis [${axis.join(', ')}] and angle ${angle} must be finite`);
+  }
+  if (n === 0) {
+    if (angle === 0) return [1, 0, 0, 0];
+    throw new RangeError(`fromAxisAngle: zero axis with non-zero angle ${angle}`);
+  }
+  const h = angle / 2;
+  const s = Math.sin(h) / n;
+  return [Math.cos(h), s * axis[0], s * axis[1], s * axis[2]];
+}
+
+/** A rotation as a unit axis and an angle in [0, π]. */
+export interface AxisAngle {
+  readonly axis: Vec3;
+  readonly angle: number;
+}
+
+/**
+ * Axis and angle of the rotation of unit q (report cor. 4 read backwards): angle ∈ [0, π], unit axis.
+ * q and −q give the same answer (prop. 18). For the identity the axis is undefined and (1, 0, 0) is
+ * returned with angle 0. The angle is 2·atan2(|v|, |w|), accurate for tiny and near-π angles alike.
+ */
+export function toAxisAngle(q: Quat): AxisAngle {
+  const [w, x, y, z] = q;
+  const s = Math.hypot(x, y, z);
+  if (s === 0) return { axis: [1, 0, 0], angle: 0 };
+  const sign = w < 0 ? -1 : 1;
+  return { axis: [(sign * x) / s, (sign * y) / s, (sign * z) / s], angle: 2 * Math.atan2(s, Math.abs(w)) };
+}
+
+/**
+ * Rotation by `first` followed by rotation by `second` is rotation by second · first (report prop. 22).
+ */
+export function compose(first: Quat, second: Quat): Quat {
+  return mul(second, first);
+}
+
+/**
+ * Rotation vector (axis · angle, length in [0, π]) of unit q: 2 log q with q taken in the hemisphere w ≥ 0.
+ * This is the coordinate of the rotation-vector ball (radius π) used by the explorer's second view.
+ */
+export function toRotationVector(q: Quat): Vec3 {
+  const c: Quat = q[0] < 0 ? [-q[0], -q[1], -q[2], -q[3]] : q;
+  const l = log(c);
+  return [2 * l[1], 2 * l[2], 2 * l[3]];
+}
+
+/** Unit quaternion exp([0, r/2]) of the rotation vector r (inverse of {@link toRotationVector}). */
+export function fromRotationVector(r: Vec3): Quat {
+  return exp([0, r[0] / 2, r[1] / 2, r[2] / 2]);
+}

@@ -1,0 +1,69 @@
+/**
+ * Benchmark harness: every suite measures its subject and its baseline in the same run, several times,
+ * and reports medians, so the ratios survive a noisy shared machine.
+ */
+
+/** One line of `npm run bench -- --json`. Extra numeric or string fields are allowed. */
+export interface BenchResult {
+  name: string;
+  ms: number;
+  [field: string]: number | string | boolean | null;
+}
+
+/** A suite module (`tests/bench/*.bench.ts`) exports `run`. */
+export type Suite = (opts: { quick: boolean }) => Promise<BenchResult[]> | BenchResult[];
+
+/** Median of a list of numbers. */
+export function median(xs: readonly number[]): number {
+  const s = [...xs].sort((a, b) => a - b);
+  const m = s.length >> 1;
+  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
+}
+
+/**
+ * Runs `fn` once to warm up, then `runs` times, and returns the median wall time in ms.
+ * `fn` should return something derived from its work so the JIT cannot drop it; it is kept in a sink.
+ */
+export function timeMedian(fn: () => unknown, runs = 7): number {
+  sink = fn();
+  const times: number[] = [];
+  for (let r = 0; r < runs; r++) {
+    const t0 = performance.now();
+    sink = fn();
+    times.push(performance.now() - t0);
+  }
+  return median(times);
+}
+
+/**
+ * Times several competitors interleaved (a, b, c, a, b, c, ...) so that a slow spell of the machine hits
+ * all of them alike; returns each one's median in ms.
+ */
+export function timeInterleaved(fns: Record<string, () => unknown>, runs = 7): Record<string, number> {
+  const names = Object.keys(fns);
+  const times: Record<string, number[]> = Object.fromEntries(names.map((n) => [n, []]));
+  for (const n of names) sink = fns[n]();
+  for (let r = 0; r < runs; r++) {
+    for (const n of names) {
+      const t0 = performance.now();
+      sink = fns[n]();
+      times[n].push(performance.now() - t0);
+    }
+  }
+  return Object.fromEntries(names.map((n) => [n, median(times[n])]));
+}
+
+/** Keeps benchmark results alive. */
+export let sink: unknown = null;
+
+/** Seeded PRNG (mulberry32) so every run benchmarks the same inputs. */
+export function rng(seed: number): () => number {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
