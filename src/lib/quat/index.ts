@@ -3,3 +3,4 @@ export * from './types.ts';
 export * from './algebra.ts';
 export * from './explog.ts';
 export * from './rotation.ts';
+export * from './errors.ts';
