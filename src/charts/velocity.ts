@@ -1,0 +1,239 @@
+/** The angular-velocity graph of report section 5.2: V(q_i) of eq. 5.1 against the frame index, one line per method. */
+import { axisBottom, axisLeft, line, max, pointer, scaleLinear, select, symbol, symbolAsterisk } from 'd3';
+import type { Selection } from 'd3';
+import { formatNumber } from './format.ts';
+
+/** One method's velocity graph. */
+export interface VelocitySeries {
+  /** Method id, shown in the legend (use `label` for a display name). */
+  readonly name: string;
+  readonly label?: string;
+  readonly color: string;
+  /**
+   * V(q_i) for i = 1..N−2 (report eq. 5.1: the first and last frames have no centred average and are
+   * omitted, section 5.2), so `values[j]` belongs to frame j + 1.
+   */
+  readonly values: ArrayLike<number>;
+  /** Frame index of each key frame; the interior keys are marked with asterisks as in the report. */
+  readonly keyIndices: ArrayLike<number>;
+}
+
+export interface VelocityData {
+  readonly series: readonly VelocitySeries[];
+  /** Frame index of the playback cursor (0..N−1), or undefined for none. */
+  readonly cursor?: number;
+}
+
+export interface VelocityChartOptions {
+  /** Height in CSS pixels; the width follows the container. Default 240. */
+  readonly height?: number;
+  /** Accessible title of the figure. */
+  readonly title?: string;
+}
+
+export interface VelocityChart {
+  update(data: VelocityData): void;
+  /** Moves only the playback cursor (cheap: called every animation frame). */
+  setCursor(frame: number | undefined): void;
+  /** Redraws at the container's current size. */
+  resize(): void;
+  /** The SVG element the chart draws into. */
+  readonly svg: SVGSVGElement;
+  dispose(): void;
+}
+
+const MARGIN = { top: 14, right: 16, bottom: 40, left: 58 };
+const SVG_NS = 'http://www.w3.org/2000/svg';
+
+/** Draws the velocity graph into `target` (an `<svg>`, or a container that receives one). */
+export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: VelocityChartOptions = {}): VelocityChart {
+  const height = opts.height ?? 240;
+  const ownsSvg = !(target instanceof SVGSVGElement);
+  const svgEl = ownsSvg ? (document.createElementNS(SVG_NS, 'svg') as SVGSVGElement) : (target as SVGSVGElement);
+  if (ownsSvg) target.appendChild(svgEl);
+  const svg = select(svgEl).attr('class', 'quat-chart quat-velocity-chart').attr('role', 'img');
+  svg.append('title').text(opts.title ?? 'Angular velocity V(q_i) against frame index');
+
+  const root = svg.append('g');
+  const gx = root.append('g').attr('class', 'axis axis-x');
+  const gy = root.append('g').attr('class', 'axis axis-y');
+  const xLabel = root.append('text').attr('class', 'axis-label').attr('text-anchor', 'middle').text('frame i');
+  const yLabel = root.append('text').attr('class', 'axis-label').attr('text-anchor', 'middle').text('V(q_i)');
+  const plot = root.append('g').attr('class', 'plot');
+  const linesG = plot.append('g').attr('class', 'lines');
+  const marksG = plot.append('g').attr('class', 'key-marks');
+  const cursorLine = plot.append('line').attr('class', 'cursor').attr('display', 'none');
+  const hoverLine = plot.append('line').attr('class', 'hover').attr('display', 'none');
+  const legendG = root.append('g').attr('class', 'legend');
+  const readout = root.append('text').attr('class', 'readout').attr('text-anchor', 'start');
+  const overlay = plot.append('rect').attr('class', 'overlay').attr('fill', 'transparent');
+
+  let data: VelocityData = { series: [] };
+  let width = 0;
+  const x = scaleLinear();
+  const y = scaleLinear();
+  let hoverFrame: number | undefined;
+
+  function frameCount(): number {
+    let n = 0;
+    for (const s of data.series) n = Math.max(n, s.values.length + 2);
+    return n;
+  }
+
+  function draw(): void {
+    width = Math.max(200, Math.round(ownsSvg ? (target as HTMLElement).clientWidth : svgEl.clientWidth) || 480);
+    svg.attr('width', width).attr('height', height).attr('viewBox', `0 0 ${width} ${height}`);
+    root.attr('transform', `translate(${MARGIN.left},${MARGIN.top})`);
+    const w = width - MARGIN.left - MARGIN.right;
+    const h = height - MARGIN.top - MARGIN.bottom;
+    const n = frameCount();
+    let vmax = 0;
+    for (const s of data.series) {
+      const m = max(Array.from(s.values).filter(Number.isFinite));
+      if (m !== undefined && m > vmax) vmax = m;
+    }
+    x.domain([0, Math.max(1, n - 1)]).range([0, w]);
+    y.domain([0, vmax > 0 ? vmax * 1.08 : 1]).range([h, 0]).nice();
+    const ticksX = Math.max(2, Math.floor(w / 80));
+    gx.attr('transform', `translate(0,${h})`).call(axisBottom(x).ticks(ticksX).tickFormat((d) => formatNumber(+d)));
+    gy.call(axisLeft(y).ticks(Math.max(2, Math.floor(h / 40))).tickFormat((d) => formatNumber(+d)));
+    xLabel.attr('x', w / 2).attr('y', h + 34);
+    yLabel.attr('transform', `translate(${-46},${h / 2}) rotate(-90)`);
+    overlay.attr('width', w).attr('height', h);
+
+    const path = line<number>()
+      .defined((v) => Number.isFinite(v))
+      .x((_, j) => x(j + 1))
+      .y((v) => y(v));
+    linesG
+      .selectAll('path')
+      .data(data.series, (s) => (s as VelocitySeries).name)
+      .join('path')
+      .attr('fill', 'none')
+      .attr('stroke', (s) => s.color)
+      .attr('stroke-width', 1.75)
+      .attr('data-method', (s) => s.name)
+      .attr('d', (s) => path(Array.from(s.values)) ?? '');
+
+    // Interior key frames get an asterisk on each line (report 5.2); the ends are not in the graph.
+    const marks: { color: string; frame: number; v: number; name: string }[] = [];
+    for (const s of data.series) {
+      for (let k = 1; k < s.keyIndices.length - 1; k++) {
+        const f = s.keyIndices[k];
+        const v = s.values[f - 1];
+        if (Number.isFinite(v)) marks.push({ color: s.color, frame: f, v, name: s.name });
+      }
+    }
+    const star = symbol(symbolAsterisk, 48)() ?? '';
+    marksG
+      .selectAll('path')
+      .data(marks)
+      .join('path')
+      .attr('d', star)
+      .attr('fill', 'none')
+      .attr('stroke', (m) => m.color)
+      .attr('stroke-width', 1.5)
+      .attr('transform', (m) => `translate(${x(m.frame)},${y(m.v)})`);
+
+    drawLegend(w);
+    placeCursor(cursorLine, data.cursor, h);
+    placeCursor(hoverLine, hoverFrame, h);
+    drawReadout();
+  }
+
+  function drawLegend(w: number): void {
+    const items = legendG
+      .selectAll<SVGGElement, VelocitySeries>('g.item')
+      .data(data.series, (s) => s.name)
+      .join((enter) => {
+        const g = enter.append('g').attr('class', 'item');
+        g.append('line').attr('x1', 0).attr('x2', 18).attr('y1', 0).attr('y2', 0).attr('stroke-width', 2.5);
+        g.append('text').attr('x', 23).attr('dy', '0.32em');
+        return g;
+      });
+    items.select('line').attr('stroke', (s) => s.color);
+    items.select('text').text((s) => s.label ?? s.name);
+    // Lay out right-aligned in one row, measuring each label.
+    let cursor = 0;
+    const widths: number[] = [];
+    items.each(function () {
+      const t = (this as SVGGElement).querySelector('text') as SVGTextElement;
+      let tw = 0;
+      try {
+        tw = t.getComputedTextLength();
+      } catch {
+        tw = (t.textContent ?? '').length * 7;
+      }
+      widths.push(tw + 23 + 14);
+    });
+    const total = widths.reduce((a, b) => a + b, 0);
+    items.attr('transform', (_, i) => {
+      const xPos = w - total + cursor;
+      cursor += widths[i];
+      return `translate(${xPos},${-2})`;
+    });
+  }
+
+  function placeCursor(el: Selection<SVGLineElement, unknown, null, undefined>, frame: number | undefined, h: number): void {
+    if (frame === undefined || !Number.isFinite(frame) || data.series.length === 0) {
+      el.attr('display', 'none');
+      return;
+    }
+    const px = x(frame);
+    el.attr('display', null).attr('x1', px).attr('x2', px).attr('y1', 0).attr('y2', h);
+  }
+
+  function drawReadout(): void {
+    readout.selectAll('tspan').remove();
+    if (hoverFrame === undefined || data.series.length === 0) return;
+    const f = hoverFrame;
+    readout.attr('x', 8).attr('y', 12);
+    readout.append('tspan').attr('class', 'readout-frame').text(`frame ${f}`);
+    for (const s of data.series) {
+      const v = f >= 1 && f <= s.values.length ? s.values[f - 1] : NaN;
+      readout
+        .append('tspan')
+        .attr('dx', 12)
+        .attr('fill', s.color)
+        .text(`${s.label ?? s.name} ${formatNumber(v)}`);
+    }
+  }
+
+  function onMove(ev: PointerEvent): void {
+    const n = frameCount();
+    if (n < 3) return;
+    const [mx] = pointer(ev, overlay.node());
+    hoverFrame = Math.min(n - 2, Math.max(1, Math.round(x.invert(mx))));
+    placeCursor(hoverLine, hoverFrame, y.range()[0]);
+    drawReadout();
+  }
+  function onLeave(): void {
+    hoverFrame = undefined;
+    placeCursor(hoverLine, undefined, 0);
+    drawReadout();
+  }
+  overlay.on('pointermove', onMove).on('pointerleave', onLeave);
+
+  const ro = ownsSvg && typeof ResizeObserver !== 'undefined' ? new ResizeObserver(() => draw()) : undefined;
+  ro?.observe(target as HTMLElement);
+  draw();
+
+  return {
+    svg: svgEl,
+    update(next) {
+      data = next;
+      draw();
+    },
+    setCursor(frame) {
+      data = { ...data, cursor: frame };
+      placeCursor(cursorLine, frame, y.range()[0]);
+    },
+    resize: draw,
+    dispose() {
+      ro?.disconnect();
+      overlay.on('pointermove', null).on('pointerleave', null);
+      if (ownsSvg) svgEl.remove();
+      else svg.selectAll('*').remove();
+    },
+  };
+}
