@@ -3,4 +3,6 @@ export * from './types.ts';
 export * from './algebra.ts';
 export * from './explog.ts';
 export * from './rotation.ts';
+export * from './matrix.ts';
+export * from './euler.ts';
 export * from './errors.ts';

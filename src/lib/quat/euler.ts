@@ -1,0 +1,160 @@
+/** Euler angles in all 12 axis orders, extrinsic and intrinsic, to and from matrices and quaternions (report B.1, B.2, B.5). */
+import { mul } from './algebra.ts';
+import { InputError } from './errors.ts';
+import { elementaryRotation, matMul, quatToMatrix } from './matrix.ts';
+import type { Mat3, Quat, Vec3 } from './types.ts';
+
+type Lower = 'xyz' | 'xzy' | 'yxz' | 'yzx' | 'zxy' | 'zyx' | 'xyx' | 'xzx' | 'yxy' | 'yzy' | 'zxz' | 'zyz';
+
+/**
+ * An Euler angle order, named as scipy names them. Lower case is extrinsic (rotations about the fixed
+ * axes, first letter first): `xyz` with angles [a1, a2, a3] is R = Rz(a3) Ry(a2) Rx(a1), the report's
+ * convention (B.1). Upper case is intrinsic (about the moving axes): `XYZ` is R = Rx(a1) Ry(a2) Rz(a3).
+ * Six Tait–Bryan orders use three different axes, six proper Euler orders repeat the first axis.
+ */
+export type EulerOrder = Lower | Uppercase<Lower>;
+
+const LOWER: readonly Lower[] = ['xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'zyx', 'xyx', 'xzx', 'yxy', 'yzy', 'zxz', 'zyz'];
+
+/** All 24 orders: the 12 extrinsic (lower case), then the 12 intrinsic (upper case). */
+export const EULER_ORDERS: readonly EulerOrder[] = Object.freeze([
+  ...LOWER,
+  ...LOWER.map((o) => o.toUpperCase() as Uppercase<Lower>),
+]);
+
+/** True when s is one of the 24 order names (case matters: it tells extrinsic from intrinsic). */
+export function isEulerOrder(s: string): s is EulerOrder {
+  return (EULER_ORDERS as readonly string[]).includes(s);
+}
+
+/**
+ * Below this value of cos a2 (Tait–Bryan) or |sin a2| (proper Euler) the matrix is treated as gimbal
+ * locked. Setting a3 = 0 there changes the rotation by at most about this much, so round trips stay
+ * within 1e-12; and it is ~1000 times the rounding noise (a few 1e-16) that an exactly locked rotation,
+ * built in floating point, shows in those entries, so such inputs get the documented angles.
+ * Above it the general formulas are used; they lose relative accuracy in a1 and a3 as the lock nears
+ * (the split between a1 and a3 is ill-conditioned there), but the rotation they describe stays exact
+ * because a3 is solved from what a1 leaves over.
+ */
+export const GIMBAL_LOCK_EPS = 1e-13;
+
+const AXIS_INDEX = { x: 0, y: 1, z: 2 } as const;
+const AXIS_NAME = ['x', 'y', 'z'] as const;
+
+interface Parsed {
+  /** Axis indices of the intrinsic product R = R_p(θ1) R_q(θ2) R_p'(θ3) (p' = r for Tait–Bryan, p for proper Euler). */
+  readonly axes: readonly [number, number, number];
+  readonly extrinsic: boolean;
+}
+
+function parseOrder(order: EulerOrder): Parsed {
+  if (!isEulerOrder(order)) throw new InputError(`unknown Euler order "${String(order)}" (one of ${EULER_ORDERS.join(', ')})`);
+  const lower = order.toLowerCase();
+  const a = [...lower].map((c) => AXIS_INDEX[c as 'x' | 'y' | 'z']) as [number, number, number];
+  const extrinsic = order === lower;
+  // Extrinsic abc with angles (a1, a2, a3) is R_c(a3) R_b(a2) R_a(a1): the intrinsic product of the
+  // reversed axes with the reversed angles.
+  return { axes: extrinsic ? [a[2], a[1], a[0]] : a, extrinsic };
+}
+
+/**
+ * Report B.1 for any order: the product of the elementary rotations, R = R_c(a3) R_b(a2) R_a(a1) for the
+ * extrinsic order `abc` (for `xyz` exactly the report's R(α, β, γ) = Rz(γ) Ry(β) Rx(α)) and
+ * R = R_A(a1) R_B(a2) R_C(a3) for the intrinsic order `ABC`. Angles in radians.
+ */
+export function eulerToMatrix(angles: Vec3, order: EulerOrder = 'xyz'): Mat3 {
+  const { axes, extrinsic } = parseOrder(order);
+  const t = extrinsic ? [angles[2], angles[1], angles[0]] : angles;
+  return matMul(
+    matMul(elementaryRotation(AXIS_NAME[axes[0]], t[0]), elementaryRotation(AXIS_NAME[axes[1]], t[1])),
+    elementaryRotation(AXIS_NAME[axes[2]], t[2]),
+  );
+}
+
+/** atan2 mapped into ]−π, π] and with −0 turned into 0. */
+function angle(y: number, x: number): number {
+  const a = Math.atan2(y, x);
+  return a === -Math.PI ? Math.PI : a + 0;
+}
+
+/**
+ * Angles (θ1, θ2, θ3) with m = R_p(θ1) R_q(θ2) R_s(θ3), (p, q, s) = axes. At gimbal lock θ1 is zeroed
+ * when `zeroFirst`, θ3 otherwise. Derivation, with r the axis other than p and q, and e = ±1 the parity
+ * of (p, q, r) so that e_p × e_q = e·e_r:
+ *  - Tait–Bryan (s = r): m_pr = e sin θ2 and (m_qr, m_rr) = cos θ2 (−e sin θ1, cos θ1);
+ *  - proper Euler (s = p): m_pp = cos θ2 and (m_qp, m_rp) = sin θ2 (sin θ1, −e cos θ1);
+ *  - then M′ = R_p(θ1)ᵀ m = R_q(θ2) R_s(θ3) has row q = e_qᵀ R_s(θ3), whose entries give θ3 by atan2.
+ *    Solving θ3 from M′ rather than from m directly keeps the rotation exact even where θ1 is inaccurate.
+ *  - at lock (θ3 := 0) column q of m = R_p(θ1) e_q = (cos θ1) e_q + e (sin θ1) e_r gives θ1.
+ */
+function decompose(m: Mat3, axes: readonly [number, number, number], zeroFirst: boolean): [number, number, number] {
+  const [p, q, s] = axes;
+  const proper = s === p;
+  const r = 3 - p - q;
+  const e = (q - p + 3) % 3 === 1 ? 1 : -1;
+  let t1: number, t2: number, locked: boolean;
+  if (proper) {
+    const sin2 = Math.hypot(m[q][p], m[r][p]);
+    t2 = Math.atan2(sin2, m[p][p]);
+    locked = sin2 < GIMBAL_LOCK_EPS;
+    t1 = locked ? 0 : angle(m[q][p], -e * m[r][p]);
+  } else {
+    const cos2 = Math.hypot(m[q][r], m[r][r]);
+    t2 = Math.atan2(e * m[p][r], cos2);
+    locked = cos2 < GIMBAL_LOCK_EPS;
+    t1 = locked ? 0 : angle(-e * m[q][r], m[r][r]);
+  }
+  if (locked && !zeroFirst) return [angle(e * m[r][q], m[q][q]), t2 + 0, 0];
+  const c1 = Math.cos(t1);
+  const s1 = Math.sin(t1);
+  // Row q of M′ = R_p(θ1)ᵀ m is cos θ1 · (row q of m) + e sin θ1 · (row r of m).
+  const mqq = c1 * m[q][q] + e * s1 * m[r][q];
+  const t3 = proper
+    ? angle(-e * (c1 * m[q][r] + e * s1 * m[r][r]), mqq)
+    : angle(e * (c1 * m[q][p] + e * s1 * m[r][p]), mqq);
+  return [t1, t2 + 0, t3];
+}
+
+/**
+ * Report B.2 generalized to every order: Euler angles [a1, a2, a3] of the rotation matrix m, so that
+ * `eulerToMatrix(matrixToEuler(m, order), order)` is m. m is assumed to be a rotation (check it with
+ * `checkRotation`). Ranges, as in the report: a1, a3 ∈ ]−π, π]; a2 ∈ [−π/2, π/2] for Tait–Bryan orders
+ * (the report's choice cos β ≥ 0) and a2 ∈ [0, π] for proper Euler orders. Every angle is found with
+ * atan2 of a sine and a cosine, never with asin or acos alone, so it is accurate across its range.
+ *
+ * Gimbal lock (cos a2 or sin a2 below {@link GIMBAL_LOCK_EPS}): only a1 ± a3 is determined, and, as the
+ * report does with γ ≡ 0 for `xyz`, the third angle a3 is set to 0 in every order (scipy does the same);
+ * a1 carries the whole remaining turn.
+ */
+export function matrixToEuler(m: Mat3, order: EulerOrder = 'xyz'): Vec3 {
+  const { axes, extrinsic } = parseOrder(order);
+  // For an extrinsic order a3 is the leftmost factor θ1 of the intrinsic product, for an intrinsic one θ3.
+  const [t1, t2, t3] = decompose(m, axes, extrinsic);
+  return extrinsic ? [t3, t2, t1] : [t1, t2, t3];
+}
+
+function elementaryQuat(axis: number, a: number): Quat {
+  const v: [number, number, number, number] = [Math.cos(a / 2), 0, 0, 0];
+  v[axis + 1] = Math.sin(a / 2);
+  return v;
+}
+
+/**
+ * Report B.5, done directly: the product of the elementary unit quaternions [cos(a/2), sin(a/2) e_axis]
+ * (report cor. 4) in the order of {@link eulerToMatrix}, q = q_c(a3) q_b(a2) q_a(a1) for extrinsic `abc`
+ * and q_A(a1) q_B(a2) q_C(a3) for intrinsic `ABC` (prop. 22: the product composes the rotations).
+ * The sign is left as the product gives it (not made w ≥ 0), so the result is continuous in the angles.
+ */
+export function eulerToQuat(angles: Vec3, order: EulerOrder = 'xyz'): Quat {
+  const { axes, extrinsic } = parseOrder(order);
+  const t = extrinsic ? [angles[2], angles[1], angles[0]] : angles;
+  return mul(mul(elementaryQuat(axes[0], t[0]), elementaryQuat(axes[1], t[1])), elementaryQuat(axes[2], t[2]));
+}
+
+/**
+ * Report B.5: Euler angles of the rotation of q (any non-zero q, as {@link quatToMatrix}), via the matrix
+ * as the report does; the ranges and the gimbal-lock rule of {@link matrixToEuler} apply.
+ */
+export function quatToEuler(q: Quat, order: EulerOrder = 'xyz'): Vec3 {
+  return matrixToEuler(quatToMatrix(q), order);
+}
