@@ -6,3 +6,4 @@ export * from './rotation.ts';
 export * from './matrix.ts';
 export * from './euler.ts';
 export * from './errors.ts';
+export * from './calculus.ts';
