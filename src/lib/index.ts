@@ -1,3 +1,4 @@
 /** quatlab's library: the only public surface (the npm package's export). */
 export * from './quat/index.ts';
 export * from './presets/index.ts';
+export * from './interp/index.ts';
