@@ -8,3 +8,6 @@ export * from './lerp.ts';
 export * from './squad.ts';
 export * from './bezier.ts';
 export * from './sample.ts';
+export * from './lineuler.ts';
+export * from './linmat.ts';
+export * from './hermite.ts';
