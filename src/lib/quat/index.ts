@@ -5,5 +5,6 @@ export * from './explog.ts';
 export * from './rotation.ts';
 export * from './matrix.ts';
 export * from './euler.ts';
+export * from './keyframes.ts';
 export * from './errors.ts';
 export * from './calculus.ts';

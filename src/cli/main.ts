@@ -1,0 +1,67 @@
+/** The quatlab command line: dispatches `quatlab <command> [options]` to the commands registered below. */
+import { readFile } from 'node:fs/promises';
+import { pathToFileURL } from 'node:url';
+import { reportError, type CliIO, type Command } from './args.ts';
+import { convert } from './convert.ts';
+
+export type { CliIO, Command } from './args.ts';
+
+/**
+ * Every command, by name. To add one, write `src/cli/<name>.ts` exporting a `Command`, import it
+ * above, and add one line here.
+ */
+const commands: Record<string, Command> = {
+  convert,
+};
+
+function usage(): string {
+  const width = Math.max(...Object.keys(commands).map((n) => n.length));
+  const list = Object.entries(commands)
+    .map(([name, c]) => `  ${name.padEnd(width)}  ${c.summary}`)
+    .join('\n');
+  return `usage: npm run --silent cli -- <command> [options]\n\ncommands:\n${list}\n\n` +
+    `Run a command with --help for its options. Exit codes: 0 success, 2 bad input, 1 failure.\n`;
+}
+
+/**
+ * Runs the command line on `argv` (the arguments after the program name) and returns the exit code.
+ * stdout is buffered and written only when the command succeeds, so a failing command prints nothing
+ * there; its error goes to stderr as one line `quatlab: <message>`.
+ */
+export async function runCli(argv: string[], io: CliIO): Promise<number> {
+  const [name, ...rest] = argv;
+  if (name === undefined || name === '--help' || name === '-h' || name === 'help') {
+    io.stdout(usage());
+    return 0;
+  }
+  const command = Object.hasOwn(commands, name) ? commands[name] : undefined;
+  if (command === undefined) {
+    io.stderr(`quatlab: unknown command "${name}" (commands: ${Object.keys(commands).join(', ')}; see --help)\n`);
+    return 2;
+  }
+  const out: string[] = [];
+  const buffered: CliIO = { ...io, stdout: (s) => void out.push(s) };
+  try {
+    const code = await command.run(rest, buffered);
+    if (code === 0) io.stdout(out.join(''));
+    return code;
+  } catch (err) {
+    return reportError(err, io);
+  }
+}
+
+/** The real process IO. */
+export const nodeIO: CliIO = {
+  async readStdin() {
+    const chunks: Buffer[] = [];
+    for await (const chunk of process.stdin) chunks.push(chunk as Buffer);
+    return Buffer.concat(chunks).toString('utf8');
+  },
+  readFile: (path) => readFile(path, 'utf8'),
+  stdout: (s) => void process.stdout.write(s),
+  stderr: (s) => void process.stderr.write(s),
+};
+
+if (process.argv[1] !== undefined && import.meta.url === pathToFileURL(process.argv[1]).href) {
+  process.exitCode = await runCli(process.argv.slice(2), nodeIO);
+}

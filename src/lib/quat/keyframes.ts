@@ -1,0 +1,181 @@
+/** The key-frame file of DESIGN.md: parsing untrusted JSON into unit quaternions, and writing it back. */
+import { fromAxisAngle } from './rotation.ts';
+import { eulerToQuat, isEulerOrder, EULER_ORDERS, type EulerOrder } from './euler.ts';
+import { InputError } from './errors.ts';
+import type { Quat } from './types.ts';
+
+function describe(v: unknown): string {
+  if (v === null) return 'null';
+  if (Array.isArray(v)) return `an array of length ${v.length}`;
+  if (typeof v === 'string') return JSON.stringify(v.length > 40 ? `${v.slice(0, 40)}…` : v);
+  if (typeof v === 'object') return 'an object';
+  return String(v);
+}
+
+function isRecord(v: unknown): v is Record<string, unknown> {
+  return typeof v === 'object' && v !== null && !Array.isArray(v);
+}
+
+/** `v` as a finite number, or an InputError saying that `what` is not one (strings like "NaN" included). */
+export function readFiniteNumber(v: unknown, what: string): number {
+  if (typeof v !== 'number' || !Number.isFinite(v)) throw new InputError(`${what} is ${describe(v)}, not a finite number`);
+  return v;
+}
+
+/** `v` as an array of exactly `n` finite numbers, or an InputError naming `what` and the offending element. */
+export function readNumbers(v: unknown, n: number, what: string): number[] {
+  if (!Array.isArray(v) || v.length !== n) throw new InputError(`${what} must be an array of ${n} numbers, got ${describe(v)}`);
+  return v.map((x, i) => readFiniteNumber(x, `${what}[${i}]`));
+}
+
+/** Normalizes [w, x, y, z] (report def. 12), rejecting the zero quaternion, which is no rotation. */
+function unitQuat(c: readonly number[], what: string): Quat {
+  const n = Math.hypot(c[0], c[1], c[2], c[3]);
+  if (n === 0) throw new InputError(`${what} is the zero quaternion, which is no rotation`);
+  if (!Number.isFinite(n)) throw new InputError(`${what} is too large to normalize (norm ${n})`);
+  return [c[0] / n, c[1] / n, c[2] / n, c[3] / n];
+}
+
+/**
+ * A quaternion given as `[w, x, y, z]` or `{ "w", "x", "y", "z" }`, normalized to unit length; its sign is
+ * kept as given (q and −q rotate alike, report prop. 18, but interpolation sees the difference).
+ */
+export function parseQuatEntry(v: unknown, what: string): Quat {
+  if (Array.isArray(v)) return unitQuat(readNumbers(v, 4, what), what);
+  if (!isRecord(v)) throw new InputError(`${what} must be [w, x, y, z] or { "w", "x", "y", "z" }, got ${describe(v)}`);
+  const c = (['w', 'x', 'y', 'z'] as const).map((k) => {
+    if (!(k in v)) throw new InputError(`${what} lacks "${k}" (a quaternion needs w, x, y and z)`);
+    return readFiniteNumber(v[k], `${what}.${k}`);
+  });
+  return unitQuat(c, what);
+}
+
+/**
+ * `{ "angle": θ, "axis": [x, y, z] }` as the unit quaternion [cos(θ/2), sin(θ/2) n] (report cor. 4).
+ * The axis need not be unit length; a zero axis is accepted only with angle 0 (the identity).
+ */
+export function parseAxisAngleEntry(v: unknown, what: string): Quat {
+  if (!isRecord(v)) throw new InputError(`${what} must be { "angle": a, "axis": [x, y, z] }, got ${describe(v)}`);
+  if (!('angle' in v)) throw new InputError(`${what} lacks "angle"`);
+  if (!('axis' in v)) throw new InputError(`${what} lacks "axis"`);
+  const angle = readFiniteNumber(v.angle, `${what}.angle`);
+  const axis = readNumbers(v.axis, 3, `${what}.axis`);
+  const n = Math.hypot(axis[0], axis[1], axis[2]);
+  if (n === 0 && angle !== 0) throw new InputError(`${what} has a zero axis with the non-zero angle ${angle}`);
+  if (!Number.isFinite(n)) throw new InputError(`${what}.axis is too large (length ${n})`);
+  return fromAxisAngle([axis[0], axis[1], axis[2]], angle);
+}
+
+/** An Euler order string, or an InputError naming `what` and listing the 24 valid ones. */
+export function readEulerOrder(v: unknown, what: string): EulerOrder {
+  if (typeof v !== 'string' || !isEulerOrder(v)) {
+    throw new InputError(`${what} is ${describe(v)}, not an Euler order (one of ${EULER_ORDERS.join(', ')})`);
+  }
+  return v;
+}
+
+/** Euler angles [a1, a2, a3] (radians) in `order` as a quaternion (report B.5; see `eulerToQuat`). */
+export function parseEulerAngles(v: unknown, order: EulerOrder, what: string): Quat {
+  const a = readNumbers(v, 3, what);
+  return eulerToQuat([a[0], a[1], a[2]], order);
+}
+
+const QUAT_KEYS = ['w', 'x', 'y', 'z'];
+const AXIS_ANGLE_KEYS = ['angle', 'axis'];
+const EULER_KEYS = ['euler', 'order'];
+
+/**
+ * One key-frame entry, in any of the forms of the key-frame file:
+ * `{ "w", "x", "y", "z" }` or `[w, x, y, z]` (normalized), `{ "angle", "axis" }`, or
+ * `{ "euler": [a1, a2, a3], "order"?: ORDER }` (order defaults to the report's `xyz`).
+ * Other fields are ignored, but an entry with fields of two forms is an error rather than a guess.
+ */
+export function parseKeyFrame(entry: unknown, index: number): Quat {
+  const what = `key ${index}`;
+  if (Array.isArray(entry)) {
+    if (entry.length !== 4) throw new InputError(`${what}: an array entry must be [w, x, y, z], got ${describe(entry)}`);
+    return parseQuatEntry(entry, what);
+  }
+  if (!isRecord(entry)) throw new InputError(`${what} is ${describe(entry)}, not an object`);
+  const forms = [
+    { keys: QUAT_KEYS, parse: () => parseQuatEntry(entry, what) },
+    { keys: AXIS_ANGLE_KEYS, parse: () => parseAxisAngleEntry(entry, what) },
+    {
+      keys: EULER_KEYS,
+      parse: () => {
+        if (!('euler' in entry)) throw new InputError(`${what} has "order" but lacks "euler"`);
+        const order = 'order' in entry ? readEulerOrder(entry.order, `${what}.order`) : 'xyz';
+        return parseEulerAngles(entry.euler, order, `${what}.euler`);
+      },
+    },
+  ].filter((f) => f.keys.some((k) => k in entry));
+  if (forms.length === 0) {
+    throw new InputError(
+      `${what} is none of the forms { "w", "x", "y", "z" }, { "angle", "axis" }, { "euler", "order" } ` +
+        `(fields: ${Object.keys(entry).join(', ') || 'none'})`,
+    );
+  }
+  if (forms.length > 1) {
+    throw new InputError(`${what} mixes fields of several forms (${forms.map((f) => f.keys.join('/')).join(' and ')})`);
+  }
+  return forms[0].parse();
+}
+
+/**
+ * Key frames from parsed JSON: `{ "keys": [entry, …] }` or a bare array of entries (see
+ * {@link parseKeyFrame}). Returns unit quaternions, signs as given. Every error is an InputError
+ * naming the entry's index; an empty list is an error too, since there is nothing to animate.
+ */
+export function parseKeyFrames(data: unknown): Quat[] {
+  let entries: unknown;
+  if (Array.isArray(data)) entries = data;
+  else if (isRecord(data) && 'keys' in data) entries = data.keys;
+  else throw new InputError(`key frames must be { "keys": [...] } or an array, got ${describe(data)}`);
+  if (!Array.isArray(entries)) throw new InputError(`"keys" must be an array, got ${describe(entries)}`);
+  if (entries.length === 0) throw new InputError('the key-frame list is empty');
+  return entries.map((e, i) => parseKeyFrame(e, i));
+}
+
+/**
+ * Parses JSON text, turning a syntax error into an InputError that names `source` and the line and
+ * column of the error (when the engine reports a position).
+ */
+export function parseJsonText(text: string, source = 'input'): unknown {
+  try {
+    return JSON.parse(text);
+  } catch (err) {
+    const msg = err instanceof Error ? err.message : String(err);
+    const pos = /position (\d+)/.exec(msg);
+    let where = '';
+    if (pos) {
+      const before = text.slice(0, Number(pos[1]));
+      const line = before.split('\n').length;
+      const col = before.length - before.lastIndexOf('\n');
+      where = ` at line ${line}, column ${col}`;
+    } else if (text.trim() === '') {
+      where = ' (it is empty)';
+    }
+    throw new InputError(`${source}: malformed JSON${where}: ${msg.split('\n')[0]}`);
+  }
+}
+
+/** Key frames from the text of a key-frame file; errors are InputErrors prefixed with `source`. */
+export function parseKeyFrameText(text: string, source = 'input'): Quat[] {
+  const data = parseJsonText(text, source);
+  try {
+    return parseKeyFrames(data);
+  } catch (err) {
+    if (err instanceof InputError) throw new InputError(`${source}: ${err.message}`);
+    throw err;
+  }
+}
+
+/** The key-frame file for `keys`: `{ "keys": [{ "w", "x", "y", "z" }, …] }`, one key per line, full precision. */
+export function keyFramesToJson(keys: readonly Quat[]): string {
+  const lines = keys.map((q, i) => {
+    if (!q.every(Number.isFinite)) throw new RangeError(`keyFramesToJson: key ${i} has a non-finite component`);
+    // JSON.stringify prints the shortest string that reads back as the same double, and −0 as 0.
+    return `  { "w": ${JSON.stringify(q[0])}, "x": ${JSON.stringify(q[1])}, "y": ${JSON.stringify(q[2])}, "z": ${JSON.stringify(q[3])} }`;
+  });
+  return `{ "keys": [\n${lines.join(',\n')}\n] }\n`;
+}
