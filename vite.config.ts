@@ -1,7 +1,20 @@
+// Vite: the explorer (index.html) plus one page per chapter, generated from content/*.md by the
+// chapters plugin in dev and in the build; base './' so dist works from any folder.
+import { resolve } from 'node:path';
 import { defineConfig } from 'vite';
+import { chapterInputs, chaptersPlugin } from './src/content/vite-plugin.ts';
+
+const root = __dirname;
 
 export default defineConfig({
   base: './',
+  plugins: [chaptersPlugin({ root })],
   server: { port: 5173, host: '127.0.0.1' },
-  build: { outDir: 'dist', emptyOutDir: true },
+  build: {
+    outDir: 'dist',
+    emptyOutDir: true,
+    rollupOptions: {
+      input: { main: resolve(root, 'index.html'), ...chapterInputs(root) },
+    },
+  },
 });

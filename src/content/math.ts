@@ -1,0 +1,131 @@
+/**
+ * A markdown-it plugin that typesets `$…$` and `$$…$$` with KaTeX at build time, as HTML plus MathML
+ * (so screen readers read the formulas), failing loudly on a formula KaTeX cannot parse.
+ *
+ * A display block that carries `\tag{6.14}` keeps the report's number and gets the anchor id
+ * `eq-6.14`, so prose and other pages can link to an equation by its report number.
+ */
+import katex from 'katex';
+import type { MarkdownIt, StateBlock, StateInline } from 'markdown-it';
+
+/** Shorthands used across the chapters; one place so every page spells H_1, H̊ etc. alike. */
+export const MACROS: Record<string, string> = {
+  '\\Hq': '\\mathbb{H}',
+  '\\Hone': '\\mathbb{H}_1',
+  '\\Hnz': '\\mathring{\\mathbb{H}}',
+  '\\R': '\\mathbb{R}',
+  '\\v': '\\mathbf{#1}',
+  '\\Slerp': '\\operatorname{Slerp}',
+  '\\Squad': '\\operatorname{Squad}',
+  '\\Lerp': '\\operatorname{Lerp}',
+  '\\LinEuler': '\\operatorname{LinEuler}',
+  '\\LinMat': '\\operatorname{LinMat}',
+  '\\Bezier': '\\operatorname{Bezier}',
+  '\\dexp': '\\operatorname{dexp}',
+};
+
+export class MathError extends Error {}
+
+/** Typeset one formula; throws MathError naming the formula when KaTeX rejects it. */
+export function typeset(tex: string, display: boolean): string {
+  try {
+    return katex.renderToString(tex, {
+      displayMode: display,
+      output: 'htmlAndMathml',
+      throwOnError: true,
+      strict: 'error',
+      macros: { ...MACROS },
+      trust: false,
+    });
+  } catch (e) {
+    throw new MathError(`KaTeX cannot typeset ${display ? '$$' : '$'}${tex}${display ? '$$' : '$'}: ${(e as Error).message}`);
+  }
+}
+
+/** The report number of a display formula (`\tag{6.14}` → "6.14"), if it has one. */
+export function equationTag(tex: string): string | null {
+  const m = /\\tag\*?\{([^}]+)\}/.exec(tex);
+  return m ? m[1].trim() : null;
+}
+
+function mathInline(state: StateInline, silent: boolean): boolean {
+  const src = state.src;
+  const start = state.pos;
+  if (src.charCodeAt(start) !== 0x24 /* $ */ || src.charCodeAt(start + 1) === 0x24) return false;
+  // An opening $ must be followed by a non-space, so "costs $5 and $6" stays text.
+  const next = src.charCodeAt(start + 1);
+  if (Number.isNaN(next) || next === 0x20 || next === 0x09) return false;
+  let end = start + 1;
+  while (end < state.posMax) {
+    const c = src.charCodeAt(end);
+    if (c === 0x5c /* \ */) {
+      end += 2;
+      continue;
+    }
+    if (c === 0x24) break;
+    end++;
+  }
+  if (end >= state.posMax || src.charCodeAt(end - 1) === 0x20) return false;
+  if (!silent) {
+    const token = state.push('math_inline', 'math', 0);
+    token.content = src.slice(start + 1, end);
+    token.markup = '$';
+  }
+  state.pos = end + 1;
+  return true;
+}
+
+function mathBlock(state: StateBlock, startLine: number, endLine: number, silent: boolean): boolean {
+  let pos = state.bMarks[startLine] + state.tShift[startLine];
+  let max = state.eMarks[startLine];
+  if (state.sCount[startLine] - state.blkIndent >= 4) return false;
+  if (state.src.slice(pos, pos + 2) !== '$$') return false;
+  pos += 2;
+  let firstLine = state.src.slice(pos, max);
+  let lastLine = '';
+  let next = startLine;
+  let found = false;
+  if (firstLine.trim().endsWith('$$')) {
+    firstLine = firstLine.trim().slice(0, -2);
+    found = true;
+  }
+  if (silent) return true;
+  while (!found) {
+    next++;
+    if (next >= endLine) break;
+    pos = state.bMarks[next] + state.tShift[next];
+    max = state.eMarks[next];
+    const line = state.src.slice(pos, max);
+    if (line.trim().endsWith('$$')) {
+      lastLine = line.trim().slice(0, -2);
+      found = true;
+    }
+  }
+  if (!found) throw new MathError(`unclosed $$ starting at line ${startLine + 1}`);
+  state.line = next + 1;
+  const token = state.push('math_block', 'math', 0);
+  token.block = true;
+  token.content = [
+    firstLine,
+    next > startLine + 1 ? state.getLines(startLine + 1, next, state.tShift[startLine], true) : '',
+    lastLine,
+  ]
+    .filter((s) => s.trim() !== '')
+    .join('\n');
+  token.map = [startLine, state.line];
+  token.markup = '$$';
+  return true;
+}
+
+/** Install the `$` and `$$` rules and their KaTeX renderers on a markdown-it instance. */
+export function mathPlugin(md: MarkdownIt): void {
+  md.inline.ruler.after('escape', 'math_inline', mathInline);
+  md.block.ruler.before('fence', 'math_block', mathBlock, { alt: ['paragraph', 'reference', 'blockquote', 'list'] });
+  md.renderer.rules.math_inline = (tokens, idx) => typeset(tokens[idx].content, false);
+  md.renderer.rules.math_block = (tokens, idx) => {
+    const tex = tokens[idx].content;
+    const tag = equationTag(tex);
+    const id = tag ? ` id="eq-${md.utils.escapeHtml(tag)}"` : '';
+    return `<div class="math-display"${id}>${typeset(tex, true)}</div>\n`;
+  };
+}

@@ -1,0 +1,112 @@
+/**
+ * The one script of a chapter page: mounts each widget figure when it approaches the viewport and
+ * unmounts the farthest off-screen ones when too many are live, so a long page opens fast and never
+ * holds more WebGL contexts than a browser allows (about 16; each widget may use one or two).
+ *
+ * The prose, math and captions are static HTML and readable without this script. Each figure keeps
+ * its element in a `<template>` (rendered by src/content/directive.ts); mounting clones it. The page's
+ * CSS arrives by a `<link>` in the template, not through this script, so it applies before any script.
+ */
+/** Start a figure this far before it scrolls into view (Distill's habit). */
+const ROOT_MARGIN = '600px 0px';
+/** At most this many figures live at once; with two contexts each that stays under the ~16 limit. */
+const MAX_LIVE = 6;
+
+interface Registry {
+  defineAll?: () => void | Promise<void>;
+}
+
+// The widget registry comes from src/widgets (helper D2). import.meta.glob yields {} while that file
+// does not exist, so the pages build and read fine before the widgets land.
+const registryModules = import.meta.glob<Registry>('../widgets/registry.ts');
+
+let registry: Promise<boolean> | undefined;
+
+function loadRegistry(): Promise<boolean> {
+  registry ??= (async () => {
+    const load = Object.values(registryModules)[0];
+    if (!load) return false;
+    const mod = await load();
+    await mod.defineAll?.();
+    return true;
+  })();
+  return registry;
+}
+
+const live = new Set<HTMLElement>();
+
+function slotOf(figure: HTMLElement): HTMLElement | null {
+  return figure.querySelector<HTMLElement>(':scope > .widget-slot');
+}
+
+function setNote(figure: HTMLElement, text: string | null): void {
+  const note = figure.querySelector<HTMLElement>('.widget-placeholder');
+  if (!note) return;
+  note.hidden = text === null;
+  if (text !== null) note.textContent = text;
+}
+
+/** Distance of a figure from the viewport in pixels (0 when visible). */
+function distance(el: HTMLElement): number {
+  const r = el.getBoundingClientRect();
+  if (r.bottom < 0) return -r.bottom;
+  if (r.top > innerHeight) return r.top - innerHeight;
+  return 0;
+}
+
+function unmount(figure: HTMLElement): void {
+  const slot = slotOf(figure);
+  const template = slot?.querySelector('template');
+  const el = slot?.querySelector<HTMLElement>(':scope > :not(template):not(.widget-placeholder)');
+  if (!slot || !template || !el) return;
+  // Keep the reader's edits: the key frames the widget holds now go back into the template.
+  const keys = (el as HTMLElement & { keys?: readonly (readonly number[])[] }).keys;
+  const saved = template.content.firstElementChild;
+  if (saved && Array.isArray(keys) && keys.length >= 2) {
+    saved.setAttribute('keys', JSON.stringify({ keys: keys.map(([w, x, y, z]) => ({ w, x, y, z })) }));
+    saved.removeAttribute('preset');
+  }
+  el.remove();
+  live.delete(figure);
+  setNote(figure, 'Interactive figure paused off screen; it resumes when scrolled back.');
+}
+
+async function mount(figure: HTMLElement): Promise<void> {
+  if (live.has(figure)) return;
+  const slot = slotOf(figure);
+  const template = slot?.querySelector('template');
+  const tag = figure.dataset.widget ?? '';
+  if (!slot || !template) return;
+  const ok = await loadRegistry();
+  if (!ok || !customElements.get(tag)) {
+    setNote(figure, `This interactive figure (${tag}) is not built yet; the caption describes what it will show.`);
+    return;
+  }
+  if (live.has(figure)) return;
+  slot.append(template.content.cloneNode(true));
+  live.add(figure);
+  setNote(figure, null);
+  if (live.size > MAX_LIVE) {
+    const farthest = [...live].filter((f) => f !== figure).sort((a, b) => distance(b) - distance(a))[0];
+    if (farthest && distance(farthest) > 0) unmount(farthest);
+  }
+}
+
+function start(): void {
+  const figures = [...document.querySelectorAll<HTMLElement>('figure.widget')];
+  if (!figures.length) return;
+  if (!('IntersectionObserver' in window)) {
+    figures.slice(0, MAX_LIVE).forEach((f) => void mount(f));
+    return;
+  }
+  const io = new IntersectionObserver(
+    (entries) => {
+      for (const e of entries) if (e.isIntersecting) void mount(e.target as HTMLElement);
+    },
+    { rootMargin: ROOT_MARGIN },
+  );
+  figures.forEach((f) => io.observe(f));
+}
+
+if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', start);
+else start();

@@ -1,0 +1,88 @@
+/**
+ * Markdown → static HTML for one chapter page: prose, KaTeX math, headings with ids and ¶ links,
+ * widget figures, a per-page table of contents, previous/next links, all inside the site template.
+ */
+import MarkdownIt, { type MarkdownIt as Markdown } from 'markdown-it';
+import { directivePlugin, type WidgetUse } from './directive.ts';
+import { headingsPlugin, type Heading } from './headings.ts';
+import { mathPlugin } from './math.ts';
+import { pageShell } from './template.ts';
+
+/** What a page's front matter says about it (see content/README in src/content/pages.ts). */
+export interface PageMeta {
+  /** File name without `.md`; the page is served at `chapters/<slug>.html`. */
+  readonly slug: string;
+  /** The report's chapter number or appendix letter ("3", "B"); empty for pages outside the report. */
+  readonly number: string;
+  /** The report's chapter title, or the page's own. */
+  readonly title: string;
+  /** Position in the site's reading order. */
+  readonly order: number;
+  /** One sentence for the contents page. */
+  readonly summary: string;
+}
+
+export interface NavLink {
+  readonly href: string;
+  readonly label: string;
+}
+
+export interface SiteContext {
+  readonly prev?: NavLink;
+  readonly next?: NavLink;
+  /** HTML that replaces a `::: contents` directive (the contents page's chapter list). */
+  readonly contentsHtml?: string;
+}
+
+export interface RenderedBody {
+  readonly html: string;
+  readonly headings: readonly Heading[];
+  readonly widgets: readonly WidgetUse[];
+}
+
+/** The markdown-it instance the site uses: HTML in Markdown off, typographic quotes on. */
+export function createMarkdown(): Markdown {
+  const md = new MarkdownIt({ html: false, linkify: false, typographer: true });
+  md.use(mathPlugin).use(directivePlugin).use(headingsPlugin);
+  return md;
+}
+
+const md = createMarkdown();
+
+/** Render a page's Markdown (front matter already removed) to its article HTML. */
+export function renderBody(markdown: string, site: SiteContext = {}): RenderedBody {
+  const env: { headings?: Heading[]; widgets?: WidgetUse[] } = {};
+  md.renderer.rules.contents_directive = () => site.contentsHtml ?? '';
+  const html = md.render(markdown, env);
+  return { html, headings: env.headings ?? [], widgets: env.widgets ?? [] };
+}
+
+/** Inline Markdown (a heading's text with math) rendered without a paragraph. */
+export function renderInline(source: string): string {
+  return md.renderInline(source);
+}
+
+function pageToc(headings: readonly Heading[]): string {
+  const items = headings.filter((h) => h.level === 2 || h.level === 3);
+  if (items.length < 2) return '';
+  const li = items
+    .map((h) => `<li class="toc-l${h.level}"><a href="#${md.utils.escapeHtml(h.id)}">${renderInline(h.source)}</a></li>`)
+    .join('\n');
+  return `<nav class="page-toc" aria-label="On this page"><p class="toc-title">On this page</p><ol>\n${li}\n</ol></nav>`;
+}
+
+/** The full HTML document of one page: template, article, per-page contents, previous/next. */
+export function renderPage(markdown: string, meta: PageMeta, site: SiteContext = {}): string {
+  const body = renderBody(markdown, site);
+  const h1 = body.headings.find((h) => h.level === 1);
+  const title = h1 ? h1.text : meta.title;
+  return pageShell({
+    title,
+    description: meta.summary,
+    article: body.html,
+    toc: pageToc(body.headings),
+    prev: site.prev,
+    next: site.next,
+    isContents: meta.slug === 'index',
+  });
+}
