@@ -2,3 +2,4 @@
 export * from './quat/index.ts';
 export * from './presets/index.ts';
 export * from './interp/index.ts';
+export * from './analysis/index.ts';

@@ -1,0 +1,51 @@
+/** True angular speed between frames and the curve's arc length on S³. */
+import { checkFrames } from './frames.ts';
+
+/**
+ * Rotation angle from frame i to frame i + 1, 2|log(q_i* q_{i+1})| (report cor. 4), for i = 0 … N − 2:
+ * entry i belongs to the step between frames i and i + 1. Sign-insensitive (q and −q rotate alike, prop. 18),
+ * so it lies in [0, π]; non-unit frames are read as the rotations of their directions. Computed as
+ * 2·atan2(|vec(q_i* q_{i+1})|, |scalar(q_i* q_{i+1})|), which is accurate for tiny steps, where acos is not.
+ * Divide by the step in h to get radians per unit parameter.
+ */
+export function angularSpeed(frames: Float64Array): Float64Array {
+  const n = checkFrames(frames, 2, 'angularSpeed');
+  const out = new Float64Array(n - 1);
+  for (let i = 0; i + 1 < n; i++) {
+    const o = 4 * i;
+    const aw = frames[o]!, ax = -frames[o + 1]!, ay = -frames[o + 2]!, az = -frames[o + 3]!;
+    const bw = frames[o + 4]!, bx = frames[o + 5]!, by = frames[o + 6]!, bz = frames[o + 7]!;
+    const w = aw * bw - ax * bx - ay * by - az * bz;
+    const x = aw * bx + ax * bw + ay * bz - az * by;
+    const y = aw * by - ax * bz + ay * bw + az * bx;
+    const z = aw * bz + ax * by - ay * bx + az * bw;
+    out[i] = 2 * Math.atan2(Math.sqrt(x * x + y * y + z * z), Math.abs(w));
+  }
+  return out;
+}
+
+/**
+ * Length on S³ of the polyline through the frames, each projected onto the unit sphere: the sum of the
+ * great-arc angles 2·atan2(‖â − b̂‖, ‖â + b̂‖) between consecutive normalized frames. Not sign-insensitive:
+ * it is the length of the curve as drawn (for an aligned curve, half the total angle turned).
+ */
+export function arcLength(frames: Float64Array): number {
+  const n = checkFrames(frames, 1, 'arcLength');
+  let sum = 0;
+  for (let i = 0; i + 1 < n; i++) {
+    const o = 4 * i;
+    const na = Math.sqrt(frames[o]! ** 2 + frames[o + 1]! ** 2 + frames[o + 2]! ** 2 + frames[o + 3]! ** 2);
+    const nb = Math.sqrt(frames[o + 4]! ** 2 + frames[o + 5]! ** 2 + frames[o + 6]! ** 2 + frames[o + 7]! ** 2);
+    if (!(na > 0) || !(nb > 0)) throw new RangeError(`arcLength: frame ${na > 0 ? i + 1 : i} is zero and has no direction`);
+    let dm = 0;
+    let dp = 0;
+    for (let k = 0; k < 4; k++) {
+      const a = frames[o + k]! / na;
+      const b = frames[o + 4 + k]! / nb;
+      dm += (a - b) * (a - b);
+      dp += (a + b) * (a + b);
+    }
+    sum += 2 * Math.atan2(Math.sqrt(dm), Math.sqrt(dp));
+  }
+  return sum;
+}
