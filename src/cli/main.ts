@@ -3,6 +3,7 @@ import { readFile } from 'node:fs/promises';
 import { pathToFileURL } from 'node:url';
 import { reportError, type CliIO, type Command } from './args.ts';
 import { convert } from './convert.ts';
+import { interpolate } from './interpolate.ts';
 
 export type { CliIO, Command } from './args.ts';
 
@@ -12,6 +13,7 @@ export type { CliIO, Command } from './args.ts';
  */
 const commands: Record<string, Command> = {
   convert,
+  interpolate,
 };
 
 function usage(): string {

@@ -1,0 +1,229 @@
+/** `quatlab interpolate`: samples one interpolation method over key frames and prints the frames as JSON or CSV. */
+import {
+  DISTRIBUTIONS,
+  EULER_ORDERS,
+  HERMITE_VARIANTS,
+  InputError,
+  PRESET_NAMES,
+  SQUAD_ENDS,
+  energy,
+  getPreset,
+  isEulerOrder,
+  parseKeyFrameText,
+  readFiniteNumber,
+  sampleCurve,
+  type Curve,
+  type Distribution,
+  type HermiteVariant,
+  type InterpMethod,
+  type Quat,
+  type SampleOptions,
+  type SquadEnds,
+  type Vec3,
+} from '../lib/index.ts';
+import { formatJson, parseOptions, readInputText, requireOption, type CliIO, type Command, type Options, type OptionSpec } from './args.ts';
+
+/** What a method hands back to the command: the curve, and its own energy and iteration count if it has them. */
+export interface InterpolationResult {
+  curve: Curve;
+  /** Energy the method measured itself; when absent the command measures eq. 6.23 with l = 1 on the frames. */
+  energy?: number;
+  /** Iterations an iterative method ran; 0 for closed-form methods. */
+  iterations?: number;
+}
+
+/**
+ * One method of the command. `options` lists the method-specific options it accepts (beyond the common
+ * ones); `run` gets the validated keys, the frame count, the common sampler options and every parsed option.
+ */
+export interface Interpolator {
+  readonly options: OptionSpec;
+  run(keys: readonly Quat[], frames: number, common: SampleOptions, opts: Options): InterpolationResult | Promise<InterpolationResult>;
+}
+
+function pick<T extends string>(value: string, allowed: readonly T[], option: string): T {
+  if (!(allowed as readonly string[]).includes(value)) {
+    throw new InputError(`interpolate: --${option} ${value}: expected one of ${allowed.join(', ')}`);
+  }
+  return value as T;
+}
+
+function parseVec3(s: string, option: string): Vec3 {
+  const parts = s.split(',');
+  if (parts.length !== 3) throw new InputError(`interpolate: --${option} ${s}: expected three numbers x,y,z`);
+  const [x, y, z] = parts.map((p, i) => {
+    const t = p.trim();
+    const v = t === '' ? NaN : Number(t);
+    return readFiniteNumber(v, `--${option} component ${i}`);
+  });
+  return [x!, y!, z!];
+}
+
+/** A closed-form method of the library sampler, with the method-specific options it reads. */
+function closedForm(method: InterpMethod, options: OptionSpec): Interpolator {
+  return {
+    options,
+    run: (keys, frames, common) => ({ curve: sampleCurve(method, keys, frames, common), iterations: 0 }),
+  };
+}
+
+/**
+ * Every method of the command, by name. An iterative method (Spring) adds one entry here, with its own
+ * options and a `run` that returns its energy and iteration count.
+ */
+export const INTERPOLATORS: Record<string, Interpolator> = {
+  lineuler: closedForm('lineuler', { order: 'value' }),
+  linmat: closedForm('linmat', {}),
+  lerp: closedForm('lerp', {}),
+  nlerp: closedForm('nlerp', {}),
+  slerp: closedForm('slerp', {}),
+  squad: closedForm('squad', { 'squad-ends': 'value' }),
+  bezier: closedForm('bezier', {}),
+  hermite: closedForm('hermite', { omega0: 'value', omega1: 'value', hermite: 'value' }),
+};
+
+const COMMON: OptionSpec = {
+  method: 'value',
+  frames: 'value',
+  keys: 'value',
+  preset: 'value',
+  distribute: 'value',
+  align: 'value',
+  format: 'value',
+};
+
+/** The common sampler options from the parsed command-line options (method-specific ones included). */
+function samplerOptions(opts: Options): SampleOptions {
+  const out: SampleOptions = {};
+  if (typeof opts.distribute === 'string') out.distribute = pick<Distribution>(opts.distribute, DISTRIBUTIONS, 'distribute');
+  if (typeof opts.align === 'string') out.align = pick(opts.align, ['on', 'off'] as const, 'align') === 'on';
+  if (typeof opts.order === 'string') {
+    if (!isEulerOrder(opts.order)) throw new InputError(`interpolate: --order ${opts.order}: expected one of ${EULER_ORDERS.join(', ')}`);
+    out.order = opts.order;
+  }
+  if (typeof opts['squad-ends'] === 'string') out.squadEnds = pick<SquadEnds>(opts['squad-ends'], SQUAD_ENDS, 'squad-ends');
+  if (typeof opts.omega0 === 'string') out.omega0 = parseVec3(opts.omega0, 'omega0');
+  if (typeof opts.omega1 === 'string') out.omega1 = parseVec3(opts.omega1, 'omega1');
+  if (typeof opts.hermite === 'string') out.hermite = pick<HermiteVariant>(opts.hermite, HERMITE_VARIANTS, 'hermite');
+  return out;
+}
+
+function parseFrames(s: string): number {
+  if (!/^\d+$/.test(s)) throw new InputError(`interpolate: --frames ${s}: expected a whole number`);
+  return Number(s);
+}
+
+async function readKeys(opts: Options, io: CliIO): Promise<Quat[]> {
+  const hasKeys = opts.keys !== undefined;
+  const hasPreset = opts.preset !== undefined;
+  if (hasKeys === hasPreset) throw new InputError('interpolate: give exactly one of --keys FILE|- and --preset NAME');
+  if (hasPreset) {
+    const name = opts.preset as string;
+    if (!PRESET_NAMES.includes(name)) throw new InputError(`interpolate: unknown preset "${name}" (one of ${PRESET_NAMES.join(', ')})`);
+    return [...getPreset(name).keys];
+  }
+  const { text, source } = await readInputText(opts, io, 'keys');
+  return parseKeyFrameText(text, source);
+}
+
+/** Eq. 6.23 with l = 1 on the frames, or null where it is undefined (a frame at the origin, raw Lerp of antipodes). */
+function measuredEnergy(curve: Curve): number | null {
+  const f = curve.frames;
+  if (f.length < 12) return 0;
+  for (let o = 0; o < f.length; o += 4) {
+    if (f[o] === 0 && f[o + 1] === 0 && f[o + 2] === 0 && f[o + 3] === 0) return null;
+  }
+  return energy(f, { l: 'one' });
+}
+
+function frameList(curve: Curve): number[][] {
+  const out: number[][] = [];
+  const f = curve.frames;
+  for (let o = 0; o < f.length; o += 4) out.push([f[o]!, f[o + 1]!, f[o + 2]!, f[o + 3]!]);
+  return out;
+}
+
+/** The JSON document of DESIGN.md, one frame per line. */
+export function formatResultJson(method: string, r: InterpolationResult, e: number | null, ms: number): string {
+  const frames = frameList(r.curve).map((q) => formatJson(q));
+  return (
+    `{ "method": ${formatJson(method)},\n  "frames": [\n    ${frames.join(',\n    ')}\n  ],\n` +
+    `  "keyIndices": ${formatJson(Array.from(r.curve.keyIndices))},\n` +
+    `  "energy": ${formatJson(e)},\n  "iterations": ${formatJson(r.iterations ?? 0)},\n  "ms": ${formatJson(Math.round(ms * 1000) / 1000)} }\n`
+  );
+}
+
+/** CSV: header `frame,w,x,y,z,key`; `key` is the key's index k at frame keyIndices[k] and empty elsewhere. */
+export function formatResultCsv(curve: Curve): string {
+  const keyAt = new Map<number, number>();
+  curve.keyIndices.forEach((f, k) => keyAt.set(f, k));
+  const lines = ['frame,w,x,y,z,key'];
+  frameList(curve).forEach((q, i) => {
+    const k = keyAt.get(i);
+    lines.push(`${i},${q.map((c) => formatJson(c)).join(',')},${k === undefined ? '' : k}`);
+  });
+  return lines.join('\n') + '\n';
+}
+
+function usage(): string {
+  const specific = Object.entries(INTERPOLATORS)
+    .filter(([, m]) => Object.keys(m.options).length > 0)
+    .map(([name, m]) => `${name}: ${Object.keys(m.options).map((o) => `--${o}`).join(', ')}`)
+    .join('; ');
+  return `usage: quatlab interpolate --method M --frames N (--keys FILE|- | --preset NAME)
+                           [--distribute angle|uniform] [--align on|off] [--format json|csv] [method options]
+
+Samples method M over the key frames into N frames in total, key frames included (key k at frame
+keyIndices[k]). Methods: ${Object.keys(INTERPOLATORS).join(', ')}.
+  --keys FILE|-      key-frame JSON file (DESIGN.md), - for stdin; or --preset ${PRESET_NAMES.join('|')}
+  --distribute       frames per interval in proportion to its angle (default) or uniform (report 6.2)
+  --align            flip a key when its dot product with the previous one is negative (default on)
+  --format           json (default): { "method", "frames": [[w,x,y,z], ...], "keyIndices", "energy",
+                     "iterations", "ms" } with energy = report eq. 6.23 with l = 1 on the frames (null if a
+                     frame is zero); csv: header frame,w,x,y,z,key (key index on key frames, else empty)
+  --order ORDER      Euler order for lineuler (default xyz; ${EULER_ORDERS.join(', ')})
+  --squad-ends       clamp (s_0 = q_0, s_n = q_n, default) or phantom
+  --omega0 x,y,z     hermite: angular velocity at the first key (space frame, rad per unit h); --omega1 at the last
+  --hermite          hermite: exact (seed 3.5, default) or naive (Hanotaux-Peroche)
+Method options by method: ${specific}.
+N must be at least the number of keys and at most the library's MAX_FRAMES. Exit code 2 and one line
+on stderr for bad input.
+`;
+}
+
+/** The `interpolate` command. */
+export const interpolate: Command = {
+  summary: 'sample an interpolation method over key frames (JSON or CSV frames)',
+  get usage() {
+    return usage();
+  },
+  async run(argv: readonly string[], io: CliIO): Promise<number> {
+    if (argv.includes('--help') || argv.includes('-h')) {
+      io.stdout(usage());
+      return 0;
+    }
+    const spec: Record<string, 'value' | 'flag'> = { ...COMMON };
+    for (const m of Object.values(INTERPOLATORS)) Object.assign(spec, m.options);
+    const opts = parseOptions(argv, spec, 'interpolate');
+    const method = requireOption(opts, 'method', 'interpolate');
+    const interp = Object.hasOwn(INTERPOLATORS, method) ? INTERPOLATORS[method] : undefined;
+    if (interp === undefined) {
+      throw new InputError(`interpolate: unknown method "${method}" (one of ${Object.keys(INTERPOLATORS).join(', ')})`);
+    }
+    for (const name of Object.keys(opts)) {
+      if (!Object.hasOwn(COMMON, name) && !Object.hasOwn(interp.options, name)) {
+        throw new InputError(`interpolate: option --${name} does not apply to --method ${method}`);
+      }
+    }
+    const format = pick(typeof opts.format === 'string' ? opts.format : 'json', ['json', 'csv'] as const, 'format');
+    const frames = parseFrames(requireOption(opts, 'frames', 'interpolate'));
+    const common = samplerOptions(opts);
+    const keys = await readKeys(opts, io);
+    const t0 = performance.now();
+    const result = await interp.run(keys, frames, common, opts);
+    const ms = performance.now() - t0;
+    if (format === 'csv') io.stdout(formatResultCsv(result.curve));
+    else io.stdout(formatResultJson(method, result, result.energy ?? measuredEnergy(result.curve), ms));
+    return 0;
+  },
+};
