@@ -16,12 +16,16 @@ export function sinc(theta: number): number {
  * exp = [cos θ, sin θ · v], a unit quaternion. Written as [cos θ, sinc(θ) · θv] so that it is smooth
  * and exact at θ = 0, and correct for any θ, including θ ≥ π (the result wraps around S³).
  * A non-zero scalar part s is honoured as exp([s, u]) = e^s · exp([0, u]), the series definition.
+ * Throws a RangeError for a non-finite component, or when e^s overflows, rather than return NaN or ∞.
  */
 export function exp(q: Quat): Quat {
   const [s, x, y, z] = q;
   const theta = Math.hypot(x, y, z);
-  const k = sinc(theta);
   const es = s === 0 ? 1 : Math.exp(s);
+  if (!(theta < Infinity && es < Infinity && Math.abs(s) < Infinity)) {
+    throw new RangeError(`exp: [${q.join(', ')}] ${Math.abs(s) < Infinity && theta < Infinity ? 'overflows (e^s = ∞)' : 'has a non-finite component'}`);
+  }
+  const k = sinc(theta);
   return [es * Math.cos(theta), es * k * x, es * k * y, es * k * z];
 }
 
@@ -31,16 +35,23 @@ export function exp(q: Quat): Quat {
  * (where acos loses half the digits) and near w = −1, and it never sees |w| > 1 from rounding.
  * At exactly q = −1 the axis is undefined; by convention the x axis is chosen, log(−1) = [0, (π, 0, 0)].
  * A non-unit q gets the scalar part ln‖q‖, so that exp(log q) = q for every non-zero q.
+ * Throws a RangeError for the zero quaternion and for a non-finite one.
  */
 export function log(q: Quat): Quat {
   const [w, x, y, z] = q;
   const s = Math.hypot(x, y, z);
   const n = Math.hypot(w, s);
-  if (!(n > 0)) throw new RangeError('log: the zero quaternion has no logarithm');
+  if (!(n > 0 && n < Infinity && w === w && s === s)) {
+    throw new RangeError(n === 0 ? 'log: the zero quaternion has no logarithm' : `log: [${q.join(', ')}] has a non-finite component`);
+  }
   const scalar = Math.abs(n - 1) < 4e-16 ? 0 : Math.log(n);
   if (s === 0) return w > 0 ? [scalar, 0, 0, 0] : [scalar, Math.PI, 0, 0];
-  const k = Math.atan2(s, w) / s;
-  return [scalar, k * x, k * y, k * z];
+  // A vector part shorter than 2^-600 is first scaled by 2^600 (exact): otherwise its subnormal length would
+  // lose digits of the direction, and near w = −1 the factor π/|v| would overflow to ∞.
+  const up = s < 2 ** -600 ? 2 ** 600 : 1;
+  const su = up === 1 ? s : Math.hypot(x * up, y * up, z * up);
+  const k = Math.atan2(s, w) / su;
+  return up === 1 ? [scalar, k * x, k * y, k * z] : [scalar, k * (x * up), k * (y * up), k * (z * up)];
 }
 
 /**

@@ -8,11 +8,13 @@ import type { Quat, Vec3 } from './types.ts';
  * for q = [cos θ, sin θ n]. Expanded as
  * r′ = ((w² − u·u) r + 2 (u·r) u + 2w (u × r)) / ‖q‖²,
  * which is exact for unit q and, by prop. 18, gives the same rotation for any non-zero multiple of it.
+ * Throws a RangeError for the zero quaternion or a non-finite one, which describe no rotation.
  */
 export function rotate(q: Quat, r: Vec3): Vec3 {
   const [w, x, y, z] = q;
   const [a, b, c] = r;
   const n2 = w * w + x * x + y * y + z * z;
+  if (!(n2 > 0 && n2 < Infinity)) throw new RangeError(`rotate: quaternion [${q.join(', ')}] is not a rotation (norm² = ${n2})`);
   const uu = x * x + y * y + z * z;
   const ur = x * a + y * b + z * c;
   const k = w * w - uu;
@@ -53,15 +55,28 @@ export interface AxisAngle {
 
 /**
  * Axis and angle of the rotation of unit q (report cor. 4 read backwards): angle ∈ [0, π], unit axis.
- * q and −q give the same answer (prop. 18). For the identity the axis is undefined and (1, 0, 0) is
+ * q and −q give the same answer (prop. 18), half turns included. For the identity the axis is undefined and (1, 0, 0) is
  * returned with angle 0. The angle is 2·atan2(|v|, |w|), accurate for tiny and near-π angles alike.
+ * A non-unit q gives the axis and angle of q/‖q‖; the zero quaternion or a non-finite one is a RangeError.
  */
 export function toAxisAngle(q: Quat): AxisAngle {
   const [w, x, y, z] = q;
   const s = Math.hypot(x, y, z);
+  const n = Math.hypot(w, s);
+  if (!(n > 0 && n < Infinity && w === w && s === s)) {
+    throw new RangeError(`toAxisAngle: quaternion [${q.join(', ')}] is not a rotation`);
+  }
   if (s === 0) return { axis: [1, 0, 0], angle: 0 };
-  const sign = w < 0 ? -1 : 1;
-  return { axis: [(sign * x) / s, (sign * y) / s, (sign * z) / s], angle: 2 * Math.atan2(s, Math.abs(w)) };
+  // q and −q must agree: the sign of w decides, and for a half turn (w = 0), where n and −n describe the
+  // same rotation, the first non-zero axis component is made positive.
+  const lead = x !== 0 ? x : y !== 0 ? y : z;
+  const sign = w < 0 || (w === 0 && lead < 0) ? -1 : 1;
+  // A vector part shorter than 2^-600 is scaled by 2^600 (exact) so that its subnormal length keeps the
+  // direction's digits and the axis comes out unit.
+  const up = s < 2 ** -600 ? 2 ** 600 : 1;
+  const d = up === 1 ? s : Math.hypot(x * up, y * up, z * up);
+  const k = sign * up;
+  return { axis: [(k * x) / d, (k * y) / d, (k * z) / d], angle: 2 * Math.atan2(s, Math.abs(w)) };
 }
 
 /**
