@@ -39,7 +39,7 @@ export interface WidgetState {
 }
 
 /** Frame counts the widgets accept: the interpolators' own cap is checked again when sampling. */
-export const MIN_FRAMES = 3;
+export const MIN_FRAMES = 2;
 export const MAX_FRAMES = 5000;
 export const MAX_KEYS = 200;
 
@@ -149,7 +149,7 @@ export function encodeState(state: WidgetState, defaults: WidgetState = defaultS
   if (!same(state.methods, defaults.methods)) out.push(['methods', state.methods.join(',')]);
   const presetFrames = state.preset !== undefined ? getPreset(state.preset).frames : defaults.frames;
   if (state.frames !== presetFrames) out.push(['frames', String(state.frames)]);
-  if (state.distribution !== defaults.distribution) out.push(['distribution', state.distribution]);
+  if (state.distribution !== defaults.distribution) out.push(['distribute', state.distribution]);
   if (state.dropped !== defaults.dropped) out.push(['dropped', state.dropped]);
   if (state.solver !== defaults.solver) out.push(['solver', state.solver]);
   const presetCk = state.preset !== undefined ? getPreset(state.preset).ck : defaults.ck;
@@ -164,7 +164,7 @@ export interface DecodedState {
 }
 
 /** Parameters `decodeState` reads; any other name is reported, so a typo does not pass silently. */
-const KNOWN_PARAMS = ['preset', 'keys', 'methods', 'frames', 'distribution', 'dropped', 'solver', 'ck', 'widget'];
+const KNOWN_PARAMS = ['preset', 'keys', 'methods', 'frames', 'distribute', 'dropped', 'solver', 'ck', 'widget'];
 
 /**
  * Reads URL parameters (a query `?…`, a fragment `#…`, or the bare `a=b&c=d`) onto `base`.
@@ -219,8 +219,8 @@ export function decodeState(
   if (methods !== undefined) attempt(() => (s.methods = parseMethods(methods, known.methods)));
   const frames = get('frames');
   if (frames !== undefined) attempt(() => (s.frames = parseFrames(frames)));
-  const dist = get('distribution');
-  if (dist !== undefined) attempt(() => (s.distribution = parseDistribution(dist)));
+  const dist = get('distribute');
+  if (dist !== undefined) attempt(() => (s.distribution = parseDistribution(dist, 'distribute')));
   const dropped = get('dropped');
   if (dropped !== undefined) attempt(() => (s.dropped = parseDropped(dropped)));
   const solver = get('solver');

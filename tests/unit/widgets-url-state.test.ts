@@ -86,7 +86,7 @@ describe('attribute parsers', () => {
   it('parseFrames accepts whole numbers in range and rejects the rest by name', () => {
     expect(parseFrames(' 550 ')).toBe(550);
     expect(() => parseFrames('5.5')).toThrow(/frames: "5.5" is not a whole number/);
-    expect(() => parseFrames('2')).toThrow(/outside 3\.\.5000/);
+    expect(() => parseFrames('1')).toThrow(/outside 2\.\.5000/);
     expect(() => parseFrames('100000')).toThrow(/outside/);
     expect(() => parseFrames('')).toThrow(InputError);
   });
