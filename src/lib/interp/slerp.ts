@@ -9,11 +9,14 @@ import type { Quat } from '../quat/types.ts';
  *   (p sin((1 − h)Ω) + q sin(hΩ)) / sin Ω = p cos(hΩ) + r · sin(hΩ) / ‖r‖,   r = q − (p·q) p,
  * since ‖r‖ = sin Ω. The right-hand form is used because it has no 0/0 as p → q (sin(hΩ)/‖r‖ → h with
  * no cancellation), Ω = atan2(‖r‖, p·q) never sees a dot product rounded above 1 (unlike acos), and r/‖r‖
- * is a unit vector perpendicular to p, so the result has unit norm to rounding for every h, including
- * near-antipodal keys, where r is re-orthogonalized once against p (its direction is ill-conditioned
- * there, its length is not what matters). For p = −q exactly every great circle through p is a shortest
- * path; the one through p·i is taken (r = p·[0, (1, 0, 0)]), the same choice as the power form 6.4 gives with
- * the library's log(−1) = [0, (π, 0, 0)]. h outside [0, 1] extrapolates along the same great circle.
+ * is a unit vector perpendicular to p, so the result has unit norm to rounding for every h. r is
+ * orthogonalized against p twice (Gram–Schmidt, "twice is enough"): one pass leaves a rounding-sized part
+ * along p, harmless when ‖r‖ ≈ 1 but as large as ‖r‖ itself for (nearly) equal or antipodal keys, which
+ * would throw the result off the sphere or, for far extrapolation, off the circle.
+ * For p = −q every great circle through p is a shortest path; when ‖r‖ ≤ 3e-16 (q equals −p to rounding,
+ * so r's direction is noise) the one through p·i is taken (r = p·[0, (1, 0, 0)]), the choice the power
+ * form 6.4 makes with the library's log(−1) = [0, (π, 0, 0)]. This is the only branch on the angle: there
+ * is no small-angle switch to Lerp, so h outside [0, 1] extrapolates along the great circle at any scale.
  * No hemisphere alignment happens here (report footnote 7): the caller aligns, see alignHemispheres.
  * h = 0 and h = 1 return p and q bit for bit.
  */
@@ -28,29 +31,29 @@ export function slerpFlat(
 ): void {
   const pw = a[ao]!, px = a[ao + 1]!, py = a[ao + 2]!, pz = a[ao + 3]!;
   const qw = b[bo]!, qx = b[bo + 1]!, qy = b[bo + 2]!, qz = b[bo + 3]!;
-  if (h === 1) {
-    out[o] = qw; out[o + 1] = qx; out[o + 2] = qy; out[o + 3] = qz;
+  if (h === 0 || h === 1) {
+    const src = h === 0 ? a : b;
+    const so = h === 0 ? ao : bo;
+    out[o] = src[so]!; out[o + 1] = src[so + 1]!; out[o + 2] = src[so + 2]!; out[o + 3] = src[so + 3]!;
     return;
   }
   const d = pw * qw + px * qx + py * qy + pz * qz;
   let rw = qw - d * pw, rx = qx - d * px, ry = qy - d * py, rz = qz - d * pz;
-  if (d < 0) {
-    const e = pw * rw + px * rx + py * ry + pz * rz;
-    rw -= e * pw; rx -= e * px; ry -= e * py; rz -= e * pz;
-  }
+  const e = pw * rw + px * rx + py * ry + pz * rz;
+  rw -= e * pw; rx -= e * px; ry -= e * py; rz -= e * pz;
   const r2 = rw * rw + rx * rx + ry * ry + rz * rz;
   let c: number, k: number;
-  if (r2 > 0) {
+  if (d < 0 && r2 <= 1e-31) {
+    rw = -px; rx = pw; ry = pz; rz = -py;
+    c = Math.cos(h * Math.PI);
+    k = Math.sin(h * Math.PI);
+  } else if (r2 > 0) {
     const r = Math.sqrt(r2);
     const t = h * Math.atan2(r, d);
     c = Math.cos(t);
     k = Math.sin(t) / r;
-  } else if (d >= 0) {
-    c = 1; k = 0;
   } else {
-    rw = -px; rx = pw; ry = pz; rz = -py;
-    c = Math.cos(h * Math.PI);
-    k = Math.sin(h * Math.PI);
+    c = 1; k = 0;
   }
   out[o] = c * pw + k * rw;
   out[o + 1] = c * px + k * rx;
