@@ -1,0 +1,211 @@
+/**
+ * The report's direct visualization (section 5.1): the letter "R" turned by one rotation, with its own
+ * x, y, z axes, optional translucent ghosts at the key frames, and an arcball for turning it by hand.
+ */
+import {
+  AmbientLight,
+  ConeGeometry,
+  CylinderGeometry,
+  DirectionalLight,
+  Group,
+  HemisphereLight,
+  Mesh,
+  MeshPhongMaterial,
+  MeshStandardMaterial,
+  PerspectiveCamera,
+  Scene,
+} from 'three';
+import type { BufferGeometry } from 'three';
+import { IDENTITY } from '../lib/quat/algebra.ts';
+import type { Quat } from '../lib/quat/types.ts';
+import { arcballDrag, viewToWorld, type ClientRect } from './arcball.ts';
+import { fromThree, toThree } from './convert.ts';
+import { createLetterRGeometry, type LetterColors } from './letter-r.ts';
+import { disposeObject, makeLabel } from './parts.ts';
+import { createRenderHost, type RenderHostOptions } from './renderer.ts';
+
+/** Options of {@link createObjectView}. */
+export interface ObjectViewOptions extends RenderHostOptions {
+  /** Face colours of the letter. */
+  readonly colors?: LetterColors;
+  /** Show the letter's x, y, z axes (default true). */
+  readonly axes?: boolean;
+  /** The arcball's radius as a fraction of half the canvas's shorter side (default 0.9). */
+  readonly arcballRadius?: number;
+}
+
+/** What the object view draws. */
+export interface ObjectData {
+  /** The rotation applied to the letter, [w, x, y, z] (normalized here; q and −q look the same). */
+  readonly rotation: Quat;
+  /** Rotations of translucent ghosts (e.g. the key frames); absent keeps the current ones. */
+  readonly ghosts?: readonly Quat[];
+}
+
+/** Arcball dragging in client coordinates (see arcball.ts for the convention). */
+export interface ObjectArcball {
+  /** Starts a drag at a client point. */
+  begin(clientX: number, clientY: number): void;
+  /**
+   * The incremental rotation, in world coordinates, since the previous begin or move: compose it as
+   * `mul(increment, current)` (apply after the current rotation, report prop. 22) and pass the result
+   * to setRotation. The identity when no drag is in progress.
+   */
+  move(clientX: number, clientY: number): Quat;
+  /** Ends the drag. */
+  end(): void;
+}
+
+/** The object view's API. */
+export interface ObjectView {
+  update(data: ObjectData): void;
+  setRotation(q: Quat): void;
+  setGhosts(qs: readonly Quat[]): void;
+  readonly arcball: ObjectArcball;
+  resize(width: number, height: number): void;
+  suspend(): void;
+  resume(): void;
+  capture(): ImageData | null;
+  dispose(): void;
+}
+
+const AXIS_COLORS = ['#d1495b', '#3a9d5d', '#2f6fb5'];
+
+function checkQuat(q: Quat, where: string): void {
+  if (!q || q.length !== 4 || !q.every(Number.isFinite) || q.every((c) => c === 0)) {
+    throw new RangeError(`${where} must be four finite numbers [w, x, y, z], not all zero`);
+  }
+}
+
+/** Creates the object view drawing into `canvas`; the camera is fixed, the letter turns. */
+export function createObjectView(canvas: HTMLCanvasElement, opts: ObjectViewOptions = {}): ObjectView {
+  const scene = new Scene();
+  const camera = new PerspectiveCamera(30, 1, 0.1, 100);
+  camera.position.set(2.6, 1.9, 7.9);
+  camera.lookAt(0, 0, 0);
+  scene.add(camera);
+
+  scene.add(new HemisphereLight('#ffffff', '#6d6a66', 1.4));
+  scene.add(new AmbientLight('#ffffff', 0.35));
+  // Lights fixed in the world, so the shading changes as the letter turns.
+  const key = new DirectionalLight('#ffffff', 2.2);
+  key.position.set(-2, 4, 5);
+  const fill = new DirectionalLight('#ffffff', 0.7);
+  fill.position.set(4, -1, 2);
+  scene.add(key, fill);
+
+  const geometry: BufferGeometry = createLetterRGeometry({ colors: opts.colors });
+  const letterMaterial = new MeshStandardMaterial({ vertexColors: true, roughness: 0.55, metalness: 0.05 });
+  const body = new Group();
+  const letter = new Mesh(geometry, letterMaterial);
+  body.add(letter);
+  scene.add(body);
+
+  if (opts.axes ?? true) {
+    const len = 1.45;
+    const shaft = new CylinderGeometry(0.022, 0.022, len, 12);
+    shaft.translate(0, len / 2, 0);
+    const tip = new ConeGeometry(0.07, 0.2, 16);
+    tip.translate(0, len + 0.1, 0);
+    ['x', 'y', 'z'].forEach((name, k) => {
+      const mat = new MeshPhongMaterial({ color: AXIS_COLORS[k], shininess: 40 });
+      const arrow = new Group();
+      arrow.add(new Mesh(shaft, mat), new Mesh(tip, mat));
+      const label = makeLabel(name, { size: 0.26, color: AXIS_COLORS[k], onTop: false });
+      label.position.set(0, len + 0.36, 0);
+      arrow.add(label);
+      if (k === 0) arrow.rotation.z = -Math.PI / 2;
+      if (k === 2) arrow.rotation.x = Math.PI / 2;
+      body.add(arrow);
+    });
+  }
+
+  const ghostMaterial = new MeshStandardMaterial({
+    vertexColors: true,
+    roughness: 0.8,
+    transparent: true,
+    opacity: 0.12,
+    depthWrite: false,
+  });
+  const ghosts = new Group();
+  scene.add(ghosts);
+
+  const host = createRenderHost(
+    canvas,
+    (renderer) => {
+      renderer.render(scene, camera);
+      return false;
+    },
+    opts,
+  );
+
+  function setRotation(q: Quat): void {
+    checkQuat(q, 'object view: rotation');
+    toThree(q, body.quaternion).normalize();
+    host.invalidate();
+  }
+
+  function setGhosts(qs: readonly Quat[]): void {
+    qs.forEach((q, i) => checkQuat(q, `object view: ghost ${i}`));
+    while (ghosts.children.length > qs.length) ghosts.children[ghosts.children.length - 1].removeFromParent();
+    while (ghosts.children.length < qs.length) {
+      const g = new Mesh(geometry, ghostMaterial);
+      g.renderOrder = 2;
+      ghosts.add(g);
+    }
+    qs.forEach((q, i) => toThree(q, ghosts.children[i].quaternion).normalize());
+    host.invalidate();
+  }
+
+  let last: [number, number] | null = null;
+  const radiusFraction = opts.arcballRadius ?? 0.9;
+  const arcball: ObjectArcball = {
+    begin(clientX, clientY) {
+      last = [clientX, clientY];
+    },
+    move(clientX, clientY) {
+      if (!last) return IDENTITY;
+      const rect: ClientRect = canvas.getBoundingClientRect();
+      if (!(rect.width > 0 && rect.height > 0)) return IDENTITY;
+      const inView = arcballDrag(last, [clientX, clientY], rect, radiusFraction);
+      last = [clientX, clientY];
+      // View space to world space: conjugate by the camera's orientation.
+      const c = fromThree(camera.quaternion);
+      return viewToWorld(inView, c);
+    },
+    end() {
+      last = null;
+    },
+  };
+
+  function resize(width: number, height: number): void {
+    if (!(width > 0 && height > 0)) return;
+    camera.aspect = width / height;
+    camera.zoom = Math.min(1, camera.aspect);
+    camera.updateProjectionMatrix();
+    host.resize(width, height);
+  }
+  const rect = canvas.getBoundingClientRect();
+  if (rect.width > 0 && rect.height > 0) resize(rect.width, rect.height);
+
+  return {
+    update(data) {
+      setRotation(data.rotation);
+      if (data.ghosts) setGhosts(data.ghosts);
+    },
+    setRotation,
+    setGhosts,
+    arcball,
+    resize,
+    suspend: () => host.suspend(),
+    resume: () => host.resume(),
+    capture: () => host.capture(),
+    dispose() {
+      ghosts.clear();
+      ghostMaterial.dispose();
+      disposeObject(body);
+      geometry.dispose();
+      host.dispose();
+    },
+  };
+}

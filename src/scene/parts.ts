@@ -1,0 +1,150 @@
+/**
+ * Small three.js building blocks shared by the views: text labels, a latitude–longitude graticule,
+ * a colour helper and the disposal of a whole object tree (three.js manual, "How to dispose of objects").
+ */
+import {
+  BufferGeometry,
+  CanvasTexture,
+  Color,
+  Float32BufferAttribute,
+  LineBasicMaterial,
+  LineSegments,
+  Material,
+  Mesh,
+  Object3D,
+  SRGBColorSpace,
+  Sprite,
+  SpriteMaterial,
+  Texture,
+} from 'three';
+
+/**
+ * Frees every geometry, material and texture under `root` and detaches it from its parent. Shared
+ * geometries may be disposed twice; three.js makes that harmless.
+ */
+export function disposeObject(root: Object3D): void {
+  root.traverse((o) => {
+    const m = o as Partial<Mesh>;
+    m.geometry?.dispose();
+    const mats = m.material === undefined ? [] : Array.isArray(m.material) ? m.material : [m.material];
+    for (const mat of mats as Material[]) {
+      for (const value of Object.values(mat)) if (value instanceof Texture) value.dispose();
+      mat.dispose();
+    }
+  });
+  root.removeFromParent();
+}
+
+/** Options of {@link makeLabel}. */
+export interface LabelOptions {
+  /** Text colour (CSS). */
+  readonly color?: string;
+  /** Height of the label in world units. */
+  readonly size?: number;
+  /** CSS font, sized for a 64-pixel-high texture. */
+  readonly font?: string;
+  /** Draw over everything (default true); false lets the scene hide it, as a solid object should. */
+  readonly onTop?: boolean;
+}
+
+/**
+ * A text label that always faces the camera: a Sprite textured from a 2-D canvas, so it needs no font
+ * file and works offline. By default it is drawn on top of everything (no depth test) to stay legible.
+ */
+export function makeLabel(text: string, opts: LabelOptions = {}): Sprite {
+  const px = 64;
+  const font = opts.font ?? `italic 600 ${Math.round(px * 0.78)}px "Latin Modern Math", "STIX Two Math", Georgia, "Times New Roman", serif`;
+  const canvas = document.createElement('canvas');
+  const measure = canvas.getContext('2d');
+  if (!measure) throw new Error('makeLabel: no 2-D canvas context');
+  measure.font = font;
+  const w = Math.ceil(measure.measureText(text).width + px * 0.5);
+  canvas.width = w;
+  canvas.height = px;
+  const ctx = canvas.getContext('2d') as CanvasRenderingContext2D;
+  ctx.font = font;
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'middle';
+  // A soft halo keeps the label readable over lines and dots.
+  ctx.lineWidth = px * 0.14;
+  ctx.strokeStyle = 'rgba(255,255,255,0.9)';
+  ctx.lineJoin = 'round';
+  ctx.strokeText(text, w / 2, px * 0.54);
+  ctx.fillStyle = opts.color ?? '#333';
+  ctx.fillText(text, w / 2, px * 0.54);
+  const texture = new CanvasTexture(canvas);
+  texture.colorSpace = SRGBColorSpace;
+  const onTop = opts.onTop ?? true;
+  const material = new SpriteMaterial({ map: texture, depthTest: !onTop, depthWrite: false, transparent: true });
+  const sprite = new Sprite(material);
+  const size = opts.size ?? 0.14;
+  sprite.scale.set((size * w) / px, size, 1);
+  sprite.renderOrder = onTop ? 10 : 0;
+  return sprite;
+}
+
+/** Options of {@link makeGraticule}. */
+export interface GraticuleOptions {
+  readonly radius?: number;
+  /** Number of meridians (great half circles through the poles). */
+  readonly meridians?: number;
+  /** Latitudes of the parallels, radians. */
+  readonly parallels?: readonly number[];
+  readonly color?: string;
+  readonly opacity?: number;
+  /** Points per full circle. */
+  readonly segments?: number;
+}
+
+/**
+ * Faint latitude and longitude lines on a sphere about the origin, poles on the y axis, as one
+ * LineSegments object.
+ */
+export function makeGraticule(opts: GraticuleOptions = {}): LineSegments {
+  const r = opts.radius ?? 1;
+  const meridians = opts.meridians ?? 12;
+  const parallels = opts.parallels ?? [-Math.PI / 3, -Math.PI / 6, 0, Math.PI / 6, Math.PI / 3];
+  const seg = opts.segments ?? 96;
+  const pos: number[] = [];
+  for (let m = 0; m < meridians; m++) {
+    const lon = (2 * Math.PI * m) / meridians;
+    const half = seg / 2;
+    for (let i = 0; i < half; i++) {
+      for (const k of [i, i + 1]) {
+        const lat = -Math.PI / 2 + (Math.PI * k) / half;
+        pos.push(r * Math.cos(lat) * Math.sin(lon), r * Math.sin(lat), r * Math.cos(lat) * Math.cos(lon));
+      }
+    }
+  }
+  for (const lat of parallels) {
+    for (let i = 0; i < seg; i++) {
+      for (const k of [i, i + 1]) {
+        const lon = (2 * Math.PI * k) / seg;
+        pos.push(r * Math.cos(lat) * Math.sin(lon), r * Math.sin(lat), r * Math.cos(lat) * Math.cos(lon));
+      }
+    }
+  }
+  const geometry = new BufferGeometry();
+  geometry.setAttribute('position', new Float32BufferAttribute(pos, 3));
+  const material = new LineBasicMaterial({
+    color: opts.color ?? '#7a8699',
+    transparent: true,
+    opacity: opts.opacity ?? 0.35,
+    depthWrite: false,
+  });
+  return new LineSegments(geometry, material);
+}
+
+/**
+ * A CSS colour as a three.js Color, with a readable error for a malformed one (three.js would only
+ * warn and draw black).
+ */
+export function parseColor(css: string, where: string): Color {
+  const c = new Color();
+  const s = typeof css === 'string' ? css.trim() : '';
+  const ok = /^#([0-9a-f]{3}|[0-9a-f]{6})$/i.test(s) || /^(rgb|hsl)a?\([^()]*\)$/i.test(s) || s.toLowerCase() in Color.NAMES;
+  if (!ok) throw new RangeError(`${where}: colour ${JSON.stringify(css)} must be #rgb, #rrggbb, rgb(...), hsl(...) or a CSS colour name`);
+  if (s.startsWith('#') || /^(rgb|hsl)/i.test(s)) c.setStyle(s);
+  else c.setColorName(s.toLowerCase());
+  return c;
+}

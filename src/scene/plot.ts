@@ -1,0 +1,495 @@
+/**
+ * The common core of the two curve views (the key-frame sphere and the rotation-vector ball): a camera
+ * with orbit controls, key frames as spheres, each curve as a thin line with a dot per frame, a
+ * playback cursor, picking and screen positions. The two views differ only in where a quaternion is
+ * placed, the backdrop, and what counts as "inside"; they pass those in.
+ */
+import {
+  BufferAttribute,
+  BufferGeometry,
+  Color,
+  DirectionalLight,
+  Group,
+  HemisphereLight,
+  IcosahedronGeometry,
+  InstancedBufferAttribute,
+  InstancedMesh,
+  LineBasicMaterial,
+  LineSegments,
+  Matrix4,
+  Mesh,
+  MeshPhongMaterial,
+  PerspectiveCamera,
+  Ray,
+  Scene,
+  Vector3,
+} from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
+import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
+import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js';
+import type { Quat } from '../lib/quat/types.ts';
+import { createRenderHost, type RenderHostOptions } from './renderer.ts';
+import { disposeObject, parseColor } from './parts.ts';
+import { nearestScreenPoint } from './pick.ts';
+
+/** One curve to draw: a method's frames (flat wxyz, 4N numbers) and where its keys sit. */
+export interface CurveData {
+  /** The method's name (for the caller; not drawn). */
+  readonly name: string;
+  /** CSS colour of the line and dots. */
+  readonly color: string;
+  readonly frames: Float64Array;
+  readonly keyIndices: Int32Array;
+}
+
+/** Camera position about the view's centre: angles in radians, distance in units of the view's radius. */
+export interface CameraState {
+  /** Angle about the vertical axis, 0 looking from +z (world), positive turning towards +x. */
+  readonly azimuth: number;
+  /** Angle above the horizontal plane, in (−π/2, π/2). */
+  readonly elevation: number;
+  /** Distance from the centre in units of the view's radius (1 for the sphere, π for the ball). */
+  readonly distance: number;
+}
+
+/** Options shared by the sphere and ball views. */
+export interface PlotViewOptions extends RenderHostOptions {
+  /** Initial camera (default: a three-quarter view from the front, slightly above). */
+  readonly camera?: CameraState;
+  /** Called after the person orbits or zooms (for keeping the camera in the URL). */
+  readonly onCameraChange?: (camera: CameraState) => void;
+}
+
+/** What a view adds to the core. */
+export interface PlotConfig {
+  /** The view's radius in scene units: the dots, keys, camera and labels scale with it. */
+  readonly radius: number;
+  /** Rotation from the view's own coordinates to three.js world coordinates (y up). */
+  readonly basis: Matrix4;
+  /**
+   * Writes the position of the quaternion at `frames[4i..4i+3]` into `out[3j..3j+2]`, in the view's
+   * own coordinates.
+   */
+  place(frames: ArrayLike<number>, i: number, out: Float32Array, j: number): void;
+  /** Whether the line between two consecutive placed points should be broken (a jump of the chart). */
+  breakBetween?(p: Float32Array, i: number, j: number): boolean;
+  /** For "inside" points: the point on the surface above `p[3i..]`, written to out, or false. */
+  surfaceAbove?(p: Float32Array, i: number, out: Vector3): boolean;
+}
+
+/** The API common to both curve views. */
+export interface PlotView {
+  /** Client coordinates of key i's centre, or null for no such key or an unlaid-out canvas. */
+  screenPositionOfKey(i: number): { x: number; y: number } | null;
+  /**
+   * The key under the client point: the nearest key whose screen centre lies within `radiusPx`
+   * (default 18, enough for a finger), keys in front of the backdrop winning over those behind. −1 if none.
+   */
+  pickKey(clientX: number, clientY: number, radiusPx?: number): number;
+  /** Highlights key i as selected (−1 for none). */
+  setSelected(i: number): void;
+  /** Highlights key i as hovered (−1 for none). */
+  setHover(i: number): void;
+  /** While true the camera does not orbit, so a pointer drag moves a key instead. */
+  setDragging(dragging: boolean): void;
+  getCamera(): CameraState;
+  setCamera(camera: CameraState): void;
+  resetCamera(): void;
+  /** The drawing buffer follows the canvas's CSS size: pass it here after every layout change. */
+  resize(width: number, height: number): void;
+  /** Releases the WebGL context while off screen (see renderer.ts). */
+  suspend(): void;
+  resume(): void;
+  /** The current picture (for tests and exports); null without a live context. */
+  capture(): ImageData | null;
+  /** Frees geometries, materials, textures, the renderer and the listeners. */
+  dispose(): void;
+}
+
+export const DEFAULT_CAMERA: CameraState = { azimuth: 0.3, elevation: 0.24, distance: 5.4 };
+
+const KEY_COLOR = new Color('#23262d');
+const HOVER_COLOR = new Color('#5d6776');
+const SELECTED_COLOR = new Color('#ffb000');
+const WHITE = new Color('#ffffff');
+
+interface CurveLayer {
+  color: string;
+  line: LineSegments2;
+  dots: InstancedMesh;
+  drops: LineSegments;
+  cursor: Mesh;
+  capacity: number;
+  points: Float32Array;
+  frameCount: number;
+}
+
+/** Builds the core; the caller adds its backdrop to `content` and extends the returned API. */
+export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: PlotViewOptions = {}) {
+  const R = config.radius;
+  const scene = new Scene();
+  const content = new Group();
+  content.quaternion.setFromRotationMatrix(config.basis);
+  content.updateMatrixWorld(true);
+  scene.add(content);
+
+  const camera = new PerspectiveCamera(32, 1, 0.05 * R, 40 * R);
+  scene.add(camera);
+  scene.add(new HemisphereLight('#ffffff', '#8a8f99', 2.2));
+  const headlight = new DirectionalLight('#ffffff', 1.6);
+  headlight.position.set(-1, 1.5, 2);
+  camera.add(headlight);
+
+  const keyGeometry = new IcosahedronGeometry(1, 3);
+  const dotGeometry = new IcosahedronGeometry(1, 1);
+
+  const keyMaterial = new MeshPhongMaterial({ color: '#ffffff', shininess: 60 });
+  let keyMesh = new InstancedMesh(keyGeometry, keyMaterial, 1);
+  keyMesh.count = 0;
+  keyMesh.frustumCulled = false;
+  keyMesh.renderOrder = 3;
+  content.add(keyMesh);
+
+  let keys: readonly Quat[] = [];
+  let keyPoints = new Float32Array(0);
+  let selected = -1;
+  let hover = -1;
+  const layers: CurveLayer[] = [];
+  let cursorFrame: number | undefined;
+
+  const host = createRenderHost(canvas, draw, opts);
+  const controls = new OrbitControls(camera, canvas);
+  controls.enablePan = false;
+  controls.enableDamping = true;
+  controls.dampingFactor = 0.15;
+  controls.rotateSpeed = 0.7;
+  controls.minDistance = 1.6 * R;
+  controls.maxDistance = 12 * R;
+  let notifyCamera = false;
+  const onChange = (): void => {
+    notifyCamera = true;
+    host.invalidate();
+  };
+  controls.addEventListener('change', onChange);
+
+  function draw(renderer: import('three').WebGLRenderer): boolean {
+    const moving = controls.enableDamping && controls.enabled ? controls.update() : false;
+    renderer.render(scene, camera);
+    if (notifyCamera && !moving) {
+      notifyCamera = false;
+      opts.onCameraChange?.(getCamera());
+    }
+    return moving;
+  }
+
+  // --- camera -----------------------------------------------------------------------------------
+  let aspect = 1;
+  function setCamera(c: CameraState): void {
+    const el = Math.max(-1.5, Math.min(1.5, c.elevation));
+    const d = Math.max(1.6, Math.min(12, c.distance)) * R;
+    if (![c.azimuth, el, d].every(Number.isFinite)) throw new RangeError(`setCamera: ${JSON.stringify(c)} is not finite`);
+    camera.position.set(d * Math.cos(el) * Math.sin(c.azimuth), d * Math.sin(el), d * Math.cos(el) * Math.cos(c.azimuth));
+    controls.target.set(0, 0, 0);
+    camera.lookAt(0, 0, 0);
+    controls.update();
+    host.invalidate();
+  }
+  function getCamera(): CameraState {
+    const p = camera.position;
+    const d = p.length();
+    return { azimuth: Math.atan2(p.x, p.z), elevation: Math.asin(Math.max(-1, Math.min(1, p.y / d))), distance: d / R };
+  }
+  function applyAspect(): void {
+    camera.aspect = aspect;
+    // Fit the width as well as the height in a tall canvas.
+    camera.zoom = Math.min(1, aspect);
+    camera.updateProjectionMatrix();
+  }
+
+  // --- keys -------------------------------------------------------------------------------------
+  const keyRadius = 0.042 * R;
+  function keyScale(i: number): number {
+    const base = i === 0 ? 1.45 : 1;
+    return keyRadius * base * (i === selected ? 1.3 : i === hover ? 1.15 : 1);
+  }
+  function writeInstance(mesh: InstancedMesh, i: number, x: number, y: number, z: number, s: number): void {
+    const a = mesh.instanceMatrix.array as Float32Array;
+    const o = 16 * i;
+    a[o] = s; a[o + 1] = 0; a[o + 2] = 0; a[o + 3] = 0;
+    a[o + 4] = 0; a[o + 5] = s; a[o + 6] = 0; a[o + 7] = 0;
+    a[o + 8] = 0; a[o + 9] = 0; a[o + 10] = s; a[o + 11] = 0;
+    a[o + 12] = x; a[o + 13] = y; a[o + 14] = z; a[o + 15] = 1;
+  }
+  function refreshKeys(): void {
+    const n = keys.length;
+    if (n > keyMesh.instanceMatrix.count) {
+      content.remove(keyMesh);
+      keyMesh.dispose();
+      keyMesh = new InstancedMesh(keyGeometry, keyMaterial, Math.max(8, 2 * n));
+      keyMesh.frustumCulled = false;
+      keyMesh.renderOrder = 3;
+      content.add(keyMesh);
+    }
+    for (let i = 0; i < n; i++) {
+      writeInstance(keyMesh, i, keyPoints[3 * i], keyPoints[3 * i + 1], keyPoints[3 * i + 2], keyScale(i));
+      keyMesh.setColorAt(i, i === selected ? SELECTED_COLOR : i === hover ? HOVER_COLOR : KEY_COLOR);
+    }
+    keyMesh.count = n;
+    keyMesh.instanceMatrix.needsUpdate = true;
+    if (keyMesh.instanceColor) keyMesh.instanceColor.needsUpdate = true;
+  }
+
+  // --- curves -----------------------------------------------------------------------------------
+  function makeLayer(color: string, capacity: number): CurveLayer {
+    const c = parseColor(color, 'curve');
+    const line = new LineSegments2(
+      new LineSegmentsGeometry(),
+      new LineMaterial({ color: c.getHex(), linewidth: 1.6, worldUnits: false, transparent: true, opacity: 0.85 }),
+    );
+    line.frustumCulled = false;
+    line.renderOrder = 1;
+    const dots = new InstancedMesh(dotGeometry, new MeshPhongMaterial({ color: '#ffffff', shininess: 30 }), capacity);
+    dots.instanceColor = new InstancedBufferAttribute(new Float32Array(3 * capacity), 3);
+    dots.frustumCulled = false;
+    dots.renderOrder = 2;
+    const dropGeometry = new BufferGeometry();
+    dropGeometry.setAttribute('position', new BufferAttribute(new Float32Array(6 * capacity), 3));
+    const drops = new LineSegments(dropGeometry, new LineBasicMaterial({ color: c, transparent: true, opacity: 0.55 }));
+    drops.frustumCulled = false;
+    const cursor = new Mesh(keyGeometry, new MeshPhongMaterial({ color: c, emissive: c.clone().multiplyScalar(0.35), shininess: 80 }));
+    cursor.visible = false;
+    cursor.renderOrder = 4;
+    const layer: CurveLayer = { color, line, dots, drops, cursor, capacity, points: new Float32Array(3 * capacity), frameCount: 0 };
+    content.add(line, dots, drops, cursor);
+    return layer;
+  }
+  function disposeLayer(l: CurveLayer): void {
+    for (const o of [l.line, l.drops]) disposeObject(o);
+    (l.dots.material as MeshPhongMaterial).dispose();
+    l.dots.dispose();
+    l.dots.removeFromParent();
+    (l.cursor.material as MeshPhongMaterial).dispose();
+    l.cursor.removeFromParent();
+  }
+
+  const surface = new Vector3();
+  const segScratch: { buf: Float32Array } = { buf: new Float32Array(0) };
+  function fillLayer(l: CurveLayer, curve: CurveData, index: number): void {
+    const frames = curve.frames;
+    if (frames.length % 4 !== 0) throw new RangeError(`curve ${index} (${curve.name}): frames has ${frames.length} numbers, not 4 per frame`);
+    const n = frames.length / 4;
+    for (let i = 0; i < frames.length; i++) {
+      if (!Number.isFinite(frames[i])) throw new RangeError(`curve ${index} (${curve.name}): frame ${(i / 4) | 0} is not finite`);
+    }
+    const p = l.points;
+    for (let i = 0; i < n; i++) config.place(frames, i, p, i);
+    l.frameCount = n;
+
+    // Line: one segment per consecutive pair, except across a chart's jump.
+    if (segScratch.buf.length < 6 * n) segScratch.buf = new Float32Array(6 * n);
+    const seg = segScratch.buf;
+    let k = 0;
+    let spacing = 0;
+    for (let i = 0; i + 1 < n; i++) {
+      if (config.breakBetween?.(p, i, i + 1)) continue;
+      for (let c = 0; c < 3; c++) {
+        seg[6 * k + c] = p[3 * i + c];
+        seg[6 * k + 3 + c] = p[3 * i + 3 + c];
+      }
+      spacing += Math.hypot(p[3 * i + 3] - p[3 * i], p[3 * i + 4] - p[3 * i + 1], p[3 * i + 5] - p[3 * i + 2]);
+      k++;
+    }
+    const geometry = l.line.geometry;
+    const start = geometry.getAttribute('instanceStart') as unknown as { data: { array: Float32Array; needsUpdate: boolean } } | undefined;
+    if (start && start.data.array.length >= 6 * k) {
+      start.data.array.set(seg.subarray(0, 6 * k));
+      start.data.needsUpdate = true;
+    } else {
+      geometry.dispose();
+      const g = new LineSegmentsGeometry();
+      const room = new Float32Array(Math.max(6 * k, 6 * (l.capacity - 1), 6));
+      room.set(seg.subarray(0, 6 * k));
+      g.setPositions(room);
+      l.line.geometry = g;
+    }
+    l.line.geometry.instanceCount = k;
+
+    // Dots: sized from the mean spacing so that dense curves read as beads, sparse ones as points.
+    const mean = k > 0 ? spacing / k : 0.05 * R;
+    const r = Math.max(0.0045 * R, Math.min(0.014 * R, 0.36 * mean));
+    const base = parseColor(curve.color, `curve ${index} (${curve.name})`);
+    const pale = base.clone().lerp(WHITE, 0.55);
+    const dropPos = l.drops.geometry.getAttribute('position') as BufferAttribute;
+    const drop = dropPos.array as Float32Array;
+    let d = 0;
+    const dropStride = Math.max(1, Math.ceil(n / 80));
+    for (let i = 0; i < n; i++) {
+      const x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
+      const inside = config.surfaceAbove?.(p, i, surface) ?? false;
+      writeInstance(l.dots, i, x, y, z, inside ? r * 0.85 : r);
+      l.dots.setColorAt(i, inside ? pale : base);
+      // Drop lines on a stride, so a dense curve reads as hanging below the surface, not as a sheet.
+      if (inside && i % dropStride === 0) {
+        drop[6 * d] = x; drop[6 * d + 1] = y; drop[6 * d + 2] = z;
+        drop[6 * d + 3] = surface.x; drop[6 * d + 4] = surface.y; drop[6 * d + 5] = surface.z;
+        d++;
+      }
+    }
+    l.dots.count = n;
+    l.dots.instanceMatrix.needsUpdate = true;
+    if (l.dots.instanceColor) l.dots.instanceColor.needsUpdate = true;
+    dropPos.needsUpdate = true;
+    l.drops.geometry.setDrawRange(0, 2 * d);
+    placeCursor(l);
+  }
+  function placeCursor(l: CurveLayer): void {
+    const f = cursorFrame;
+    if (f === undefined || !(f >= 0) || l.frameCount === 0) {
+      l.cursor.visible = false;
+      return;
+    }
+    const i = Math.min(l.frameCount - 1, Math.round(f));
+    l.cursor.position.set(l.points[3 * i], l.points[3 * i + 1], l.points[3 * i + 2]);
+    l.cursor.scale.setScalar(keyRadius * 0.8);
+    l.cursor.visible = true;
+  }
+
+  /** Redraws keys and curves from new data. Throws RangeError naming a bad curve or key. */
+  function setData(data: { keys: readonly Quat[]; curves: readonly CurveData[]; cursorFrame?: number }): void {
+    const kp = new Float32Array(3 * data.keys.length);
+    const flat = new Float64Array(4 * data.keys.length);
+    const ref = data.curves[0];
+    data.keys.forEach((q, i) => {
+      if (!q || q.length !== 4 || !q.every(Number.isFinite)) throw new RangeError(`key ${i} must be four finite numbers [w, x, y, z]`);
+      flat.set(q, 4 * i);
+      // q and −q are one rotation; a sampler may have flipped a key to align hemispheres, so draw the
+      // key on the side the first curve passes through it.
+      const f = ref && i < ref.keyIndices.length ? ref.keyIndices[i] : -1;
+      if (f >= 0 && 4 * f + 3 < ref.frames.length) {
+        const dot = q[0] * ref.frames[4 * f] + q[1] * ref.frames[4 * f + 1] + q[2] * ref.frames[4 * f + 2] + q[3] * ref.frames[4 * f + 3];
+        if (dot < 0) for (let c = 0; c < 4; c++) flat[4 * i + c] = -q[c];
+      }
+    });
+    for (let i = 0; i < data.keys.length; i++) config.place(flat, i, kp, i);
+    keys = data.keys;
+    keyPoints = kp;
+    if (selected >= keys.length) selected = -1;
+    if (hover >= keys.length) hover = -1;
+    cursorFrame = data.cursorFrame;
+    refreshKeys();
+
+    // Keep layers whose colour is unchanged and that are large enough; rebuild the rest.
+    data.curves.forEach((curve, index) => {
+      const n = curve.frames.length / 4;
+      let l = layers[index];
+      if (!l || l.color !== curve.color || l.capacity < n) {
+        if (l) disposeLayer(l);
+        l = makeLayer(curve.color, Math.max(16, Math.ceil(n * 1.25)));
+        layers[index] = l;
+      }
+      fillLayer(l, curve, index);
+    });
+    for (const l of layers.splice(data.curves.length)) disposeLayer(l);
+    host.invalidate();
+  }
+
+  function setCursor(frame: number | undefined): void {
+    cursorFrame = frame;
+    for (const l of layers) placeCursor(l);
+    host.invalidate();
+  }
+
+  // --- picking ----------------------------------------------------------------------------------
+  const v = new Vector3();
+  const toCam = new Vector3();
+  function keyWorld(i: number, out: Vector3): Vector3 {
+    return out.set(keyPoints[3 * i], keyPoints[3 * i + 1], keyPoints[3 * i + 2]).applyQuaternion(content.quaternion);
+  }
+  function toClient(world: Vector3): { x: number; y: number } | null {
+    const rect = canvas.getBoundingClientRect();
+    if (!(rect.width > 0 && rect.height > 0)) return null;
+    v.copy(world).project(camera);
+    if (!Number.isFinite(v.x) || !Number.isFinite(v.y)) return null;
+    return { x: rect.left + ((v.x + 1) / 2) * rect.width, y: rect.top + ((1 - v.y) / 2) * rect.height };
+  }
+  const world = new Vector3();
+  const view: PlotView = {
+    screenPositionOfKey(i) {
+      if (!Number.isInteger(i) || i < 0 || i >= keys.length) return null;
+      camera.updateMatrixWorld();
+      return toClient(keyWorld(i, world));
+    },
+    pickKey(clientX, clientY, radiusPx = 18) {
+      camera.updateMatrixWorld();
+      const pts: { x: number; y: number; front: boolean }[] = [];
+      for (let i = 0; i < keys.length; i++) {
+        const w = keyWorld(i, world);
+        const s = toClient(w);
+        // In front of the backdrop when the key faces the camera (its outward normal points at it).
+        toCam.copy(camera.position).sub(w);
+        pts.push(s ? { x: s.x, y: s.y, front: w.dot(toCam) >= 0 } : { x: NaN, y: NaN, front: false });
+      }
+      return nearestScreenPoint(pts, clientX, clientY, radiusPx);
+    },
+    setSelected(i) {
+      selected = Number.isInteger(i) && i >= 0 && i < keys.length ? i : -1;
+      refreshKeys();
+      host.invalidate();
+    },
+    setHover(i) {
+      const h = Number.isInteger(i) && i >= 0 && i < keys.length ? i : -1;
+      if (h === hover) return;
+      hover = h;
+      refreshKeys();
+      host.invalidate();
+    },
+    setDragging(dragging) {
+      controls.enabled = !dragging;
+    },
+    getCamera,
+    setCamera,
+    resetCamera() {
+      setCamera(opts.camera ?? DEFAULT_CAMERA);
+    },
+    resize(width, height) {
+      if (!(width > 0 && height > 0)) return;
+      aspect = width / height;
+      applyAspect();
+      host.resize(width, height);
+    },
+    suspend: () => host.suspend(),
+    resume: () => host.resume(),
+    capture: () => host.capture(),
+    dispose() {
+      controls.removeEventListener('change', onChange);
+      controls.dispose();
+      for (const l of layers.splice(0)) disposeLayer(l);
+      keyMesh.dispose();
+      keyMaterial.dispose();
+      keyGeometry.dispose();
+      dotGeometry.dispose();
+      disposeObject(content);
+      host.dispose();
+    },
+  };
+
+  const rect = canvas.getBoundingClientRect();
+  aspect = rect.width > 0 && rect.height > 0 ? rect.width / rect.height : 1;
+  applyAspect();
+  setCamera(opts.camera ?? DEFAULT_CAMERA);
+
+  /** Ray through a client point, in the view's own coordinates; null before layout. */
+  function rayAt(clientX: number, clientY: number): Ray | null {
+    const r = canvas.getBoundingClientRect();
+    if (!(r.width > 0 && r.height > 0)) return null;
+    camera.updateMatrixWorld();
+    const ndc = new Vector3(((clientX - r.left) / r.width) * 2 - 1, 1 - ((clientY - r.top) / r.height) * 2, 0.5);
+    const origin = camera.position.clone();
+    const dir = ndc.unproject(camera).sub(origin).normalize();
+    const inv = content.quaternion.clone().invert();
+    return new Ray(origin.applyQuaternion(inv), dir.applyQuaternion(inv));
+  }
+
+  return { view, content, setData, setCursor, rayAt, invalidate: () => host.invalidate(), host };
+}

@@ -1,0 +1,217 @@
+/**
+ * One WebGL renderer per view, managed for pages with many views: created lazily, released while the
+ * view is off screen, recovered after a context loss, and drawing on demand rather than in a loop.
+ *
+ * Why: browsers keep only about 16 live WebGL contexts per page and silently drop the oldest beyond
+ * that, so ten embedded widgets must not all hold one. A suspended view frees its context with
+ * WEBGL_lose_context (the browser then stops counting it) and asks for it back on resume; three.js
+ * re-uploads geometries, materials and textures after `webglcontextrestored` by itself.
+ */
+import { WebGLRenderer } from 'three';
+
+let webglAvailable: boolean | undefined;
+
+/**
+ * Whether this browser can give three.js (r163+, WebGL 2 only) a context. Tried once on a scratch
+ * canvas whose context is released at once, so the probe does not count against the page's limit.
+ */
+export function hasWebGL(): boolean {
+  if (webglAvailable !== undefined) return webglAvailable;
+  try {
+    const canvas = document.createElement('canvas');
+    const gl = canvas.getContext('webgl2');
+    webglAvailable = gl !== null;
+    gl?.getExtension('WEBGL_lose_context')?.loseContext();
+  } catch {
+    webglAvailable = false;
+  }
+  return webglAvailable;
+}
+
+/** Options shared by every view's renderer. */
+export interface RenderHostOptions {
+  /** Start without a context; the first `resume()` creates it (for views not yet scrolled into view). */
+  readonly suspended?: boolean;
+  /** Called when the browser takes the context away (not when `suspend()` does). */
+  readonly onContextLost?: () => void;
+  /** Called when a context lost by the browser is back and the view has been redrawn. */
+  readonly onContextRestored?: () => void;
+  /** Largest device pixel ratio used for the drawing buffer (default 2: sharp, yet cheap on phones). */
+  readonly maxPixelRatio?: number;
+}
+
+/**
+ * The renderer of one view. `draw` renders the view's scene; it returns true when it wants another
+ * frame right away (camera damping still settling), false when the picture is final.
+ */
+export interface RenderHost {
+  /** The renderer, or null while none has been created (suspended from the start, or no WebGL). */
+  readonly renderer: WebGLRenderer | null;
+  /** True between `suspend()` and `resume()`. */
+  readonly suspended: boolean;
+  /** True while the browser has taken the context away. */
+  readonly contextLost: boolean;
+  /** Asks for one render at the next animation frame; repeated calls before it coalesce. */
+  invalidate(): void;
+  /** Renders immediately (when a context is live); returns whether it did. */
+  renderNow(): boolean;
+  /** Sets the drawing buffer to `width` × `height` CSS pixels; the canvas's CSS size is the caller's. */
+  resize(width: number, height: number): void;
+  /** Releases the WebGL context (rendering stops; the scene stays in memory). */
+  suspend(): void;
+  /** Gets a context back (creating the renderer the first time) and redraws. */
+  resume(): void;
+  /** The current picture as ImageData, rendered now; null when no context is live. */
+  capture(): ImageData | null;
+  /** Frees the renderer, its context and its listeners. The host is unusable afterwards. */
+  dispose(): void;
+}
+
+/** Creates the renderer host of a view drawing into `canvas`. */
+export function createRenderHost(
+  canvas: HTMLCanvasElement,
+  draw: (renderer: WebGLRenderer) => boolean,
+  opts: RenderHostOptions = {},
+): RenderHost {
+  let renderer: WebGLRenderer | null = null;
+  let suspended = opts.suspended ?? false;
+  let lost = false;
+  let restorePending = false;
+  let disposed = false;
+  let frame = 0;
+  let width = Math.max(1, canvas.clientWidth || canvas.width || 300);
+  let height = Math.max(1, canvas.clientHeight || canvas.height || 150);
+  const maxRatio = opts.maxPixelRatio ?? 2;
+
+  function onLost(event: Event): void {
+    event.preventDefault(); // allows restoration (three.js does the same)
+    lost = true;
+    cancel();
+    if (restorePending) {
+      // resume() came before the browser had finished losing the context.
+      restorePending = false;
+      renderer?.forceContextRestore();
+    } else if (!suspended) {
+      opts.onContextLost?.();
+    }
+  }
+
+  function onRestored(): void {
+    lost = false;
+    if (suspended) {
+      // Restored by the browser while we are meant to be idle: give it back again.
+      renderer?.forceContextLoss();
+      return;
+    }
+    invalidate();
+    opts.onContextRestored?.();
+  }
+
+  canvas.addEventListener('webglcontextlost', onLost);
+  canvas.addEventListener('webglcontextrestored', onRestored);
+
+  function create(): void {
+    renderer = new WebGLRenderer({ canvas, antialias: true, alpha: true, powerPreference: 'low-power' });
+    renderer.setClearColor(0x000000, 0);
+    applySize();
+  }
+
+  function applySize(): void {
+    if (!renderer) return;
+    const ratio = Math.min(maxRatio, typeof devicePixelRatio === 'number' ? devicePixelRatio : 1);
+    renderer.setPixelRatio(ratio);
+    renderer.setSize(width, height, false);
+  }
+
+  function cancel(): void {
+    if (frame) cancelAnimationFrame(frame);
+    frame = 0;
+  }
+
+  function live(): boolean {
+    return !disposed && !suspended && !lost && renderer !== null;
+  }
+
+  function tick(): void {
+    frame = 0;
+    if (!live()) return;
+    if (draw(renderer as WebGLRenderer)) invalidate();
+  }
+
+  function invalidate(): void {
+    if (frame || !live()) return;
+    frame = requestAnimationFrame(tick);
+  }
+
+  if (!suspended) create();
+
+  return {
+    get renderer() {
+      return renderer;
+    },
+    get suspended() {
+      return suspended;
+    },
+    get contextLost() {
+      return lost;
+    },
+    invalidate,
+    renderNow() {
+      if (!live()) return false;
+      cancel();
+      if (draw(renderer as WebGLRenderer)) invalidate();
+      return true;
+    },
+    resize(w, h) {
+      if (!(w > 0) || !(h > 0)) return; // a hidden container reports 0 × 0: keep the last size
+      width = w;
+      height = h;
+      applySize();
+      invalidate();
+    },
+    suspend() {
+      if (disposed || suspended) return;
+      suspended = true;
+      restorePending = false;
+      cancel();
+      if (renderer && !lost) renderer.forceContextLoss();
+    },
+    resume() {
+      if (disposed || !suspended) return;
+      suspended = false;
+      if (!renderer) {
+        create();
+        invalidate();
+      } else if (lost) {
+        renderer.forceContextRestore();
+      } else {
+        // suspend() asked for the loss but the browser has not delivered it yet.
+        restorePending = true;
+      }
+    },
+    capture() {
+      if (!live()) return null;
+      draw(renderer as WebGLRenderer);
+      // Read back in the same task as the render: the drawing buffer is not preserved.
+      const out = document.createElement('canvas');
+      out.width = canvas.width;
+      out.height = canvas.height;
+      const ctx = out.getContext('2d');
+      if (!ctx) return null;
+      ctx.drawImage(canvas, 0, 0);
+      return ctx.getImageData(0, 0, out.width, out.height);
+    },
+    dispose() {
+      if (disposed) return;
+      disposed = true;
+      cancel();
+      canvas.removeEventListener('webglcontextlost', onLost);
+      canvas.removeEventListener('webglcontextrestored', onRestored);
+      if (renderer) {
+        renderer.dispose();
+        if (!lost) renderer.forceContextLoss();
+        renderer = null;
+      }
+    },
+  };
+}
