@@ -1,0 +1,186 @@
+/**
+ * The `fast` Spring solver: damped Newton on unit quaternions with the exact block-banded Hessian, which
+ * reaches the minimum of the report's discrete energy (eqs. 6.23–6.26, 6.40–6.43) in a handful of steps.
+ *
+ * Why Newton: F's Hessian is badly conditioned (its eigenvalues span about 1e7–1e8 at 550 frames: the
+ * smooth, long-wavelength bends of the curve cost almost nothing), so gradient descent — the report's
+ * algorithm — and even L-BFGS need thousands of iterations. But every term of F touches only three
+ * consecutive frames, so in the tangent coordinates of `tangent.ts` the Hessian is banded (half-bandwidth
+ * 8) and a Newton step costs one O(N) banded Cholesky. Levenberg–Marquardt damping H + μI handles
+ * Hessians that are not positive definite (far from the minimum, or at a saddle), and every step is
+ * accepted only if F does not rise, so the energy never increases and no NaN is ever kept.
+ * Unit norm holds by construction (each step ends in a normalization) and key frames are never written.
+ */
+import { InputError } from '../quat/errors.ts';
+import type { Quat } from '../quat/types.ts';
+import type { Curve } from '../interp/curve.ts';
+import { bandCholesky, bandCholeskySolve, createBandMatrix } from './banded.ts';
+import { springEnergy } from './energy.ts';
+import { createSpringProblem } from './problem.ts';
+import {
+  breakSymmetry,
+  initialCurve,
+  maxAbs,
+  positiveInteger,
+  positiveNumber,
+  type SolverState,
+  type SpringSolver,
+  type SpringSolverOptions,
+} from './solver.ts';
+import { retract, TANGENT_BANDWIDTH, tangentNewtonSystem } from './tangent.ts';
+
+/** Options of the fast solver. */
+export interface FastOptions extends SpringSolverOptions {
+  /**
+   * Warm start: a previous solution with the same frame count and key count (e.g. before one key was
+   * dragged). Its frames are the initial guess, its key indices are kept, and the new keys are written
+   * at them; the initial-guess options are then ignored.
+   */
+  readonly warm?: Curve;
+}
+
+/** Largest tangent step per frame and Newton iteration (|δ| = 0.5 is a rotation of the frame by ~27°). */
+const MAX_STEP = 0.5;
+/** Damping tries per iteration before the solver gives up on a step ("stalled"). */
+const MAX_TRIES = 40;
+
+/** Writes the keys at their indices and re-projects every frame to unit length. */
+function warmFrames(warm: Curve, keys: readonly Quat[], n: number): Float64Array {
+  if (warm.frames.length !== 4 * n) {
+    throw new InputError(`Spring warm start has ${warm.frames.length >> 2} frames, expected ${n}`);
+  }
+  if (warm.keyIndices.length !== keys.length) {
+    throw new InputError(`Spring warm start has ${warm.keyIndices.length} keys, expected ${keys.length}`);
+  }
+  const f = Float64Array.from(warm.frames);
+  for (let i = 0; i < n; i++) {
+    const o = 4 * i;
+    const r = Math.hypot(f[o], f[o + 1], f[o + 2], f[o + 3]);
+    if (!(r > 0) || !Number.isFinite(r)) throw new InputError(`Spring warm start frame ${i} is zero or not finite`);
+    f[o] /= r; f[o + 1] /= r; f[o + 2] /= r; f[o + 3] /= r;
+  }
+  keys.forEach((q, k) => f.set(q, 4 * warm.keyIndices[k]));
+  return f;
+}
+
+/**
+ * Creates the fast solver for the keys over n frames (key frames included). Each `step()` iteration is
+ * one accepted Newton step. Throws InputError for bad keys or options.
+ */
+export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOptions = {}): SpringSolver {
+  const maxIterations = positiveInteger('maxIterations', opts.maxIterations, 100);
+  const tolerance = positiveNumber('tolerance', opts.tolerance, 1e-10);
+  let frames: Float64Array;
+  let keyIndices: Int32Array;
+  const init = initialCurve(keys, n, opts);
+  if (opts.warm) {
+    frames = warmFrames(opts.warm, init.keys, n);
+    keyIndices = Int32Array.from(opts.warm.keyIndices);
+  } else {
+    frames = init.curve.frames;
+    keyIndices = init.curve.keyIndices;
+  }
+  // The penalty c_g vanishes on the sphere, where this solver stays.
+  const problem = createSpringProblem(n, keyIndices, { l: opts.l, ck: opts.ck, cw: opts.cw });
+  breakSymmetry(frames, keyIndices, opts.breakSymmetry ?? 0, opts.seed ?? 1);
+
+  const m = 3 * n;
+  const hess = createBandMatrix(m, TANGENT_BANDWIDTH);
+  const work = createBandMatrix(m, TANGENT_BANDWIDTH);
+  const grad = new Float64Array(m);
+  const rhs = new Float64Array(m);
+  const delta = new Float64Array(m);
+  const ambient = new Float64Array(4 * n);
+  let cand: Float64Array = new Float64Array(4 * n);
+  let mu = 0;
+
+  const state: SolverState = {
+    frames,
+    keyIndices,
+    iteration: 0,
+    energy: springEnergy(problem, frames),
+    gradientNorm: Infinity,
+    stage: 0,
+    stages: 1,
+    done: false,
+    status: 'running',
+  };
+  if (!Number.isFinite(state.energy)) throw new InputError('Spring: the initial guess has a non-finite energy');
+
+  /** One Newton iteration; returns false when the solver is done. */
+  function iterate(): boolean {
+    const E = tangentNewtonSystem(problem, state.frames, grad, hess, ambient);
+    state.gradientNorm = maxAbs(grad);
+    if (!Number.isFinite(E) || !Number.isFinite(state.gradientNorm)) {
+      throw new Error('Spring fast solver: the energy or its gradient became non-finite (this is a bug: frames are unit)');
+    }
+    let scale = 0;
+    for (let r = 0; r < m; r++) scale = Math.max(scale, Math.abs(hess.data[r * (TANGENT_BANDWIDTH + 1)]));
+    const muMin = 1e-12 * (scale || 1);
+    for (let r = 0; r < m; r++) rhs[r] = -grad[r];
+    for (let tries = 0; tries < MAX_TRIES; tries++) {
+      work.data.set(hess.data);
+      if (!bandCholesky(work, mu)) {
+        mu = Math.max(10 * mu, muMin);
+        continue;
+      }
+      bandCholeskySolve(work, rhs, delta);
+      let gd = 0, dd = 0, big = 0;
+      for (let j = 0; j < n; j++) {
+        const a = delta[3 * j], b = delta[3 * j + 1], c = delta[3 * j + 2];
+        gd += grad[3 * j] * a + grad[3 * j + 1] * b + grad[3 * j + 2] * c;
+        const s = a * a + b * b + c * c;
+        dd += s;
+        if (s > big) big = s;
+      }
+      big = Math.sqrt(big);
+      const t = big > MAX_STEP ? MAX_STEP / big : 1;
+      // Model decrease for the step tδ: −t gᵀδ − ½t² δᵀHδ, where δᵀHδ = −gᵀδ − μ‖δ‖².
+      const pred = -t * gd - 0.5 * t * t * (-gd - mu * dd);
+      if (!(pred > tolerance * E) || !Number.isFinite(pred)) {
+        // Newton decrement below the tolerance: F is within ~tolerance·F of a stationary point. If the
+        // Hessian needed damping there, it is not a minimum (e.g. the symmetric pendulum).
+        state.status = mu > muMin * 1e3 ? 'stationary' : 'converged';
+        return false;
+      }
+      retract(problem, state.frames, delta, t, cand);
+      const Ec = springEnergy(problem, cand);
+      if (Number.isFinite(Ec) && Ec <= E) {
+        const old = state.frames;
+        state.frames = cand;
+        cand = old;
+        state.energy = Ec;
+        const rho = (E - Ec) / pred;
+        mu = rho > 0.75 ? (mu / 10 < muMin ? 0 : mu / 10) : rho < 0.25 ? Math.max(4 * mu, muMin) : mu;
+        return true;
+      }
+      mu = Math.max(10 * mu, muMin);
+    }
+    state.status = 'stalled';
+    return false;
+  }
+
+  return {
+    state,
+    step(iterations = Infinity): SolverState {
+      for (let k = 0; k < iterations && !state.done; k++) {
+        if (state.iteration >= maxIterations) {
+          state.status = 'max-iterations';
+          state.done = true;
+          break;
+        }
+        if (!iterate()) {
+          state.done = true;
+          break;
+        }
+        state.iteration++;
+      }
+      return state;
+    },
+  };
+}
+
+/** Runs the fast solver to the end and returns its final state. */
+export function solveFast(keys: readonly Quat[], n: number, opts: FastOptions = {}): SolverState {
+  return createFastSolver(keys, n, opts).step();
+}

@@ -1,0 +1,146 @@
+/**
+ * What the two Spring solvers share: their options, their step-function interface, the initial guess
+ * (Slerp or Squad through the aligned keys) and the optional deterministic symmetry break.
+ */
+import { InputError } from '../quat/errors.ts';
+import type { Quat } from '../quat/types.ts';
+import type { Curve } from '../interp/curve.ts';
+import type { Distribution } from '../interp/distribute.ts';
+import { prepareKeys, sampleCurve, validateFrameCount } from '../interp/sample.ts';
+import type { SpringEnergyOptions } from './problem.ts';
+
+/** Options of both solvers. Those a solver does not use are ignored. */
+export interface SpringSolverOptions extends SpringEnergyOptions {
+  /** Initial guess (report 6.3.7 "Initialization"): `slerp` (the report's choice, default) or `squad`. */
+  readonly initial?: 'slerp' | 'squad';
+  /** Frame distribution over the key intervals (report 6.2.1, which Spring uses); default `angle`. */
+  readonly distribute?: Distribution;
+  /** Flip keys into one hemisphere first (report footnote 7); default true. */
+  readonly align?: boolean;
+  /** Iteration cap. `fast`: Newton steps (default 100). `paper`: see PaperOptions.schedule. */
+  readonly maxIterations?: number;
+  /**
+   * Stop tolerance. `fast`: stop when the Newton model predicts a decrease below tolerance·F (default
+   * 1e-13, i.e. F within about that fraction of the local minimum). `paper`: see PaperOptions.
+   */
+  readonly tolerance?: number;
+  /**
+   * Size (radians) of a deterministic, smooth perturbation of the free frames of the initial guess, out
+   * of the symmetric configurations (the pendulum A, B, A of report 7.4–7.5) that are stationary points
+   * of F but not minima. 0 (default) = none.
+   */
+  readonly breakSymmetry?: number;
+  /** Seed of the symmetry break's directions (mulberry32); default 1. */
+  readonly seed?: number;
+}
+
+/** Why a solver stopped (or `running`). */
+export type SolverStatus = 'running' | 'converged' | 'max-iterations' | 'stalled' | 'stationary';
+
+/** The observable state of a solver after a call to `step`. `frames` is the solver's live buffer. */
+export interface SolverState {
+  /** Current frames (unit for `fast`; for `paper` as the report's iteration leaves them). */
+  frames: Float64Array;
+  keyIndices: Int32Array;
+  /** Iterations done so far (all stages). */
+  iteration: number;
+  /** F of the solver's own energy on the current frames. */
+  energy: number;
+  /** Largest absolute gradient component (Riemannian, per frame, for `fast`; Euclidean for `paper`). */
+  gradientNorm: number;
+  /** Current stage of a multi-step schedule (0-based) and number of stages (1 for `fast`). */
+  stage: number;
+  stages: number;
+  done: boolean;
+  status: SolverStatus;
+}
+
+/** A Spring solver as a pure step function (STYLE.md habit 9): the worker and the tests drive it. */
+export interface SpringSolver {
+  readonly state: SolverState;
+  /** Runs at most `iterations` more iterations (default: to the end) and returns the state. */
+  step(iterations?: number): SolverState;
+}
+
+/** The aligned, validated keys, the key indices and the initial guess for n frames. */
+export function initialCurve(keys: readonly Quat[], n: number, opts: SpringSolverOptions): { keys: Quat[]; curve: Curve } {
+  const initial = opts.initial ?? 'slerp';
+  if (initial !== 'slerp' && initial !== 'squad') {
+    throw new InputError(`Spring option initial must be 'slerp' or 'squad', got ${String(initial)}`);
+  }
+  const q = prepareKeys(keys, { align: opts.align });
+  validateFrameCount(n, q.length);
+  const curve = sampleCurve(initial, q, n, { distribute: opts.distribute, align: false });
+  // A key sequence with a key repeated back to back is allowed; antipodal neighbours are the same
+  // rotation, aligned above (unless align: false, when Slerp takes a half great circle).
+  for (let i = 0; i < curve.frames.length; i++) {
+    if (!Number.isFinite(curve.frames[i])) throw new InputError(`Spring: the ${initial} initial guess is not finite at frame ${i >> 2}`);
+  }
+  return { keys: q, curve };
+}
+
+/** mulberry32: a small seeded generator, so the symmetry break is deterministic (no Math.random in lib). */
+export function mulberry32(seed: number): () => number {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+/**
+ * The symmetry break: every free frame j of key interval k moves as q_j ← normalize(q_j·(1 + δ_j)) with
+ * δ_j = size·sin(π u_j)·v_k, u_j ∈ (0, 1) its position in the interval and v_k a seeded random unit
+ * 3-vector per interval, so the curve stays smooth, still meets every key, and leaves any plane of symmetry.
+ */
+export function breakSymmetry(frames: Float64Array, keyIndices: Int32Array, size: number, seed = 1): void {
+  if (!Number.isFinite(size) || size < 0) throw new InputError(`Spring option breakSymmetry must be a finite number ≥ 0, got ${size}`);
+  if (size === 0) return;
+  const rand = mulberry32(seed);
+  for (let k = 0; k + 1 < keyIndices.length; k++) {
+    let vx = 0, vy = 0, vz = 0, r = 0;
+    while (!(r > 1e-3 && r <= 1)) {
+      vx = 2 * rand() - 1; vy = 2 * rand() - 1; vz = 2 * rand() - 1;
+      r = Math.hypot(vx, vy, vz);
+    }
+    vx /= r; vy /= r; vz /= r;
+    const i0 = keyIndices[k], i1 = keyIndices[k + 1];
+    for (let j = i0 + 1; j < i1; j++) {
+      const s = size * Math.sin((Math.PI * (j - i0)) / (i1 - i0));
+      const o = 4 * j;
+      const w = frames[o], x = frames[o + 1], y = frames[o + 2], z = frames[o + 3];
+      const u = s * vx, v = s * vy, t = s * vz;
+      const nw = w - x * u - y * v - z * t, nx = x + w * u - z * v + y * t;
+      const ny = y + z * u + w * v - x * t, nz = z - y * u + x * v + w * t;
+      const inv = 1 / Math.hypot(nw, nx, ny, nz);
+      frames[o] = nw * inv; frames[o + 1] = nx * inv; frames[o + 2] = ny * inv; frames[o + 3] = nz * inv;
+    }
+  }
+}
+
+/** Max of |v_i|. */
+export function maxAbs(v: Float64Array): number {
+  let m = 0;
+  for (let i = 0; i < v.length; i++) {
+    const a = Math.abs(v[i]);
+    if (a > m || a !== a) m = a;
+  }
+  return m;
+}
+
+/** Validates a positive integer option. */
+export function positiveInteger(name: string, v: number | undefined, dflt: number): number {
+  if (v === undefined) return dflt;
+  if (!Number.isInteger(v) || v < 1) throw new InputError(`Spring option ${name} must be a whole number ≥ 1, got ${String(v)}`);
+  return v;
+}
+
+/** Validates a finite, positive number option. */
+export function positiveNumber(name: string, v: number | undefined, dflt: number): number {
+  if (v === undefined) return dflt;
+  if (typeof v !== 'number' || !Number.isFinite(v) || !(v > 0)) throw new InputError(`Spring option ${name} must be a finite number > 0, got ${String(v)}`);
+  return v;
+}

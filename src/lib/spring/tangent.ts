@@ -1,0 +1,278 @@
+/**
+ * The Spring energy restricted to unit quaternions, in tangent coordinates: its exact Riemannian gradient
+ * and block-banded Riemannian Hessian, assembled in O(N) for the `fast` solver's Newton steps.
+ *
+ * Each free frame moves as q_i ← normalize(q_i + B_i δ_i), where the columns of B_i are q_i·i, q_i·j,
+ * q_i·k (an orthonormal basis of the tangent space at q_i; key frames have δ = 0). This retraction agrees
+ * with the geodesic to second order, so the Hessian of δ ↦ F(normalize(q + Bδ)) at δ = 0 is
+ *   Bᵀ ∇²F̃ B − diag((q_i · ∇_i F̃) I₃)
+ * for any function F̃ that equals F on the sphere. On unit frames the curvature term of eqs. 6.23/6.25 is
+ * W·(d·d − (d·q)²)·l^{-3} and the unit-norm penalty g of eq. 6.27 is identically zero, so F̃ drops the
+ * q·q denominators and the penalty: a polynomial in the frames for l = 1, easy to differentiate twice.
+ * Frame i's terms involve q_{i−1}, q_i, q_{i+1}, so the Hessian couples frames at most two apart:
+ * 3×3 blocks, half-bandwidth 8 in the 3N tangent coordinates.
+ */
+import type { BandMatrix } from './banded.ts';
+import { MIN_WIDTH } from './energy.ts';
+import type { SpringProblem } from './problem.ts';
+
+/** Half-bandwidth of the tangent Hessian: frames two apart, three coordinates each. */
+export const TANGENT_BANDWIDTH = 8;
+
+/** Chord lengths below this contribute no derivative (see energy.ts). */
+const MIN_CHORD = 1e-300;
+
+// Scratch, reused by every call (hot path): projected 9-vectors and the local 9×9 block.
+const gh = new Float64Array(9); // B̂ᵀγ, γ = ∂(d·q) = (q, d − 2q, q)
+const kh = new Float64Array(9); // B̂ᵀ∇K
+const h1 = new Float64Array(9); // B̂ᵀ(−e1, e1, 0)
+const h2 = new Float64Array(9); // B̂ᵀ(0, e2, −e2)
+const H = new Float64Array(81);
+const C01 = new Float64Array(9), C12 = new Float64Array(9), C02 = new Float64Array(9);
+const amb = new Float64Array(12); // ambient gradient of the term at (q_{i−1}, q_i, q_{i+1})
+const alpha = new Float64Array(9); // identity-pattern coefficient of each 3×3 block pair (j, k)
+
+/** Writes Bᵀv (3 numbers) at out[o..o+2] for the frame q = f[qo..qo+3] and the 4-vector v. */
+function project(f: Float64Array, qo: number, vw: number, vx: number, vy: number, vz: number, out: Float64Array, o: number): void {
+  const w = f[qo], x = f[qo + 1], y = f[qo + 2], z = f[qo + 3];
+  // q·i = (−x, w, z, −y), q·j = (−y, −z, w, x), q·k = (−z, y, −x, w).
+  out[o] = -x * vw + w * vx + z * vy - y * vz;
+  out[o + 1] = -y * vw - z * vx + w * vy + x * vz;
+  out[o + 2] = -z * vw + y * vx - x * vy + w * vz;
+}
+
+/** C = B(q_a)ᵀ B(q_b), 3×3 row-major, for frames at offsets ao, bo. */
+function cross(f: Float64Array, ao: number, bo: number, out: Float64Array): void {
+  const w = f[bo], x = f[bo + 1], y = f[bo + 2], z = f[bo + 3];
+  // Columns of B(q_b), then project each onto B(q_a).
+  project(f, ao, -x, w, z, -y, gTmp, 0);
+  project(f, ao, -y, -z, w, x, gTmp, 3);
+  project(f, ao, -z, y, -x, w, gTmp, 6);
+  for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) out[r * 3 + c] = gTmp[c * 3 + r];
+}
+const gTmp = new Float64Array(9);
+
+/** Adds s·u vᵀ + s·v uᵀ (or s·u uᵀ when u === v) to the local 9×9 block. */
+function addSym(s: number, u: Float64Array, v: Float64Array): void {
+  if (s === 0) return;
+  for (let r = 0; r < 9; r++) {
+    const ur = u[r] * s, vr = v[r] * s;
+    for (let c = 0; c < 9; c++) H[r * 9 + c] += ur * v[c] + (u === v ? 0 : vr * u[c]);
+  }
+}
+
+/** Adds the identity-pattern term Σ_jk α_jk B_jᵀB_k to the local block. */
+function addIdentityPattern(): void {
+  for (let bj = 0; bj < 3; bj++) {
+    for (let bk = 0; bk < 3; bk++) {
+      const s = alpha[bj * 3 + bk];
+      if (s === 0) continue;
+      for (let r = 0; r < 3; r++) {
+        for (let c = 0; c < 3; c++) {
+          let m: number;
+          if (bj === bk) m = r === c ? 1 : 0;
+          else {
+            const C = bj + bk === 1 ? C01 : bj + bk === 3 ? C12 : C02;
+            m = bj < bk ? C[r * 3 + c] : C[c * 3 + r];
+          }
+          H[(bj * 3 + r) * 9 + bk * 3 + c] += s * m;
+        }
+      }
+    }
+  }
+}
+
+/**
+ * Riemannian gradient (3N, into `grad`; zero at key frames) and Hessian (into `hess`, a band matrix of
+ * size 3N and bandwidth `TANGENT_BANDWIDTH`; identity rows at key frames) of the Spring energy on unit
+ * frames, with `ambient` (4N) receiving the Euclidean gradient of F̃. Returns the energy. `frames` must be
+ * unit quaternions; the penalty c_g is ignored (it is zero on the sphere).
+ */
+export function tangentNewtonSystem(
+  problem: SpringProblem,
+  f: Float64Array,
+  grad: Float64Array,
+  hess: BandMatrix,
+  ambient: Float64Array,
+): number {
+  const { n, weight, averageWidth, cw, isKey } = problem;
+  const needChords = averageWidth || cw > 0;
+  const band = hess.data;
+  const bw = hess.b + 1;
+  band.fill(0);
+  ambient.fill(0, 0, 4 * n);
+  let energy = 0;
+
+  for (let i = 1; i < n - 1; i++) {
+    const a0 = 4 * (i - 1), b0 = 4 * i, c0 = 4 * (i + 1);
+    const pw = f[a0], px = f[a0 + 1], py = f[a0 + 2], pz = f[a0 + 3];
+    const qw = f[b0], qx = f[b0 + 1], qy = f[b0 + 2], qz = f[b0 + 3];
+    const rw = f[c0], rx = f[c0 + 1], ry = f[c0 + 2], rz = f[c0 + 3];
+    const dw = pw - 2 * qw + rw, dx = px - 2 * qx + rx, dy = py - 2 * qy + ry, dz = pz - 2 * qz + rz;
+    const a = dw * qw + dx * qx + dy * qy + dz * qz;
+    const K = dw * dw + dx * dx + dy * dy + dz * dz - a * a;
+    const W = weight[i];
+
+    let r1 = 0, r2 = 0, i1 = 0, i2 = 0;
+    let e1w = 0, e1x = 0, e1y = 0, e1z = 0, e2w = 0, e2x = 0, e2y = 0, e2z = 0;
+    if (needChords) {
+      e1w = qw - pw; e1x = qx - px; e1y = qy - py; e1z = qz - pz;
+      e2w = qw - rw; e2x = qx - rx; e2y = qy - ry; e2z = qz - rz;
+      r1 = Math.sqrt(e1w * e1w + e1x * e1x + e1y * e1y + e1z * e1z);
+      r2 = Math.sqrt(e2w * e2w + e2x * e2x + e2y * e2y + e2z * e2z);
+      i1 = r1 > MIN_CHORD ? 1 / r1 : 0;
+      i2 = r2 > MIN_CHORD ? 1 / r2 : 0;
+      e1w *= i1; e1x *= i1; e1y *= i1; e1z *= i1;
+      e2w *= i2; e2x *= i2; e2y *= i2; e2z *= i2;
+    }
+    // L = l^{-3} and its first two derivatives in l (eq. 6.24; L ≡ 1 for eq. 6.43).
+    let L = 1, dL = 0, d2L = 0;
+    if (averageWidth) {
+      const lRaw = 0.5 * (r1 + r2);
+      const l = lRaw > MIN_WIDTH ? lRaw : MIN_WIDTH;
+      L = 1 / (l * l * l);
+      if (lRaw > MIN_WIDTH) {
+        dL = -3 * L / l;
+        d2L = 12 * L / (l * l);
+      }
+    }
+    const w = cw > 0 ? r1 - r2 : 0;
+    energy += W * K * L + cw * w * w;
+
+    // Ambient ∇K: (2d − 2a q, −4d − 2a(d − 2q), 2d − 2a q).
+    const Gpw = 2 * dw - 2 * a * qw, Gpx = 2 * dx - 2 * a * qx, Gpy = 2 * dy - 2 * a * qy, Gpz = 2 * dz - 2 * a * qz;
+    const Gqw = -4 * dw - 2 * a * (dw - 2 * qw), Gqx = -4 * dx - 2 * a * (dx - 2 * qx);
+    const Gqy = -4 * dy - 2 * a * (dy - 2 * qy), Gqz = -4 * dz - 2 * a * (dz - 2 * qz);
+    // ∇l = ½(h1 + h2), h1 = (−e1, e1, 0), h2 = (0, e2, −e2); ∇w = h1 − h2.
+    const cl = W * K * dL * 0.5, cww = 2 * cw * w;
+    amb[0] = W * L * Gpw - cl * e1w - cww * e1w;
+    amb[1] = W * L * Gpx - cl * e1x - cww * e1x;
+    amb[2] = W * L * Gpy - cl * e1y - cww * e1y;
+    amb[3] = W * L * Gpz - cl * e1z - cww * e1z;
+    amb[4] = W * L * Gqw + cl * (e1w + e2w) + cww * (e1w - e2w);
+    amb[5] = W * L * Gqx + cl * (e1x + e2x) + cww * (e1x - e2x);
+    amb[6] = W * L * Gqy + cl * (e1y + e2y) + cww * (e1y - e2y);
+    amb[7] = W * L * Gqz + cl * (e1z + e2z) + cww * (e1z - e2z);
+    amb[8] = W * L * Gpw - cl * e2w + cww * e2w;
+    amb[9] = W * L * Gpx - cl * e2x + cww * e2x;
+    amb[10] = W * L * Gpy - cl * e2y + cww * e2y;
+    amb[11] = W * L * Gpz - cl * e2z + cww * e2z;
+    for (let t = 0; t < 12; t++) ambient[a0 + t] += amb[t];
+
+    // Skip the Hessian of terms that touch no free frame.
+    if (isKey[i - 1] && isKey[i] && isKey[i + 1]) continue;
+
+    // Projected vectors.
+    project(f, a0, qw, qx, qy, qz, gh, 0);
+    project(f, b0, dw - 2 * qw, dx - 2 * qx, dy - 2 * qy, dz - 2 * qz, gh, 3);
+    project(f, c0, qw, qx, qy, qz, gh, 6);
+    cross(f, a0, b0, C01);
+    cross(f, b0, c0, C12);
+    cross(f, a0, c0, C02);
+
+    H.fill(0);
+    // ∇²K = Σ_jk 2(c_j c_k − a M_jk) I − 2γγᵀ with c = (1, −2, 1), M_01 = M_12 = 1, M_11 = −4.
+    const wl = W * L;
+    alpha[0] = 2 * wl; alpha[1] = (-4 - 2 * a) * wl; alpha[2] = 2 * wl;
+    alpha[4] = (8 + 8 * a) * wl; alpha[5] = (-4 - 2 * a) * wl; alpha[8] = 2 * wl;
+    if (needChords) {
+      // ∇²l = ½[(P1 − h1h1ᵀ)/r1 + (P2 − h2h2ᵀ)/r2], ∇²w = (P1 − h1h1ᵀ)/r1 − (P2 − h2h2ᵀ)/r2, where P1, P2
+      // are the identity patterns [[I, −I], [−I, I]] on frames (i−1, i) and (i, i+1).
+      const s1 = W * K * dL * 0.5 * i1 + cww * i1;
+      const s2 = W * K * dL * 0.5 * i2 - cww * i2;
+      alpha[0] += s1; alpha[1] -= s1; alpha[4] += s1 + s2; alpha[5] -= s2; alpha[8] += s2;
+    }
+    alpha[3] = alpha[1]; alpha[6] = alpha[2]; alpha[7] = alpha[5];
+    addIdentityPattern();
+    addSym(-2 * wl, gh, gh);
+    if (needChords) {
+      project(f, a0, -e1w, -e1x, -e1y, -e1z, h1, 0);
+      project(f, b0, e1w, e1x, e1y, e1z, h1, 3);
+      h1[6] = 0; h1[7] = 0; h1[8] = 0;
+      h2[0] = 0; h2[1] = 0; h2[2] = 0;
+      project(f, b0, e2w, e2x, e2y, e2z, h2, 3);
+      project(f, c0, -e2w, -e2x, -e2y, -e2z, h2, 6);
+      if (averageWidth) {
+        project(f, a0, Gpw, Gpx, Gpy, Gpz, kh, 0);
+        project(f, b0, Gqw, Gqx, Gqy, Gqz, kh, 3);
+        project(f, c0, Gpw, Gpx, Gpy, Gpz, kh, 6);
+        // W[∇K∇Lᵀ + ∇L∇Kᵀ] with ∇L = dL·½(h1 + h2); W K d2L ∇l∇lᵀ.
+        for (let t = 0; t < 9; t++) gTmp[t] = 0.5 * (h1[t] + h2[t]);
+        addSym(W * dL, kh, gTmp);
+        addSym(W * K * d2L, gTmp, gTmp);
+      }
+      // Rank-one parts of ∇²l and ∇²w, and 2c_w ∇w∇wᵀ.
+      addSym(-(W * K * dL * 0.5 + cww) * i1, h1, h1);
+      addSym(-(W * K * dL * 0.5 - cww) * i2, h2, h2);
+      if (cw > 0) {
+        for (let t = 0; t < 9; t++) gTmp[t] = h1[t] - h2[t];
+        addSym(2 * cw, gTmp, gTmp);
+      }
+    }
+
+    // Scatter the lower half of the local block into the band, skipping key frames.
+    for (let bj = 0; bj < 3; bj++) {
+      const fj = i - 1 + bj;
+      if (isKey[fj]) continue;
+      for (let bk = 0; bk <= bj; bk++) {
+        const fk = i - 1 + bk;
+        if (isKey[fk]) continue;
+        for (let r = 0; r < 3; r++) {
+          const row = 3 * fj + r;
+          const cMax = bj === bk ? r : 2;
+          for (let c = 0; c <= cMax; c++) {
+            band[row * bw + (row - (3 * fk + c))] += H[(bj * 3 + r) * 9 + bk * 3 + c];
+          }
+        }
+      }
+    }
+  }
+
+  // Riemannian gradient Bᵀ∇F̃ and the curvature correction −(q·∇F̃) I of the retraction.
+  for (let j = 0; j < n; j++) {
+    const o = 4 * j, r0 = 3 * j;
+    if (isKey[j]) {
+      grad[r0] = 0; grad[r0 + 1] = 0; grad[r0 + 2] = 0;
+      for (let r = 0; r < 3; r++) {
+        const row = r0 + r;
+        for (let k = 0; k < bw; k++) band[row * bw + k] = 0;
+        band[row * bw] = 1;
+      }
+      continue;
+    }
+    project(f, o, ambient[o], ambient[o + 1], ambient[o + 2], ambient[o + 3], grad, r0);
+    const qg = f[o] * ambient[o] + f[o + 1] * ambient[o + 1] + f[o + 2] * ambient[o + 2] + f[o + 3] * ambient[o + 3];
+    for (let r = 0; r < 3; r++) band[(r0 + r) * bw] -= qg;
+  }
+  return energy;
+}
+
+/**
+ * The retraction: out_i = normalize(q_i + B_i δ_i) = normalize(q_i·(1 + δ_i)) for free frames, the key
+ * frames copied bit for bit. `t` scales δ. Frames must be unit quaternions.
+ */
+export function retract(
+  problem: SpringProblem,
+  f: Float64Array,
+  delta: Float64Array,
+  t: number,
+  out: Float64Array,
+): void {
+  const { n, isKey } = problem;
+  for (let j = 0; j < n; j++) {
+    const o = 4 * j;
+    const w = f[o], x = f[o + 1], y = f[o + 2], z = f[o + 3];
+    if (isKey[j]) {
+      out[o] = w; out[o + 1] = x; out[o + 2] = y; out[o + 3] = z;
+      continue;
+    }
+    const u = t * delta[3 * j], v = t * delta[3 * j + 1], s = t * delta[3 * j + 2];
+    // q + u·(q·i) + v·(q·j) + s·(q·k) = q·(1 + u i + v j + s k).
+    const nw = w - x * u - y * v - z * s;
+    const nx = x + w * u - z * v + y * s;
+    const ny = y + z * u + w * v - x * s;
+    const nz = z - y * u + x * v + w * s;
+    const inv = 1 / Math.sqrt(nw * nw + nx * nx + ny * ny + nz * nz);
+    out[o] = nw * inv; out[o + 1] = nx * inv; out[o + 2] = ny * inv; out[o + 3] = nz * inv;
+  }
+}
