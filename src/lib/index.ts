@@ -3,3 +3,5 @@ export * from './quat/index.ts';
 export * from './presets/index.ts';
 export * from './interp/index.ts';
 export * from './analysis/index.ts';
+export * from './spring/index.ts';
+export * from './methods.ts';
