@@ -134,6 +134,12 @@ describe('Euler order names', () => {
     expect(isEulerOrder('xyz') && isEulerOrder('ZXZ')).toBe(true);
     for (const s of ['xyy', 'xYz', 'xy', 'xyzx', '', 'abc']) expect(isEulerOrder(s)).toBe(false);
   });
+  it('non-finite angles or matrix entries are RangeErrors, never NaN results', () => {
+    expect(() => eulerToMatrix([0, Number.NaN, 0], 'xyz')).toThrow(RangeError);
+    expect(() => eulerToQuat([Infinity, 0, 0], 'ZXZ')).toThrow(RangeError);
+    expect(() => matrixToEuler([[1, 0, 0], [0, Number.NaN, 0], [0, 0, 1]], 'xyz')).toThrow(RangeError);
+    expect(() => elementaryRotation('y', Number.NaN)).toThrow(RangeError);
+  });
   it('an unknown order is an InputError listing the valid ones', () => {
     expect(() => eulerToMatrix([0, 0, 0], 'xxy' as EulerOrder)).toThrow(/unknown Euler order "xxy".*zyz/);
   });

@@ -47,6 +47,10 @@ interface Parsed {
   readonly extrinsic: boolean;
 }
 
+function assertFiniteAngles(angles: Vec3, fn: string): void {
+  if (!angles.every(Number.isFinite)) throw new RangeError(`${fn}: angles [${angles.join(', ')}] must be finite`);
+}
+
 function parseOrder(order: EulerOrder): Parsed {
   if (!isEulerOrder(order)) throw new InputError(`unknown Euler order "${String(order)}" (one of ${EULER_ORDERS.join(', ')})`);
   const lower = order.toLowerCase();
@@ -60,10 +64,11 @@ function parseOrder(order: EulerOrder): Parsed {
 /**
  * Report B.1 for any order: the product of the elementary rotations, R = R_c(a3) R_b(a2) R_a(a1) for the
  * extrinsic order `abc` (for `xyz` exactly the report's R(α, β, γ) = Rz(γ) Ry(β) Rx(α)) and
- * R = R_A(a1) R_B(a2) R_C(a3) for the intrinsic order `ABC`. Angles in radians.
+ * R = R_A(a1) R_B(a2) R_C(a3) for the intrinsic order `ABC`. Angles in radians; non-finite ones are a RangeError.
  */
 export function eulerToMatrix(angles: Vec3, order: EulerOrder = 'xyz'): Mat3 {
   const { axes, extrinsic } = parseOrder(order);
+  assertFiniteAngles(angles, 'eulerToMatrix');
   const t = extrinsic ? [angles[2], angles[1], angles[0]] : angles;
   return matMul(
     matMul(elementaryRotation(AXIS_NAME[axes[0]], t[0]), elementaryRotation(AXIS_NAME[axes[1]], t[1])),
@@ -118,9 +123,10 @@ function decompose(m: Mat3, axes: readonly [number, number, number], zeroFirst: 
 /**
  * Report B.2 generalized to every order: Euler angles [a1, a2, a3] of the rotation matrix m, so that
  * `eulerToMatrix(matrixToEuler(m, order), order)` is m. m is assumed to be a rotation (check it with
- * `checkRotation`). Ranges, as in the report: a1, a3 ∈ ]−π, π]; a2 ∈ [−π/2, π/2] for Tait–Bryan orders
- * (the report's choice cos β ≥ 0) and a2 ∈ [0, π] for proper Euler orders. Every angle is found with
- * atan2 of a sine and a cosine, never with asin or acos alone, so it is accurate across its range.
+ * `checkRotation`); a non-finite entry is a RangeError. Ranges, as in the report: a1, a3 ∈ ]−π, π];
+ * a2 ∈ [−π/2, π/2] for Tait–Bryan orders (the report's choice cos β ≥ 0) and a2 ∈ [0, π] for proper
+ * Euler orders. Every angle is found with atan2 of a sine and a cosine, never with asin or acos alone,
+ * so it is accurate across its range (the report's β = arcsin(−R31) loses digits near ±π/2).
  *
  * Gimbal lock (cos a2 or sin a2 below {@link GIMBAL_LOCK_EPS}): only a1 ± a3 is determined, and, as the
  * report does with γ ≡ 0 for `xyz`, the third angle a3 is set to 0 in every order (scipy does the same);
@@ -128,6 +134,7 @@ function decompose(m: Mat3, axes: readonly [number, number, number], zeroFirst: 
  */
 export function matrixToEuler(m: Mat3, order: EulerOrder = 'xyz'): Vec3 {
   const { axes, extrinsic } = parseOrder(order);
+  if (!m.every((row) => row.every(Number.isFinite))) throw new RangeError('matrixToEuler: the matrix has a non-finite entry');
   // For an extrinsic order a3 is the leftmost factor θ1 of the intrinsic product, for an intrinsic one θ3.
   const [t1, t2, t3] = decompose(m, axes, extrinsic);
   return extrinsic ? [t3, t2, t1] : [t1, t2, t3];
@@ -147,6 +154,7 @@ function elementaryQuat(axis: number, a: number): Quat {
  */
 export function eulerToQuat(angles: Vec3, order: EulerOrder = 'xyz'): Quat {
   const { axes, extrinsic } = parseOrder(order);
+  assertFiniteAngles(angles, 'eulerToQuat');
   const t = extrinsic ? [angles[2], angles[1], angles[0]] : angles;
   return mul(mul(elementaryQuat(axes[0], t[0]), elementaryQuat(axes[1], t[1])), elementaryQuat(axes[2], t[2]));
 }

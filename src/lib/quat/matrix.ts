@@ -41,6 +41,7 @@ export function matVec(m: Mat3, v: Vec3): Vec3 {
  * homogeneous matrices): a right-handed rotation by θ radians about a coordinate axis.
  */
 export function elementaryRotation(axis: 'x' | 'y' | 'z', angle: number): Mat3 {
+  if (!Number.isFinite(angle)) throw new RangeError(`elementaryRotation: angle ${angle} is not finite`);
   const c = Math.cos(angle);
   const s = Math.sin(angle);
   switch (axis) {
