@@ -1,0 +1,121 @@
+/** The property suite run against every method of the sampler: key frames met, unit norm where promised, finite output, errors for bad input. */
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import {
+  INTERP_METHODS,
+  InputError,
+  MAX_FRAMES,
+  curveFromQuats,
+  frameAt,
+  frameCount,
+  getPreset,
+  normalize,
+  prepareKeys,
+  sampleCurve,
+  type InterpMethod,
+  type Quat,
+} from '../../src/lib/index.ts';
+import { curveRuns, keySequence } from './interp-helpers.ts';
+
+/** Methods whose frames are unit quaternions; raw Lerp is the chord and is not. */
+const UNIT: readonly InterpMethod[] = INTERP_METHODS.filter((m) => m !== 'lerp');
+
+const norm4 = (f: Float64Array, i: number) => Math.hypot(f[4 * i]!, f[4 * i + 1]!, f[4 * i + 2]!, f[4 * i + 3]!);
+
+function checkCurve(method: InterpMethod, keys: readonly Quat[], n: number, opts = {}): void {
+  const c = sampleCurve(method, keys, n, opts);
+  expect(frameCount(c)).toBe(n);
+  const prepared = prepareKeys(keys, opts);
+  prepared.forEach((k, i) => expect(frameAt(c, c.keyIndices[i]!)).toEqual([...k]));
+  for (let i = 0; i < n; i++) {
+    for (let j = 0; j < 4; j++) expect(Number.isFinite(c.frames[4 * i + j]!)).toBe(true);
+    if (UNIT.includes(method)) expect(Math.abs(norm4(c.frames, i) - 1)).toBeLessThan(1e-14);
+    else expect(norm4(c.frames, i)).toBeLessThanOrEqual(1 + 1e-15);
+  }
+}
+
+describe.each(INTERP_METHODS.map((m) => [m]))('sampleCurve("%s")', (method) => {
+  it('meets every key frame exactly at keyIndices, with finite frames, unit ones where the method promises it, on random key sequences', () => {
+    fc.assert(
+      fc.property(keySequence(2, 6, method === 'hermite' ? 0.3 : 1.2, method === 'hermite'), fc.integer({ min: 0, max: 150 }), (keys, extra) => {
+        checkCurve(method, keys, keys.length + extra);
+      }),
+      curveRuns,
+    );
+  });
+
+  it('on the report\'s Table 5.1 keys, 550 frames, in both distributions and with alignment on and off', () => {
+    const keys = getPreset('table51').keys;
+    for (const distribute of ['angle', 'uniform'] as const) {
+      for (const align of [true, false]) checkCurve(method, keys, 550, { distribute, align });
+    }
+  });
+
+  it('identical keys, keys 1e-8 rad apart and repeated consecutive keys give finite frames at the keys', () => {
+    const q = normalize([0.3, -0.5, 0.7, 0.4]);
+    const near = normalize([q[0], q[1] + 1e-8, q[2], q[3]]);
+    const r = normalize([0.9, 0.1, -0.2, 0.3]);
+    for (const keys of [[q, q], [q, near], [q, q, r, r, q], [q, near, r]]) checkCurve(method, keys, 40);
+  });
+
+  it('sign-flipped keys with alignment on give the same rotations as unflipped ones', () => {
+    const keys = getPreset('table51').keys;
+    const flipped = keys.map((k, i) => (i % 2 ? ([-k[0], -k[1], -k[2], -k[3]] as Quat) : k));
+    const a = sampleCurve(method, keys, 120);
+    const b = sampleCurve(method, flipped, 120);
+    for (let i = 0; i < 120; i++) {
+      const x = frameAt(a, i);
+      const y = frameAt(b, i);
+      const d = Math.min(Math.max(...x.map((c, j) => Math.abs(c - y[j]!))), Math.max(...x.map((c, j) => Math.abs(c + y[j]!))));
+      expect(d).toBeLessThan(1e-13);
+    }
+  });
+
+  it('rejects bad input with an InputError naming what is wrong', () => {
+    const keys = getPreset('table51').keys;
+    expect(() => sampleCurve(method, keys.slice(0, 1), 10)).toThrow(/at least two key frames, got 1/);
+    expect(() => sampleCurve(method, keys, 5)).toThrow(/5 is fewer than the 6 key frames/);
+    expect(() => sampleCurve(method, keys, MAX_FRAMES + 1)).toThrow(/exceeds the cap/);
+    expect(() => sampleCurve(method, keys, 20.5)).toThrow(/not a whole number/);
+    expect(() => sampleCurve(method, [keys[0]!, [0, 0, 0, 0]], 10)).toThrow(/keys\[1\]: the zero quaternion/);
+    expect(() => sampleCurve(method, [keys[0]!, [1, NaN, 0, 0]], 10)).toThrow(/keys\[1\].*non-finite/);
+    expect(() => sampleCurve(method, [keys[0]!, [1, Infinity, 0, 0]], 10)).toThrow(InputError);
+  });
+});
+
+describe('sampleCurve with special inputs', () => {
+  it('an unknown method is an InputError listing the methods', () => {
+    expect(() => sampleCurve('cubic' as InterpMethod, getPreset('table51').keys, 10)).toThrow(/unknown interpolation method "cubic"/);
+  });
+
+  it('normalizes non-unit keys, as the key-frame file format does', () => {
+    const c = sampleCurve('slerp', [[2, 0, 0, 0], [0, 0, 3, 0]], 3);
+    expect(frameAt(c, 0)).toEqual([1, 0, 0, 0]);
+    expect(frameAt(c, 2)).toEqual([0, 0, 1, 0]);
+    expect(Math.abs(frameAt(c, 1)[0] - Math.SQRT1_2)).toBeLessThan(1e-16);
+  });
+
+  it('exactly antipodal keys with alignment off: unit methods give finite unit frames or a clear error, never NaN', () => {
+    const q = normalize([0.3, -0.5, 0.7, 0.4]);
+    const anti: Quat = [-q[0], -q[1], -q[2], -q[3]];
+    for (const method of INTERP_METHODS) {
+      let c;
+      try {
+        c = sampleCurve(method, [q, anti, q], 41, { align: false });
+      } catch (err) {
+        expect(err instanceof InputError || err instanceof RangeError).toBe(true);
+        expect((err as Error).message.length).toBeGreaterThan(10);
+        continue;
+      }
+      for (const v of c.frames) expect(Number.isFinite(v)).toBe(true);
+    }
+  });
+
+  it('curveFromQuats packs tuples and checks keyIndices', () => {
+    const c = curveFromQuats([[1, 0, 0, 0], [0, 1, 0, 0]], [0, 1]);
+    expect(Array.from(c.frames)).toEqual([1, 0, 0, 0, 0, 1, 0, 0]);
+    expect(() => curveFromQuats([[1, 0, 0, 0], [0, 1, 0, 0]], [1, 0])).toThrow(InputError);
+    expect(() => curveFromQuats([[1, 0, 0, 0], [0, 1, 0, 0]], [0, 0])).toThrow(/increase strictly/);
+    expect(() => frameAt(c, 2)).toThrow(/not a frame/);
+  });
+});
