@@ -6,20 +6,18 @@
  * a pending widget still renders as an inert `<figure>` with its caption, and the content test lists
  * the pending ones so the gap stays visible.
  */
-import { PRESET_NAMES } from '../lib/presets/index.ts';
-
-/** Interpolation methods a `methods` attribute may list (DESIGN.md, the CLI's `--method`). */
-export const METHOD_NAMES = [
-  'lineuler',
-  'linmat',
-  'lerp',
-  'nlerp',
-  'slerp',
-  'squad',
-  'bezier',
-  'hermite',
-  'spring',
-] as const;
+import { METHODS } from '../lib/methods.ts';
+import { parseKeyFrameText } from '../lib/quat/keyframes.ts';
+import {
+  decodeKeys,
+  parseCk,
+  parseDistribution,
+  parseDropped,
+  parseFrames,
+  parseMethods,
+  parsePresetName,
+  parseSolver,
+} from '../widgets/url-state.ts';
 
 /** The 12 Euler orders of DESIGN.md: lower case extrinsic, upper case intrinsic. */
 export const EULER_ORDERS: readonly string[] = (() => {
@@ -29,16 +27,15 @@ export const EULER_ORDERS: readonly string[] = (() => {
 
 /** How an attribute's value is checked. Angles are radians, as everywhere in quatlab. */
 export type AttrKind =
-  | { kind: 'preset' }
+  /** Checked by the parser the element itself uses (src/widgets, src/lib), which throws on bad text. */
+  | { kind: 'parse'; parse: (text: string) => unknown }
   | { kind: 'presets' }
-  | { kind: 'methods' }
   | { kind: 'int'; min: number; max: number }
   | { kind: 'number'; min: number; max: number }
   | { kind: 'enum'; values: readonly string[] }
   | { kind: 'enums'; values: readonly string[] }
   | { kind: 'vec3' }
-  | { kind: 'quat' }
-  | { kind: 'keys' };
+  | { kind: 'quat' };
 
 export interface AttrSpec {
   readonly type: AttrKind;
@@ -56,11 +53,27 @@ export interface WidgetSpec {
   readonly attrs: Readonly<Record<string, AttrSpec>>;
 }
 
-const keys: AttrSpec = { type: { kind: 'keys' }, doc: 'key frames as key-frame JSON (DESIGN.md)' };
-const preset: AttrSpec = { type: { kind: 'preset' }, doc: 'one of the shared presets' };
-const methods: AttrSpec = { type: { kind: 'methods' }, doc: 'comma-separated interpolation methods' };
-const frames: AttrSpec = { type: { kind: 'int', min: 2, max: 5000 }, doc: 'total frames, keys included' };
-const curveAttrs = { keys, preset, methods, frames };
+/** Key-frame JSON (DESIGN.md) as the library reads it, or the widgets' compact `w,x,y,z;…` form. */
+function parseKeysAttr(text: string): unknown {
+  return /^\s*[[{]/.test(text) ? parseKeyFrameText(text, 'keys') : decodeKeys(text);
+}
+
+const parsed = (parse: (text: string) => unknown): AttrKind => ({ kind: 'parse', parse });
+const keys: AttrSpec = { type: parsed(parseKeysAttr), doc: 'key frames: key-frame JSON (DESIGN.md) or w,x,y,z;w,x,y,z;…' };
+const preset: AttrSpec = { type: parsed(parsePresetName), doc: 'one of the shared presets' };
+const methods: AttrSpec = { type: parsed((t) => parseMethods(t, METHODS)), doc: 'comma-separated interpolation methods' };
+const frames: AttrSpec = { type: parsed(parseFrames), doc: 'total frames, keys included' };
+/** The attributes every element of src/widgets reads (COMMON_ATTRIBUTES in src/widgets/base.ts). */
+const curveAttrs: Record<string, AttrSpec> = {
+  keys,
+  preset,
+  methods,
+  frames,
+  distribute: { type: parsed(parseDistribution), doc: 'frames per interval: by angle between keys, or uniform' },
+  dropped: { type: parsed(parseDropped), doc: 'the quaternion coordinate the sphere view leaves out' },
+  solver: { type: parsed(parseSolver), doc: 'Spring solver: fast or paper' },
+  ck: { type: parsed(parseCk), doc: 'Spring key-frame weight c_k (report 6.3.7)' },
+};
 const axis: AttrSpec = { type: { kind: 'vec3' }, doc: 'rotation axis x,y,z (need not be unit)' };
 const angle: AttrSpec = { type: { kind: 'number', min: -10, max: 10 }, doc: 'rotation angle, radians' };
 const eulerAngles: AttrSpec = { type: { kind: 'vec3' }, doc: 'three Euler angles, radians' };
@@ -70,15 +83,7 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
   'quat-explorer': {
     implemented: true,
     doc: 'sphere, animated object and velocity graph of one or more methods over the same keys',
-    attrs: {
-      ...curveAttrs,
-      distribute: {
-        type: { kind: 'enum', values: ['angle', 'uniform'] },
-        doc: 'frames per interval: by angle between keys or equal counts',
-        pending: true,
-      },
-      ck: { type: { kind: 'number', min: 1, max: 10 }, doc: 'Spring key-frame weight c_k', pending: true },
-    },
+    attrs: curveAttrs,
   },
   'quat-sphere': { implemented: true, doc: 'the curves on the unit sphere, keys draggable', attrs: curveAttrs },
   'quat-object': { implemented: true, doc: 'the letter R rotated along the curve, with playback', attrs: curveAttrs },
@@ -214,59 +219,26 @@ function numbers(value: string, count: number): number[] | null {
   return out.every((n, i) => parts[i] !== '' && Number.isFinite(n)) ? out : null;
 }
 
-function isFiniteNumber(x: unknown): x is number {
-  return typeof x === 'number' && Number.isFinite(x);
-}
-
-/**
- * Structural check of key-frame JSON (DESIGN.md "Key-frame file"): entries of the three forms, finite
- * numbers, no zero quaternion. The numeric conversion itself belongs to the library's parser.
- */
-function keyProblem(value: string): string | null {
-  let data: unknown;
-  try {
-    data = JSON.parse(value);
-  } catch {
-    return 'is not valid JSON';
-  }
-  const list = Array.isArray(data) ? data : (data as { keys?: unknown } | null)?.keys;
-  if (!Array.isArray(list) || list.length < 2) return 'needs at least two key frames';
-  for (let i = 0; i < list.length; i++) {
-    const e = list[i] as Record<string, unknown>;
-    if (e === null || typeof e !== 'object') return `entry ${i} is not an object`;
-    if ('w' in e) {
-      const q = [e.w, e.x, e.y, e.z];
-      if (!q.every(isFiniteNumber)) return `entry ${i} needs finite w, x, y, z`;
-      if ((q as number[]).every((c) => c === 0)) return `entry ${i} is the zero quaternion`;
-    } else if ('angle' in e) {
-      const a = e.axis;
-      if (!isFiniteNumber(e.angle)) return `entry ${i} needs a finite angle`;
-      if (!Array.isArray(a) || a.length !== 3 || !a.every(isFiniteNumber)) return `entry ${i} needs axis [x, y, z]`;
-      if (e.angle !== 0 && a.every((c) => c === 0)) return `entry ${i} has a zero axis`;
-    } else if ('euler' in e) {
-      const a = e.euler;
-      if (!Array.isArray(a) || a.length !== 3 || !a.every(isFiniteNumber)) return `entry ${i} needs euler [a1, a2, a3]`;
-      if (typeof e.order !== 'string' || !EULER_ORDERS.includes(e.order)) return `entry ${i} has an unknown order`;
-    } else {
-      return `entry ${i} is neither {w,x,y,z}, {angle,axis} nor {euler,order}`;
-    }
-  }
-  return null;
-}
-
 /** Why `value` is not acceptable for an attribute of this kind, or null when it is. */
 export function attrProblem(type: AttrKind, value: string): string | null {
   const list = () => value.split(',').map((s) => s.trim());
   switch (type.kind) {
-    case 'preset':
-      return PRESET_NAMES.includes(value) ? null : `unknown preset "${value}"`;
+    case 'parse':
+      try {
+        type.parse(value);
+        return null;
+      } catch (e) {
+        return `is rejected: ${(e as Error).message}`;
+      }
     case 'presets': {
-      const bad = list().filter((p) => !PRESET_NAMES.includes(p));
-      return bad.length ? `unknown preset(s) ${bad.join(', ')}` : null;
-    }
-    case 'methods': {
-      const bad = list().filter((m) => !(METHOD_NAMES as readonly string[]).includes(m));
-      return bad.length ? `unknown method(s) ${bad.join(', ')}` : null;
+      for (const p of list()) {
+        try {
+          parsePresetName(p);
+        } catch (e) {
+          return `is rejected: ${(e as Error).message}`;
+        }
+      }
+      return null;
     }
     case 'int': {
       const n = Number(value);
@@ -291,8 +263,6 @@ export function attrProblem(type: AttrKind, value: string): string | null {
       if (!q) return 'needs four finite numbers w,x,y,z';
       return q.every((c) => c === 0) ? 'is the zero quaternion' : null;
     }
-    case 'keys':
-      return keyProblem(value);
   }
 }
 

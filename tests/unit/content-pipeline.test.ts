@@ -77,9 +77,9 @@ describe('widget directives', () => {
   it('fail the build on an unknown widget, attribute, preset or method, naming the line', () => {
     expect(() => renderBody('text\n\n::: widget quat-nope\nc\n:::')).toThrow(/line 3: unknown widget "quat-nope"/);
     expect(() => renderBody('::: widget quat-explorer colour=red\nc\n:::')).toThrow(/no attribute "colour"/);
-    expect(() => renderBody('::: widget quat-explorer preset=tabel51\nc\n:::')).toThrow(/unknown preset "tabel51"/);
-    expect(() => renderBody('::: widget quat-explorer methods=slerp,sqaud\nc\n:::')).toThrow(/unknown method\(s\) sqaud/);
-    expect(() => renderBody('::: widget quat-explorer frames=1\nc\n:::')).toThrow(/integer in \[2, 5000\]/);
+    expect(() => renderBody('::: widget quat-explorer preset=tabel51\nc\n:::')).toThrow(/preset="tabel51" is rejected/);
+    expect(() => renderBody('::: widget quat-explorer methods=slerp,sqaud\nc\n:::')).toThrow(/unknown method "sqaud"/);
+    expect(() => renderBody('::: widget quat-explorer frames=1\nc\n:::')).toThrow(/frames="1" is rejected/);
     expect(() => renderBody('::: widget quat-explorer preset=cusp\n\n')).toThrow(/never closed/);
     expect(() => renderBody('::: widget quat-explorer preset=cusp\n:::')).toThrow(/needs a caption/);
   });
@@ -92,12 +92,18 @@ describe('widget directives', () => {
     expect(attrProblem({ kind: 'number', min: 0, max: 1 }, '1.5')).toMatch(/\[0, 1\]/);
     expect(attrProblem({ kind: 'number', min: 0, max: 1 }, '')).toMatch(/number/);
     expect(attrProblem({ kind: 'enums', values: ['xyz', 'yxz'] }, 'xyz,yxz')).toBeNull();
-    expect(attrProblem({ kind: 'keys' }, '[{"angle":1,"axis":[0,0,0]},{"w":1,"x":0,"y":0,"z":0}]')).toMatch(/entry 0 has a zero axis/);
-    expect(attrProblem({ kind: 'keys' }, '{"keys":[{"euler":[0,0,0],"order":"xyz"},{"euler":[1,0,0],"order":"abc"}]}')).toMatch(
-      /entry 1 has an unknown order/,
-    );
-    expect(attrProblem({ kind: 'keys' }, '[{"w":1,"x":0,"y":0,"z":0}]')).toMatch(/two/);
-    expect(attrProblem({ kind: 'keys' }, '[{"w":1,"x":0,"y":0,"z":0},{"w":0,"x":0,"y":1,"z":0}]')).toBeNull();
+    expect(attrProblem({ kind: 'int', min: 2, max: 32 }, '2.5')).toMatch(/integer/);
+    expect(attrProblem({ kind: 'presets' }, 'cusp,semicircle')).toBeNull();
+    expect(attrProblem({ kind: 'presets' }, 'cusp,nope')).toMatch(/nope/);
+  });
+
+  it("check keys with the library's key-frame parser, naming the bad entry", () => {
+    const keys = WIDGETS['quat-sphere'].attrs.keys.type;
+    expect(attrProblem(keys, '[{"angle":1,"axis":[0,0,0]},{"w":1,"x":0,"y":0,"z":0}]')).toMatch(/key 0 has a zero axis/);
+    expect(attrProblem(keys, '[{"w":1,"x":0,"y":0,"z":0},{"w":0,"x":0,"y":1,"z":0}]')).toBeNull();
+    expect(attrProblem(keys, '1,0,0,0;0,1,0,0')).toBeNull();
+    expect(attrProblem(keys, '1,0,0,0')).toMatch(/two/);
+    expect(attrProblem(keys, '[{"w":1,"x":0,"y":0}')).toMatch(/malformed JSON/);
   });
 
   it('refuse keys and preset on the same widget', () => {
