@@ -1,7 +1,7 @@
 /** Property tests of exp, log and pow (report section 3.3.5, defs. 14–16, props. 15–17) on 1000 seeded cases each. */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { conj, exp, log, mul, norm, pow, sinc, type Quat, type Vec3 } from '../../src/lib/index.ts';
+import { conj, exp, log, mul, norm, pow, sinc, vectorLength, type Quat, type Vec3 } from '../../src/lib/index.ts';
 import { anyQuat, direction, fcOptions, maxDiff, unitFromHalfAngle, unitQuat, vec3 } from './quat-arbitraries.ts';
 
 const pure = (u: Vec3): Quat => [0, u[0], u[1], u[2]];
@@ -13,6 +13,23 @@ describe('sinc', () => {
     for (const t of [1e-12, 1e-8, 9.999e-5, 1e-4, 1.0001e-4, 0.3, -0.3, 3, 20]) {
       expect(Math.abs(sinc(t) - Math.sin(t) / t)).toBeLessThan(2.3e-16);
     }
+  });
+});
+
+describe('vectorLength', () => {
+  it('vectorLength agrees with Math.hypot to 2.3e-16 relative, from components of 1e-300 to 1e300', () => {
+    fc.assert(
+      fc.property(vec3, fc.integer({ min: -300, max: 300 }), (u, e) => {
+        const f = 10 ** e;
+        const [x, y, z] = [u[0] * f, u[1] * f, u[2] * f];
+        const h = Math.hypot(x, y, z);
+        if (h > 0) expect(Math.abs(vectorLength(x, y, z) - h) / h).toBeLessThan(2.3e-16);
+      }),
+      fcOptions,
+    );
+    expect(vectorLength(0, 0, 0)).toBe(0);
+    expect(Math.abs(vectorLength(3e-200, 4e-200, 0) / 5e-200 - 1)).toBeLessThan(2.3e-16);
+    expect(Math.abs(vectorLength(3e200, 0, 4e200) / 5e200 - 1)).toBeLessThan(2.3e-16);
   });
 });
 

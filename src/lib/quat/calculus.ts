@@ -12,7 +12,7 @@
  * is our q̇; its canonical velocity v_i = w_i q_i⁻¹ (eq. 7) is ½ω_space.
  */
 import { conj, mul } from './algebra.ts';
-import { exp, log, sinc } from './explog.ts';
+import { exp, log, sinc, vectorLength } from './explog.ts';
 import type { Quat, Vec3 } from './types.ts';
 
 /** In which frame an angular velocity vector is expressed. */
@@ -49,7 +49,7 @@ function assertFiniteVec(v: Vec3, fn: string, what: string): void {
 export function dexp(v: Vec3): number[][] {
   assertFiniteVec(v, 'dexp', 'v');
   const [x, y, z] = v;
-  const theta = Math.hypot(x, y, z);
+  const theta = vectorLength(x, y, z);
   const s = sinc(theta);
   const g = dexpCoefficient(theta);
   return [
@@ -67,7 +67,7 @@ export function dexp(v: Vec3): number[][] {
 export function applyDexp(v: Vec3, dv: Vec3): Quat {
   assertFiniteVec(v, 'applyDexp', 'v');
   assertFiniteVec(dv, 'applyDexp', 'dv');
-  const theta = Math.hypot(v[0], v[1], v[2]);
+  const theta = vectorLength(v[0], v[1], v[2]);
   const s = sinc(theta);
   const vd = v[0] * dv[0] + v[1] * dv[1] + v[2] * dv[2];
   const gd = dexpCoefficient(theta) * vd;

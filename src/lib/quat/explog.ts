@@ -12,6 +12,16 @@ export function sinc(theta: number): number {
 }
 
 /**
+ * Length √(x² + y² + z²) of a 3-vector. The plain square root is used while the sum of squares lies in
+ * [2^-1000, 2^1000], where it is accurate to an ulp and several times faster than `Math.hypot`; outside
+ * that range (components below ≈1e-150 or above ≈1e150) `Math.hypot` avoids the under- or overflow.
+ */
+export function vectorLength(x: number, y: number, z: number): number {
+  const ss = x * x + y * y + z * z;
+  return ss > 2 ** -1000 && ss < 2 ** 1000 ? Math.sqrt(ss) : Math.hypot(x, y, z);
+}
+
+/**
  * Quaternion exponential (report def. 15): for a pure quaternion [0, θv] with |v| = 1,
  * exp = [cos θ, sin θ · v], a unit quaternion. Written as [cos θ, sinc(θ) · θv] so that it is smooth
  * and exact at θ = 0, and correct for any θ, including θ ≥ π (the result wraps around S³).
@@ -20,7 +30,7 @@ export function sinc(theta: number): number {
  */
 export function exp(q: Quat): Quat {
   const [s, x, y, z] = q;
-  const theta = Math.hypot(x, y, z);
+  const theta = vectorLength(x, y, z);
   const es = s === 0 ? 1 : Math.exp(s);
   if (!(theta < Infinity && es < Infinity && Math.abs(s) < Infinity)) {
     throw new RangeError(`exp: [${q.join(', ')}] ${Math.abs(s) < Infinity && theta < Infinity ? 'overflows (e^s = ∞)' : 'has a non-finite component'}`);
@@ -39,8 +49,8 @@ export function exp(q: Quat): Quat {
  */
 export function log(q: Quat): Quat {
   const [w, x, y, z] = q;
-  const s = Math.hypot(x, y, z);
-  const n = Math.hypot(w, s);
+  const s = vectorLength(x, y, z);
+  const n = vectorLength(w, s, 0);
   if (!(n > 0 && n < Infinity && w === w && s === s)) {
     throw new RangeError(n === 0 ? 'log: the zero quaternion has no logarithm' : `log: [${q.join(', ')}] has a non-finite component`);
   }

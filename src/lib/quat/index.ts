@@ -8,3 +8,4 @@ export * from './euler.ts';
 export * from './keyframes.ts';
 export * from './errors.ts';
 export * from './calculus.ts';
+export * from './batch.ts';

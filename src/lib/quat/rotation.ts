@@ -21,10 +21,12 @@ export function rotate(q: Quat, r: Vec3): Vec3 {
   const cx = y * c - z * b;
   const cy = z * a - x * c;
   const cz = x * b - y * a;
+  // One reciprocal instead of three divisions: identical when ‖q‖² = 1, within an ulp otherwise.
+  const inv = 1 / n2;
   return [
-    (k * a + 2 * ur * x + 2 * w * cx) / n2,
-    (k * b + 2 * ur * y + 2 * w * cy) / n2,
-    (k * c + 2 * ur * z + 2 * w * cz) / n2,
+    (k * a + 2 * ur * x + 2 * w * cx) * inv,
+    (k * b + 2 * ur * y + 2 * w * cy) * inv,
+    (k * c + 2 * ur * z + 2 * w * cz) * inv,
   ];
 }
 

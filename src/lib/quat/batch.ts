@@ -1,0 +1,133 @@
+/**
+ * Batch forms of the core quaternion operations on flat Float64Arrays, for animation buffers and other hot
+ * loops: no allocation, `fn(out, ...inputs, count)` returning `out` (gl-matrix's habit, three.js's `*Flat`).
+ *
+ * Layout: a quaternion is 4 numbers [w, x, y, z] (scalar first, like `Quat`), a vector 3 numbers, a 3×3
+ * matrix 9 numbers row-major (like `Mat3`'s rows); item i starts at 4i, 3i or 9i. `out` may be the same
+ * array as an input: every item is read completely before it is written.
+ *
+ * Each function computes what its tuple counterpart computes, term for term, so results agree bit for bit.
+ * Like the tuple API, log, exp and rotate throw a RangeError naming the item for input they cannot handle;
+ * `out` then holds the items before it.
+ */
+import { sinc, vectorLength } from './explog.ts';
+import { matrixToQuatFlat } from './matrix.ts';
+
+function checkSizes(fn: string, count: number, arrays: readonly (readonly [string, ArrayLike<number>, number])[]): void {
+  if (!Number.isInteger(count) || count < 0) throw new RangeError(`${fn}: count must be a non-negative integer, got ${count}`);
+  for (const [name, a, stride] of arrays) {
+    if (a.length < stride * count) {
+      throw new RangeError(`${fn}: ${name} holds ${a.length} numbers, fewer than ${stride} × ${count} = ${stride * count}`);
+    }
+  }
+}
+
+/** Hamilton product out_i = a_i b_i (report prop. 4), the same expression as `mul`. */
+export function mulBatch(out: Float64Array, a: Float64Array, b: Float64Array, count: number): Float64Array {
+  checkSizes('mulBatch', count, [['out', out, 4], ['a', a, 4], ['b', b, 4]]);
+  for (let o = 0, end = 4 * count; o < end; o += 4) {
+    const qa = a[o], qb = a[o + 1], qc = a[o + 2], qd = a[o + 3];
+    const e = b[o], f = b[o + 1], g = b[o + 2], h = b[o + 3];
+    out[o] = qa * e - qb * f - qc * g - qd * h;
+    out[o + 1] = qa * f + qb * e + qc * h - qd * g;
+    out[o + 2] = qa * g - qb * h + qc * e + qd * f;
+    out[o + 3] = qa * h + qb * g - qc * f + qd * e;
+  }
+  return out;
+}
+
+/**
+ * out_i = v_i rotated by q_i, the vector part of q [0, v] q⁻¹ (report prop. 21), the same expression as
+ * `rotate`: exact for unit q, the rotation of q/‖q‖ otherwise. A zero or non-finite q_i is a RangeError.
+ * `out` holds 3 numbers per item.
+ */
+export function rotateBatch(out: Float64Array, q: Float64Array, v: Float64Array, count: number): Float64Array {
+  checkSizes('rotateBatch', count, [['out', out, 3], ['q', q, 4], ['v', v, 3]]);
+  for (let i = 0, qo = 0, vo = 0; i < count; i++, qo += 4, vo += 3) {
+    const w = q[qo], x = q[qo + 1], y = q[qo + 2], z = q[qo + 3];
+    const a = v[vo], b = v[vo + 1], c = v[vo + 2];
+    const n2 = w * w + x * x + y * y + z * z;
+    if (!(n2 > 0 && n2 < Infinity)) throw new RangeError(`rotateBatch: quaternion ${i} is not a rotation (norm² = ${n2})`);
+    const uu = x * x + y * y + z * z;
+    const ur = x * a + y * b + z * c;
+    const k = w * w - uu;
+    const cx = y * c - z * b;
+    const cy = z * a - x * c;
+    const cz = x * b - y * a;
+    const inv = 1 / n2;
+    out[vo] = (k * a + 2 * ur * x + 2 * w * cx) * inv;
+    out[vo + 1] = (k * b + 2 * ur * y + 2 * w * cy) * inv;
+    out[vo + 2] = (k * c + 2 * ur * z + 2 * w * cz) * inv;
+  }
+  return out;
+}
+
+/**
+ * out_i = log q_i (report def. 14), as `log`: [ln‖q‖, θ n] with θ = atan2(|v|, w) ∈ [0, π], accurate near the
+ * identity and near w = −1; log(−1) = [0, (π, 0, 0)] by convention. A zero or non-finite q_i is a RangeError.
+ */
+export function logBatch(out: Float64Array, q: Float64Array, count: number): Float64Array {
+  checkSizes('logBatch', count, [['out', out, 4], ['q', q, 4]]);
+  for (let i = 0, o = 0; i < count; i++, o += 4) {
+    const w = q[o], x = q[o + 1], y = q[o + 2], z = q[o + 3];
+    const s = vectorLength(x, y, z);
+    const n = vectorLength(w, s, 0);
+    if (!(n > 0 && n < Infinity && w === w && s === s)) {
+      throw new RangeError(n === 0 ? `logBatch: quaternion ${i} is zero and has no logarithm` : `logBatch: quaternion ${i} has a non-finite component`);
+    }
+    out[o] = Math.abs(n - 1) < 4e-16 ? 0 : Math.log(n);
+    if (s === 0) {
+      out[o + 1] = w > 0 ? 0 : Math.PI;
+      out[o + 2] = 0;
+      out[o + 3] = 0;
+      continue;
+    }
+    // As in `log`: a vector part below 2^-600 is scaled up by 2^600 (exactly) before dividing by its length.
+    const up = s < 2 ** -600 ? 2 ** 600 : 1;
+    const su = up === 1 ? s : Math.hypot(x * up, y * up, z * up);
+    const k = Math.atan2(s, w) / su;
+    out[o + 1] = k * (x * up);
+    out[o + 2] = k * (y * up);
+    out[o + 3] = k * (z * up);
+  }
+  return out;
+}
+
+/**
+ * out_i = exp u_i (report def. 15), as `exp`: for u = [s, θ n], e^s [cos θ, sin θ n], smooth at θ = 0 and
+ * correct for θ ≥ π. A non-finite u_i, or one whose e^s overflows, is a RangeError.
+ */
+export function expBatch(out: Float64Array, u: Float64Array, count: number): Float64Array {
+  checkSizes('expBatch', count, [['out', out, 4], ['u', u, 4]]);
+  for (let i = 0, o = 0; i < count; i++, o += 4) {
+    const s = u[o], x = u[o + 1], y = u[o + 2], z = u[o + 3];
+    const theta = vectorLength(x, y, z);
+    const es = s === 0 ? 1 : Math.exp(s);
+    if (!(theta < Infinity && es < Infinity && Math.abs(s) < Infinity)) {
+      throw new RangeError(`expBatch: item ${i} ${Math.abs(s) < Infinity && theta < Infinity ? 'overflows (e^s = ∞)' : 'has a non-finite component'}`);
+    }
+    const k = sinc(theta);
+    out[o] = es * Math.cos(theta);
+    out[o + 1] = es * k * x;
+    out[o + 2] = es * k * y;
+    out[o + 3] = es * k * z;
+  }
+  return out;
+}
+
+/**
+ * out_i = the unit quaternion (w ≥ 0) of the rotation matrix m_i, by `matrixToQuatFlat`, the largest-pivot
+ * kernel that `matrixToQuat` uses (report B.4 made safe for 180° turns). Unlike `matrixToQuat` the matrices
+ * are not checked for being rotations: check untrusted input with `checkRotation` first. A matrix with a
+ * non-finite entry is a RangeError (it would otherwise come out as NaN).
+ */
+export function matrixToQuatBatch(out: Float64Array, m: Float64Array, count: number): Float64Array {
+  checkSizes('matrixToQuatBatch', count, [['out', out, 4], ['m', m, 9]]);
+  for (let i = 0, mo = 0, o = 0; i < count; i++, mo += 9, o += 4) {
+    matrixToQuatFlat(m, mo, out, o);
+    // Any ±∞ or NaN entry reaches at least one output component as NaN (∞ · 0 or ∞ − ∞), so one test suffices.
+    const sum = out[o] + out[o + 1] + out[o + 2] + out[o + 3];
+    if (sum !== sum) throw new RangeError(`matrixToQuatBatch: matrix ${i} has a non-finite entry`);
+  }
+  return out;
+}
