@@ -1,0 +1,239 @@
+/**
+ * The base class of every quatlab custom element: the shared element API (attributes `keys`, `preset`,
+ * `methods`, `frames`, …; properties `keys` and `curves`; the `change` event; `screenPositionOfKey`),
+ * the shadow root with the shared styles, the error box, and starting/pausing with visibility.
+ */
+import { InputError } from '../lib/quat/errors.ts';
+import { normalize } from '../lib/quat/algebra.ts';
+import type { Quat } from '../lib/quat/types.ts';
+import css from './widgets.css?inline';
+import { createEngine } from './engine.ts';
+import { WidgetStore, type StoreEvent } from './store.ts';
+import { decodeState, defaultState, type WidgetState } from './url-state.ts';
+
+/** Attributes every widget reads; their values are untrusted text. */
+export const COMMON_ATTRIBUTES = ['keys', 'preset', 'methods', 'frames', 'distribute', 'dropped', 'solver', 'ck'] as const;
+
+/** Creates an element with a class and optional text (always `textContent`, never HTML). */
+export function h<K extends keyof HTMLElementTagNameMap>(tag: K, className?: string, text?: string): HTMLElementTagNameMap[K] {
+  const el = document.createElement(tag);
+  if (className) el.className = className;
+  if (text !== undefined) el.textContent = text;
+  return el;
+}
+
+/** A labelled button. */
+export function button(label: string, title: string, onClick: () => void): HTMLButtonElement {
+  const b = h('button', undefined, label);
+  b.type = 'button';
+  b.title = title;
+  b.setAttribute('aria-label', title);
+  b.addEventListener('click', onClick);
+  return b;
+}
+
+/** Checks an array of `[w, x, y, z]` (the `keys` property) and returns unit quaternions. */
+export function parseKeyArray(value: unknown, where = 'keys'): Quat[] {
+  if (!Array.isArray(value)) throw new InputError(`${where}: expected an array of [w, x, y, z]`);
+  return value.map((q, i) => {
+    if (!Array.isArray(q) || q.length !== 4) throw new InputError(`${where}: key ${i} is not [w, x, y, z]`);
+    const bad = q.findIndex((c) => typeof c !== 'number' || !Number.isFinite(c));
+    if (bad >= 0) throw new InputError(`${where}: key ${i} component ${'wxyz'[bad]} is not a finite number`);
+    if (q.every((c) => c === 0)) throw new InputError(`${where}: key ${i} is the zero quaternion, which is no rotation`);
+    return normalize(q as unknown as Quat);
+  });
+}
+
+export abstract class QuatElement extends HTMLElement {
+  static get observedAttributes(): string[] {
+    return [...COMMON_ATTRIBUTES];
+  }
+
+  protected readonly shadow: ShadowRoot;
+  protected readonly frame: HTMLDivElement;
+  protected readonly errorBox: HTMLDivElement;
+  #store: WidgetStore | undefined;
+  #ownsStore = false;
+  #embedded = false;
+  #built = false;
+  #running = false;
+  #visible = false;
+  #io: IntersectionObserver | undefined;
+  #unsubscribe: (() => void)[] = [];
+
+  constructor() {
+    super();
+    this.shadow = this.attachShadow({ mode: 'open' });
+    const style = document.createElement('style');
+    style.textContent = css;
+    this.frame = h('div', 'frame');
+    this.errorBox = h('div', 'errors');
+    this.errorBox.hidden = true;
+    this.errorBox.setAttribute('role', 'alert');
+    this.shadow.append(style, this.frame);
+  }
+
+  /** The state store; created on first use from the attributes unless one was given with `useStore`. */
+  get store(): WidgetStore {
+    if (!this.#store) {
+      this.#store = new WidgetStore(createEngine(), defaultState());
+      this.#ownsStore = true;
+      this.applyAttributes();
+    }
+    return this.#store;
+  }
+
+  /** Shares `store` with a composing widget (the explorer); `embedded` hides this element's own frame and error box. */
+  useStore(store: WidgetStore, embedded = true): void {
+    this.#store = store;
+    this.#ownsStore = false;
+    this.#embedded = embedded;
+    if (embedded) this.setAttribute('embedded', '');
+  }
+
+  get embedded(): boolean {
+    return this.#embedded;
+  }
+
+  /** The key frames as `[w, x, y, z]` arrays (a copy). Setting validates, normalizes and recomputes. */
+  get keys(): number[][] {
+    return this.store.state.keys.map((q) => [q[0], q[1], q[2], q[3]]);
+  }
+
+  set keys(value: number[][]) {
+    try {
+      this.store.set({ keys: parseKeyArray(value), preset: undefined });
+      this.store.clearErrors();
+    } catch (e) {
+      this.store.reportError(e instanceof Error ? e.message : String(e));
+      throw e;
+    }
+  }
+
+  /** Method → `{ frames, keyIndices, energy }` for the curves shown now (read-only copies). */
+  get curves(): Record<string, { frames: number[][]; keyIndices: number[]; energy: number }> {
+    return this.store.curvesSnapshot();
+  }
+
+  /** Client coordinates of key i's handle, or null when this widget draws no handles (or i is hidden). */
+  screenPositionOfKey(_i: number): { x: number; y: number } | null {
+    return null;
+  }
+
+  connectedCallback(): void {
+    const store = this.store;
+    if (!this.#built) {
+      this.#built = true;
+      this.build();
+      if (!this.#embedded) this.frame.prepend(this.errorBox);
+    }
+    this.listen(store, 'curves', () => {
+      this.onCurves();
+      this.dispatchEvent(new CustomEvent('change', { bubbles: true, detail: { methods: [...store.curves.keys()] } }));
+    });
+    this.listen(store, 'error', () => this.renderErrors());
+    this.renderErrors();
+    this.subscribe(store);
+    if (typeof IntersectionObserver === 'function') {
+      this.#io = new IntersectionObserver((entries) => this.setVisible(entries[entries.length - 1].isIntersecting), { rootMargin: '300px' });
+      this.#io.observe(this);
+    } else {
+      this.setVisible(true);
+    }
+    store.flush();
+    this.onCurves();
+  }
+
+  disconnectedCallback(): void {
+    this.#io?.disconnect();
+    this.#io = undefined;
+    for (const u of this.#unsubscribe) u();
+    this.#unsubscribe = [];
+    if (this.#running) {
+      this.#running = false;
+      this.pause();
+    }
+    this.#visible = false;
+    this.destroy();
+    this.frame.replaceChildren();
+    this.#built = false;
+    if (this.#ownsStore) {
+      this.#store?.dispose();
+      this.#store = undefined;
+    }
+  }
+
+  attributeChangedCallback(_name: string, old: string | null, value: string | null): void {
+    if (old === value || !this.#store || !this.#ownsStore) return;
+    this.applyAttributes();
+  }
+
+  /** Reads every common attribute onto the current state; rejected values are reported, the rest apply. */
+  protected applyAttributes(): void {
+    const store = this.#store;
+    if (!store) return;
+    const params = new URLSearchParams();
+    for (const a of COMMON_ATTRIBUTES) {
+      const v = this.getAttribute(a);
+      if (v !== null) params.set(a, v);
+    }
+    const { state, errors } = decodeState(params.toString(), { methods: store.engine.methods, parseJsonKeys: (t) => store.engine.parseKeyText(t, 'keys attribute') }, store.state);
+    this.commit(state, errors.map((e) => `attribute ${e}`));
+  }
+
+  /** Applies a decoded state and shows its errors (the last good state stays for whatever was rejected). */
+  protected commit(state: WidgetState, errors: readonly string[]): void {
+    const store = this.store;
+    try {
+      store.set(state);
+      if (errors.length === 0) store.clearErrors();
+    } catch (e) {
+      store.reportError(e instanceof Error ? e.message : String(e));
+    }
+    for (const e of errors) store.reportError(e);
+  }
+
+  private setVisible(v: boolean): void {
+    if (v === this.#visible) return;
+    this.#visible = v;
+    if (v && !this.#running) {
+      this.#running = true;
+      this.start();
+    } else if (!v && this.#running) {
+      this.#running = false;
+      this.pause();
+    }
+  }
+
+  /** Subscribes to a store event for the element's connected lifetime. */
+  protected listen(store: WidgetStore, type: StoreEvent, fn: () => void): void {
+    this.#unsubscribe.push(store.on(type, fn));
+  }
+
+  private renderErrors(): void {
+    if (this.#embedded) return;
+    const errors = this.#store?.errors ?? [];
+    this.errorBox.replaceChildren();
+    this.errorBox.hidden = errors.length === 0;
+    if (errors.length === 0) return;
+    this.errorBox.append(h('p', 'title', errors.length === 1 ? 'Something in the input was not accepted:' : 'Some of the input was not accepted:'));
+    const ul = h('ul');
+    for (const e of errors) ul.append(h('li', undefined, e));
+    const close = button('×', 'Dismiss these messages', () => this.#store?.clearErrors());
+    close.className = 'close';
+    this.errorBox.append(ul, close);
+  }
+
+  /** Creates the element's DOM once (no WebGL yet). */
+  protected abstract build(): void;
+  /** Store events the element wants beyond `curves` and `error`. */
+  protected subscribe(_store: WidgetStore): void {}
+  /** Redraws for new curves. */
+  protected abstract onCurves(): void;
+  /** Called when the element comes near the viewport: create or resume views. */
+  protected start(): void {}
+  /** Called when the element leaves the viewport: suspend views, stop playback. */
+  protected pause(): void {}
+  /** Called on disconnect: free views, renderers and listeners (the DOM is rebuilt on reconnect). */
+  protected destroy(): void {}
+}

@@ -1,0 +1,68 @@
+/** `<quat-energy>`: Spring's energy per iteration on a log scale, live, against the energy of each closed-form curve. */
+import { createEnergyChart, type EnergyChart } from '../charts/energy.ts';
+import { formatNumber } from '../charts/format.ts';
+import { methodColor, methodLabel } from '../charts/palette.ts';
+import { QuatElement, h } from './base.ts';
+import type { WidgetStore } from './store.ts';
+
+export class QuatEnergyElement extends QuatElement {
+  #chart: EnergyChart | undefined;
+  #host!: HTMLDivElement;
+  #stats!: HTMLDivElement;
+  #pending = false;
+
+  protected build(): void {
+    if (!this.embedded) this.frame.append(h('p', 'frame-title', 'Energy'));
+    this.#host = h('div', 'chart');
+    this.#stats = h('div', 'stats');
+    this.#stats.setAttribute('aria-live', 'polite');
+    this.frame.append(
+      this.#host,
+      h('p', 'chart-caption', 'Σ‖κ̃(q_i)‖² over the interior frames (report eq. 6.23, l = 1): Spring’s iterations as a line, the other methods as dashed levels.'),
+      this.#stats,
+    );
+    this.#chart = createEnergyChart(this.#host, { height: this.embedded ? 200 : 220 });
+  }
+
+  protected override subscribe(store: WidgetStore): void {
+    this.listen(store, 'progress', () => this.redrawSoon());
+  }
+
+  get svg(): SVGSVGElement | undefined {
+    return this.#chart?.svg;
+  }
+
+  /** Progress can arrive every ~16 ms: draw at most once per animation frame. */
+  private redrawSoon(): void {
+    if (this.#pending) return;
+    this.#pending = true;
+    requestAnimationFrame(() => {
+      this.#pending = false;
+      this.onCurves();
+    });
+  }
+
+  protected onCurves(): void {
+    const store = this.store;
+    const iterative = store.engine.iterative;
+    const series = [...store.traces.values()].map((t) => ({ name: t.method, label: methodLabel(t.method), color: methodColor(t.method), iterations: t.iterations, energies: t.energies }));
+    const references = [...store.curves.values()].filter((c) => !iterative.includes(c.method)).map((c) => ({ label: c.label, color: c.color, value: c.energy }));
+    this.#chart?.update({ series, references });
+    const items: HTMLElement[] = [];
+    for (const c of store.curves.values()) {
+      const s = h('span');
+      const sw = h('span', 'swatch');
+      sw.style.background = c.color;
+      const t = store.traces.get(c.method);
+      const extra = t ? ` · ${t.running ? 'solving, ' : ''}${t.iterations.length > 0 ? t.iterations[t.iterations.length - 1] : 0} iterations, ${formatNumber(t.ms)} ms` : '';
+      s.append(sw, `${c.label}: energy ${formatNumber(c.energy)}${extra}`);
+      items.push(s);
+    }
+    this.#stats.replaceChildren(...items);
+  }
+
+  protected override destroy(): void {
+    this.#chart?.dispose();
+    this.#chart = undefined;
+  }
+}

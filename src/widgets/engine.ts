@@ -1,0 +1,41 @@
+/**
+ * The real engine behind the widgets: closed-form curves through the library's one dispatcher
+ * (`computeCurve`) on the main thread, Spring in its Web Worker through the typed client, velocity from
+ * the analysis layer, key-frame text through the shared parser.
+ */
+import { velocity } from '../lib/analysis/index.ts';
+import { distributeFrames } from '../lib/interp/distribute.ts';
+import { computeCurve, isMethod, METHODS } from '../lib/methods.ts';
+import { keyFramesToJson, parseKeyFrameText } from '../lib/quat/keyframes.ts';
+import { InputError } from '../lib/quat/errors.ts';
+import { createSpringClient, type SpringClient } from '../worker/client.ts';
+import type { ComputedCurve, Engine } from './engine-types.ts';
+
+/** One engine per store, so each widget has its own worker and its requests never cross another's. */
+export function createEngine(): Engine {
+  let client: SpringClient | undefined;
+  return {
+    methods: METHODS,
+    iterative: ['spring'],
+    compute(method, keys, frames, opts): ComputedCurve {
+      if (!isMethod(method) || method === 'spring') throw new InputError(`method: "${method}" is not a closed-form method`);
+      const r = computeCurve(method, keys, frames, { distribute: opts.distribution });
+      // Energy is null only for a frame at the origin (raw Lerp through antipodes): show it as missing.
+      return { curve: r.curve, energy: r.energy ?? NaN, iterations: r.iterations, ms: r.ms };
+    },
+    async solve(method, keys, frames, opts, onProgress) {
+      if (method !== 'spring') throw new InputError(`method: "${method}" is not solved iteratively`);
+      client ??= createSpringClient();
+      const options = { solver: opts.solver, ck: opts.ck, distribute: opts.distribution, ...(opts.warm && opts.solver === 'fast' ? { warm: opts.warm } : {}) };
+      return client.solve(keys, frames, options, onProgress);
+    },
+    velocity,
+    keyIndices: (keys, frames, distribution) => distributeFrames(keys, frames, distribution),
+    parseKeyText: parseKeyFrameText,
+    keysToJson: keyFramesToJson,
+    dispose() {
+      client?.dispose();
+      client = undefined;
+    },
+  };
+}

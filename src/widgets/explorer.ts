@@ -1,0 +1,374 @@
+/**
+ * `<quat-explorer>`: the page's main widget. It composes the sphere, the rotating object and the two
+ * charts over one shared store, and adds the controls: methods (several at once), frame count,
+ * distribution, Spring's options with a live progress readout, presets, key-frame import/export, curve
+ * export (CSV/JSON), an animated GIF, and — with the `url-state` attribute — the whole state in the
+ * page's URL fragment, so a link reproduces the view.
+ */
+import { PRESETS, getPreset } from '../lib/presets/index.ts';
+import { formatNumber } from '../charts/format.ts';
+import { methodColor, methodLabel } from '../charts/palette.ts';
+import { QuatElement, button, h } from './base.ts';
+import { curvesToCsv, curvesToJson } from './export.ts';
+import { renderGif } from './gif.ts';
+import { QuatEnergyElement } from './energy.ts';
+import { QuatObjectElement } from './object.ts';
+import { QuatSphereElement } from './sphere.ts';
+import { QuatVelocityElement } from './velocity.ts';
+import type { WidgetStore } from './store.ts';
+import { decodeState, encodeState, parseCk, parseFrames, type Distribution, type SpringSolver } from './url-state.ts';
+
+/** Methods offered in the picker, in the report's order (the engine may know more). */
+const PICKER = ['lineuler', 'linmat', 'lerp', 'slerp', 'squad', 'bezier', 'spring'];
+
+function download(name: string, type: string, data: BlobPart | Blob): void {
+  const blob = data instanceof Blob ? data : new Blob([data], { type });
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  a.rel = 'noopener';
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
+export class QuatExplorerElement extends QuatElement {
+  static override get observedAttributes(): string[] {
+    return [...super.observedAttributes, 'url-state'];
+  }
+
+  #sphere!: QuatSphereElement;
+  #object!: QuatObjectElement;
+  #velocity!: QuatVelocityElement;
+  #energy!: QuatEnergyElement;
+  #presetSelect!: HTMLSelectElement;
+  #presetNote!: HTMLParagraphElement;
+  #methodBoxes = new Map<string, HTMLInputElement>();
+  #frames!: HTMLInputElement;
+  #distribution!: HTMLSelectElement;
+  #solver!: HTMLSelectElement;
+  #ck!: HTMLInputElement;
+  #progress!: HTMLParagraphElement;
+  #status!: HTMLParagraphElement;
+  #fileInput!: HTMLInputElement;
+  #gifButton!: HTMLButtonElement;
+  #urlTimer = 0;
+  #onHash = () => this.readUrl();
+
+  protected build(): void {
+    const store = this.store;
+    this.#sphere = new QuatSphereElement();
+    this.#object = new QuatObjectElement();
+    this.#velocity = new QuatVelocityElement();
+    this.#energy = new QuatEnergyElement();
+    for (const el of [this.#sphere, this.#object, this.#velocity, this.#energy]) el.useStore(store, true);
+
+    const layout = h('div', 'explorer');
+    const panel = h('form', 'controls');
+    panel.addEventListener('submit', (e) => e.preventDefault());
+    panel.setAttribute('aria-label', 'Explorer settings');
+    panel.append(this.buildPresetControls(), this.buildMethodControls(), this.buildFrameControls(), this.buildSpringControls(), this.buildFileControls());
+
+    const stage = h('div', 'stage');
+    const views = h('div', 'stage-views');
+    views.append(this.card('Key frames on the sphere', this.#sphere), this.card('The rotating object', this.#object));
+    const charts = h('div', 'stage-charts');
+    charts.append(this.card('Angular velocity', this.#velocity), this.card('Energy', this.#energy));
+    stage.append(views, charts);
+    layout.append(panel, stage);
+    this.frame.classList.add('explorer-frame');
+    this.frame.append(layout);
+  }
+
+  private card(title: string, el: HTMLElement): HTMLElement {
+    const s = h('section', 'card');
+    s.append(h('h3', 'card-title', title), el);
+    return s;
+  }
+
+  private fieldset(legend: string): HTMLFieldSetElement {
+    const f = h('fieldset');
+    f.append(h('legend', undefined, legend));
+    return f;
+  }
+
+  private buildPresetControls(): HTMLElement {
+    const f = this.fieldset('Key frames');
+    const label = h('label', 'stack', 'Preset');
+    this.#presetSelect = h('select');
+    this.#presetSelect.append(new Option('(edited keys)', ''));
+    for (const p of PRESETS) this.#presetSelect.append(new Option(p.title, p.name));
+    this.#presetSelect.addEventListener('change', () => {
+      const name = this.#presetSelect.value;
+      if (!name) return;
+      const p = getPreset(name);
+      this.edit(() => this.store.set({ keys: p.keys.slice(), preset: p.name, frames: p.frames, ck: p.ck }));
+      this.store.select(0);
+    });
+    label.append(this.#presetSelect);
+    this.#presetNote = h('p', 'note');
+    f.append(label, this.#presetNote);
+    return f;
+  }
+
+  private buildMethodControls(): HTMLElement {
+    const f = this.fieldset('Methods');
+    const list = h('div', 'methods');
+    for (const m of PICKER.filter((x) => this.store.engine.methods.includes(x))) {
+      const l = h('label', 'method');
+      const box = h('input');
+      box.type = 'checkbox';
+      box.value = m;
+      box.addEventListener('change', () => {
+        const chosen = PICKER.filter((x) => this.#methodBoxes.get(x)?.checked);
+        if (chosen.length === 0) {
+          box.checked = true;
+          this.store.reportError('methods: keep at least one method');
+          return;
+        }
+        this.edit(() => this.store.set({ methods: chosen }));
+      });
+      const sw = h('span', 'swatch');
+      sw.style.background = methodColor(m);
+      l.append(box, sw, methodLabel(m));
+      this.#methodBoxes.set(m, box);
+      list.append(l);
+    }
+    f.append(list);
+    return f;
+  }
+
+  private buildFrameControls(): HTMLElement {
+    const f = this.fieldset('Frames');
+    const fl = h('label', 'stack', 'Frames N (keys included)');
+    this.#frames = h('input');
+    this.#frames.type = 'number';
+    this.#frames.min = '2';
+    this.#frames.max = '5000';
+    this.#frames.step = '1';
+    this.#frames.addEventListener('change', () => this.edit(() => this.store.set({ frames: parseFrames(this.#frames.value) })));
+    fl.append(this.#frames);
+    const dl = h('label', 'stack', 'Distribution');
+    this.#distribution = h('select');
+    this.#distribution.append(new Option('by angle between keys', 'angle'), new Option('equal per interval', 'uniform'));
+    this.#distribution.addEventListener('change', () => this.edit(() => this.store.set({ distribution: this.#distribution.value as Distribution })));
+    dl.append(this.#distribution);
+    f.append(fl, dl);
+    return f;
+  }
+
+  private buildSpringControls(): HTMLElement {
+    const f = this.fieldset('Spring');
+    const sl = h('label', 'stack', 'Solver');
+    this.#solver = h('select');
+    this.#solver.append(new Option('fast (quatlab)', 'fast'), new Option('paper (report 6.3)', 'paper'));
+    this.#solver.addEventListener('change', () => this.edit(() => this.store.set({ solver: this.#solver.value as SpringSolver })));
+    sl.append(this.#solver);
+    const cl = h('label', 'stack', 'Key weight c_k');
+    this.#ck = h('input');
+    this.#ck.type = 'number';
+    this.#ck.min = '1';
+    this.#ck.max = '100';
+    this.#ck.step = '0.1';
+    this.#ck.addEventListener('change', () => this.edit(() => this.store.set({ ck: parseCk(this.#ck.value) })));
+    cl.append(this.#ck);
+    this.#progress = h('p', 'progress');
+    this.#progress.setAttribute('aria-live', 'polite');
+    f.append(sl, cl, this.#progress);
+    return f;
+  }
+
+  private buildFileControls(): HTMLElement {
+    const f = this.fieldset('Import and export');
+    this.#fileInput = h('input');
+    this.#fileInput.type = 'file';
+    this.#fileInput.accept = '.json,application/json';
+    this.#fileInput.className = 'sr-only';
+    this.#fileInput.tabIndex = -1;
+    this.#fileInput.addEventListener('change', () => void this.importFile());
+    const row1 = h('div', 'buttons');
+    row1.append(
+      button('Import keys…', 'Import key frames from a JSON file', () => this.#fileInput.click()),
+      button('Export keys', 'Download the key frames as JSON', () => download('keyframes.json', 'application/json', this.store.engine.keysToJson(this.store.state.keys))),
+    );
+    const row2 = h('div', 'buttons');
+    this.#gifButton = button('GIF', 'Download an animated GIF of the rotating object', () => void this.exportGif());
+    row2.append(
+      button('Curve CSV', 'Download the curves as CSV', () => this.exportCurves('csv')),
+      button('Curve JSON', 'Download the curves as JSON', () => this.exportCurves('json')),
+      this.#gifButton,
+    );
+    const row3 = h('div', 'buttons');
+    row3.append(button('Copy link', 'Copy a link that reproduces this view', () => void this.copyLink()));
+    this.#status = h('p', 'note');
+    this.#status.setAttribute('aria-live', 'polite');
+    f.append(this.#fileInput, row1, row2, row3, this.#status);
+    return f;
+  }
+
+  protected override subscribe(store: WidgetStore): void {
+    this.listen(store, 'state', () => {
+      this.syncControls();
+      this.writeUrlSoon();
+    });
+    this.listen(store, 'progress', () => this.showProgress());
+    this.syncControls();
+  }
+
+  override connectedCallback(): void {
+    super.connectedCallback();
+    if (this.hasAttribute('url-state')) {
+      this.readUrl();
+      addEventListener('hashchange', this.#onHash);
+    }
+  }
+
+  override disconnectedCallback(): void {
+    removeEventListener('hashchange', this.#onHash);
+    clearTimeout(this.#urlTimer);
+    super.disconnectedCallback();
+  }
+
+  /** Reads the page URL's fragment (or query) onto the state; rejected parameters are shown and the URL is left as typed. */
+  private readUrl(): void {
+    const text = location.hash.length > 1 ? location.hash : location.search;
+    if (text.length <= 1) return;
+    if (text.replace(/^[?#]/, '') === encodeState(this.store.state)) return;
+    const store = this.store;
+    const { state, errors } = decodeState(text, { methods: store.engine.methods, parseJsonKeys: (t) => store.engine.parseKeyText(t, 'URL keys') }, store.state);
+    this.#suppressUrl = true;
+    this.commit(state, errors.map((e) => `URL ${e}`));
+    this.#suppressUrl = false;
+  }
+
+  #suppressUrl = false;
+
+  /** Writes the state into the URL fragment (replaceState: no history entry per drag step). */
+  private writeUrlSoon(): void {
+    if (!this.hasAttribute('url-state') || this.#suppressUrl) return;
+    clearTimeout(this.#urlTimer);
+    this.#urlTimer = window.setTimeout(() => {
+      const url = `${location.pathname}${location.search}#${encodeState(this.store.state)}`;
+      history.replaceState(history.state, '', url);
+    }, 150);
+  }
+
+  /** Runs a change from a control; a rejected value is shown and the controls return to the state. */
+  private edit(fn: () => void): void {
+    try {
+      fn();
+      this.store.clearErrors();
+    } catch (e) {
+      this.store.reportError(e instanceof Error ? e.message : String(e));
+      this.syncControls();
+    }
+  }
+
+  private syncControls(): void {
+    const s = this.store.state;
+    this.#presetSelect.value = s.preset ?? '';
+    const p = s.preset ? getPreset(s.preset) : undefined;
+    this.#presetNote.textContent = p ? p.description : `${s.keys.length} key frames, edited. Pick a preset to start again.`;
+    for (const [m, box] of this.#methodBoxes) box.checked = s.methods.includes(m);
+    if (this.shadow.activeElement !== this.#frames) this.#frames.value = String(s.frames);
+    this.#distribution.value = s.distribution;
+    this.#solver.value = s.solver;
+    if (this.shadow.activeElement !== this.#ck) this.#ck.value = String(s.ck);
+    this.showProgress();
+  }
+
+  private showProgress(): void {
+    const t = this.store.traces.get('spring');
+    if (!this.store.state.methods.includes('spring')) {
+      this.#progress.textContent = 'Tick Spring above to minimize the curve’s energy in the background.';
+      return;
+    }
+    if (!t || t.iterations.length === 0) {
+      this.#progress.textContent = t?.running ? 'Solving…' : '';
+      return;
+    }
+    const it = t.iterations[t.iterations.length - 1];
+    const e = t.energies[t.energies.length - 1];
+    this.#progress.textContent = `${t.running ? 'Solving' : 'Done'}: iteration ${it}, energy ${formatNumber(e)}, ${formatNumber(t.ms)} ms`;
+  }
+
+  private exportCurves(kind: 'csv' | 'json'): void {
+    const curves = [...this.store.curves.values()];
+    try {
+      if (kind === 'csv') download('curves.csv', 'text/csv', curvesToCsv(curves));
+      else download('curves.json', 'application/json', curvesToJson(curves));
+    } catch (e) {
+      this.store.reportError(e instanceof Error ? e.message : String(e));
+    }
+  }
+
+  private async importFile(): Promise<void> {
+    const file = this.#fileInput.files?.[0];
+    this.#fileInput.value = '';
+    if (!file) return;
+    try {
+      if (file.size > 2_000_000) throw new Error(`${file.name}: ${Math.round(file.size / 1000)} kB is too large for a key-frame file`);
+      const keys = this.store.engine.parseKeyText(await file.text(), file.name);
+      const frames = Math.max(this.store.state.frames, keys.length);
+      this.edit(() => this.store.set({ keys, preset: undefined, frames }));
+      this.#status.textContent = `Imported ${keys.length} key frames from ${file.name}.`;
+    } catch (e) {
+      this.store.reportError(e instanceof Error ? e.message : String(e));
+    }
+  }
+
+  private async exportGif(): Promise<void> {
+    const view = this.#object.view;
+    if (!view) {
+      this.store.reportError('GIF: the 3-D view is not available (no WebGL, or not yet on screen)');
+      return;
+    }
+    this.#gifButton.disabled = true;
+    this.#status.textContent = 'Rendering the GIF…';
+    const wasPlaying = this.#object.playing;
+    this.#object.pausePlayback();
+    try {
+      const n = this.store.state.frames;
+      const rotations = [];
+      for (let f = 0; f < n; f++) {
+        const q = this.#object.rotationAt(f);
+        if (q) rotations.push(q);
+      }
+      const blob = await renderGif(view, rotations);
+      download('quatlab.gif', 'image/gif', blob);
+      this.#status.textContent = `GIF ready (${Math.round(blob.size / 1000)} kB).`;
+    } catch (e) {
+      this.store.reportError(e instanceof Error ? e.message : String(e));
+      this.#status.textContent = '';
+    } finally {
+      this.#gifButton.disabled = false;
+      const q = this.#object.rotationAt(this.store.cursor);
+      if (q) view.setRotation(q);
+      if (wasPlaying) this.#object.playPlayback();
+    }
+  }
+
+  private async copyLink(): Promise<void> {
+    const base = `${location.origin}${location.pathname}`;
+    const url = `${base}#${encodeState(this.store.state)}`;
+    try {
+      await navigator.clipboard.writeText(url);
+      this.#status.textContent = 'Link copied.';
+    } catch {
+      this.#status.textContent = url;
+    }
+  }
+
+  override screenPositionOfKey(i: number): { x: number; y: number } | null {
+    return this.#sphere?.screenPositionOfKey(i) ?? null;
+  }
+
+  /** The composed parts, for tests and tutorials. */
+  get parts(): { sphere: QuatSphereElement; object: QuatObjectElement; velocity: QuatVelocityElement; energy: QuatEnergyElement } {
+    return { sphere: this.#sphere, object: this.#object, velocity: this.#velocity, energy: this.#energy };
+  }
+
+  protected onCurves(): void {}
+}

@@ -1,0 +1,249 @@
+/**
+ * `<quat-object>`: the letter R turned through the interpolated rotations (report section 5.1), with
+ * play, pause, loop, speed, a frame scrubber and optional ghosts at the key frames. Autoplay is off
+ * when the reader asks for reduced motion.
+ */
+import type { Quat } from '../lib/quat/types.ts';
+import { hasWebGL } from '../scene/renderer.ts';
+import { createObjectView } from '../scene/object.ts';
+import { methodLabel } from '../charts/palette.ts';
+import { QuatElement, button, h } from './base.ts';
+import type { WidgetStore } from './store.ts';
+
+/** Playback rate at speed 1: frames of the curve per second. */
+const BASE_FPS = 60;
+
+export class QuatObjectElement extends QuatElement {
+  static override get observedAttributes(): string[] {
+    return [...super.observedAttributes, 'autoplay', 'ghosts'];
+  }
+
+  #view: ReturnType<typeof createObjectView> | undefined;
+  #viewBox!: HTMLDivElement;
+  #canvas!: HTMLCanvasElement;
+  #badge!: HTMLParagraphElement;
+  #play!: HTMLButtonElement;
+  #loop!: HTMLInputElement;
+  #ghosts!: HTMLInputElement;
+  #speed!: HTMLSelectElement;
+  #scrub!: HTMLInputElement;
+  #readout!: HTMLSpanElement;
+  #methodSelect!: HTMLSelectElement;
+  #playing = false;
+  #raf = 0;
+  #last = 0;
+  #position = 0;
+  #webgl = true;
+  #ro: ResizeObserver | undefined;
+  #autoplayPending = true;
+  /** Frames drawn by playback since the last reset (the benchmark reads it). */
+  framesDrawn = 0;
+
+  protected build(): void {
+    if (!this.embedded) this.frame.append(h('p', 'frame-title', 'The rotating object'));
+    this.#viewBox = h('div', 'view object-view');
+    this.#canvas = h('canvas');
+    this.#canvas.setAttribute('role', 'img');
+    this.#canvas.setAttribute('aria-label', 'The letter R, rotated by the interpolated rotation of the current frame');
+    this.#badge = h('p', 'badge');
+    this.#viewBox.append(this.#canvas, this.#badge);
+    this.#webgl = hasWebGL();
+    if (!this.#webgl) {
+      this.#viewBox.replaceChildren(h('div', 'no-webgl', 'This browser has no WebGL, so the rotating letter R is not shown. The frame scrubber, the charts and the numbers still work.'), this.#badge);
+    }
+
+    const bar = h('div', 'toolbar');
+    this.#play = button('Play', 'Play or pause the animation (Space)', () => this.toggle());
+    this.#play.setAttribute('aria-pressed', 'false');
+    this.#scrub = h('input');
+    this.#scrub.type = 'range';
+    this.#scrub.min = '0';
+    this.#scrub.step = '1';
+    this.#scrub.setAttribute('aria-label', 'Frame');
+    this.#scrub.addEventListener('input', () => {
+      this.pausePlayback();
+      this.#position = Number(this.#scrub.value);
+      this.store.setCursor(this.#position);
+    });
+    this.#readout = h('span', 'readout');
+    const loopLabel = h('label', undefined, 'Loop');
+    this.#loop = h('input');
+    this.#loop.type = 'checkbox';
+    this.#loop.checked = true;
+    loopLabel.prepend(this.#loop);
+    const ghostLabel = h('label', undefined, 'Ghosts');
+    this.#ghosts = h('input');
+    this.#ghosts.type = 'checkbox';
+    this.#ghosts.checked = this.getAttribute('ghosts') !== 'off';
+    this.#ghosts.addEventListener('change', () => this.pushGhosts());
+    ghostLabel.prepend(this.#ghosts);
+    const speedLabel = h('label', undefined, 'Speed');
+    this.#speed = h('select');
+    for (const s of ['0.25', '0.5', '1', '2', '4']) this.#speed.append(new Option(`${s}×`, s, false, s === '1'));
+    speedLabel.append(this.#speed);
+    const methodLabelEl = h('label', undefined, 'Curve');
+    this.#methodSelect = h('select');
+    this.#methodSelect.setAttribute('aria-label', 'Which method’s curve turns the object');
+    this.#methodSelect.addEventListener('change', () => this.showFrame());
+    methodLabelEl.append(this.#methodSelect);
+    bar.append(this.#play, this.#scrub, this.#readout, loopLabel, speedLabel, methodLabelEl, ghostLabel);
+    this.frame.append(this.#viewBox, bar);
+    this.#viewBox.tabIndex = -1;
+    this.addEventListener('keydown', (ev) => {
+      if (ev.key === ' ' && ev.target === this) {
+        ev.preventDefault();
+        this.toggle();
+      }
+    });
+  }
+
+  protected override subscribe(store: WidgetStore): void {
+    this.listen(store, 'cursor', () => {
+      if (!this.#playing) this.#position = store.cursor;
+      this.showFrame();
+    });
+    this.listen(store, 'state', () => this.pushGhosts());
+  }
+
+  /** Whether the reader asked the system for less motion. */
+  private reducedMotion(): boolean {
+    return typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
+  }
+
+  protected override start(): void {
+    if (this.#webgl) {
+      if (this.#view) this.#view.resume();
+      else {
+        this.#view = createObjectView(this.#canvas);
+        this.#ro = new ResizeObserver(() => this.resizeView());
+        this.#ro.observe(this.#viewBox);
+        this.resizeView();
+        this.pushGhosts();
+      }
+    }
+    this.showFrame();
+    const autoplay = this.getAttribute('autoplay') !== 'off';
+    if (this.#autoplayPending && autoplay && !this.reducedMotion()) this.playPlayback();
+    this.#autoplayPending = false;
+  }
+
+  private resizeView(): void {
+    const r = this.#viewBox.getBoundingClientRect();
+    if (r.width > 0 && r.height > 0) this.#view?.resize(r.width, r.height);
+  }
+
+  protected override pause(): void {
+    this.pausePlayback();
+    this.#view?.suspend();
+  }
+
+  protected override destroy(): void {
+    this.pausePlayback();
+    this.#ro?.disconnect();
+    this.#ro = undefined;
+    this.#view?.dispose();
+    this.#view = undefined;
+    this.#autoplayPending = true;
+  }
+
+  get playing(): boolean {
+    return this.#playing;
+  }
+
+  toggle(): void {
+    if (this.#playing) this.pausePlayback();
+    else this.playPlayback();
+  }
+
+  playPlayback(): void {
+    if (this.#playing) return;
+    const n = this.store.state.frames;
+    if (this.#position >= n - 1) this.#position = 0;
+    this.#playing = true;
+    this.#play.textContent = 'Pause';
+    this.#play.setAttribute('aria-pressed', 'true');
+    this.#last = performance.now();
+    const tick = (t: number) => {
+      if (!this.#playing) return;
+      const dt = Math.min(0.1, (t - this.#last) / 1000);
+      this.#last = t;
+      const n = this.store.state.frames;
+      this.#position += dt * BASE_FPS * Number(this.#speed.value);
+      if (this.#position > n - 1) {
+        if (this.#loop.checked) this.#position = 0;
+        else {
+          this.#position = n - 1;
+          this.pausePlayback();
+        }
+      }
+      this.store.setCursor(Math.floor(this.#position));
+      this.framesDrawn++;
+      this.#raf = requestAnimationFrame(tick);
+    };
+    this.#raf = requestAnimationFrame(tick);
+  }
+
+  pausePlayback(): void {
+    if (!this.#playing) return;
+    this.#playing = false;
+    cancelAnimationFrame(this.#raf);
+    this.#play.textContent = 'Play';
+    this.#play.setAttribute('aria-pressed', 'false');
+  }
+
+  /** The method whose curve turns the object: the one picked, else the first shown. */
+  private currentMethod(): string | undefined {
+    const curves = this.store.curves;
+    const v = this.#methodSelect.value;
+    if (curves.has(v)) return v;
+    return curves.keys().next().value;
+  }
+
+  /** The rotation of frame f of the shown curve, normalized (LinEuler and Lerp frames may be off S³). */
+  rotationAt(f: number): Quat | undefined {
+    const m = this.currentMethod();
+    const c = m ? this.store.curves.get(m) : undefined;
+    if (!c) return undefined;
+    const fr = c.curve.frames;
+    const i = Math.max(0, Math.min(fr.length / 4 - 1, f));
+    const q = [fr[4 * i], fr[4 * i + 1], fr[4 * i + 2], fr[4 * i + 3]];
+    const n = Math.hypot(...q);
+    return n > 0 ? (q.map((v) => v / n) as unknown as Quat) : undefined;
+  }
+
+  private showFrame(): void {
+    const store = this.store;
+    const f = store.cursor;
+    const n = store.state.frames;
+    this.#scrub.max = String(n - 1);
+    this.#scrub.value = String(f);
+    this.#readout.textContent = `frame ${f} / ${n - 1}`;
+    const q = this.rotationAt(f);
+    if (q) {
+      this.#view?.setRotation(q);
+      const m = this.currentMethod();
+      this.#badge.textContent = `${m ? methodLabel(m) : ''} q = [${q.map((v) => v.toFixed(3)).join(', ')}]`;
+    }
+  }
+
+  private pushGhosts(): void {
+    if (!this.#view) return;
+    this.#view.setGhosts(this.#ghosts.checked ? this.store.state.keys.slice() : []);
+  }
+
+  /** The object view (the explorer's GIF export renders through it). */
+  get view(): ReturnType<typeof createObjectView> | undefined {
+    return this.#view;
+  }
+
+  protected onCurves(): void {
+    const methods = [...this.store.curves.keys()];
+    const cur = this.#methodSelect.value;
+    const same = methods.length === this.#methodSelect.options.length && methods.every((m, i) => this.#methodSelect.options[i].value === m);
+    if (!same) {
+      this.#methodSelect.replaceChildren(...methods.map((m) => new Option(methodLabel(m), m)));
+      if (methods.includes(cur)) this.#methodSelect.value = cur;
+    }
+    this.showFrame();
+  }
+}

@@ -1,0 +1,417 @@
+/**
+ * `<quat-sphere>`: the report's sphere view (section 5.3). Keys are dragged on the sphere with mouse,
+ * pen or touch, the camera orbits when no key is grabbed, and the keyboard alone can select, move,
+ * add, delete and reorder keys. For keys outside any hyperplane the rotation-vector ball is shown, and
+ * a key is turned with an arcball on the letter R.
+ *
+ * Keyboard (the view is focusable; focus shows an orange ring):
+ *   [ and ]            select the previous / next key
+ *   arrow keys         move the selected key by 2° (with Shift 10°, with Alt 0.5°)
+ *   + or Insert        add a key after the selected one
+ *   Delete, Backspace  delete the selected key (two keys always remain)
+ *   < and >            move the selected key earlier / later in the sequence
+ *   Home               reset the camera
+ */
+import { mul } from '../lib/quat/algebra.ts';
+import { fromAxisAngle } from '../lib/quat/rotation.ts';
+import type { Quat } from '../lib/quat/types.ts';
+import { findHyperplane, keptCoords, liftFromSphere, project } from '../scene/convert.ts';
+import { hasWebGL } from '../scene/renderer.ts';
+import { createBallView, type BallView } from '../scene/ball.ts';
+import { createObjectView } from '../scene/object.ts';
+import { createSphereView, type SphereView } from '../scene/sphere.ts';
+import { QuatElement, button, h } from './base.ts';
+import type { WidgetStore } from './store.ts';
+import { DROPPED, type Dropped } from './url-state.ts';
+
+/** The sphere view or the ball view: the same picking/selection API (scene/plot.ts). */
+type KeyView = SphereView | BallView;
+
+type Mode = 'sphere' | 'ball';
+
+const DEG = Math.PI / 180;
+
+export class QuatSphereElement extends QuatElement {
+  #view: KeyView | undefined;
+  #object: ReturnType<typeof createObjectView> | undefined;
+  #viewBox!: HTMLDivElement;
+  #canvas!: HTMLCanvasElement;
+  #objectBox!: HTMLDivElement;
+  #objectCanvas!: HTMLCanvasElement;
+  #badge!: HTMLParagraphElement;
+  #hint!: HTMLParagraphElement;
+  #selectLabel!: HTMLSpanElement;
+  #droppedSelect!: HTMLSelectElement;
+  #modeSelect!: HTMLSelectElement;
+  #deleteButton!: HTMLButtonElement;
+  #mode: Mode = 'sphere';
+  #modeChosen = false;
+  #drag: { key: number; pointer: number; keep: number; arcball?: boolean } | undefined;
+  #ro: ResizeObserver | undefined;
+  #webgl = true;
+  #listeners: (() => void)[] = [];
+
+  protected build(): void {
+    if (!this.embedded) this.frame.append(h('p', 'frame-title', 'Key frames on the sphere'));
+    const views = h('div', 'views');
+    this.#viewBox = h('div', 'view');
+    this.#viewBox.tabIndex = 0;
+    this.#viewBox.setAttribute('role', 'application');
+    this.#viewBox.setAttribute('aria-roledescription', 'key-frame editor');
+    this.#canvas = h('canvas');
+    this.#badge = h('p', 'badge');
+    this.#hint = h('p', 'hint');
+    this.#viewBox.append(this.#canvas, this.#badge, this.#hint);
+    this.#objectBox = h('div', 'view object-mini');
+    this.#objectBox.hidden = true;
+    this.#objectCanvas = h('canvas');
+    this.#objectBox.append(this.#objectCanvas, h('p', 'hint', 'Drag the R to turn the selected key.'));
+    views.append(this.#viewBox, this.#objectBox);
+
+    const bar = h('div', 'toolbar');
+    this.#selectLabel = h('span', 'readout');
+    this.#selectLabel.setAttribute('aria-live', 'polite');
+    const sel = h('span', 'group');
+    sel.append(
+      button('◀', 'Select the previous key ([)', () => this.store.select(this.store.selected - 1)),
+      this.#selectLabel,
+      button('▶', 'Select the next key (])', () => this.store.select(this.store.selected + 1)),
+    );
+    const edit = h('span', 'group');
+    this.#deleteButton = button('Delete', 'Delete the selected key (Delete)', () => this.guard(() => this.store.deleteKey(this.store.selected)));
+    edit.append(
+      button('Add', 'Add a key after the selected one (+)', () => this.guard(() => this.store.addKeyAfter(this.store.selected))),
+      this.#deleteButton,
+      button('Earlier', 'Move the selected key earlier in the sequence (<)', () => this.guard(() => this.store.moveKey(this.store.selected, -1))),
+      button('Later', 'Move the selected key later in the sequence (>)', () => this.guard(() => this.store.moveKey(this.store.selected, 1))),
+    );
+    const dropLabel = h('label', undefined, 'Drop');
+    this.#droppedSelect = h('select');
+    this.#droppedSelect.setAttribute('aria-label', 'Quaternion coordinate left out of the sphere view');
+    for (const c of DROPPED) this.#droppedSelect.append(new Option(c, c));
+    this.#droppedSelect.addEventListener('change', () => this.guard(() => this.store.set({ dropped: this.#droppedSelect.value as Dropped })));
+    dropLabel.append(this.#droppedSelect);
+    const modeLabel = h('label', undefined, 'View');
+    this.#modeSelect = h('select');
+    this.#modeSelect.setAttribute('aria-label', 'Sphere of a hyperplane, or the rotation-vector ball');
+    this.#modeSelect.append(new Option('sphere', 'sphere'), new Option('ball (axis·angle)', 'ball'));
+    this.#modeSelect.addEventListener('change', () => {
+      this.#modeChosen = true;
+      this.setMode(this.#modeSelect.value as Mode);
+    });
+    modeLabel.append(this.#modeSelect);
+    const cam = button('Reset view', 'Reset the camera (Home)', () => this.#view?.resetCamera());
+    bar.append(sel, edit, dropLabel, modeLabel, cam);
+    this.frame.append(views, bar);
+
+    this.#webgl = hasWebGL();
+    if (!this.#webgl) {
+      const note = h('div', 'no-webgl', 'This browser has no WebGL, so the 3-D sphere is not shown. The keys can still be edited from the keyboard and the buttons below, and the charts and numbers still work.');
+      this.#viewBox.replaceChildren(note, this.#badge);
+    }
+    this.wireInput();
+  }
+
+  protected override subscribe(store: WidgetStore): void {
+    this.listen(store, 'selection', () => this.onSelection());
+    this.listen(store, 'state', () => this.onState());
+    this.listen(store, 'cursor', () => this.#view?.setCursor(store.cursor));
+    this.onState();
+  }
+
+  /** Keeps the mode in step with the keys: a hyperplane → sphere, none → ball (unless the person chose). */
+  private onState(): void {
+    const s = this.store.state;
+    this.#droppedSelect.value = s.dropped;
+    if (!this.#modeChosen) {
+      const plane = findHyperplane(s.keys, 1e-6);
+      const want: Mode = plane ? 'sphere' : 'ball';
+      if (plane && plane.dropped !== s.dropped && !this.#drag) {
+        // The keys lie in another hyperplane than the one shown: show that one.
+        queueMicrotask(() => this.guard(() => this.store.set({ dropped: plane.dropped })));
+      }
+      if (want !== this.#mode) this.setMode(want);
+    }
+    this.#deleteButton.disabled = s.keys.length <= 2;
+    this.onSelection();
+  }
+
+  private onSelection(): void {
+    const s = this.store.state;
+    const i = this.store.selected;
+    const [a, b, c] = keptCoords(s.dropped);
+    this.#selectLabel.textContent = `key ${i + 1} of ${s.keys.length}`;
+    const q = s.keys[i];
+    this.#badge.textContent = q ? `key ${i + 1}: [${q.map((v) => v.toFixed(3)).join(', ')}]` : '';
+    this.#hint.textContent =
+      this.#mode === 'sphere'
+        ? `Axes ${a}, ${b}, ${c} (${s.dropped} left out). Drag a key; drag elsewhere to turn the view. Keys: [ ] select, arrows move.`
+        : 'Rotation vectors (axis·angle) in the ball of radius π. Select a key and drag the R to turn it.';
+    this.#viewBox.setAttribute('aria-label', `Key frames, ${this.#mode} view. Key ${i + 1} of ${s.keys.length} selected. Use [ and ] to select, arrow keys to move, + to add, Delete to remove.`);
+    this.#view?.setSelected(i);
+    if (this.#object && q) {
+      this.#object.setRotation(q);
+    }
+  }
+
+  private setMode(mode: Mode): void {
+    this.#mode = mode;
+    this.#modeSelect.value = mode;
+    this.#objectBox.hidden = mode !== 'ball';
+    if (this.#view) {
+      this.disposeViews();
+      this.createViews();
+    }
+    this.onSelection();
+  }
+
+  protected override start(): void {
+    if (!this.#webgl) return;
+    if (this.#view) {
+      this.#view.resume();
+      this.#object?.resume();
+      return;
+    }
+    this.createViews();
+  }
+
+  private createViews(): void {
+    if (!this.#webgl) return;
+    const view: KeyView = this.#mode === 'sphere' ? createSphereView(this.#canvas) : createBallView(this.#canvas);
+    this.#view = view;
+    if (this.#mode === 'ball') {
+      this.#object = createObjectView(this.#objectCanvas);
+    }
+    this.#ro = new ResizeObserver(() => this.resizeViews());
+    this.#ro.observe(this.#viewBox);
+    this.#ro.observe(this.#objectBox);
+    this.resizeViews();
+    this.pushData();
+    this.onSelection();
+  }
+
+  private resizeViews(): void {
+    const r = this.#viewBox.getBoundingClientRect();
+    if (r.width > 0 && r.height > 0) this.#view?.resize(r.width, r.height);
+    const o = this.#objectBox.getBoundingClientRect();
+    if (this.#object && o.width > 0 && o.height > 0) this.#object.resize(o.width, o.height);
+  }
+
+  private disposeViews(): void {
+    this.#ro?.disconnect();
+    this.#ro = undefined;
+    this.#view?.dispose();
+    this.#view = undefined;
+    this.#object?.dispose();
+    this.#object = undefined;
+  }
+
+  protected override pause(): void {
+    this.#view?.suspend();
+    this.#object?.suspend();
+  }
+
+  protected override destroy(): void {
+    this.disposeViews();
+    for (const u of this.#listeners) u();
+    this.#listeners = [];
+  }
+
+  protected onCurves(): void {
+    this.pushData();
+  }
+
+  private pushData(): void {
+    if (!this.#view) return;
+    const store = this.store;
+    const s = store.state;
+    const curves = [...store.curves.values()].map((c) => ({ name: c.method, color: c.color, frames: c.curve.frames, keyIndices: c.curve.keyIndices }));
+    if (this.#mode === 'sphere') (this.#view as SphereView).update({ keys: s.keys, dropped: s.dropped, curves, cursorFrame: store.cursor });
+    else (this.#view as BallView).update({ keys: s.keys, curves, cursorFrame: store.cursor });
+    this.#view.setSelected(store.selected);
+  }
+
+  override screenPositionOfKey(i: number): { x: number; y: number } | null {
+    return this.#view?.screenPositionOfKey(i) ?? null;
+  }
+
+  /** Runs a store edit; a rejected one shows in the error box. */
+  private guard(fn: () => void): void {
+    try {
+      fn();
+    } catch (e) {
+      this.store.reportError(e instanceof Error ? e.message : String(e));
+    }
+  }
+
+  private on<K extends keyof HTMLElementEventMap>(el: HTMLElement, type: K, fn: (ev: HTMLElementEventMap[K]) => void, opts?: AddEventListenerOptions): void {
+    el.addEventListener(type, fn as EventListener, opts);
+    this.#listeners.push(() => el.removeEventListener(type, fn as EventListener, opts));
+  }
+
+  private wireInput(): void {
+    const box = this.#viewBox;
+    // Capture phase, so a grabbed key never reaches the camera controls listening on the canvas.
+    this.on(
+      box,
+      'pointerdown',
+      (ev) => {
+        if (!this.#view || ev.button > 0) return;
+        const k = this.#view.pickKey(ev.clientX, ev.clientY);
+        if (k < 0) return;
+        ev.stopPropagation();
+        ev.preventDefault();
+        box.focus({ preventScroll: true });
+        this.store.select(k);
+        const q = this.store.state.keys[k];
+        const keep = q[DROPPED.indexOf(this.store.state.dropped)];
+        this.#drag = { key: k, pointer: ev.pointerId, keep: Math.abs(keep) < 0.999 ? keep : 0 };
+        box.setPointerCapture(ev.pointerId);
+        box.classList.add('dragging');
+        this.#view.setDragging(true);
+      },
+      { capture: true },
+    );
+    this.on(
+      box,
+      'pointermove',
+      (ev) => {
+        const d = this.#drag;
+        if (!this.#view) return;
+        if (!d) {
+          if (ev.buttons === 0) this.#view.setHover(this.#view.pickKey(ev.clientX, ev.clientY));
+          return;
+        }
+        if (ev.pointerId !== d.pointer) return;
+        ev.stopPropagation();
+        if (this.#mode !== 'sphere') return;
+        const p = (this.#view as SphereView).pointOnSphere(ev.clientX, ev.clientY, true);
+        if (!p) return;
+        this.guard(() => this.store.setKey(d.key, liftFromSphere(p, this.store.state.dropped, d.keep)));
+      },
+      { capture: true },
+    );
+    const end = (ev: PointerEvent) => {
+      const d = this.#drag;
+      if (!d || ev.pointerId !== d.pointer) return;
+      this.#drag = undefined;
+      if (box.hasPointerCapture(ev.pointerId)) box.releasePointerCapture(ev.pointerId);
+      box.classList.remove('dragging');
+      this.#view?.setDragging(false);
+      this.onState();
+    };
+    this.on(box, 'pointerup', end, { capture: true });
+    this.on(box, 'pointercancel', end, { capture: true });
+    this.on(box, 'keydown', (ev) => this.onKey(ev));
+
+    // Arcball on the R (ball mode): turns the selected key.
+    const ob = this.#objectBox;
+    this.on(ob, 'pointerdown', (ev) => {
+      if (!this.#object) return;
+      ev.preventDefault();
+      ob.setPointerCapture(ev.pointerId);
+      this.#drag = { key: this.store.selected, pointer: ev.pointerId, keep: 0, arcball: true };
+      this.#object.arcball.begin(ev.clientX, ev.clientY);
+    });
+    this.on(ob, 'pointermove', (ev) => {
+      const d = this.#drag;
+      if (!d || !d.arcball || ev.pointerId !== d.pointer || !this.#object) return;
+      // The arcball gives the turn since the previous move, in world coordinates: apply it after the key.
+      const r = this.#object.arcball.move(ev.clientX, ev.clientY);
+      this.guard(() => this.store.setKey(d.key, mul(r, this.store.state.keys[d.key])));
+    });
+    const endBall = (ev: PointerEvent) => {
+      const d = this.#drag;
+      if (!d || ev.pointerId !== d.pointer) return;
+      this.#drag = undefined;
+      this.#object?.arcball.end();
+      this.onState();
+    };
+    this.on(ob, 'pointerup', endBall);
+    this.on(ob, 'pointercancel', endBall);
+  }
+
+  private onKey(ev: KeyboardEvent): void {
+    const store = this.store;
+    const i = store.selected;
+    const step = (ev.shiftKey ? 10 : ev.altKey ? 0.5 : 2) * DEG;
+    const move = (dx: number, dy: number) => this.guard(() => store.setKey(i, this.nudge(store.state.keys[i], dx * step, dy * step)));
+    let handled = true;
+    switch (ev.key) {
+      case '[':
+        store.select(i - 1);
+        break;
+      case ']':
+        store.select(i + 1);
+        break;
+      case 'ArrowLeft':
+        move(-1, 0);
+        break;
+      case 'ArrowRight':
+        move(1, 0);
+        break;
+      case 'ArrowUp':
+        move(0, 1);
+        break;
+      case 'ArrowDown':
+        move(0, -1);
+        break;
+      case '+':
+      case '=':
+      case 'Insert':
+        this.guard(() => store.addKeyAfter(i));
+        break;
+      case 'Delete':
+      case 'Backspace':
+        this.guard(() => store.deleteKey(i));
+        break;
+      case '<':
+        this.guard(() => store.moveKey(i, -1));
+        break;
+      case '>':
+        this.guard(() => store.moveKey(i, 1));
+        break;
+      case 'Home':
+        this.#view?.resetCamera();
+        break;
+      default:
+        handled = false;
+    }
+    if (handled) {
+      ev.preventDefault();
+      ev.stopPropagation();
+    }
+  }
+
+  /**
+   * Moves a key by a small turn. On the sphere: longitude (dx) about the third kept axis and latitude
+   * (dy) towards it, then lifted back into the key's hyperplane. In the ball: a turn of the rotation
+   * itself about the world y axis (dx) and x axis (dy).
+   */
+  private nudge(q: Quat, dx: number, dy: number): Quat {
+    if (this.#mode === 'ball') {
+      const r = dx !== 0 ? fromAxisAngle([0, 1, 0], dx) : fromAxisAngle([1, 0, 0], -dy);
+      return mul(r, q);
+    }
+    const dropped = this.store.state.dropped;
+    const keepRaw = q[DROPPED.indexOf(dropped)];
+    const keep = Math.abs(keepRaw) < 0.999 ? keepRaw : 0;
+    let [a, b, c] = project(q, dropped);
+    if (dx !== 0) {
+      const cs = Math.cos(dx);
+      const sn = Math.sin(dx);
+      [a, b] = [cs * a - sn * b, sn * a + cs * b];
+    }
+    if (dy !== 0) {
+      const rho = Math.hypot(a, b);
+      const lat = Math.atan2(c, rho) + dy;
+      const lim = Math.PI / 2 - 1e-3;
+      const l = Math.max(-lim, Math.min(lim, lat));
+      const r = Math.hypot(a, b, c);
+      const ua = rho > 1e-12 ? a / rho : 1;
+      const ub = rho > 1e-12 ? b / rho : 0;
+      [a, b, c] = [r * Math.cos(l) * ua, r * Math.cos(l) * ub, r * Math.sin(l)];
+    }
+    return liftFromSphere([a, b, c], dropped, keep);
+  }
+}

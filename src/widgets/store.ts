@@ -1,0 +1,311 @@
+/**
+ * The one state store behind every widget: key frames and options in, curves out. It validates
+ * changes, computes closed-form curves synchronously and Spring in the background, and tells its
+ * listeners (`state`, `curves`, `progress`, `cursor`, `selection`, `error` events) what changed.
+ * Several elements share one store when composed (the explorer); a lone element owns its own.
+ */
+import { InputError } from '../lib/quat/errors.ts';
+import type { Quat } from '../lib/quat/types.ts';
+import { methodColor, methodLabel } from '../charts/palette.ts';
+import type { ComputedCurve, Engine, FlatCurve } from './engine-types.ts';
+import { defaultState, MAX_KEYS, type WidgetState } from './url-state.ts';
+
+/** One method's current curve, ready for drawing. */
+export interface CurveEntry {
+  readonly method: string;
+  readonly label: string;
+  readonly color: string;
+  readonly curve: FlatCurve;
+  /** V(q_i) of report eq. 5.1, i = 1..N−2. */
+  readonly velocity: Float64Array;
+  readonly energy: number;
+  readonly iterations: number;
+  readonly ms: number;
+  /** True while an iterative solve is still improving this curve. */
+  readonly pending: boolean;
+}
+
+/** Spring's progress for the energy chart: one point per reported iteration of the newest solve. */
+export interface SolveTrace {
+  readonly method: string;
+  readonly iterations: number[];
+  readonly energies: number[];
+  running: boolean;
+  ms: number;
+}
+
+export type StoreEvent = 'state' | 'curves' | 'progress' | 'cursor' | 'selection' | 'error';
+
+const raf: (cb: () => void) => unknown =
+  typeof requestAnimationFrame === 'function' ? (cb) => requestAnimationFrame(cb) : (cb) => setTimeout(cb, 0);
+
+export class WidgetStore extends EventTarget {
+  #state: WidgetState;
+  readonly engine: Engine;
+  /** Curves in the order of `state.methods`. */
+  readonly curves = new Map<string, CurveEntry>();
+  readonly traces = new Map<string, SolveTrace>();
+  /** Messages of what was rejected or failed last, newest last; empty when all is well. */
+  errors: string[] = [];
+  #cursor = 0;
+  #selected = 0;
+  #dirty = true;
+  #scheduled = false;
+  #generation = 0;
+  /** Counts curve updates (closed-form and solver progress): the benchmark reads it. */
+  updates = 0;
+
+  constructor(engine: Engine, initial: WidgetState = defaultState()) {
+    super();
+    this.engine = engine;
+    this.#state = initial;
+  }
+
+  get state(): WidgetState {
+    return this.#state;
+  }
+
+  get cursor(): number {
+    return this.#cursor;
+  }
+
+  /** Sets the playback frame (0..N−1), clamped. */
+  setCursor(frame: number): void {
+    const f = Math.max(0, Math.min(this.#state.frames - 1, Math.round(frame)));
+    if (f === this.#cursor) return;
+    this.#cursor = f;
+    this.emit('cursor');
+  }
+
+  get selected(): number {
+    return this.#selected;
+  }
+
+  select(i: number): void {
+    const k = Math.max(0, Math.min(this.#state.keys.length - 1, i));
+    if (k === this.#selected) return;
+    this.#selected = k;
+    this.emit('selection');
+  }
+
+  /**
+   * Replaces part of the state after checking it: frames must hold the keys, methods must be known,
+   * keys must number 2..MAX_KEYS. A rejected change throws InputError and changes nothing.
+   */
+  set(patch: Partial<WidgetState>): void {
+    const next: WidgetState = { ...this.#state, ...patch };
+    if (next.keys.length < 2) throw new InputError(`keys: need at least two key frames, got ${next.keys.length}`);
+    if (next.keys.length > MAX_KEYS) throw new InputError(`keys: ${next.keys.length} key frames is more than ${MAX_KEYS}`);
+    if (next.frames < next.keys.length) throw new InputError(`frames: ${next.frames} frames cannot hold ${next.keys.length} key frames`);
+    for (const m of next.methods) {
+      if (!this.engine.methods.includes(m)) throw new InputError(`methods: unknown method "${m}"`);
+    }
+    if (next.methods.length === 0) throw new InputError('methods: choose at least one method');
+    this.#state = next;
+    if (this.#selected >= next.keys.length) this.#selected = next.keys.length - 1;
+    if (this.#cursor >= next.frames) this.#cursor = next.frames - 1;
+    this.#dirty = true;
+    this.emit('state');
+    this.schedule();
+  }
+
+  /** Moves key i; the keys are no longer the preset's. */
+  setKey(i: number, q: Quat): void {
+    const keys = this.#state.keys.slice();
+    keys[i] = q;
+    this.set({ keys, preset: undefined });
+  }
+
+  /** Inserts a key after key i, halfway (by the chord, renormalized) to the next one, or past the last. */
+  addKeyAfter(i: number): void {
+    const keys = this.#state.keys.slice();
+    const a = keys[i];
+    const b = keys[i + 1] ?? keys[i - 1];
+    const s = i + 1 < keys.length ? 1 : -1;
+    // Continue past the last key by reflecting the previous one through it; otherwise the chord midpoint.
+    const raw = s > 0 ? a.map((c, j) => c + b[j]) : a.map((c, j) => 2 * c - b[j]);
+    const n = Math.hypot(...raw);
+    const q = (n > 1e-9 ? raw.map((c) => c / n) : [a[0], a[1], a[2], a[3]]) as unknown as Quat;
+    keys.splice(i + 1, 0, q);
+    const frames = Math.max(this.#state.frames, keys.length);
+    this.set({ keys, preset: undefined, frames });
+    this.select(i + 1);
+  }
+
+  deleteKey(i: number): void {
+    if (this.#state.keys.length <= 2) throw new InputError('keys: an interpolation needs at least two key frames');
+    const keys = this.#state.keys.slice();
+    keys.splice(i, 1);
+    this.set({ keys, preset: undefined });
+    this.select(Math.min(i, keys.length - 1));
+  }
+
+  /** Swaps key i with its neighbour (delta = −1 earlier, +1 later). */
+  moveKey(i: number, delta: -1 | 1): void {
+    const j = i + delta;
+    const keys = this.#state.keys.slice();
+    if (j < 0 || j >= keys.length) return;
+    [keys[i], keys[j]] = [keys[j], keys[i]];
+    this.set({ keys, preset: undefined });
+    this.select(j);
+  }
+
+  /** Records an error to show (e.g. a rejected attribute) without changing the state. */
+  reportError(message: string): void {
+    this.errors = [...this.errors.slice(-4), message];
+    this.emit('error');
+  }
+
+  clearErrors(): void {
+    if (this.errors.length === 0) return;
+    this.errors = [];
+    this.emit('error');
+  }
+
+  /** Computes now if anything changed since the last computation (readers call this before reading). */
+  flush(): void {
+    if (this.#dirty) this.compute();
+  }
+
+  private schedule(): void {
+    if (this.#scheduled) return;
+    this.#scheduled = true;
+    raf(() => {
+      this.#scheduled = false;
+      this.flush();
+    });
+  }
+
+  private compute(): void {
+    this.#dirty = false;
+    const gen = ++this.#generation;
+    const s = this.#state;
+    const opts = { distribution: s.distribution, ck: s.ck, solver: s.solver };
+    const fresh = new Map<string, CurveEntry>();
+    const failures: string[] = [];
+    for (const m of s.methods) {
+      if (this.engine.iterative.includes(m)) {
+        const old = this.curves.get(m);
+        if (old && old.curve.frames.length === 4 * s.frames) fresh.set(m, { ...old, pending: true });
+        this.startSolve(m, gen);
+        continue;
+      }
+      try {
+        fresh.set(m, this.entry(m, this.engine.compute(m, s.keys, s.frames, opts), false));
+      } catch (e) {
+        failures.push(`${methodLabel(m)}: ${e instanceof Error ? e.message : String(e)}`);
+      }
+    }
+    for (const m of [...this.traces.keys()]) if (!s.methods.includes(m)) this.traces.delete(m);
+    this.curves.clear();
+    for (const [k, v] of fresh) this.curves.set(k, v);
+    if (failures.length > 0) this.reportError(failures.join('; '));
+    this.updates++;
+    this.emit('curves');
+  }
+
+  private entry(method: string, r: ComputedCurve, pending: boolean): CurveEntry {
+    return {
+      method,
+      label: methodLabel(method),
+      color: methodColor(method),
+      curve: r.curve,
+      velocity: this.engine.velocity(r.curve.frames),
+      energy: r.energy,
+      iterations: r.iterations,
+      ms: r.ms,
+      pending,
+    };
+  }
+
+  private startSolve(method: string, gen: number): void {
+    const s = this.#state;
+    const trace: SolveTrace = { method, iterations: [], energies: [], running: true, ms: 0 };
+    this.traces.set(method, trace);
+    const started = typeof performance !== 'undefined' ? performance.now() : Date.now();
+    let keyIndices: Int32Array | undefined;
+    const prev = this.curves.get(method);
+    // Warm-start from the previous solution only where it has the key indices a cold start would use,
+    // so repeated edits never drift the keys away from the chosen distribution.
+    let warm: FlatCurve | undefined;
+    if (prev && prev.curve.frames.length === 4 * s.frames && prev.curve.keyIndices.length === s.keys.length) {
+      const ki = this.engine.keyIndices(s.keys, s.frames, s.distribution);
+      if (ki.every((v, i) => v === prev.curve.keyIndices[i])) warm = prev.curve;
+    }
+    const opts = { distribution: s.distribution, ck: s.ck, solver: s.solver, warm };
+    this.emit('progress');
+    this.engine
+      .solve(method, s.keys, s.frames, opts, (p) => {
+        if (gen !== this.#generation) return;
+        trace.iterations.push(p.iteration);
+        trace.energies.push(p.energy);
+        trace.ms = (typeof performance !== 'undefined' ? performance.now() : Date.now()) - started;
+        if (p.frames && p.frames.length === 4 * s.frames) {
+          keyIndices = p.keyIndices ?? keyIndices ?? this.engine.keyIndices(s.keys, s.frames, s.distribution);
+          this.curves.set(method, this.entry(method, { curve: { frames: p.frames, keyIndices }, energy: p.energy, iterations: p.iteration, ms: trace.ms }, true));
+          this.updates++;
+          this.emit('curves');
+        }
+        this.emit('progress');
+      })
+      .then(
+        (r) => {
+          if (r === null || gen !== this.#generation) return;
+          trace.running = false;
+          trace.ms = r.ms;
+          if (trace.iterations.length === 0 || trace.iterations[trace.iterations.length - 1] !== r.iterations) {
+            trace.iterations.push(r.iterations);
+            trace.energies.push(r.energy);
+          }
+          this.curves.set(method, this.entry(method, r, false));
+          this.sortCurves();
+          this.updates++;
+          this.emit('curves');
+          this.emit('progress');
+        },
+        (e: unknown) => {
+          if (gen !== this.#generation) return;
+          trace.running = false;
+          this.curves.delete(method);
+          this.reportError(`${methodLabel(method)}: ${e instanceof Error ? e.message : String(e)}`);
+          this.emit('curves');
+          this.emit('progress');
+        },
+      );
+  }
+
+  /** Keeps the curve map in the order of `state.methods` after an asynchronous insert. */
+  private sortCurves(): void {
+    const order = this.#state.methods;
+    const sorted = [...this.curves.entries()].sort((a, b) => order.indexOf(a[0]) - order.indexOf(b[0]));
+    this.curves.clear();
+    for (const [k, v] of sorted) this.curves.set(k, v);
+  }
+
+  /** The `curves` property of every widget: method → plain arrays (a copy; safe to keep or serialize). */
+  curvesSnapshot(): Record<string, { frames: number[][]; keyIndices: number[]; energy: number }> {
+    this.flush();
+    const out: Record<string, { frames: number[][]; keyIndices: number[]; energy: number }> = {};
+    for (const [m, c] of this.curves) {
+      const f = c.curve.frames;
+      const frames: number[][] = [];
+      for (let i = 0; i < f.length; i += 4) frames.push([f[i], f[i + 1], f[i + 2], f[i + 3]]);
+      out[m] = { frames, keyIndices: Array.from(c.curve.keyIndices), energy: c.energy };
+    }
+    return out;
+  }
+
+  on(type: StoreEvent, fn: () => void): () => void {
+    this.addEventListener(type, fn);
+    return () => this.removeEventListener(type, fn);
+  }
+
+  private emit(type: StoreEvent): void {
+    this.dispatchEvent(new Event(type));
+  }
+
+  dispose(): void {
+    this.#generation++;
+    this.engine.dispose();
+  }
+}

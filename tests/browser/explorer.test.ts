@@ -1,0 +1,142 @@
+/**
+ * The explorer in a real browser (Chromium with WebGL in software): it loads cleanly, draws, responds
+ * to a real pointer drag and to the method picker, keeps its state in the URL, and survives a bad URL.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { collectErrors, hasChromium, launch, pixelStats, startSite, waitForExplorer, type Site } from './harness.ts';
+
+type Keys = number[][];
+
+/** Rotation difference of two key lists: max over keys of min over ±q of the largest component difference. */
+function keysDiff(a: Keys, b: Keys): number {
+  if (a.length !== b.length) return Infinity;
+  let worst = 0;
+  a.forEach((q, i) => {
+    const plus = Math.max(...q.map((c, j) => Math.abs(c - b[i][j])));
+    const minus = Math.max(...q.map((c, j) => Math.abs(c + b[i][j])));
+    worst = Math.max(worst, Math.min(plus, minus));
+  });
+  return worst;
+}
+
+const readKeys = (page: Page) => page.evaluate(() => (document.querySelector('quat-explorer') as unknown as { keys: Keys }).keys);
+const velocityPath = (page: Page, method: string) => page.locator(`quat-explorer quat-velocity svg path[data-method="${method}"]`).first().getAttribute('d');
+
+describe.skipIf(!hasChromium)('the explorer in Chromium', () => {
+  let site: Site;
+  let browser: Browser;
+  let page: Page;
+  let errors: string[];
+
+  beforeAll(async () => {
+    [site, browser] = await Promise.all([startSite(), launch()]);
+    page = await browser.newPage({ viewport: { width: 1280, height: 900 }, reducedMotion: 'reduce' });
+    errors = collectErrors(page);
+    await page.goto(site.url);
+    await waitForExplorer(page);
+  });
+
+  afterAll(async () => {
+    await browser?.close();
+    await site?.close();
+  });
+
+  it('loads with no console error and shows every part', async () => {
+    await page.waitForTimeout(300);
+    expect(errors).toEqual([]);
+    for (const part of ['quat-sphere', 'quat-object', 'quat-velocity', 'quat-energy']) {
+      await expect(page.locator(`quat-explorer ${part}`).first().isVisible()).resolves.toBe(true);
+    }
+    const curves = await page.evaluate(() => Object.keys((document.querySelector('quat-explorer') as unknown as { curves: object }).curves));
+    expect(curves).toEqual(expect.arrayContaining(['slerp', 'squad']));
+  });
+
+  it('draws a sphere canvas that is not blank (many colours, visible contrast)', async () => {
+    const s = await pixelStats(page, 'quat-explorer quat-sphere canvas');
+    expect(s.width).toBeGreaterThan(200);
+    expect(s.colors).toBeGreaterThan(200);
+    expect(s.stdev).toBeGreaterThan(8);
+    const o = await pixelStats(page, 'quat-explorer quat-object canvas');
+    expect(o.colors).toBeGreaterThan(200);
+  });
+
+  it('a real pointer drag from screenPositionOfKey(1) moves key 1, changes curves and redraws the chart', async () => {
+    const before = await readKeys(page);
+    const curvesBefore = await page.evaluate(() => JSON.stringify((document.querySelector('quat-explorer') as unknown as { curves: object }).curves));
+    const pathBefore = await velocityPath(page, 'squad');
+    const p = await page.evaluate(() => (document.querySelector('quat-explorer') as unknown as { screenPositionOfKey(i: number): { x: number; y: number } | null }).screenPositionOfKey(1));
+    expect(p).not.toBeNull();
+    const { x, y } = p as { x: number; y: number };
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    await page.mouse.move(x + 25, y - 20, { steps: 6 });
+    await page.mouse.move(x + 45, y - 35, { steps: 6 });
+    await page.mouse.up();
+    await page.waitForTimeout(200);
+    const after = await readKeys(page);
+    expect(keysDiff([before[1]], [after[1]])).toBeGreaterThan(0.02);
+    expect(keysDiff([before[0], ...before.slice(2)], [after[0], ...after.slice(2)])).toBe(0);
+    const curvesAfter = await page.evaluate(() => JSON.stringify((document.querySelector('quat-explorer') as unknown as { curves: object }).curves));
+    expect(curvesAfter).not.toBe(curvesBefore);
+    expect(await velocityPath(page, 'squad')).not.toBe(pathBefore);
+    // The dragged key's handle followed the pointer.
+    const moved = await page.evaluate(() => (document.querySelector('quat-explorer') as unknown as { screenPositionOfKey(i: number): { x: number; y: number } }).screenPositionOfKey(1));
+    expect(Math.hypot(moved.x - (x + 45), moved.y - (y - 35))).toBeLessThan(12);
+  });
+
+  it('switching methods adds and removes a line in the velocity chart', async () => {
+    expect(await page.locator('quat-explorer quat-velocity svg path[data-method="lineuler"]').count()).toBe(0);
+    await page.locator('quat-explorer input[value="lineuler"]').check();
+    await page.waitForFunction(() => 'lineuler' in (document.querySelector('quat-explorer') as unknown as { curves: object }).curves);
+    const d = await velocityPath(page, 'lineuler');
+    expect(d && d.length).toBeGreaterThan(100);
+    await page.locator('quat-explorer input[value="slerp"]').uncheck();
+    await page.waitForTimeout(100);
+    expect(await page.locator('quat-explorer quat-velocity svg path[data-method="slerp"]').count()).toBe(0);
+    const methods = await page.evaluate(() => Object.keys((document.querySelector('quat-explorer') as unknown as { curves: object }).curves));
+    expect(methods).toContain('lineuler');
+    expect(methods).not.toContain('slerp');
+  });
+
+  it('a URL copied after a change restores the same keys and methods in a new page', async () => {
+    await page.waitForTimeout(300); // the URL is written 150 ms after the last change
+    const url = page.url();
+    expect(url).toMatch(/#keys=/);
+    const keys = await readKeys(page);
+    const page2 = await browser.newPage({ viewport: { width: 1280, height: 900 }, reducedMotion: 'reduce' });
+    const errors2 = collectErrors(page2);
+    await page2.goto(url);
+    await waitForExplorer(page2);
+    expect(keysDiff(await readKeys(page2), keys)).toBeLessThan(1e-6);
+    const methods = await page2.evaluate(() => Object.keys((document.querySelector('quat-explorer') as unknown as { curves: object }).curves));
+    expect(methods).toContain('lineuler');
+    expect(methods).not.toContain('slerp');
+    expect(errors2).toEqual([]);
+    await page2.close();
+  });
+
+  it('a malformed URL shows a readable error inside the widget, keeps the URL as typed, and still draws', async () => {
+    const page3 = await browser.newPage({ viewport: { width: 1280, height: 900 }, reducedMotion: 'reduce' });
+    const bad = `${site.url}#keys=1,0,0,0;0,1,zz,0&methods=squad,warp&frames=300`;
+    await page3.goto(bad);
+    await waitForExplorer(page3);
+    const box = page3.locator('quat-explorer .errors');
+    await expect(box.isVisible()).resolves.toBe(true);
+    const text = await box.innerText();
+    expect(text).toMatch(/key 1 component y "zz" is not a finite number/);
+    expect(text).toMatch(/unknown method "warp"/);
+    await page3.waitForTimeout(300);
+    expect(decodeURIComponent(page3.url())).toBe(bad);
+    // The good parameter applied, the rest is the default state, and the page is drawn.
+    const state = await page3.evaluate(() => {
+      const el = document.querySelector('quat-explorer') as unknown as { keys: number[][]; curves: Record<string, { frames: unknown[] }> };
+      return { keys: el.keys.length, methods: Object.keys(el.curves), frames: el.curves.slerp?.frames.length };
+    });
+    expect(state.keys).toBe(6);
+    expect(state.frames).toBe(300);
+    const s = await pixelStats(page3, 'quat-explorer quat-sphere canvas');
+    expect(s.colors).toBeGreaterThan(200);
+    await page3.close();
+  });
+});
