@@ -38,7 +38,7 @@ export function mulBatch(out: Float64Array, a: Float64Array, b: Float64Array, co
 
 /**
  * out_i = v_i rotated by q_i, the vector part of q [0, v] q⁻¹ (report prop. 21), the same expression as
- * `rotate`: exact for unit q, the rotation of q/‖q‖ otherwise. A zero or non-finite q_i is a RangeError.
+ * `rotate`, r + (2/‖q‖²)(w t + u × t) with t = u × r: exact for unit q, the rotation of q/‖q‖ otherwise. A zero or non-finite q_i is a RangeError.
  * `out` holds 3 numbers per item.
  */
 export function rotateBatch(out: Float64Array, q: Float64Array, v: Float64Array, count: number): Float64Array {
@@ -48,16 +48,13 @@ export function rotateBatch(out: Float64Array, q: Float64Array, v: Float64Array,
     const a = v[vo], b = v[vo + 1], c = v[vo + 2];
     const n2 = w * w + x * x + y * y + z * z;
     if (!(n2 > 0 && n2 < Infinity)) throw new RangeError(`rotateBatch: quaternion ${i} is not a rotation (norm² = ${n2})`);
-    const uu = x * x + y * y + z * z;
-    const ur = x * a + y * b + z * c;
-    const k = w * w - uu;
-    const cx = y * c - z * b;
-    const cy = z * a - x * c;
-    const cz = x * b - y * a;
-    const inv = 1 / n2;
-    out[vo] = (k * a + 2 * ur * x + 2 * w * cx) * inv;
-    out[vo + 1] = (k * b + 2 * ur * y + 2 * w * cy) * inv;
-    out[vo + 2] = (k * c + 2 * ur * z + 2 * w * cz) * inv;
+    const s = 2 / n2;
+    const tx = y * c - z * b;
+    const ty = z * a - x * c;
+    const tz = x * b - y * a;
+    out[vo] = a + s * (w * tx + (y * tz - z * ty));
+    out[vo + 1] = b + s * (w * ty + (z * tx - x * tz));
+    out[vo + 2] = c + s * (w * tz + (x * ty - y * tx));
   }
   return out;
 }

@@ -5,28 +5,25 @@ import type { Quat, Vec3 } from './types.ts';
 
 /**
  * Rotates the vector r by q: the vector part of q [0, r] q⁻¹ (report prop. 21), a rotation of 2θ about n
- * for q = [cos θ, sin θ n]. Expanded as
- * r′ = ((w² − u·u) r + 2 (u·r) u + 2w (u × r)) / ‖q‖²,
- * which is exact for unit q and, by prop. 18, gives the same rotation for any non-zero multiple of it.
- * Throws a RangeError for the zero quaternion or a non-finite one, which describe no rotation.
+ * for q = [cos θ, sin θ n]. The report expands it as ((w² − u·u) r + 2 (u·r) u + 2w (u × r)) / ‖q‖²; with
+ * w² = ‖q‖² − u·u and u × (u × r) = (u·r) u − (u·u) r this is
+ * r′ = r + (2/‖q‖²) (w t + u × t),  t = u × r,
+ * the same vector in about half the multiplications. Exact for unit q and, by prop. 18, the same rotation for
+ * any non-zero multiple of it. Throws a RangeError for the zero quaternion or a non-finite one.
  */
 export function rotate(q: Quat, r: Vec3): Vec3 {
   const [w, x, y, z] = q;
   const [a, b, c] = r;
   const n2 = w * w + x * x + y * y + z * z;
   if (!(n2 > 0 && n2 < Infinity)) throw new RangeError(`rotate: quaternion [${q.join(', ')}] is not a rotation (norm² = ${n2})`);
-  const uu = x * x + y * y + z * z;
-  const ur = x * a + y * b + z * c;
-  const k = w * w - uu;
-  const cx = y * c - z * b;
-  const cy = z * a - x * c;
-  const cz = x * b - y * a;
-  // One reciprocal instead of three divisions: identical when ‖q‖² = 1, within an ulp otherwise.
-  const inv = 1 / n2;
+  const s = 2 / n2;
+  const tx = y * c - z * b;
+  const ty = z * a - x * c;
+  const tz = x * b - y * a;
   return [
-    (k * a + 2 * ur * x + 2 * w * cx) * inv,
-    (k * b + 2 * ur * y + 2 * w * cy) * inv,
-    (k * c + 2 * ur * z + 2 * w * cz) * inv,
+    a + s * (w * tx + (y * tz - z * ty)),
+    b + s * (w * ty + (z * tx - x * tz)),
+    c + s * (w * tz + (x * ty - y * tx)),
   ];
 }
 
