@@ -22,6 +22,7 @@ import {
   type Vec3,
 } from '../lib/index.ts';
 import { formatJson, parseOptions, readInputText, requireOption, type CliIO, type Command, type Options, type OptionSpec } from './args.ts';
+import { springInterpolator } from './spring-method.ts';
 
 /** What a method hands back to the command: the curve, and its own energy and iteration count if it has them. */
 export interface InterpolationResult {
@@ -80,6 +81,7 @@ export const INTERPOLATORS: Record<string, Interpolator> = {
   squad: closedForm('squad', { 'squad-ends': 'value' }),
   bezier: closedForm('bezier', {}),
   hermite: closedForm('hermite', { omega0: 'value', omega1: 'value', hermite: 'value' }),
+  spring: springInterpolator,
 };
 
 const COMMON: OptionSpec = {

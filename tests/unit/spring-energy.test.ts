@@ -153,7 +153,7 @@ describe('tangentNewtonSystem', () => {
         d[a] = 0;
         expect(Math.abs(grad[a] - (p - q) / (2 * h)), `gradient ${a}`).toBeLessThan(1e-7 * gScale);
       }
-      const H = (r: number, c: number) => (r >= c ? (r - c <= TANGENT_BANDWIDTH ? hess.data[r * (TANGENT_BANDWIDTH + 1) + r - c] : 0) : H(c, r));
+      const H = (r: number, c: number): number => (r >= c ? (r - c <= TANGENT_BANDWIDTH ? hess.data[r * (TANGENT_BANDWIDTH + 1) + r - c] : 0) : H(c, r));
       let hScale = 0;
       for (let r = 0; r < m; r++) hScale = Math.max(hScale, Math.abs(H(r, r)));
       const k = 1e-4;

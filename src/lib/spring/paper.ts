@@ -49,7 +49,11 @@ export interface PaperOptions extends SpringSolverOptions {
   readonly schedule?: readonly ScheduleStage[];
   /** Stop when F ≤ stopEnergy (report: "the total energy"); default off. */
   readonly stopEnergy?: number;
-  /** Stop when the largest gradient component is ≤ tolerance (report: "the size of the gradient"); default off. */
+  /**
+   * Stop when the largest component of ∇F is ≤ tolerance (report: "the size of the gradient"); default off.
+   * ∇F is the Euclidean gradient, whose part normal to the sphere does not vanish at the constrained
+   * minimum: with `project: 'each'` it levels off above zero, so use this with `end` or `none`.
+   */
   readonly tolerance?: number;
 }
 
