@@ -11,7 +11,9 @@
  * accepted only if F does not rise, so the energy never increases and no NaN is ever kept.
  * Unit norm holds by construction (each step ends in a normalization) and key frames are never written.
  */
+import { conj, dot, mul, normalize } from '../quat/algebra.ts';
 import { InputError } from '../quat/errors.ts';
+import { pow } from '../quat/explog.ts';
 import type { Quat } from '../quat/types.ts';
 import type { Curve } from '../interp/curve.ts';
 import { bandCholesky, bandCholeskySolve, createBandMatrix } from './banded.ts';
@@ -44,13 +46,20 @@ const MAX_STEP = 0.5;
 /** Damping tries per iteration before the solver gives up on a step ("stalled"). */
 const MAX_TRIES = 40;
 
-/** Writes the keys at their indices and re-projects every frame to unit length. */
-function warmFrames(warm: Curve, keys: readonly Quat[], n: number): Float64Array {
+/**
+ * The warm start's initial guess: the previous frames, re-projected to unit length, with every moved key
+ * written at its index and its move r = Q_new·Q_old⁻¹ carried into the two neighbouring key intervals as
+ * r^w, w falling linearly from 1 at the key to 0 at the neighbouring keys, so the guess bends smoothly
+ * into the new key instead of kinking at it (Newton then needs one or two steps). Returns null when a
+ * key changed hemisphere (Q_new·Q_old < 0): the old frames are on the wrong side, so start cold.
+ */
+function warmFrames(warm: Curve, keys: readonly Quat[], n: number): Float64Array | null {
   if (warm.frames.length !== 4 * n) {
     throw new InputError(`Spring warm start has ${warm.frames.length >> 2} frames, expected ${n}`);
   }
-  if (warm.keyIndices.length !== keys.length) {
-    throw new InputError(`Spring warm start has ${warm.keyIndices.length} keys, expected ${keys.length}`);
+  const ki = warm.keyIndices;
+  if (ki.length !== keys.length) {
+    throw new InputError(`Spring warm start has ${ki.length} keys, expected ${keys.length}`);
   }
   const f = Float64Array.from(warm.frames);
   for (let i = 0; i < n; i++) {
@@ -59,7 +68,22 @@ function warmFrames(warm: Curve, keys: readonly Quat[], n: number): Float64Array
     if (!(r > 0) || !Number.isFinite(r)) throw new InputError(`Spring warm start frame ${i} is zero or not finite`);
     f[o] /= r; f[o + 1] /= r; f[o + 2] /= r; f[o + 3] /= r;
   }
-  keys.forEach((q, k) => f.set(q, 4 * warm.keyIndices[k]));
+  for (let k = 0; k < keys.length; k++) {
+    const o = 4 * ki[k];
+    const old: Quat = [f[o], f[o + 1], f[o + 2], f[o + 3]];
+    const q = keys[k];
+    if (dot(old, q) < 0) return null;
+    if (old[0] === q[0] && old[1] === q[1] && old[2] === q[2] && old[3] === q[3]) continue;
+    const move = normalize(mul(q, conj(old)));
+    for (const [a, b] of [[k > 0 ? ki[k - 1] : ki[k], ki[k]], [ki[k], k + 1 < keys.length ? ki[k + 1] : ki[k]]]) {
+      for (let j = a + 1; j < b; j++) {
+        const w = a === ki[k] ? (b - j) / (b - a) : (j - a) / (b - a);
+        const p = normalize(mul(pow(move, w), [f[4 * j], f[4 * j + 1], f[4 * j + 2], f[4 * j + 3]]));
+        f.set(p, 4 * j);
+      }
+    }
+  }
+  keys.forEach((q, k) => f.set(q, 4 * ki[k]));
   return f;
 }
 
@@ -73,8 +97,9 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   let frames: Float64Array;
   let keyIndices: Int32Array;
   const init = initialCurve(keys, n, opts);
-  if (opts.warm) {
-    frames = warmFrames(opts.warm, init.keys, n);
+  const warm = opts.warm ? warmFrames(opts.warm, init.keys, n) : null;
+  if (opts.warm && warm) {
+    frames = warm;
     keyIndices = Int32Array.from(opts.warm.keyIndices);
   } else {
     frames = init.curve.frames;
@@ -107,7 +132,7 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   };
   if (!Number.isFinite(state.energy)) throw new InputError('Spring: the initial guess has a non-finite energy');
 
-  /** One Newton iteration; returns false when the solver is done. */
+  /** One Newton iteration; returns true if it took a step, and sets `status` when the solver is done. */
   function iterate(): boolean {
     const E = tangentNewtonSystem(problem, state.frames, grad, hess, ambient);
     state.gradientNorm = maxAbs(grad);
@@ -151,6 +176,12 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
         cand = old;
         state.energy = Ec;
         const rho = (E - Ec) / pred;
+        // An undamped Newton step whose quadratic model was exact to 1% and whose decrease was below
+        // √tolerance·F: Newton converges quadratically, so the next decrease would be below tolerance·F.
+        // Stop now rather than assemble and factor once more to find that out.
+        if (mu === 0 && t === 1 && Math.abs(rho - 1) < 0.01 && pred <= Math.sqrt(tolerance) * E) {
+          state.status = 'converged';
+        }
         mu = rho > 0.75 ? (mu / 10 < muMin ? 0 : mu / 10) : rho < 0.25 ? Math.max(4 * mu, muMin) : mu;
         return true;
       }
@@ -169,11 +200,11 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
           state.done = true;
           break;
         }
-        if (!iterate()) {
+        if (iterate()) state.iteration++;
+        if (state.status !== 'running') {
           state.done = true;
           break;
         }
-        state.iteration++;
       }
       return state;
     },

@@ -52,33 +52,47 @@ function cross(f: Float64Array, ao: number, bo: number, out: Float64Array): void
 }
 const gTmp = new Float64Array(9);
 
-/** Adds s·u vᵀ + s·v uᵀ (or s·u uᵀ when u === v) to the local 9×9 block. */
+/** Adds s·u uᵀ to the lower triangle of the local 9×9 block (only the lower half is scattered). */
+function addOuter(s: number, u: Float64Array): void {
+  if (s === 0) return;
+  for (let r = 0; r < 9; r++) {
+    const ur = u[r] * s;
+    const row = r * 9;
+    for (let c = 0; c <= r; c++) H[row + c] += ur * u[c];
+  }
+}
+
+/** Adds s·(u vᵀ + v uᵀ) to the lower triangle of the local block. */
 function addSym(s: number, u: Float64Array, v: Float64Array): void {
   if (s === 0) return;
   for (let r = 0; r < 9; r++) {
     const ur = u[r] * s, vr = v[r] * s;
-    for (let c = 0; c < 9; c++) H[r * 9 + c] += ur * v[c] + (u === v ? 0 : vr * u[c]);
+    const row = r * 9;
+    for (let c = 0; c <= r; c++) H[row + c] += ur * v[c] + vr * u[c];
   }
 }
 
-/** Adds the identity-pattern term Σ_jk α_jk B_jᵀB_k to the local block. */
+/**
+ * Adds the identity-pattern term Σ_jk α_jk B_jᵀB_k to the lower triangle of the local block: α on the
+ * diagonal of the diagonal blocks, α·(B_kᵀB_j)ᵀ in block (j, k) for j > k.
+ */
 function addIdentityPattern(): void {
   for (let bj = 0; bj < 3; bj++) {
-    for (let bk = 0; bk < 3; bk++) {
-      const s = alpha[bj * 3 + bk];
-      if (s === 0) continue;
-      for (let r = 0; r < 3; r++) {
-        for (let c = 0; c < 3; c++) {
-          let m: number;
-          if (bj === bk) m = r === c ? 1 : 0;
-          else {
-            const C = bj + bk === 1 ? C01 : bj + bk === 3 ? C12 : C02;
-            m = bj < bk ? C[r * 3 + c] : C[c * 3 + r];
-          }
-          H[(bj * 3 + r) * 9 + bk * 3 + c] += s * m;
-        }
-      }
-    }
+    const s = alpha[bj * 4];
+    for (let r = 0; r < 3; r++) H[(bj * 3 + r) * 10] += s;
+  }
+  offDiagonal(1, 0, alpha[3], C01);
+  offDiagonal(2, 1, alpha[7], C12);
+  offDiagonal(2, 0, alpha[6], C02);
+}
+
+function offDiagonal(bj: number, bk: number, s: number, C: Float64Array): void {
+  if (s === 0) return;
+  for (let r = 0; r < 3; r++) {
+    const row = (bj * 3 + r) * 9 + bk * 3;
+    H[row] += s * C[r];
+    H[row + 1] += s * C[3 + r];
+    H[row + 2] += s * C[6 + r];
   }
 }
 
@@ -184,7 +198,7 @@ export function tangentNewtonSystem(
     }
     alpha[3] = alpha[1]; alpha[6] = alpha[2]; alpha[7] = alpha[5];
     addIdentityPattern();
-    addSym(-2 * wl, gh, gh);
+    addOuter(-2 * wl, gh);
     if (needChords) {
       project(f, a0, -e1w, -e1x, -e1y, -e1z, h1, 0);
       project(f, b0, e1w, e1x, e1y, e1z, h1, 3);
@@ -199,14 +213,14 @@ export function tangentNewtonSystem(
         // W[∇K∇Lᵀ + ∇L∇Kᵀ] with ∇L = dL·½(h1 + h2); W K d2L ∇l∇lᵀ.
         for (let t = 0; t < 9; t++) gTmp[t] = 0.5 * (h1[t] + h2[t]);
         addSym(W * dL, kh, gTmp);
-        addSym(W * K * d2L, gTmp, gTmp);
+        addOuter(W * K * d2L, gTmp);
       }
       // Rank-one parts of ∇²l and ∇²w, and 2c_w ∇w∇wᵀ.
-      addSym(-(W * K * dL * 0.5 + cww) * i1, h1, h1);
-      addSym(-(W * K * dL * 0.5 - cww) * i2, h2, h2);
+      addOuter(-(W * K * dL * 0.5 + cww) * i1, h1);
+      addOuter(-(W * K * dL * 0.5 - cww) * i2, h2);
       if (cw > 0) {
         for (let t = 0; t < 9; t++) gTmp[t] = h1[t] - h2[t];
-        addSym(2 * cw, gTmp, gTmp);
+        addOuter(2 * cw, gTmp);
       }
     }
 
