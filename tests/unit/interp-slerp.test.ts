@@ -14,7 +14,7 @@ import {
 } from '../../src/lib/index.ts';
 import { curveRuns, diff, keySequence, onCircle, pointRuns, unit } from './interp-helpers.ts';
 
-const norm4 = (q: readonly number[]) => Math.hypot(q[0]!, q[1]!, q[2]!, q[3]!);
+const norm4 = (q: ArrayLike<number>) => Math.hypot(q[0]!, q[1]!, q[2]!, q[3]!);
 const h01 = fc.double({ min: 0, max: 1, noNaN: true });
 
 /** A pair p, q at angle θ ∈ [1e-3, π − 1e-3] on S³, with the unit u ⊥ p toward q. */

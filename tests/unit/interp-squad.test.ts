@@ -15,7 +15,7 @@ import {
 } from '../../src/lib/index.ts';
 import { centralDiff, curveRuns, diff, keySequence, pointRuns, rotDiff, unit } from './interp-helpers.ts';
 
-const norm4 = (q: readonly number[]) => Math.hypot(q[0]!, q[1]!, q[2]!, q[3]!);
+const norm4 = (q: ArrayLike<number>) => Math.hypot(q[0]!, q[1]!, q[2]!, q[3]!);
 const scaleQ = (q: Quat, s: number): Quat => [q[0] * s, q[1] * s, q[2] * s, q[3] * s];
 const addQ = (a: Quat, b: Quat): Quat => [a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]];
 

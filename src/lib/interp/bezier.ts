@@ -14,13 +14,13 @@ import { slerpFlat } from './slerp.ts';
 export function deCasteljauFlat(
   out: Float64Array,
   o: number,
-  points: ArrayLike<number>,
+  points: Float64Array,
   po: number,
   count: number,
   t: number,
   work: Float64Array,
 ): void {
-  for (let k = 0; k < 4 * count; k++) work[k] = points[po + k]!;
+  work.set(points.subarray(po, po + 4 * count));
   for (let level = count - 1; level > 0; level--) {
     for (let j = 0; j < level; j++) slerpFlat(work, 4 * j, work, 4 * j, work, 4 * j + 4, t);
   }

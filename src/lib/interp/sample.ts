@@ -12,8 +12,8 @@ import { validateKeys } from './keys.ts';
 import { lerp, nlerp } from './lerp.ts';
 import { keysToEuler, linEulerQuat } from './lineuler.ts';
 import { linMatDefect, linMatQuat, linMatRaw } from './linmat.ts';
-import { slerpFlat } from './slerp.ts';
-import { squadControlPoints, squadFlat, type SquadEnds } from './squad.ts';
+import { slerpArc, slerpArcAt, slerpFlat } from './slerp.ts';
+import { squadControlPoints, type SquadEnds } from './squad.ts';
 
 /** The interpolation methods of report chapter 6 and the second seed that {@link sampleCurve} knows. */
 export type InterpMethod = 'lineuler' | 'linmat' | 'lerp' | 'nlerp' | 'slerp' | 'squad' | 'bezier' | 'hermite';
@@ -78,14 +78,34 @@ const PREPARE: Record<InterpMethod, PrepareFn> = {
   },
   lerp: fromTuple(lerp),
   nlerp: fromTuple(nlerp),
+  // Slerp and Squad build each interval's great circles once (slerpArc) and evaluate them per frame: the
+  // same numbers as slerpFlat / squadFlat, without a dot product, square root and atan2 per frame and arc.
   slerp: (keys) => {
     const k = flatten(keys);
-    return (out, o, i, h) => slerpFlat(out, o, k, 4 * i, k, 4 * i + 4, h);
+    const arc = new Float64Array(9);
+    let at = -1;
+    return (out, o, i, h) => {
+      if (i !== at) slerpArc(arc, 0, k, 4 * i, k, 4 * i + 4);
+      at = i;
+      slerpArcAt(out, o, arc, 0, h);
+    };
   },
   squad: (keys, opts) => {
     const q = flatten(keys);
     const s = flatten(squadControlPoints(keys, opts.squadEnds ?? 'clamp'));
-    return (out, o, i, h) => squadFlat(out, o, q, 4 * i, s, 4 * i, h);
+    const arcs = new Float64Array(18);
+    const ends = new Float64Array(8);
+    let at = -1;
+    return (out, o, i, h) => {
+      if (i !== at) {
+        slerpArc(arcs, 0, q, 4 * i, q, 4 * i + 4);
+        slerpArc(arcs, 9, s, 4 * i, s, 4 * i + 4);
+      }
+      at = i;
+      slerpArcAt(ends, 0, arcs, 0, h);
+      slerpArcAt(ends, 4, arcs, 9, h);
+      slerpFlat(out, o, ends, 0, ends, 4, 2 * h * (1 - h));
+    };
   },
   bezier: (keys) => {
     const b = flatten(bezierControlPoints(keys));

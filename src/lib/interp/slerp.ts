@@ -4,73 +4,88 @@ import { pow } from '../quat/explog.ts';
 import type { Quat } from '../quat/types.ts';
 
 /**
- * Allocation-free Slerp of unit quaternions a[ao..ao+3] and b[bo..bo+3] into out[o..o+3]
- * (report eq. 6.13, rearranged). With cos Ω = p·q, eq. 6.13 reads
+ * The great circle of report eq. 6.13 through unit p = a[ia..ia+3] toward unit q = b[ib..ib+3], written to
+ * arc[ao..ao+8] as p (4 numbers), a unit u ⊥ p (4) and the angle Ω between p and q (1), so that
+ * Slerp(p, q, h) = cos(hΩ) p + sin(hΩ) u (see {@link slerpArcAt}). With cos Ω = p·q, eq. 6.13 reads
  *   (p sin((1 − h)Ω) + q sin(hΩ)) / sin Ω = p cos(hΩ) + r · sin(hΩ) / ‖r‖,   r = q − (p·q) p,
- * since ‖r‖ = sin Ω. The right-hand form is used because it has no 0/0 as p → q (sin(hΩ)/‖r‖ → h with
- * no cancellation), Ω = atan2(‖r‖, p·q) never sees a dot product rounded above 1 (unlike acos), and r/‖r‖
- * is a unit vector perpendicular to p, so the result has unit norm to rounding for every h. r is
- * orthogonalized against p twice (Gram–Schmidt, "twice is enough"): one pass leaves a rounding-sized part
- * along p, harmless when ‖r‖ ≈ 1 but as large as ‖r‖ itself for (nearly) equal or antipodal keys, which
- * would throw the result off the sphere or, for far extrapolation, off the circle.
- * For p = −q every great circle through p is a shortest path; when ‖r‖ ≤ 3e-16 (q equals −p to rounding,
- * so r's direction is noise) the one through p·i is taken (r = p·[0, (1, 0, 0)]), the choice the power
- * form 6.4 makes with the library's log(−1) = [0, (π, 0, 0)]. This is the only branch on the angle: there
- * is no small-angle switch to Lerp, so h outside [0, 1] extrapolates along the great circle at any scale.
- * No hemisphere alignment happens here (report footnote 7): the caller aligns, see alignHemispheres.
- * h = 0 and h = 1 return p and q bit for bit.
+ * since ‖r‖ = sin Ω; u = r/‖r‖. This form has no 0/0 as p → q, Ω = atan2(‖r‖, p·q) never sees a dot
+ * product rounded above 1 (unlike acos), and since u is a unit vector perpendicular to p the result has
+ * unit norm to rounding for every h. r is orthogonalized against p twice (Gram–Schmidt, "twice is enough"):
+ * one pass leaves a rounding-sized part along p, harmless when ‖r‖ ≈ 1 but as large as ‖r‖ itself for
+ * (nearly) equal or antipodal keys, which would throw the result off the sphere or, when extrapolating far,
+ * off the circle. For p = −q every great circle through p is a shortest path; when ‖r‖ ≤ 3e-16 (q is −p to
+ * rounding, so r's direction is noise) the one through p·i is taken (u = p·[0, (1, 0, 0)]), the choice the
+ * power form 6.4 makes with the library's log(−1) = [0, (π, 0, 0)]. For q = p exactly, Ω = 0 and u = 0.
+ * That is the only branch on the angle: there is no small-angle switch to Lerp.
  */
-export function slerpFlat(
-  out: Float64Array,
-  o: number,
-  a: ArrayLike<number>,
-  ao: number,
-  b: ArrayLike<number>,
-  bo: number,
-  h: number,
-): void {
-  const pw = a[ao]!, px = a[ao + 1]!, py = a[ao + 2]!, pz = a[ao + 3]!;
-  const qw = b[bo]!, qx = b[bo + 1]!, qy = b[bo + 2]!, qz = b[bo + 3]!;
-  if (h === 0 || h === 1) {
-    const src = h === 0 ? a : b;
-    const so = h === 0 ? ao : bo;
-    out[o] = src[so]!; out[o + 1] = src[so + 1]!; out[o + 2] = src[so + 2]!; out[o + 3] = src[so + 3]!;
-    return;
-  }
+export function slerpArc(arc: Float64Array, ao: number, a: Float64Array, ia: number, b: Float64Array, ib: number): void {
+  const pw = a[ia]!, px = a[ia + 1]!, py = a[ia + 2]!, pz = a[ia + 3]!;
+  const qw = b[ib]!, qx = b[ib + 1]!, qy = b[ib + 2]!, qz = b[ib + 3]!;
   const d = pw * qw + px * qx + py * qy + pz * qz;
   let rw = qw - d * pw, rx = qx - d * px, ry = qy - d * py, rz = qz - d * pz;
   const e = pw * rw + px * rx + py * ry + pz * rz;
   rw -= e * pw; rx -= e * px; ry -= e * py; rz -= e * pz;
   const r2 = rw * rw + rx * rx + ry * ry + rz * rz;
-  let c: number, k: number;
+  let omega = 0;
   if (d < 0 && r2 <= 1e-31) {
     rw = -px; rx = pw; ry = pz; rz = -py;
-    c = Math.cos(h * Math.PI);
-    k = Math.sin(h * Math.PI);
+    omega = Math.PI;
   } else if (r2 > 0) {
     const r = Math.sqrt(r2);
-    const t = h * Math.atan2(r, d);
-    c = Math.cos(t);
-    k = Math.sin(t) / r;
-  } else {
-    c = 1; k = 0;
+    omega = Math.atan2(r, d);
+    rw /= r; rx /= r; ry /= r; rz /= r;
   }
-  out[o] = c * pw + k * rw;
-  out[o + 1] = c * px + k * rx;
-  out[o + 2] = c * py + k * ry;
-  out[o + 3] = c * pz + k * rz;
+  arc[ao] = pw; arc[ao + 1] = px; arc[ao + 2] = py; arc[ao + 3] = pz;
+  arc[ao + 4] = rw; arc[ao + 5] = rx; arc[ao + 6] = ry; arc[ao + 7] = rz;
+  arc[ao + 8] = omega;
 }
 
-const scratch = new Float64Array(4);
+/**
+ * Evaluates a great circle from {@link slerpArc}: out[o..o+3] = cos(hΩ) p + sin(hΩ) u, i.e. Slerp(p, q, h)
+ * for any real h (h outside [0, 1] extrapolates along the circle). Samplers build the arc once per
+ * interval and call this per frame, which saves the dot product, square root and atan2 of each frame.
+ */
+export function slerpArcAt(out: Float64Array, o: number, arc: Float64Array, ao: number, h: number): void {
+  const t = h * arc[ao + 8]!;
+  const c = Math.cos(t);
+  const k = Math.sin(t);
+  out[o] = c * arc[ao]! + k * arc[ao + 4]!;
+  out[o + 1] = c * arc[ao + 1]! + k * arc[ao + 5]!;
+  out[o + 2] = c * arc[ao + 2]! + k * arc[ao + 6]!;
+  out[o + 3] = c * arc[ao + 3]! + k * arc[ao + 7]!;
+}
+
+const arcScratch = new Float64Array(9);
+
+/**
+ * Allocation-free Slerp (report eq. 6.13) of unit quaternions a[ia..ia+3] and b[ib..ib+3] into out[o..o+3]:
+ * {@link slerpArc} then {@link slerpArcAt}, where the form and its numerics are explained. h = 0 and h = 1
+ * return p and q bit for bit. No hemisphere alignment happens here (report footnote 7): the caller aligns,
+ * see alignHemispheres.
+ */
+export function slerpFlat(out: Float64Array, o: number, a: Float64Array, ia: number, b: Float64Array, ib: number, h: number): void {
+  if (h === 0 || h === 1) {
+    const src = h === 0 ? a : b;
+    const so = h === 0 ? ia : ib;
+    out[o] = src[so]!; out[o + 1] = src[so + 1]!; out[o + 2] = src[so + 2]!; out[o + 3] = src[so + 3]!;
+    return;
+  }
+  slerpArc(arcScratch, 0, a, ia, b, ib);
+  slerpArcAt(out, o, arcScratch, 0, h);
+}
+
+const scratch = new Float64Array(12);
 
 /**
  * Report eq. 6.13: Slerp(p, q, h), the great-arc interpolation of unit p and q (prop. 28: on the unit sphere,
  * constant angular speed; prop. 29: the shorter great arc between p and q themselves, not between their
  * rotations, unless the caller aligned them). Stable as p → q, defined for p = −q, extrapolates along the
- * great circle for h outside [0, 1]. See {@link slerpFlat} for the form used and why.
+ * great circle for h outside [0, 1]. See {@link slerpArc} for the form used and why.
  */
 export function slerp(p: Quat, q: Quat, h: number): Quat {
-  slerpFlat(scratch, 0, p, 0, q, 0, h);
+  scratch.set(p, 4);
+  scratch.set(q, 8);
+  slerpFlat(scratch, 0, scratch, 4, scratch, 8, h);
   return [scratch[0]!, scratch[1]!, scratch[2]!, scratch[3]!];
 }
 

@@ -72,9 +72,9 @@ const inner = new Float64Array(8);
 export function squadFlat(
   out: Float64Array,
   o: number,
-  q: ArrayLike<number>,
+  q: Float64Array,
   qo: number,
-  s: ArrayLike<number>,
+  s: Float64Array,
   so: number,
   h: number,
 ): void {

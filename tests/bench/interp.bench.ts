@@ -1,0 +1,82 @@
+/**
+ * Slerp and Squad sampling throughput on 1e6 samples against three.js's `Quaternion.slerpFlat` on the same
+ * inputs in the same run (`ratio_vs_three` = three.js ms / ours ms; above 1 means ours is faster).
+ */
+import { Quaternion } from 'three';
+import { alignHemispheres, sampleCurve, slerpFlat, squadControlPoints, squadFlat, type Quat } from '../../src/lib/index.ts';
+import { rng, timeInterleaved, type BenchResult } from './harness.ts';
+
+/** Aligned random unit keys, consecutive ones 0.1…1.5 rad apart on S³ (seeded). */
+function keys(count: number, seed: number): Quat[] {
+  const r = rng(seed);
+  const out: Quat[] = [];
+  for (let i = 0; i < count; i++) {
+    const q: [number, number, number, number] = [r() - 0.5, r() - 0.5, r() - 0.5, r() - 0.5];
+    const n = Math.hypot(...q);
+    out.push([q[0] / n, q[1] / n, q[2] / n, q[3] / n]);
+  }
+  return alignHemispheres(out);
+}
+
+export function run({ quick }: { quick: boolean }): BenchResult[] {
+  const samples = quick ? 100_000 : 1_000_000;
+  const perInterval = 1000;
+  const intervals = samples / perInterval;
+  const k = keys(intervals + 1, 20261213);
+  const wxyz = new Float64Array(4 * k.length);
+  const xyzw = new Float64Array(4 * k.length);
+  k.forEach((q, i) => {
+    wxyz.set(q, 4 * i);
+    xyzw.set([q[1], q[2], q[3], q[0]], 4 * i);
+  });
+  const s = new Float64Array(4 * k.length);
+  squadControlPoints(k).forEach((q, i) => s.set(q, 4 * i));
+  const out = new Float64Array(4 * samples);
+  const outThree = new Float64Array(4 * samples);
+  // three.js types slerpFlat's arrays as number[]; it only indexes them, so typed arrays work as well.
+  const dst = outThree as unknown as number[];
+  const src = xyzw as unknown as number[];
+
+  const fns = {
+    three: () => {
+      let o = 0;
+      for (let i = 0; i < intervals; i++) {
+        for (let j = 0; j < perInterval; j++, o += 4) Quaternion.slerpFlat(dst, o, src, 4 * i, src, 4 * i + 4, j / perInterval);
+      }
+      return outThree[o - 1];
+    },
+    slerp: () => {
+      let o = 0;
+      for (let i = 0; i < intervals; i++) {
+        for (let j = 0; j < perInterval; j++, o += 4) slerpFlat(out, o, wxyz, 4 * i, wxyz, 4 * i + 4, j / perInterval);
+      }
+      return out[o - 1];
+    },
+    squad: () => {
+      let o = 0;
+      for (let i = 0; i < intervals; i++) {
+        for (let j = 0; j < perInterval; j++, o += 4) squadFlat(out, o, wxyz, 4 * i, s, 4 * i, j / perInterval);
+      }
+      return out[o - 1];
+    },
+    sampleSlerp: () => sampleCurve('slerp', k, samples, { distribute: 'uniform' }).frames[7],
+    sampleSquad: () => sampleCurve('squad', k, samples, { distribute: 'uniform' }).frames[7],
+  };
+  const t = timeInterleaved(fns, quick ? 3 : 7);
+  // The two kernels must agree on the numbers they are timed on (after the w-first / w-last swap).
+  fns.three();
+  fns.slerp();
+  let worst = 0;
+  for (let i = 0; i < samples; i++) {
+    const a = 4 * i;
+    worst = Math.max(worst, Math.abs(out[a]! - outThree[a + 3]!), Math.abs(out[a + 1]! - outThree[a]!));
+  }
+  const msps = (ms: number) => samples / ms / 1000;
+  return [
+    { name: 'interp: three.js Quaternion.slerpFlat', ms: t.three!, samples, msamples_per_s: msps(t.three!) },
+    { name: 'interp: slerpFlat kernel', ms: t.slerp!, samples, msamples_per_s: msps(t.slerp!), ratio_vs_three: t.three! / t.slerp!, max_diff_vs_three: worst },
+    { name: 'interp: squadFlat kernel', ms: t.squad!, samples, msamples_per_s: msps(t.squad!), ratio_vs_three: t.three! / t.squad! },
+    { name: "interp: sampleCurve('slerp')", ms: t.sampleSlerp!, samples, msamples_per_s: msps(t.sampleSlerp!), ratio_vs_three: t.three! / t.sampleSlerp! },
+    { name: "interp: sampleCurve('squad')", ms: t.sampleSquad!, samples, msamples_per_s: msps(t.sampleSquad!), ratio_vs_three: t.three! / t.sampleSquad! },
+  ];
+}
