@@ -3,18 +3,20 @@
  * installs the tarball into an empty temporary project and uses it from Node ESM, from TypeScript
  * (nodenext and bundler resolution) and from a bundler, comparing its numbers with the source's.
  */
-import { execFileSync } from 'node:child_process';
+import { execFile, execFileSync } from 'node:child_process';
 import { copyFileSync, existsSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
+import { promisify } from 'node:util';
 import { build as viteBuild } from 'vite';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { buildLib, importsOf, ROOT, type LibBuild } from '../../scripts/build-lib.ts';
-import { getPreset, maxAbsDiff, slerp, spring, squad, squadControlPoints, type Quat } from '../../src/lib/index.ts';
+import { getPreset, maxAbsDiff, rotationDistance, slerp, spring, squad, squadControlPoints, type Quat } from '../../src/lib/index.ts';
 
 const TOL = 1e-12;
 const PKG = JSON.parse(readFileSync(resolve(ROOT, 'package.json'), 'utf8')) as { name: string; version: string };
 const TSC = resolve(ROOT, 'node_modules/typescript/bin/tsc');
+const execFileAsync = promisify(execFile);
 
 /**
  * The environment for child npm commands: `npm test` exports its own location (npm_config_local_prefix,
@@ -31,17 +33,6 @@ function childEnv(): NodeJS.ProcessEnv {
 
 function run(cmd: string, args: string[], cwd: string): string {
   return execFileSync(cmd, args, { cwd, env: childEnv(), encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
-}
-
-/** Rotation distance used below: min over ±b of the largest component difference (the rotations, not the quaternions). */
-function rotationDiff(a: ArrayLike<number>, b: ArrayLike<number>): number {
-  let plus = 0;
-  let minus = 0;
-  for (let c = 0; c < 4; c++) {
-    plus = Math.max(plus, Math.abs(a[c]! - b[c]!));
-    minus = Math.max(minus, Math.abs(a[c]! + b[c]!));
-  }
-  return Math.min(plus, minus);
 }
 
 const TABLE51 = getPreset('table51').keys;
@@ -81,8 +72,8 @@ export { n, bad };
 `;
 
 interface NodeCheck {
-  slerpHalf: number[];
-  squad: number[][];
+  slerpHalf: Quat;
+  squad: Quat[];
   spring: { frames: number[]; keyIndices: number[]; energy: number; iterations: number };
   matrix: number[][];
   springError: { isInputError: boolean; message: string } | null;
@@ -105,7 +96,7 @@ describe(`the npm package ${PKG.name}`, () => {
     for (const f of ['package.json', 'README.md', 'LICENSE']) {
       if (existsSync(resolve(ROOT, f))) copyFileSync(resolve(ROOT, f), join(stage, f));
     }
-    packed = (JSON.parse(run('npm', ['pack', '--json', '--pack-destination', tmp], stage)) as (typeof packed)[])[0]!;
+    packed = (JSON.parse(run('npm', ['pack', '--json', '--ignore-scripts', '--pack-destination', tmp], stage)) as (typeof packed)[])[0]!;
 
     writeFileSync(join(project, 'package.json'), JSON.stringify({ name: 'consumer', version: '1.0.0', private: true, type: 'module' }));
     // --prefer-offline: the npm cache serves what it has (all of it after `npm ci`), the registry the rest.
@@ -146,7 +137,7 @@ describe(`the npm package ${PKG.name}`, () => {
     expect(paths).toContain('dist/lib/index.d.ts');
     for (const p of paths) expect(p).toMatch(/^(package\.json|README\.md|LICENSE|dist\/lib\/.+\.(js|d\.ts))$/);
     // The work tree's own `files` field, not just the staging copy: nothing from src/, tests/ or the site.
-    const dry = (JSON.parse(run('npm', ['pack', '--dry-run', '--json'], ROOT)) as { files: { path: string }[] }[])[0]!;
+    const dry = (JSON.parse(run('npm', ['pack', '--dry-run', '--json', '--ignore-scripts'], ROOT)) as { files: { path: string }[] }[])[0]!;
     for (const f of dry.files) expect(f.path).toMatch(/^(package\.json|README\.md|LICENSE|dist\/lib\/.+)$/);
     const pkg = JSON.parse(readFileSync(join(project, 'node_modules', PKG.name, 'package.json'), 'utf8')) as {
       exports: Record<string, { types: string; import: string }>;
@@ -161,19 +152,19 @@ describe(`the npm package ${PKG.name}`, () => {
     });
 
     it('slerp halfway from 1 to the 120° turn about z is the 60° turn [cos 30°, 0, 0, sin 30°] (eq. 6.13), to 1e-12', () => {
-      expect(maxAbsDiff(out.slerpHalf as unknown as Quat, [Math.sqrt(3) / 2, 0, 0, 0.5])).toBeLessThan(TOL);
+      expect(maxAbsDiff(out.slerpHalf, [Math.sqrt(3) / 2, 0, 0, 0.5])).toBeLessThan(TOL);
     });
 
     it('squad through Table 5.1 keys 1 and 2 is the key at h = 0 and 1 and eq. 6.14 in between, to 1e-12', () => {
       const s = squadControlPoints(TABLE51);
       const [q1, q2] = [TABLE51[1]!, TABLE51[2]!];
-      expect(maxAbsDiff(out.squad[0] as unknown as Quat, q1)).toBeLessThan(TOL);
-      expect(maxAbsDiff(out.squad[3] as unknown as Quat, q2)).toBeLessThan(TOL);
+      expect(maxAbsDiff(out.squad[0], q1)).toBeLessThan(TOL);
+      expect(maxAbsDiff(out.squad[3], q2)).toBeLessThan(TOL);
       for (const [i, h] of [[1, 0.25], [2, 0.5]] as const) {
         // Eq. 6.14 written out: slerp(slerp(q_i, q_{i+1}, h), slerp(s_i, s_{i+1}, h), 2h(1 − h)).
         const expected = slerp(slerp(q1, q2, h), slerp(s[1]!, s[2]!, h), 2 * h * (1 - h));
-        expect(maxAbsDiff(out.squad[i] as unknown as Quat, expected)).toBeLessThan(TOL);
-        expect(maxAbsDiff(out.squad[i] as unknown as Quat, squad(q1, q2, s[1]!, s[2]!, h))).toBe(0);
+        expect(maxAbsDiff(out.squad[i], expected)).toBeLessThan(TOL);
+        expect(maxAbsDiff(out.squad[i], squad(q1, q2, s[1]!, s[2]!, h))).toBe(0);
       }
     });
 
@@ -181,7 +172,8 @@ describe(`the npm package ${PKG.name}`, () => {
       const f = out.spring.frames;
       expect(f.length).toBe(4 * SPRING_FRAMES);
       for (let i = 0; i < f.length; i += 4) expect(Math.abs(Math.hypot(f[i]!, f[i + 1]!, f[i + 2]!, f[i + 3]!) - 1)).toBeLessThan(TOL);
-      out.spring.keyIndices.forEach((k, j) => expect(rotationDiff(f.slice(4 * k, 4 * k + 4), TABLE51[j]!)).toBeLessThan(TOL));
+      const frame = (k: number): Quat => [f[4 * k]!, f[4 * k + 1]!, f[4 * k + 2]!, f[4 * k + 3]!];
+      out.spring.keyIndices.forEach((k, j) => expect(rotationDistance(frame(k), TABLE51[j]!), `key ${j}`).toBeLessThan(TOL));
       const source = spring(TABLE51, SPRING_FRAMES);
       expect(out.spring.keyIndices).toEqual(Array.from(source.curve.keyIndices));
       expect(out.spring.iterations).toBe(source.iterations);
@@ -201,23 +193,26 @@ describe(`the npm package ${PKG.name}`, () => {
     });
   });
 
-  it('its types resolve for a TypeScript consumer under moduleResolution nodenext and bundler', () => {
+  it('its types resolve for a TypeScript consumer under moduleResolution nodenext and bundler', async () => {
     writeFileSync(join(project, 'consumer.ts'), TS_CONSUMER);
     const base = { strict: true, noEmit: true, types: [], lib: ['ES2022'], skipLibCheck: false };
     const configs = {
       'tsconfig.nodenext.json': { ...base, module: 'nodenext', moduleResolution: 'nodenext' },
       'tsconfig.bundler.json': { ...base, module: 'esnext', moduleResolution: 'bundler' },
     };
-    for (const [name, compilerOptions] of Object.entries(configs)) {
-      writeFileSync(join(project, name), JSON.stringify({ compilerOptions, files: ['consumer.ts'] }));
-      let output = '';
-      try {
-        run(process.execPath, [TSC, '-p', name], project);
-      } catch (e) {
-        output = String((e as { stdout?: string }).stdout ?? e);
-      }
-      expect(output, name).toBe('');
-    }
+    // Both compiles at once: each is mostly waiting on the file system.
+    const outputs = await Promise.all(
+      Object.entries(configs).map(async ([name, compilerOptions]) => {
+        writeFileSync(join(project, name), JSON.stringify({ compilerOptions, files: ['consumer.ts'] }));
+        try {
+          await execFileAsync(process.execPath, [TSC, '-p', name], { cwd: project, env: childEnv(), encoding: 'utf8' });
+          return [name, ''];
+        } catch (e) {
+          return [name, String((e as { stdout?: string }).stdout || e)];
+        }
+      }),
+    );
+    expect(Object.fromEntries(outputs)).toEqual({ 'tsconfig.nodenext.json': '', 'tsconfig.bundler.json': '' });
   });
 
   it('a bundler (Vite) resolves it through exports and leaves out the modules an entry does not use', async () => {
