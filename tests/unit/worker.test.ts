@@ -8,7 +8,7 @@ import { energy } from '../../src/lib/analysis/index.ts';
 import { getPreset } from '../../src/lib/presets/index.ts';
 import { createSpringClient, type WorkerLike } from '../../src/worker/client.ts';
 import { createSpringHandler } from '../../src/worker/handler.ts';
-import type { DoneMessage, ProgressMessage, WorkerResponse } from '../../src/worker/protocol.ts';
+import type { DoneMessage, WorkerResponse } from '../../src/worker/protocol.ts';
 
 /** A handler with a fake clock that advances `tick` ms per reading, and a queue of scheduled callbacks. */
 function harness(tick = 1, chunkMs = 4) {
@@ -79,26 +79,25 @@ describe('createSpringHandler', () => {
 
   it('sends progress at most every 16 ms and frames at most every 50 ms (fake clock)', () => {
     const h = harness(0.5, 4);
+    const stamps: { t: number; frames: boolean; iteration: number }[] = [];
+    const push = h.out.push.bind(h.out);
+    h.out.push = (...items) => {
+      for (const it of items) {
+        if (it.msg.type === 'progress') stamps.push({ t: h.now(), frames: it.msg.frames !== undefined, iteration: it.msg.iteration });
+      }
+      return push(...items);
+    };
     h.handle({ type: 'solve', id: 9, keys: table51.keys, frames: 550, options: { solver: 'paper' } });
     h.runAll();
-    const stamps: { t: number; frames: boolean }[] = [];
-    // Re-run with time stamps: record the clock when each progress message is posted.
-    const h2 = harness(0.5, 4);
-    const origPush = h2.out.push.bind(h2.out);
-    h2.out.push = (...items) => {
-      for (const it of items) if (it.msg.type === 'progress') stamps.push({ t: h2.now(), frames: (it.msg as ProgressMessage).frames !== undefined });
-      return origPush(...items);
-    };
-    h2.handle({ type: 'solve', id: 9, keys: table51.keys, frames: 550, options: { solver: 'paper' } });
-    h2.runAll();
     expect(stamps.length).toBeGreaterThan(3);
-    for (let k = 1; k < stamps.length; k++) expect(stamps[k].t - stamps[k - 1].t).toBeGreaterThanOrEqual(16);
+    for (let k = 1; k < stamps.length; k++) {
+      expect(stamps[k].t - stamps[k - 1].t).toBeGreaterThanOrEqual(16);
+      expect(stamps[k].iteration).toBeGreaterThanOrEqual(stamps[k - 1].iteration);
+    }
     const withFrames = stamps.filter((s) => s.frames);
     expect(withFrames.length).toBeGreaterThan(0);
+    expect(withFrames.length).toBeLessThan(stamps.length);
     for (let k = 1; k < withFrames.length; k++) expect(withFrames[k].t - withFrames[k - 1].t).toBeGreaterThanOrEqual(50);
-    const progress = h.out.map((o) => o.msg).filter((m): m is ProgressMessage => m.type === 'progress');
-    const iters = progress.map((p) => p.iteration);
-    expect([...iters].sort((a, b) => a - b)).toEqual(iters); // iterations only grow
     expect(h.out[h.out.length - 1].msg.type).toBe('done');
   });
 
