@@ -79,6 +79,7 @@ async function mount(figure: HTMLElement): Promise<void> {
   if (!slot || !template) return;
   const ok = await loadRegistry();
   if (!ok || !customElements.get(tag)) {
+    figure.classList.add('pending');
     setNote(figure, `This interactive figure (${tag}) is not built yet; the caption describes what it will show.`);
     return;
   }

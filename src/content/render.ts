@@ -71,18 +71,23 @@ function pageToc(headings: readonly Heading[]): string {
   return `<nav class="page-toc" aria-label="On this page"><p class="toc-title">On this page</p><ol>\n${li}\n</ol></nav>`;
 }
 
-/** The full HTML document of one page: template, article, per-page contents, previous/next. */
-export function renderPage(markdown: string, meta: PageMeta, site: SiteContext = {}): string {
-  const body = renderBody(markdown, site);
+/** The full HTML document of a page whose body is already rendered. */
+export function pageFromBody(body: RenderedBody, meta: PageMeta, site: SiteContext = {}): string {
   const h1 = body.headings.find((h) => h.level === 1);
-  const title = h1 ? h1.text : meta.title;
+  const m = /<h1[\s>][\s\S]*?<\/h1>\n?/.exec(body.html);
   return pageShell({
-    title,
+    title: h1 ? h1.text : meta.title,
     description: meta.summary,
-    article: body.html,
+    heading: m ? m[0] : '',
+    article: m ? body.html.slice(0, m.index) + body.html.slice(m.index + m[0].length) : body.html,
     toc: pageToc(body.headings),
     prev: site.prev,
     next: site.next,
     isContents: meta.slug === 'index',
   });
+}
+
+/** The full HTML document of one page: template, article, per-page contents, previous/next. */
+export function renderPage(markdown: string, meta: PageMeta, site: SiteContext = {}): string {
+  return pageFromBody(renderBody(markdown, site), meta, site);
 }

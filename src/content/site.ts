@@ -8,7 +8,7 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { basename, join } from 'node:path';
 import { escapeHtml } from './escape.ts';
-import { renderBody, renderInline, renderPage, type PageMeta, type RenderedBody } from './render.ts';
+import { pageFromBody, renderBody, renderInline, type PageMeta, type RenderedBody } from './render.ts';
 
 export interface SourcePage {
   readonly meta: PageMeta;
@@ -46,6 +46,8 @@ export function loadPages(dir: string): SourcePage[] {
       for (const k of ['title', 'order', 'summary']) {
         if (!fields[k]) throw new ContentError(`${f}: front matter needs "${k}"`);
       }
+      // The summary also fills <meta name="description">, where math cannot be typeset.
+      if (fields.summary.includes('$')) throw new ContentError(`${f}: the summary must be plain text, without $ math`);
       const order = Number(fields.order);
       if (!Number.isFinite(order)) throw new ContentError(`${f}: order "${fields.order}" is not a number`);
       const meta: PageMeta = {
@@ -123,13 +125,16 @@ export function buildSite(dir: string): Map<string, BuiltPage> {
     const prev = p.meta.slug === 'index' ? undefined : i === 0 ? { href: 'index.html', label: 'Contents' } : link(chapters[i - 1]);
     const next = p.meta.slug === 'index' ? link(chapters[0]) : link(chapters[i + 1]);
     const site = { prev, next, contentsHtml };
-    let html: string;
-    try {
-      html = renderPage(p.markdown, p.meta, site);
-    } catch (e) {
-      throw withLine(p, e);
+    let body = bodies.get(p.meta.slug)!;
+    // Only a page with a `::: contents` directive needs a second pass, now that the list exists.
+    if (/^:::\s*contents\b/m.test(p.markdown)) {
+      try {
+        body = renderBody(p.markdown, site);
+      } catch (e) {
+        throw withLine(p, e);
+      }
     }
-    out.set(pagePath(p.meta.slug), { page: p, body: bodies.get(p.meta.slug)!, html });
+    out.set(pagePath(p.meta.slug), { page: p, body, html: pageFromBody(body, p.meta, site) });
   }
   return out;
 }

@@ -12,6 +12,9 @@ import type { NavLink } from './render.ts';
 export interface ShellParts {
   readonly title: string;
   readonly description: string;
+  /** The page's rendered h1, set above the contents column so narrow screens show it first. */
+  readonly heading: string;
+  /** The rendered body without its h1. */
   readonly article: string;
   readonly toc: string;
   readonly prev?: NavLink;
@@ -36,6 +39,7 @@ export function pageShell(p: ShellParts): string {
 <meta name="viewport" content="width=device-width, initial-scale=1" />
 <title>${escapeHtml(pageTitle)}</title>
 <meta name="description" content="${escapeHtml(p.description)}" />
+<link rel="icon" href="data:," />
 <link rel="stylesheet" href="/src/content/prose.css" />
 <script type="module" src="/src/content/page.ts"></script>
 </head>
@@ -48,9 +52,11 @@ export function pageShell(p: ShellParts): string {
 <a href="index.html"${p.isContents ? ' aria-current="page"' : ''}>Contents</a>
 </nav>
 </header>
-<div class="layout${p.toc ? '' : ' no-toc'}">
+<main id="content" class="layout${p.toc ? '' : ' no-toc'}">
+<header class="page-head">
+${p.heading}
+</header>
 ${p.toc}
-<main id="content">
 <article class="prose">
 ${p.article}
 </article>
@@ -59,7 +65,6 @@ ${navLink(p.prev, 'prev')}
 ${navLink(p.next, 'next')}
 </nav>
 </main>
-</div>
 <footer class="site-footer">
 <p>quatlab: an explorable of <em>Quaternions, Interpolation and Animation</em> (Dam, Koch &amp; Lillholm, DIKU-TR-98/5, 1998). The prose is written anew; equation, definition and proposition numbers are the report’s.</p>
 </footer>

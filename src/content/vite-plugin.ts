@@ -24,7 +24,10 @@ export function chapterInputs(root: string): Record<string, string> {
 export function chaptersPlugin(opts: ChaptersOptions): Plugin {
   const contentDir = resolve(opts.root, 'content');
   const chaptersDir = resolve(opts.root, 'chapters');
-  const render = (path: string): string | undefined => buildSite(contentDir).get(path)?.html;
+  // The whole site is rendered at once (the contents page needs every chapter's headings) and kept
+  // until a Markdown file changes.
+  let cache: ReturnType<typeof buildSite> | undefined;
+  const render = (path: string): string | undefined => (cache ??= buildSite(contentDir)).get(path)?.html;
 
   return {
     name: 'quatlab:chapters',
@@ -40,9 +43,12 @@ export function chaptersPlugin(opts: ChaptersOptions): Plugin {
     },
     configureServer(server: ViteDevServer) {
       server.watcher.add(contentDir);
-      server.watcher.on('change', (file) => {
-        if (file.startsWith(contentDir) && file.endsWith('.md')) server.ws.send({ type: 'full-reload' });
-      });
+      const invalidate = (file: string) => {
+        if (!file.startsWith(contentDir) || !file.endsWith('.md')) return;
+        cache = undefined;
+        server.ws.send({ type: 'full-reload' });
+      };
+      for (const event of ['change', 'add', 'unlink'] as const) server.watcher.on(event, invalidate);
       server.middlewares.use(async (req, res, next) => {
         const url = (req.url ?? '').split(/[?#]/)[0];
         const m = /^\/chapters\/(?:([a-z0-9-]+)\.html)?$/.exec(url);

@@ -51,6 +51,8 @@ export interface WidgetSpec {
   /** One line on what the reader sees and does. */
   readonly doc: string;
   readonly attrs: Readonly<Record<string, AttrSpec>>;
+  /** A full control panel that needs more width than the text column: its figure spans the page. */
+  readonly wide?: boolean;
 }
 
 /** Key-frame JSON (DESIGN.md) as the library reads it, or the widgets' compact `w,x,y,z;…` form. */
@@ -84,6 +86,7 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
     implemented: true,
     doc: 'sphere, animated object and velocity graph of one or more methods over the same keys',
     attrs: curveAttrs,
+    wide: true,
   },
   'quat-sphere': { implemented: true, doc: 'the curves on the unit sphere, keys draggable', attrs: curveAttrs },
   'quat-object': { implemented: true, doc: 'the letter R rotated along the curve, with playback', attrs: curveAttrs },
@@ -161,6 +164,7 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
     implemented: false,
     doc: 'Spring one-step and multi-step side by side, iterating live',
     attrs: { preset, keys, frames },
+    wide: true,
   },
   'quat-key-weight': {
     implemented: false,
@@ -174,6 +178,7 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
       presets: { type: { kind: 'presets' }, doc: 'comma-separated presets (rows)' },
       methods,
     },
+    wide: true,
   },
   'quat-converter': {
     implemented: false,

@@ -105,6 +105,7 @@ describe('chapter pages', () => {
     for (const [path, p] of site) {
       for (const m of p.html.matchAll(/\shref="([^"]*)"/g)) {
         const href = m[1].replace(/&amp;/g, '&');
+        if (href.startsWith('data:')) continue; // inline (the empty favicon): no request
         if (/^[a-z]+:/.test(href)) {
           if (!href.startsWith('https://')) broken.push(`${path}: non-https external link ${href}`);
           continue;

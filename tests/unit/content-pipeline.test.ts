@@ -52,7 +52,7 @@ describe('widget directives', () => {
 
   it('render as a figure with the element inert in a template and the caption typeset', () => {
     const { html, widgets } = renderBody(src);
-    expect(html).toContain('<figure class="widget" id="fig-5.1" data-widget="quat-explorer">');
+    expect(html).toContain('<figure class="widget wide" id="fig-5.1" data-widget="quat-explorer">');
     expect(html).toContain('<template><quat-explorer preset="table51" methods="slerp,squad" frames="550"></quat-explorer></template>');
     expect(html).toMatch(/<figcaption>Figure 5\.1: the <span class="katex">/);
     expect(widgets).toEqual([
