@@ -6,7 +6,7 @@ import {
   InputError,
   PRESET_NAMES,
   SQUAD_ENDS,
-  energy,
+  comparisonEnergy,
   getPreset,
   isEulerOrder,
   parseKeyFrameText,
@@ -128,16 +128,6 @@ async function readKeys(opts: Options, io: CliIO): Promise<Quat[]> {
   return parseKeyFrameText(text, source);
 }
 
-/** Eq. 6.23 with l = 1 on the frames, or null where it is undefined (a frame at the origin, raw Lerp of antipodes). */
-function measuredEnergy(curve: Curve): number | null {
-  const f = curve.frames;
-  if (f.length < 12) return 0;
-  for (let o = 0; o < f.length; o += 4) {
-    if (f[o] === 0 && f[o + 1] === 0 && f[o + 2] === 0 && f[o + 3] === 0) return null;
-  }
-  return energy(f, { l: 'one' });
-}
-
 function frameList(curve: Curve): number[][] {
   const out: number[][] = [];
   const f = curve.frames;
@@ -225,7 +215,7 @@ export const interpolate: Command = {
     const result = await interp.run(keys, frames, common, opts);
     const ms = performance.now() - t0;
     if (format === 'csv') io.stdout(formatResultCsv(result.curve));
-    else io.stdout(formatResultJson(method, result, result.energy ?? measuredEnergy(result.curve), ms));
+    else io.stdout(formatResultJson(method, result, result.energy ?? comparisonEnergy(result.curve.frames), ms));
     return 0;
   },
 };
