@@ -76,11 +76,14 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
   let paperMs = 0;
   let reached = false;
   let paperIter = 0;
+  let paperE = Infinity;
   while (!paper.state.done) {
     const t0 = performance.now();
     paper.step(10);
     paperMs += performance.now() - t0;
-    if (paper.state.frames.length === 4 * 550 && unitEnergy(paper.state.frames, paper.state.keyIndices, t51.ck) <= target) {
+    if (paper.state.frames.length !== 4 * 550) continue;
+    paperE = unitEnergy(paper.state.frames, paper.state.keyIndices, t51.ck);
+    if (paperE <= target) {
       reached = true;
       paperIter = paper.state.iteration;
       break;
@@ -92,9 +95,12 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
     fast_ms: fastMs,
     paper_ms: paperMs,
     ratio: paperMs / fastMs,
+    // If the paper solver never got within 1%, paper_ms is its time for the whole capped run and ratio a lower bound.
     paper_reached: reached,
+    ratio_is_lower_bound: !reached,
     paper_iterations: reached ? paperIter : paper.state.iteration,
     paper_cap: PAPER_CAP + 350,
+    paper_energy_over_min: paperE / cold.energy,
   });
   return out;
 }

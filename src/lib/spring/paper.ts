@@ -34,6 +34,7 @@ export interface ScheduleStage {
 
 /** Options of the paper solver. */
 export interface PaperOptions extends SpringSolverOptions {
+  // `cg` (the penalty c of eq. 6.28) defaults to 1 for this solver: its frames leave the sphere.
   /** Step length e (default 0.05 for plain steps, which ends the report's schedule on table51 about 7% above the minimum; 0.002 for normalized ones). */
   readonly step?: number;
   /** Normalized gradient steps q ← q − e∇F/‖∇F‖ (report's alternative); default false. */

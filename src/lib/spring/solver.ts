@@ -25,9 +25,17 @@ export interface SpringSolverOptions extends SpringEnergyOptions {
    */
   readonly tolerance?: number;
   /**
-   * Size (radians) of a deterministic, smooth perturbation of the free frames of the initial guess, out
-   * of the symmetric configurations (the pendulum A, B, A of report 7.4–7.5) that are stationary points
-   * of F but not minima. 0 (default) = none.
+   * Size (radians) of a deterministic, smooth perturbation of the free frames of the initial guess (see
+   * `breakSymmetry`); 0 (default) = none.
+   *
+   * The pendulum A, B, A (report 7.4–7.5): the keys and the Slerp guess lie on one great circle, and
+   * reflecting S³ across that circle's plane maps F to itself, so ∇F has no component out of the plane
+   * (for the `pendulum` preset, whose keys have y = z = 0, those components are exactly 0.0) and both
+   * solvers stay on the arc, as the report observed. What the arc is depends on l: with l = 1 (eq. 6.43)
+   * it is a local minimum; `fast` returns it as `converged` (Hessian positive definite) and a symmetry
+   * break decays back onto it. With l of eq. 6.24 it is a saddle: without a break `fast` stays on the arc
+   * (and ends at its iteration cap), with a break of 0.01 it leaves the plane for a rounded turn
+   * of about a ninth of the energy (200 frames). The paper solver behaves alike, only slowly.
    */
   readonly breakSymmetry?: number;
   /** Seed of the symmetry break's directions (mulberry32); default 1. */
