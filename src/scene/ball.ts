@@ -69,9 +69,6 @@ export function createBallView(canvas: HTMLCanvasElement, opts: PlotViewOptions 
     label.position.set(1.2 * R * e[0], 1.2 * R * e[1], 1.2 * R * e[2]);
     plot.content.add(axis, label);
   });
-  const centre = makeLabel('identity', { size: 0.09 * R, color: '#59616e', font: '500 40px system-ui, sans-serif' });
-  centre.position.set(0, -0.16 * R, 0);
-  plot.content.add(centre);
 
   return {
     ...plot.view,

@@ -21,7 +21,7 @@ import type { Quat } from '../lib/quat/types.ts';
 import { arcballDrag, viewToWorld, type ClientRect } from './arcball.ts';
 import { fromThree, toThree } from './convert.ts';
 import { createLetterRGeometry, type LetterColors } from './letter-r.ts';
-import { disposeObject, makeLabel } from './parts.ts';
+import { disposeObject, makeLabel, releaseGpu } from './parts.ts';
 import { createRenderHost, type RenderHostOptions } from './renderer.ts';
 
 /** Options of {@link createObjectView}. */
@@ -81,7 +81,7 @@ function checkQuat(q: Quat, where: string): void {
 export function createObjectView(canvas: HTMLCanvasElement, opts: ObjectViewOptions = {}): ObjectView {
   const scene = new Scene();
   const camera = new PerspectiveCamera(30, 1, 0.1, 100);
-  camera.position.set(2.6, 1.9, 7.9);
+  camera.position.set(2.3, 1.7, 7.1);
   camera.lookAt(0, 0, 0);
   scene.add(camera);
 
@@ -132,9 +132,12 @@ export function createObjectView(canvas: HTMLCanvasElement, opts: ObjectViewOpti
 
   const host = createRenderHost(
     canvas,
-    (renderer) => {
-      renderer.render(scene, camera);
-      return false;
+    {
+      draw(renderer) {
+        renderer.render(scene, camera);
+        return false;
+      },
+      release: () => releaseGpu(scene),
     },
     opts,
   );

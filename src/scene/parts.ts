@@ -35,6 +35,25 @@ export function disposeObject(root: Object3D): void {
   root.removeFromParent();
 }
 
+/**
+ * Frees the GPU side of everything under `root` (buffers, programs, textures) but keeps the objects:
+ * three.js uploads them again at the next render. Called before a view gives up its context, so that
+ * no GPU object of the old context outlives it (deleting one later, after a restore, would make
+ * WebGL warn that it "does not belong to this context").
+ */
+export function releaseGpu(root: Object3D): void {
+  root.traverse((o) => {
+    const m = o as Partial<Mesh> & { isInstancedMesh?: boolean; dispose?: () => void };
+    m.geometry?.dispose();
+    if (m.isInstancedMesh) m.dispose?.();
+    const mats = m.material === undefined ? [] : Array.isArray(m.material) ? m.material : [m.material];
+    for (const mat of mats as Material[]) {
+      for (const value of Object.values(mat)) if (value instanceof Texture) value.dispose();
+      mat.dispose();
+    }
+  });
+}
+
 /** Options of {@link makeLabel}. */
 export interface LabelOptions {
   /** Text colour (CSS). */
@@ -81,6 +100,29 @@ export function makeLabel(text: string, opts: LabelOptions = {}): Sprite {
   sprite.scale.set((size * w) / px, size, 1);
   sprite.renderOrder = onTop ? 10 : 0;
   return sprite;
+}
+
+/**
+ * A sprite texture of a small lit ball (white, highlight to the upper left, darker rim, transparent
+ * outside the disc), to be tinted by a point's colour: frames drawn as points still read as the
+ * report's small spheres.
+ */
+export function makeBallSprite(px = 64): CanvasTexture {
+  const canvas = document.createElement('canvas');
+  canvas.width = canvas.height = px;
+  const ctx = canvas.getContext('2d');
+  if (!ctx) throw new Error('makeBallSprite: no 2-D canvas context');
+  const g = ctx.createRadialGradient(px * 0.36, px * 0.34, px * 0.04, px / 2, px / 2, px / 2);
+  g.addColorStop(0, '#ffffff');
+  g.addColorStop(0.35, '#e6e6e6');
+  g.addColorStop(1, '#8c8c8c');
+  ctx.fillStyle = g;
+  ctx.beginPath();
+  ctx.arc(px / 2, px / 2, px / 2 - 1, 0, 2 * Math.PI);
+  ctx.fill();
+  const texture = new CanvasTexture(canvas);
+  texture.colorSpace = SRGBColorSpace;
+  return texture;
 }
 
 /** Options of {@link makeGraticule}. */

@@ -12,7 +12,6 @@ import {
   Group,
   HemisphereLight,
   IcosahedronGeometry,
-  InstancedBufferAttribute,
   InstancedMesh,
   LineBasicMaterial,
   LineSegments,
@@ -20,17 +19,16 @@ import {
   Mesh,
   MeshPhongMaterial,
   PerspectiveCamera,
+  Points,
+  PointsMaterial,
   Ray,
   Scene,
   Vector3,
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
-import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
-import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js';
 import type { Quat } from '../lib/quat/types.ts';
 import { createRenderHost, type RenderHostOptions } from './renderer.ts';
-import { disposeObject, parseColor } from './parts.ts';
+import { disposeObject, makeBallSprite, parseColor, releaseGpu } from './parts.ts';
 import { nearestScreenPoint } from './pick.ts';
 
 /** One curve to draw: a method's frames (flat wxyz, 4N numbers) and where its keys sit. */
@@ -116,11 +114,13 @@ const WHITE = new Color('#ffffff');
 
 interface CurveLayer {
   color: string;
-  line: LineSegments2;
-  dots: InstancedMesh;
+  line: LineSegments;
+  dots: Points;
   drops: LineSegments;
   cursor: Mesh;
   capacity: number;
+  /** World radius of a frame's dot. */
+  dotRadius: number;
   points: Float32Array;
   frameCount: number;
 }
@@ -141,8 +141,10 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
   headlight.position.set(-1, 1.5, 2);
   camera.add(headlight);
 
-  const keyGeometry = new IcosahedronGeometry(1, 3);
-  const dotGeometry = new IcosahedronGeometry(1, 1);
+  const keyGeometry = new IcosahedronGeometry(1, 2);
+  // Frames are drawn as point sprites shaded like small balls: hundreds of them cost one vertex each,
+  // which keeps dragging fluid even with software WebGL.
+  const dotTexture = makeBallSprite();
 
   const keyMaterial = new MeshPhongMaterial({ color: '#ffffff', shininess: 60 });
   let keyMesh = new InstancedMesh(keyGeometry, keyMaterial, 1);
@@ -158,7 +160,7 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
   const layers: CurveLayer[] = [];
   let cursorFrame: number | undefined;
 
-  const host = createRenderHost(canvas, draw, opts);
+  const host = createRenderHost(canvas, { draw, release: () => releaseGpu(scene) }, opts);
   const controls = new OrbitControls(camera, canvas);
   controls.enablePan = false;
   controls.enableDamping = true;
@@ -175,6 +177,10 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
 
   function draw(renderer: import('three').WebGLRenderer): boolean {
     const moving = controls.enableDamping && controls.enabled ? controls.update() : false;
+    // three.js attenuates point sizes by 1/depth only; the projection's 1/tan(fov/2) and the zoom are
+    // ours to apply, so that a dot is as wide on screen as a ball of its radius would be.
+    const k = (2 * camera.zoom) / Math.tan((camera.fov * Math.PI) / 360);
+    for (const l of layers) (l.dots.material as PointsMaterial).size = k * l.dotRadius;
     renderer.render(scene, camera);
     if (notifyCamera && !moving) {
       notifyCamera = false;
@@ -243,14 +249,20 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
   // --- curves -----------------------------------------------------------------------------------
   function makeLayer(color: string, capacity: number): CurveLayer {
     const c = parseColor(color, 'curve');
-    const line = new LineSegments2(
-      new LineSegmentsGeometry(),
-      new LineMaterial({ color: c.getHex(), linewidth: 1.6, worldUnits: false, transparent: true, opacity: 0.85 }),
-    );
+    // Plain 1-pixel GL lines: the dots carry the curve's weight, and wide lines (Line2) cost several
+    // times the whole rest of the scene under software WebGL.
+    const lineGeometry = new BufferGeometry();
+    lineGeometry.setAttribute('position', new BufferAttribute(new Float32Array(6 * capacity), 3));
+    const line = new LineSegments(lineGeometry, new LineBasicMaterial({ color: c, transparent: true, opacity: 0.9 }));
     line.frustumCulled = false;
     line.renderOrder = 1;
-    const dots = new InstancedMesh(dotGeometry, new MeshPhongMaterial({ color: '#ffffff', shininess: 30 }), capacity);
-    dots.instanceColor = new InstancedBufferAttribute(new Float32Array(3 * capacity), 3);
+    const dotGeometry = new BufferGeometry();
+    dotGeometry.setAttribute('position', new BufferAttribute(new Float32Array(3 * capacity), 3));
+    dotGeometry.setAttribute('color', new BufferAttribute(new Float32Array(3 * capacity), 3));
+    const dots = new Points(
+      dotGeometry,
+      new PointsMaterial({ map: dotTexture, vertexColors: true, sizeAttenuation: true, alphaTest: 0.5, size: 0.02 * R }),
+    );
     dots.frustumCulled = false;
     dots.renderOrder = 2;
     const dropGeometry = new BufferGeometry();
@@ -260,14 +272,14 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     const cursor = new Mesh(keyGeometry, new MeshPhongMaterial({ color: c, emissive: c.clone().multiplyScalar(0.35), shininess: 80 }));
     cursor.visible = false;
     cursor.renderOrder = 4;
-    const layer: CurveLayer = { color, line, dots, drops, cursor, capacity, points: new Float32Array(3 * capacity), frameCount: 0 };
+    const layer: CurveLayer = { color, line, dots, drops, cursor, capacity, dotRadius: 0, points: new Float32Array(3 * capacity), frameCount: 0 };
     content.add(line, dots, drops, cursor);
     return layer;
   }
   function disposeLayer(l: CurveLayer): void {
     for (const o of [l.line, l.drops]) disposeObject(o);
-    (l.dots.material as MeshPhongMaterial).dispose();
-    l.dots.dispose();
+    l.dots.geometry.dispose();
+    (l.dots.material as PointsMaterial).dispose();
     l.dots.removeFromParent();
     (l.cursor.material as MeshPhongMaterial).dispose();
     l.cursor.removeFromParent();
@@ -300,20 +312,10 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
       spacing += Math.hypot(p[3 * i + 3] - p[3 * i], p[3 * i + 4] - p[3 * i + 1], p[3 * i + 5] - p[3 * i + 2]);
       k++;
     }
-    const geometry = l.line.geometry;
-    const start = geometry.getAttribute('instanceStart') as unknown as { data: { array: Float32Array; needsUpdate: boolean } } | undefined;
-    if (start && start.data.array.length >= 6 * k) {
-      start.data.array.set(seg.subarray(0, 6 * k));
-      start.data.needsUpdate = true;
-    } else {
-      geometry.dispose();
-      const g = new LineSegmentsGeometry();
-      const room = new Float32Array(Math.max(6 * k, 6 * (l.capacity - 1), 6));
-      room.set(seg.subarray(0, 6 * k));
-      g.setPositions(room);
-      l.line.geometry = g;
-    }
-    l.line.geometry.instanceCount = k;
+    const linePos = l.line.geometry.getAttribute('position') as BufferAttribute;
+    (linePos.array as Float32Array).set(seg.subarray(0, 6 * k));
+    linePos.needsUpdate = true;
+    l.line.geometry.setDrawRange(0, 2 * k);
 
     // Dots: sized from the mean spacing so that dense curves read as beads, sparse ones as points.
     const mean = k > 0 ? spacing / k : 0.05 * R;
@@ -322,13 +324,15 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     const pale = base.clone().lerp(WHITE, 0.55);
     const dropPos = l.drops.geometry.getAttribute('position') as BufferAttribute;
     const drop = dropPos.array as Float32Array;
+    const dotPos = l.dots.geometry.getAttribute('position').array as Float32Array;
+    const dotCol = l.dots.geometry.getAttribute('color').array as Float32Array;
     let d = 0;
     const dropStride = Math.max(1, Math.ceil(n / 80));
     for (let i = 0; i < n; i++) {
       const x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
       const inside = config.surfaceAbove?.(p, i, surface) ?? false;
-      writeInstance(l.dots, i, x, y, z, inside ? r * 0.85 : r);
-      l.dots.setColorAt(i, inside ? pale : base);
+      dotPos[3 * i] = x; dotPos[3 * i + 1] = y; dotPos[3 * i + 2] = z;
+      (inside ? pale : base).toArray(dotCol, 3 * i);
       // Drop lines on a stride, so a dense curve reads as hanging below the surface, not as a sheet.
       if (inside && i % dropStride === 0) {
         drop[6 * d] = x; drop[6 * d + 1] = y; drop[6 * d + 2] = z;
@@ -336,9 +340,10 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
         d++;
       }
     }
-    l.dots.count = n;
-    l.dots.instanceMatrix.needsUpdate = true;
-    if (l.dots.instanceColor) l.dots.instanceColor.needsUpdate = true;
+    l.dots.geometry.setDrawRange(0, n);
+    l.dots.geometry.getAttribute('position').needsUpdate = true;
+    l.dots.geometry.getAttribute('color').needsUpdate = true;
+    l.dotRadius = r;
     dropPos.needsUpdate = true;
     l.drops.geometry.setDrawRange(0, 2 * d);
     placeCursor(l);
@@ -468,7 +473,7 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
       keyMesh.dispose();
       keyMaterial.dispose();
       keyGeometry.dispose();
-      dotGeometry.dispose();
+      dotTexture.dispose();
       disposeObject(content);
       host.dispose();
     },

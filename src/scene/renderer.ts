@@ -10,22 +10,41 @@
 import { WebGLRenderer } from 'three';
 
 let webglAvailable: boolean | undefined;
+let softwareRenderer = false;
+
+function probe(): void {
+  if (webglAvailable !== undefined) return;
+  try {
+    const canvas = document.createElement('canvas');
+    const gl = canvas.getContext('webgl2');
+    webglAvailable = gl !== null;
+    if (gl) {
+      const info = gl.getExtension('WEBGL_debug_renderer_info');
+      const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER) ?? '');
+      softwareRenderer = /swiftshader|llvmpipe|softpipe|software/i.test(name);
+      gl.getExtension('WEBGL_lose_context')?.loseContext();
+    }
+  } catch {
+    webglAvailable = false;
+  }
+}
 
 /**
  * Whether this browser can give three.js (r163+, WebGL 2 only) a context. Tried once on a scratch
  * canvas whose context is released at once, so the probe does not count against the page's limit.
  */
 export function hasWebGL(): boolean {
-  if (webglAvailable !== undefined) return webglAvailable;
-  try {
-    const canvas = document.createElement('canvas');
-    const gl = canvas.getContext('webgl2');
-    webglAvailable = gl !== null;
-    gl?.getExtension('WEBGL_lose_context')?.loseContext();
-  } catch {
-    webglAvailable = false;
-  }
-  return webglAvailable;
+  probe();
+  return webglAvailable as boolean;
+}
+
+/**
+ * Whether WebGL runs on the CPU (SwiftShader, llvmpipe: school machines without a GPU driver, headless
+ * test browsers). There every pixel counts, so views then skip multisampling and draw at pixel ratio 1.
+ */
+export function isSoftwareWebGL(): boolean {
+  probe();
+  return softwareRenderer;
 }
 
 /** Options shared by every view's renderer. */
@@ -36,14 +55,27 @@ export interface RenderHostOptions {
   readonly onContextLost?: () => void;
   /** Called when a context lost by the browser is back and the view has been redrawn. */
   readonly onContextRestored?: () => void;
-  /** Largest device pixel ratio used for the drawing buffer (default 2: sharp, yet cheap on phones). */
+  /**
+   * Largest device pixel ratio used for the drawing buffer (default 2: sharp, yet cheap on phones;
+   * 1 under software WebGL).
+   */
   readonly maxPixelRatio?: number;
+  /**
+   * Multisampled edges (default: on, except under software WebGL, where 4× multisampling more than
+   * doubles the cost of a frame).
+   */
+  readonly antialias?: boolean;
 }
 
-/**
- * The renderer of one view. `draw` renders the view's scene; it returns true when it wants another
- * frame right away (camera damping still settling), false when the picture is final.
- */
+/** What a view hands to its host besides the options. */
+export interface RenderHostHooks {
+  /** Renders the view; returns true when it wants another frame right away (camera damping). */
+  draw(renderer: WebGLRenderer): boolean;
+  /** Frees the view's GPU objects (not the objects themselves) just before the context is given up. */
+  release?(): void;
+}
+
+/** The renderer of one view. */
 export interface RenderHost {
   /** The renderer, or null while none has been created (suspended from the start, or no WebGL). */
   readonly renderer: WebGLRenderer | null;
@@ -68,11 +100,8 @@ export interface RenderHost {
 }
 
 /** Creates the renderer host of a view drawing into `canvas`. */
-export function createRenderHost(
-  canvas: HTMLCanvasElement,
-  draw: (renderer: WebGLRenderer) => boolean,
-  opts: RenderHostOptions = {},
-): RenderHost {
+export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHooks, opts: RenderHostOptions = {}): RenderHost {
+  const { draw } = hooks;
   let renderer: WebGLRenderer | null = null;
   let suspended = opts.suspended ?? false;
   let lost = false;
@@ -81,16 +110,19 @@ export function createRenderHost(
   let frame = 0;
   let width = Math.max(1, canvas.clientWidth || canvas.width || 300);
   let height = Math.max(1, canvas.clientHeight || canvas.height || 150);
-  const maxRatio = opts.maxPixelRatio ?? 2;
+  const maxRatio = opts.maxPixelRatio ?? (isSoftwareWebGL() ? 1 : 2);
 
   function onLost(event: Event): void {
     event.preventDefault(); // allows restoration (three.js does the same)
     lost = true;
     cancel();
     if (restorePending) {
-      // resume() came before the browser had finished losing the context.
+      // resume() came before the browser had delivered the loss. Restoring is allowed only once this
+      // event's dispatch is over, so ask in a fresh task.
       restorePending = false;
-      renderer?.forceContextRestore();
+      setTimeout(() => {
+        if (!disposed && !suspended && lost) renderer?.forceContextRestore();
+      }, 0);
     } else if (!suspended) {
       opts.onContextLost?.();
     }
@@ -111,7 +143,7 @@ export function createRenderHost(
   canvas.addEventListener('webglcontextrestored', onRestored);
 
   function create(): void {
-    renderer = new WebGLRenderer({ canvas, antialias: true, alpha: true, powerPreference: 'low-power' });
+    renderer = new WebGLRenderer({ canvas, antialias: opts.antialias ?? !isSoftwareWebGL(), alpha: true, powerPreference: 'low-power' });
     renderer.setClearColor(0x000000, 0);
     applySize();
   }
@@ -174,7 +206,10 @@ export function createRenderHost(
       suspended = true;
       restorePending = false;
       cancel();
-      if (renderer && !lost) renderer.forceContextLoss();
+      if (renderer && !lost) {
+        hooks.release?.();
+        renderer.forceContextLoss();
+      }
     },
     resume() {
       if (disposed || !suspended) return;

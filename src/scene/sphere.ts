@@ -23,7 +23,10 @@ import { createPlot, type CurveData, type PlotView, type PlotViewOptions } from 
 
 /** What the sphere view draws. */
 export interface SphereData {
-  /** Key frames, [w, x, y, z]. The first is drawn larger. */
+  /**
+   * Key frames, [w, x, y, z]. The first is drawn larger. Each key is drawn as ±q, whichever the first
+   * curve passes through at its key index (samplers may flip keys to align hemispheres).
+   */
   readonly keys: readonly Quat[];
   /** Curves, each in its own colour. */
   readonly curves: readonly CurveData[];
