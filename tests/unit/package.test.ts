@@ -8,7 +8,7 @@ import { copyFileSync, existsSync, mkdirSync, mkdtempSync, readFileSync, readdir
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { promisify } from 'node:util';
-import { build as viteBuild } from 'vite';
+import { createFilter, build as viteBuild } from 'vite';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { buildLib, importsOf, ROOT, type LibBuild } from '../../scripts/build-lib.ts';
 import { getPreset, maxAbsDiff, rotationDistance, slerp, spring, squad, squadControlPoints, type Quat } from '../../src/lib/index.ts';
@@ -232,5 +232,26 @@ describe(`the npm package ${PKG.name}`, () => {
     for (const absent of ['perturbed-pendulum', 'createSpringSolver', 'springGradient', 'keyDerivativeJumps', 'unitNormDeviation']) expect(bundle).not.toContain(absent);
     const half = JSON.parse(run(process.execPath, ['--input-type=module', '-e', `import { half } from './bundle/entry.js'; console.log(JSON.stringify(half));`], project)) as Quat;
     expect(maxAbsDiff(half, [Math.sqrt(3) / 2, 0, 0, 0.5])).toBeLessThan(TOL);
+  });
+});
+
+describe('the sideEffects field of package.json', () => {
+  // Vite's resolver applies the nearest package.json's sideEffects to the app's own files too, so
+  // `false` would let the site's build drop side-effect imports (custom element registration, CSS).
+  // Patterns as Vite reads them: one without "/" matches at any depth, the rest relative to the package.
+  const { sideEffects } = JSON.parse(readFileSync(resolve(ROOT, 'package.json'), 'utf8')) as { sideEffects: string[] };
+  const hasSideEffects = createFilter(sideEffects.map((p) => (p.includes('/') ? p : `**/${p}`)), null, { resolve: ROOT });
+
+  it('keeps every file of the app (src/, content/, CSS) side-effectful for the site build', () => {
+    expect(Array.isArray(sideEffects)).toBe(true);
+    const files = readdirSync(resolve(ROOT, 'src'), { recursive: true, encoding: 'utf8' }).filter((f) => /\.(ts|css)$/.test(f));
+    expect(files.length).toBeGreaterThan(40);
+    for (const f of files) expect(hasSideEffects(resolve(ROOT, 'src', f)), `src/${f}`).toBe(true);
+  });
+
+  it('marks every file the package ships (dist/lib) free of side effects, so bundlers drop unused modules', () => {
+    for (const f of ['index.js', 'presets/index.js', 'spring/fast.js', 'quat/algebra.js']) {
+      expect(hasSideEffects(resolve(ROOT, 'dist/lib', f)), `dist/lib/${f}`).toBe(false);
+    }
   });
 });
