@@ -6,6 +6,8 @@ import { describe, expect, it } from 'vitest';
 import { prepareKeys, sampleCurve } from '../../src/lib/interp/index.ts';
 import { spring } from '../../src/lib/methods.ts';
 import { getPreset } from '../../src/lib/presets/index.ts';
+import { fromAxisAngle, mul, normalize, type Quat } from '../../src/lib/quat/index.ts';
+import { mulberry32 } from '../../src/lib/spring/solver.ts';
 import { createPaperSolver, createSpringProblem, reportSchedule, resampleCurve, solveFast, springEnergy } from '../../src/lib/spring/index.ts';
 
 const table51 = getPreset('table51');
@@ -118,6 +120,30 @@ describe('createPaperSolver', () => {
       return s.state.energy;
     };
     expect(run('squad')).toBeLessThan(run('slerp'));
+  });
+
+  it('terminates with a finite unit curve on repeated, antipodal, two, 179.9° apart and 1,000 keys', () => {
+    const a = fromAxisAngle([1, 0, 0], 0.5), b = fromAxisAngle([0, 1, 0], 1.2), c = fromAxisAngle([0, 0, 1], 0.7);
+    const rand = mulberry32(5);
+    const many: Quat[] = [[1, 0, 0, 0]];
+    for (let k = 1; k < 1000; k++) many.push(normalize(mul(fromAxisAngle([rand() - 0.5, rand() - 0.5, rand() - 0.5], 0.3), many[k - 1])));
+    const cases: [string, Quat[], number][] = [
+      ['repeated', [a, b, b, c], 120],
+      ['antipodal', [a, b, [-b[0], -b[1], -b[2], -b[3]], c], 120],
+      ['two', [a, c], 60],
+      ['179.9°', [[1, 0, 0, 0], fromAxisAngle([0, 0, 1], (179.9 * Math.PI) / 180), c], 150],
+      ['1,000 keys', many, 2000],
+    ];
+    for (const [label, keys, n] of cases) {
+      const s = createPaperSolver(keys, n, {});
+      s.step();
+      expect(s.state.done, label).toBe(true);
+      expect(Number.isFinite(s.state.energy), label).toBe(true);
+      expect(normError(s.state.frames), label).toBeLessThan(1e-12);
+      prepareKeys(keys).forEach((q, k) => {
+        expect(Array.from(s.state.frames.subarray(4 * s.state.keyIndices[k], 4 * s.state.keyIndices[k] + 4)), `${label} key ${k}`).toEqual([...q]);
+      });
+    }
   });
 
   it('rejects a bad schedule or step with an InputError naming it', () => {

@@ -142,7 +142,7 @@ export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperO
   }
 
   // Stage 0 starts from the initial guess at its own frame count.
-  const first = schedule[0].frames === n ? init.curve : initialCurve(init.keys, schedule[0].frames, { ...opts, align: false }).curve;
+  const first = schedule[0].frames === n ? init.curve : initialCurve(keys, schedule[0].frames, opts).curve;
   breakSymmetry(first.frames, first.keyIndices, opts.breakSymmetry ?? 0, opts.seed ?? 1);
   Object.assign(state, { iteration: 0, stages: schedule.length, done: false, status: 'running', stepLength: e });
   enterStage(first.frames, first.keyIndices);

@@ -79,6 +79,9 @@ export function initialCurve(keys: readonly Quat[], n: number, opts: SpringSolve
   const q = prepareKeys(keys, { align: opts.align });
   validateFrameCount(n, q.length);
   const curve = sampleCurve(initial, q, n, { distribute: opts.distribute, align: false });
+  // The sampler normalizes its keys again, which can move a key that is unit only to rounding by an
+  // ulp; the solvers hold the keys of `prepareKeys(keys)` fixed bit for bit, so write those.
+  q.forEach((key, k) => curve.frames.set(key, 4 * curve.keyIndices[k]));
   // A key sequence with a key repeated back to back is allowed; antipodal neighbours are the same
   // rotation, aligned above (unless align: false, when Slerp takes a half great circle).
   for (let i = 0; i < curve.frames.length; i++) {
