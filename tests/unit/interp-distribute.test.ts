@@ -15,10 +15,10 @@ describe('distributeFrames (report 6.2)', () => {
         expect(ki.length).toBe(keys.length);
         expect(ki[0]).toBe(0);
         expect(ki[ki.length - 1]).toBe(n - 1);
-        for (const s of steps(ki)) expect(s).toBeGreaterThanOrEqual(1);
+        expect(Math.min(...steps(ki))).toBeGreaterThanOrEqual(1);
         expect(steps(ki).reduce((a, b) => a + b, 0)).toBe(n - 1);
       }),
-      pointRuns,
+      { ...pointRuns, numRuns: 200 },
     );
   });
 
@@ -28,14 +28,18 @@ describe('distributeFrames (report 6.2)', () => {
         const ki = distributeFrames(keys, n, 'angle');
         const theta = keys.slice(1).map((q, i) => intervalAngle(keys[i]!, q));
         const total = theta.reduce((a, b) => a + b, 0);
+        let worst = 0;
+        let lifted = 0;
         steps(ki).forEach((s, i) => {
           const quota = ((n - 1) * theta[i]!) / total;
           // The floor of one step can only push a count up, and only where the quota is below one.
-          if (quota >= 1) expect(Math.abs(s - quota)).toBeLessThan(1);
-          else expect(s).toBe(1);
+          if (quota >= 1) worst = Math.max(worst, Math.abs(s - quota));
+          else lifted = Math.max(lifted, s);
         });
+        expect(worst).toBeLessThan(1);
+        if (lifted > 0) expect(lifted).toBe(1);
       }),
-      pointRuns,
+      { ...pointRuns, numRuns: 200 },
     );
   });
 

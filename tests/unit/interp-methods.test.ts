@@ -27,11 +27,15 @@ function checkCurve(method: InterpMethod, keys: readonly Quat[], n: number, opts
   expect(frameCount(c)).toBe(n);
   const prepared = prepareKeys(keys, opts);
   prepared.forEach((k, i) => expect(frameAt(c, c.keyIndices[i]!)).toEqual([...k]));
+  let finite = true;
+  let worst = 0;
   for (let i = 0; i < n; i++) {
-    for (let j = 0; j < 4; j++) expect(Number.isFinite(c.frames[4 * i + j]!)).toBe(true);
-    if (UNIT.includes(method)) expect(Math.abs(norm4(c.frames, i) - 1)).toBeLessThan(1e-14);
-    else expect(norm4(c.frames, i)).toBeLessThanOrEqual(1 + 1e-15);
+    for (let j = 0; j < 4; j++) finite &&= Number.isFinite(c.frames[4 * i + j]!);
+    worst = Math.max(worst, UNIT.includes(method) ? Math.abs(norm4(c.frames, i) - 1) : norm4(c.frames, i) - 1);
   }
+  expect(finite).toBe(true);
+  // Unit methods: |‖q‖ − 1| ≤ 1e-14; raw Lerp: inside the unit ball (‖q‖ ≤ 1 + 1e-15).
+  expect(worst).toBeLessThan(UNIT.includes(method) ? 1e-14 : 1e-15);
 }
 
 describe.each(INTERP_METHODS.map((m) => [m]))('sampleCurve("%s")', (method) => {
@@ -56,6 +60,20 @@ describe.each(INTERP_METHODS.map((m) => [m]))('sampleCurve("%s")', (method) => {
     const near = normalize([q[0], q[1] + 1e-8, q[2], q[3]]);
     const r = normalize([0.9, 0.1, -0.2, 0.3]);
     for (const keys of [[q, q], [q, near], [q, q, r, r, q], [q, near, r]]) checkCurve(method, keys, 40);
+  });
+
+  it('keys π − 1e-8 apart on S³, exactly antipodal keys and a pair whose dot product rounds above 1 give finite frames (unit where promised) with alignment on', () => {
+    const q = normalize([0.3, -0.5, 0.7, 0.4]);
+    const u: Quat = [-q[1], q[0], q[3], -q[2]];
+    const t = Math.PI - 1e-8;
+    const far: Quat = [Math.cos(t) * q[0] + Math.sin(t) * u[0], Math.cos(t) * q[1] + Math.sin(t) * u[1], Math.cos(t) * q[2] + Math.sin(t) * u[2], Math.cos(t) * q[3] + Math.sin(t) * u[3]];
+    let big: Quat | undefined;
+    for (let k = 1; k < 2000 && big === undefined; k++) {
+      const c = normalize([Math.sin(k), Math.cos(3 * k), Math.sin(7 * k), Math.cos(k / 3)]);
+      if (c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3] > 1) big = c;
+    }
+    expect(big).toBeDefined();
+    for (const keys of [[q, far], [q, [-q[0], -q[1], -q[2], -q[3]] as Quat, q], [big!, big!, q]]) checkCurve(method, keys, 41);
   });
 
   it('sign-flipped keys with alignment on give the same rotations as unflipped ones', () => {

@@ -84,7 +84,7 @@ describe('slerp (eq. 6.13, sine form)', () => {
         const c = sampleCurve('slerp', [p, q], 201, { align: false });
         const s = angularSpeed(c.frames);
         const mean = s.reduce((a, b) => a + b, 0) / s.length;
-        for (const v of s) expect(Math.abs(v - mean)).toBeLessThan(1e-12);
+        expect(Math.max(...s.map((v) => Math.abs(v - mean)))).toBeLessThan(1e-12);
       }),
       curveRuns,
     );
@@ -199,7 +199,9 @@ describe('slerp on the inputs that break other libraries', () => {
     fc.assert(
       fc.property(keySequence(), (keys) => {
         const c = sampleCurve('slerp', keys, 300);
-        for (let i = 0; i < 300; i++) expect(Math.abs(norm4(c.frames.subarray(4 * i, 4 * i + 4)) - 1)).toBeLessThan(1e-15);
+        let worst = 0;
+        for (let i = 0; i < 300; i++) worst = Math.max(worst, Math.abs(norm4(c.frames.subarray(4 * i, 4 * i + 4)) - 1));
+        expect(worst).toBeLessThan(1e-15);
       }),
       curveRuns,
     );

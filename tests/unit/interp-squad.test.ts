@@ -115,11 +115,12 @@ describe('squad (eq. 6.14)', () => {
 
 describe('squad on the inputs that break other libraries', () => {
   const finiteUnit = (frames: Float64Array) => {
+    let worst = 0;
     for (let i = 0; i < frames.length; i += 4) {
-      const q = frames.subarray(i, i + 4);
-      expect(Array.from(q).every(Number.isFinite)).toBe(true);
-      expect(Math.abs(norm4(q) - 1)).toBeLessThan(1e-14);
+      const d = Math.abs(norm4(frames.subarray(i, i + 4)) - 1);
+      worst = Number.isNaN(d) ? Infinity : Math.max(worst, d);
     }
+    expect(worst).toBeLessThan(1e-14);
   };
 
   it('sign-flipped key sequences give the same rotations as the unflipped ones when aligned, and finite unit frames when not', () => {
@@ -129,11 +130,13 @@ describe('squad on the inputs that break other libraries', () => {
         const a = sampleCurve('squad', keys, 120);
         const b = sampleCurve('squad', flipped, 120);
         expect(Array.from(b.keyIndices)).toEqual(Array.from(a.keyIndices));
+        let worst = 0;
         for (let i = 0; i < 120; i++) {
           const qa = Array.from(a.frames.subarray(4 * i, 4 * i + 4)) as unknown as Quat;
           const qb = Array.from(b.frames.subarray(4 * i, 4 * i + 4)) as unknown as Quat;
-          expect(rotDiff(qa, qb)).toBeLessThan(1e-13);
+          worst = Math.max(worst, rotDiff(qa, qb));
         }
+        expect(worst).toBeLessThan(1e-13);
         finiteUnit(sampleCurve('squad', flipped, 120, { align: false }).frames);
       }),
       curveRuns,
