@@ -1,5 +1,6 @@
 /** Spring's energy (report eq. 6.23) per solver iteration on a log scale, redrawn as progress arrives. */
 import { axisBottom, axisLeft, line, scaleLinear, scaleLog, select } from 'd3';
+import type { ScaleLinear, ScaleLogarithmic } from 'd3';
 import { formatNumber } from './format.ts';
 
 /** One solver run: energy after each reported iteration. */
@@ -68,6 +69,7 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
   const empty = root.append('text').attr('class', 'empty-note').attr('text-anchor', 'middle');
 
   let data: EnergyData = { series: [] };
+  let lastAxes = '';
 
   function draw(): void {
     const width = Math.max(200, Math.round(ownsSvg ? (target as HTMLElement).clientWidth : svgEl.clientWidth) || 400);
@@ -103,6 +105,15 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
     }
     const x = scaleLinear().domain([0, itMax]).range([0, w]).nice();
     const y = scaleLog().domain([lo, hi]).range([h, 0]).nice();
+    const axesKey = `${w},${h},${x.domain().join(',')},${y.domain().join(',')}`;
+    if (axesKey !== lastAxes) {
+      lastAxes = axesKey;
+      drawAxes(x, y, w, h);
+    }
+    drawData(x, y, w, pts, refs);
+  }
+
+  function drawAxes(x: ScaleLinear<number, number>, y: ScaleLogarithmic<number, number>, w: number, h: number): void {
     gx.attr('transform', `translate(0,${h})`).call(axisBottom(x).ticks(Math.max(2, Math.floor(w / 80))).tickFormat((d) => formatNumber(+d)));
     const decades = Math.log10(y.domain()[1] / y.domain()[0]);
     gy.call(
@@ -117,6 +128,10 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
     );
     xLabel.attr('x', w / 2).attr('y', h + 34);
     yLabel.attr('transform', `translate(${-50},${h / 2}) rotate(-90)`);
+  }
+
+  function drawData(x: ScaleLinear<number, number>, y: ScaleLogarithmic<number, number>, w: number, pts: [number, number][][], refs: EnergyReference[]): void {
+    const h = y.range()[0];
 
     const ref = refsG
       .selectAll<SVGGElement, EnergyReference>('g')
@@ -131,6 +146,7 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
     ref.select('text').attr('x', w).attr('y', (r) => y(r.value)).attr('fill', (r) => r.color).text((r) => `${r.label} ${formatNumber(r.value)}`);
 
     const path = line<[number, number]>()
+      .digits(1)
       .x((p) => x(p[0]))
       .y((p) => y(p[1]));
     linesG

@@ -13,7 +13,7 @@ export interface VelocitySeries {
    * V(q_i) for i = 1..N−2 (report eq. 5.1: the first and last frames have no centred average and are
    * omitted, section 5.2), so `values[j]` belongs to frame j + 1.
    */
-  readonly values: ArrayLike<number>;
+  readonly values: Float64Array | readonly number[];
   /** Frame index of each key frame; the interior keys are marked with asterisks as in the report. */
   readonly keyIndices: ArrayLike<number>;
 }
@@ -73,6 +73,10 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
   const x = scaleLinear();
   const y = scaleLinear();
   let hoverFrame: number | undefined;
+  let lastAxes = '';
+  let lastLegend = '';
+  /** Label widths by text: measuring forces a layout, so each label is measured once. */
+  const labelWidth = new Map<string, number>();
 
   function frameCount(): number {
     let n = 0;
@@ -88,20 +92,26 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
     const h = height - MARGIN.top - MARGIN.bottom;
     const n = frameCount();
     let vmax = 0;
-    for (const s of data.series) {
-      const m = max(Array.from(s.values).filter(Number.isFinite));
-      if (m !== undefined && m > vmax) vmax = m;
+    for (const ser of data.series) {
+      const v = ser.values;
+      for (let j = 0; j < v.length; j++) if (v[j] > vmax && Number.isFinite(v[j])) vmax = v[j];
     }
     x.domain([0, Math.max(1, n - 1)]).range([0, w]);
     y.domain([0, vmax > 0 ? vmax * 1.08 : 1]).range([h, 0]).nice();
-    const ticksX = Math.max(2, Math.floor(w / 80));
-    gx.attr('transform', `translate(0,${h})`).call(axisBottom(x).ticks(ticksX).tickFormat((d) => formatNumber(+d)));
-    gy.call(axisLeft(y).ticks(Math.max(2, Math.floor(h / 40))).tickFormat((d) => formatNumber(+d)));
-    xLabel.attr('x', w / 2).attr('y', h + 34);
-    yLabel.attr('transform', `translate(${-46},${h / 2}) rotate(-90)`);
+    // Axes only when the frame or the scales changed: a drag redraws the lines 30+ times a second.
+    const axesKey = `${w},${h},${x.domain().join(',')},${y.domain().join(',')}`;
+    if (axesKey !== lastAxes) {
+      lastAxes = axesKey;
+      const ticksX = Math.max(2, Math.floor(w / 80));
+      gx.attr('transform', `translate(0,${h})`).call(axisBottom(x).ticks(ticksX).tickFormat((d) => formatNumber(+d)));
+      gy.call(axisLeft(y).ticks(Math.max(2, Math.floor(h / 40))).tickFormat((d) => formatNumber(+d)));
+      xLabel.attr('x', w / 2).attr('y', h + 34);
+      yLabel.attr('transform', `translate(${-46},${h / 2}) rotate(-90)`);
+    }
     overlay.attr('width', w).attr('height', h);
 
     const path = line<number>()
+      .digits(1)
       .defined((v) => Number.isFinite(v))
       .x((_, j) => x(j + 1))
       .y((v) => y(v));
@@ -113,7 +123,7 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
       .attr('stroke', (s) => s.color)
       .attr('stroke-width', 1.75)
       .attr('data-method', (s) => s.name)
-      .attr('d', (s) => path(Array.from(s.values)) ?? '');
+      .attr('d', (s) => path(s.values) ?? '');
 
     // Interior key frames get an asterisk on each line (report 5.2); the ends are not in the graph.
     const marks: { color: string; frame: number; v: number; name: string }[] = [];
@@ -142,6 +152,9 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
   }
 
   function drawLegend(w: number): void {
+    const legendKey = `${w}|${data.series.map((s) => `${s.name}:${s.color}:${s.label ?? ''}`).join('|')}`;
+    if (legendKey === lastLegend) return;
+    lastLegend = legendKey;
     const items = legendG
       .selectAll<SVGGElement, VelocitySeries>('g.item')
       .data(data.series, (s) => s.name)
@@ -158,11 +171,16 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
     const widths: number[] = [];
     items.each(function () {
       const t = (this as SVGGElement).querySelector('text') as SVGTextElement;
-      let tw = 0;
-      try {
-        tw = t.getComputedTextLength();
-      } catch {
-        tw = (t.textContent ?? '').length * 7;
+      const text = t.textContent ?? '';
+      let tw = labelWidth.get(text);
+      if (tw === undefined || tw === 0) {
+        try {
+          tw = t.getComputedTextLength();
+        } catch {
+          tw = 0;
+        }
+        if (!(tw > 0)) tw = text.length * 7;
+        else labelWidth.set(text, tw);
       }
       widths.push(tw + 23 + 14);
     });

@@ -38,11 +38,16 @@ export class QuatEnergyElement extends QuatElement {
     this.#pending = true;
     requestAnimationFrame(() => {
       this.#pending = false;
-      this.onCurves();
+      this.draw();
     });
   }
 
+  /** Curves can change several times per animation frame (closed form, then Spring's progress): draw once. */
   protected onCurves(): void {
+    this.redrawSoon();
+  }
+
+  private draw(): void {
     const store = this.store;
     const iterative = store.engine.iterative;
     const series = [...store.traces.values()].map((t) => ({ name: t.method, label: methodLabel(t.method), color: methodColor(t.method), iterations: t.iterations, energies: t.energies }));

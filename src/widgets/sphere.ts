@@ -30,6 +30,8 @@ type KeyView = SphereView | BallView;
 type Mode = 'sphere' | 'ball';
 
 const DEG = Math.PI / 180;
+/** Shortest interval between two cursor redraws of the sphere, ms. */
+const CURSOR_MS = 100;
 
 export class QuatSphereElement extends QuatElement {
   #view: KeyView | undefined;
@@ -50,6 +52,8 @@ export class QuatSphereElement extends QuatElement {
   #ro: ResizeObserver | undefined;
   #webgl = true;
   #listeners: (() => void)[] = [];
+  #cursorTimer = 0;
+  #cursorAt = 0;
 
   protected build(): void {
     if (!this.embedded) this.frame.append(h('p', 'frame-title', 'Key frames on the sphere'));
@@ -115,8 +119,23 @@ export class QuatSphereElement extends QuatElement {
   protected override subscribe(store: WidgetStore): void {
     this.listen(store, 'selection', () => this.onSelection());
     this.listen(store, 'state', () => this.onState());
-    this.listen(store, 'cursor', () => this.#view?.setCursor(store.cursor));
+    this.listen(store, 'cursor', () => this.cursorSoon());
     this.onState();
+  }
+
+  /**
+   * The playback cursor on the sphere, at most every CURSOR_MS: each sphere render is a full WebGL
+   * frame, and during playback the object view already renders every frame. The last position is
+   * always drawn (trailing update).
+   */
+  private cursorSoon(): void {
+    if (this.#cursorTimer) return;
+    const wait = Math.max(0, this.#cursorAt + CURSOR_MS - performance.now());
+    this.#cursorTimer = window.setTimeout(() => {
+      this.#cursorTimer = 0;
+      this.#cursorAt = performance.now();
+      this.#view?.setCursor(this.store.cursor);
+    }, wait);
   }
 
   /** Keeps the mode in step with the keys: a hyperplane → sphere, none → ball (unless the person chose). */
@@ -212,6 +231,8 @@ export class QuatSphereElement extends QuatElement {
   }
 
   protected override destroy(): void {
+    clearTimeout(this.#cursorTimer);
+    this.#cursorTimer = 0;
     this.disposeViews();
     for (const u of this.#listeners) u();
     this.#listeners = [];

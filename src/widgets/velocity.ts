@@ -17,6 +17,17 @@ export class QuatVelocityElement extends QuatElement {
     this.#chart = createVelocityChart(this.#host, { height: this.embedded ? 230 : 250 });
   }
 
+  #pending = false;
+
+  private redrawSoon(): void {
+    if (this.#pending) return;
+    this.#pending = true;
+    requestAnimationFrame(() => {
+      this.#pending = false;
+      this.draw();
+    });
+  }
+
   protected override subscribe(store: WidgetStore): void {
     this.listen(store, 'cursor', () => this.#chart?.setCursor(store.cursor));
   }
@@ -26,7 +37,12 @@ export class QuatVelocityElement extends QuatElement {
     return this.#chart?.svg;
   }
 
+  /** Curves can change several times per animation frame (closed form, then Spring's progress): draw once. */
   protected onCurves(): void {
+    this.redrawSoon();
+  }
+
+  private draw(): void {
     const store = this.store;
     const series = [...store.curves.values()].map((c) => ({ name: c.method, label: c.label, color: c.color, values: c.velocity, keyIndices: c.curve.keyIndices }));
     this.#chart?.update({ series, cursor: store.cursor });

@@ -74,6 +74,7 @@ describe.skipIf(!hasChromium)('the explorer in Chromium', () => {
     await page.mouse.move(x + 45, y - 35, { steps: 6 });
     await page.mouse.up();
     await page.waitForTimeout(200);
+    await expect.poll(() => velocityPath(page, 'squad')).not.toBe(pathBefore);
     const after = await readKeys(page);
     expect(keysDiff([before[1]], [after[1]])).toBeGreaterThan(0.02);
     expect(keysDiff([before[0], ...before.slice(2)], [after[0], ...after.slice(2)])).toBe(0);
@@ -89,11 +90,11 @@ describe.skipIf(!hasChromium)('the explorer in Chromium', () => {
     expect(await page.locator('quat-explorer quat-velocity svg path[data-method="lineuler"]').count()).toBe(0);
     await page.locator('quat-explorer input[value="lineuler"]').check();
     await page.waitForFunction(() => 'lineuler' in (document.querySelector('quat-explorer') as unknown as { curves: object }).curves);
+    await expect.poll(() => page.locator('quat-explorer quat-velocity svg path[data-method="lineuler"]').count()).toBe(1);
     const d = await velocityPath(page, 'lineuler');
     expect(d && d.length).toBeGreaterThan(100);
     await page.locator('quat-explorer input[value="slerp"]').uncheck();
-    await page.waitForTimeout(100);
-    expect(await page.locator('quat-explorer quat-velocity svg path[data-method="slerp"]').count()).toBe(0);
+    await expect.poll(() => page.locator('quat-explorer quat-velocity svg path[data-method="slerp"]').count()).toBe(0);
     const methods = await page.evaluate(() => Object.keys((document.querySelector('quat-explorer') as unknown as { curves: object }).curves));
     expect(methods).toContain('lineuler');
     expect(methods).not.toContain('slerp');

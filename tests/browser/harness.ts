@@ -4,6 +4,7 @@
  */
 import { existsSync } from 'node:fs';
 import { resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { chromium, type Browser, type ConsoleMessage, type Page } from 'playwright-core';
 import { createServer, type ViteDevServer } from 'vite';
 
@@ -32,7 +33,7 @@ export interface Site {
 
 /** Starts the site's vite dev server on a free port. */
 export async function startSite(): Promise<Site> {
-  const root = resolve(__dirname, '../..');
+  const root = fileURLToPath(new URL('../..', import.meta.url));
   const server = await createServer({
     root,
     configFile: resolve(root, 'vite.config.ts'),

@@ -1,0 +1,205 @@
+/**
+ * Browser performance of the explorer (issue 5), measured in headless Chromium with WebGL in software:
+ * time to interactive, curve updates per second and main-thread long tasks while a key is dragged with
+ * Spring at 550 frames, and playback frame rate with three methods. Prints JSON: `{ "results": [...] }`.
+ *
+ *   npm run bench:browser            (about 20 s)
+ */
+import type { Page } from 'playwright-core';
+import { launch, startSite } from '../browser/harness.ts';
+
+interface Result {
+  name: string;
+  [k: string]: number | string;
+}
+
+/** Installed before any page script: long tasks and the first `change` of the explorer. */
+const INIT = `
+  // tsx compiles with keepNames, wrapping inner functions of evaluated callbacks in __name(...).
+  window.__name = (f) => f;
+  window.__longtasks = [];
+  try {
+    new PerformanceObserver((list) => { for (const e of list.getEntries()) window.__longtasks.push({ start: e.startTime, ms: e.duration }); })
+      .observe({ type: 'longtask', buffered: true });
+  } catch {}
+  document.addEventListener('change', (e) => {
+    if (e.target && e.target.tagName === 'QUAT-EXPLORER' && window.__firstChange === undefined) window.__firstChange = performance.now();
+  }, true);
+`;
+
+type W = Window & { __longtasks: { start: number; ms: number }[]; __firstChange?: number; __springUpdates?: number[] };
+
+async function measureLoad(page: Page, url: string): Promise<Result> {
+  const t0 = Date.now();
+  await page.goto(url);
+  await page.waitForFunction(() => (window as unknown as W).__firstChange !== undefined, undefined, { timeout: 20_000 });
+  const wall = Date.now() - t0;
+  const r = await page.evaluate(() => {
+    const nav = performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming | undefined;
+    return { firstChange: (window as unknown as W).__firstChange as number, domContentLoaded: nav?.domContentLoadedEventEnd ?? NaN };
+  });
+  return { name: 'explorer.interactive', ms: Math.round(r.firstChange), domcontentloaded_ms: Math.round(r.domContentLoaded), wall_ms: wall };
+}
+
+async function measureDrag(page: Page, seconds: number): Promise<Result> {
+  await page.evaluate(() => {
+    const el = document.querySelector('quat-explorer') as unknown as { parts: { object: { pausePlayback(): void } } };
+    el.parts.object.pausePlayback();
+  });
+  await page.waitForTimeout(500);
+  const start = await page.evaluate(() => {
+    const el = document.querySelector('quat-explorer') as unknown as {
+      store: { curves: Map<string, unknown>; state: { keys: unknown } ; on(t: string, f: () => void): () => void };
+      screenPositionOfKey(i: number): { x: number; y: number };
+    };
+    const w = window as unknown as W;
+    w.__springUpdates = [];
+    let last = el.store.curves.get('spring');
+    el.store.on('curves', () => {
+      const c = el.store.curves.get('spring');
+      if (c !== last) {
+        last = c;
+        w.__springUpdates?.push(performance.now());
+      }
+    });
+    w.__longtasks.length = 0;
+    return { p: el.screenPositionOfKey(2), t: performance.now() };
+  });
+  const { x, y } = start.p;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  const t0 = Date.now();
+  let moves = 0;
+  while (Date.now() - t0 < seconds * 1000) {
+    const a = (moves / 40) * Math.PI * 2;
+    await page.mouse.move(x + 40 * Math.sin(a), y + 25 * (1 - Math.cos(a)));
+    moves++;
+  }
+  await page.mouse.up();
+  const r = await page.evaluate((t) => {
+    const w = window as unknown as W;
+    const ups = (w.__springUpdates ?? []).filter((u) => u >= t);
+    const span = (performance.now() - t) / 1000;
+    const lt = w.__longtasks.filter((e) => e.start >= t);
+    return { updates: ups.length, span, longtasks: lt.length, maxLongtask: lt.reduce((m, e) => Math.max(m, e.ms), 0) };
+  }, start.t);
+  return {
+    name: 'explorer.drag.spring.550',
+    ms: Math.round(r.span * 1000),
+    spring_updates_per_s: Math.round((r.updates / r.span) * 10) / 10,
+    pointer_moves_per_s: Math.round((moves / r.span) * 10) / 10,
+    longtasks: r.longtasks,
+    max_longtask_ms: Math.round(r.maxLongtask),
+  };
+}
+
+async function measurePlayback(page: Page, seconds: number): Promise<Result> {
+  const r = await page.evaluate(async (s) => {
+    const el = document.querySelector('quat-explorer') as unknown as { parts: { object: { playPlayback(): void; pausePlayback(): void; framesDrawn: number } }; store: { curves: Map<string, unknown> } };
+    const obj = el.parts.object;
+    const w = window as unknown as W;
+    w.__longtasks.length = 0;
+    obj.pausePlayback();
+    obj.framesDrawn = 0;
+    let raf = 0;
+    const t0 = performance.now();
+    const count = () => {
+      raf++;
+      if (performance.now() - t0 < s * 1000) requestAnimationFrame(count);
+    };
+    requestAnimationFrame(count);
+    obj.playPlayback();
+    await new Promise((res) => setTimeout(res, s * 1000));
+    obj.pausePlayback();
+    const span = (performance.now() - t0) / 1000;
+    return { fps: obj.framesDrawn / span, raf: raf / span, methods: el.store.curves.size, longtasks: w.__longtasks.length, max: w.__longtasks.reduce((m, e) => Math.max(m, e.ms), 0) };
+  }, seconds);
+  return { name: 'explorer.playback', ms: seconds * 1000, fps: Math.round(r.fps * 10) / 10, raf_per_s: Math.round(r.raf * 10) / 10, methods: r.methods, longtasks: r.longtasks, max_longtask_ms: Math.round(r.max) };
+}
+
+/**
+ * The same drag without the WebGL views (both suspended): keys set from a requestAnimationFrame loop
+ * through the store, as a drag does, so the figure isolates quatlab's pipeline (closed-form curves,
+ * Spring in the worker, charts) from SwiftShader's software rendering.
+ */
+async function measurePipeline(page: Page, seconds: number): Promise<Result> {
+  const r = await page.evaluate(async (s) => {
+    type Store = { curves: Map<string, unknown>; state: { keys: number[][] }; setKey(i: number, q: number[]): void; on(t: string, f: () => void): () => void };
+    const el = document.querySelector('quat-explorer') as unknown as { store: Store; parts: { sphere: { pause(): void; start(): void }; object: { pause(): void; start(): void; pausePlayback(): void } } };
+    el.parts.object.pausePlayback();
+    el.parts.sphere.pause();
+    el.parts.object.pause();
+    await new Promise((res) => setTimeout(res, 300));
+    const w = window as unknown as W;
+    const store = el.store;
+    const k0 = store.state.keys[2];
+    let updates = 0;
+    let last = store.curves.get('spring');
+    const off = store.on('curves', () => {
+      const c = store.curves.get('spring');
+      if (c !== last) {
+        last = c;
+        updates++;
+      }
+    });
+    w.__longtasks.length = 0;
+    const t0 = performance.now();
+    let sets = 0;
+    await new Promise<void>((res) => {
+      const step = () => {
+        const a = ((performance.now() - t0) / 1000) * Math.PI;
+        // Turn key 2 about the w axis of the z = 0 hyperplane by up to 0.15 rad and back.
+        const c = Math.cos(0.15 * Math.sin(a));
+        const sn = Math.sin(0.15 * Math.sin(a));
+        store.setKey(2, [k0[0], c * k0[1] - sn * k0[2], sn * k0[1] + c * k0[2], k0[3]]);
+        sets++;
+        if (performance.now() - t0 < s * 1000) requestAnimationFrame(step);
+        else res();
+      };
+      requestAnimationFrame(step);
+    });
+    const span = (performance.now() - t0) / 1000;
+    off();
+    const lt = w.__longtasks.filter((e) => e.start >= t0);
+    el.parts.sphere.start();
+    el.parts.object.start();
+    return { updates: updates / span, sets: sets / span, longtasks: lt.length, max: lt.reduce((m, e) => Math.max(m, e.ms), 0), span };
+  }, seconds);
+  return {
+    name: 'explorer.drag.spring.550.pipeline',
+    ms: Math.round(r.span * 1000),
+    spring_updates_per_s: Math.round(r.updates * 10) / 10,
+    key_sets_per_s: Math.round(r.sets * 10) / 10,
+    longtasks: r.longtasks,
+    max_longtask_ms: Math.round(r.max),
+  };
+}
+
+async function main(): Promise<void> {
+  const [site, browser] = await Promise.all([startSite(), launch()]);
+  const results: Result[] = [];
+  try {
+    // Warm the dev server's transform cache, so "interactive" measures the page, not vite's first compile.
+    const warm = await browser.newPage();
+    await warm.goto(`${site.url}#preset=table51&methods=slerp,squad,spring`);
+    await warm.waitForTimeout(1500);
+    await warm.close();
+
+    const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+    await page.addInitScript(INIT);
+    results.push(await measureLoad(page, `${site.url}#preset=table51&methods=slerp,squad,spring`));
+    await page.waitForTimeout(1000);
+    results.push(await measurePipeline(page, 4));
+    await page.waitForTimeout(500);
+    results.push(await measureDrag(page, 4));
+    await page.waitForTimeout(500);
+    results.push(await measurePlayback(page, 3));
+    await page.close();
+  } finally {
+    await browser.close();
+    await site.close();
+  }
+  process.stdout.write(`${JSON.stringify({ results }, null, 2)}\n`);
+}
+
+await main();
