@@ -10,6 +10,9 @@ export default defineConfig({
   base: './',
   plugins: [chaptersPlugin({ root })],
   server: { port: 5173, host: '127.0.0.1' },
+  // The chapter pages are virtual and load the widgets lazily, so name the entries whose imports the
+  // dev server should pre-bundle up front (otherwise the first widget triggers a re-optimize and a reload).
+  optimizeDeps: { entries: ['index.html', 'src/widgets/registry.ts', 'src/content/page.ts'] },
   build: {
     outDir: 'dist',
     emptyOutDir: true,
