@@ -12,8 +12,8 @@ import { validateKeys } from './keys.ts';
 import { lerp, nlerp } from './lerp.ts';
 import { keysToEuler, linEulerQuat } from './lineuler.ts';
 import { linMatDefect, linMatQuat, linMatRaw } from './linmat.ts';
-import { slerpArc, slerpArcAt, slerpFlat } from './slerp.ts';
-import { squadControlPoints, type SquadEnds } from './squad.ts';
+import { slerpArc, slerpArcAt } from './slerp.ts';
+import { squadArcs, squadArcsAt, squadControlPoints, type SquadEnds } from './squad.ts';
 
 /** The interpolation methods of report chapter 6 and the second seed that {@link sampleCurve} knows. */
 export type InterpMethod = 'lineuler' | 'linmat' | 'lerp' | 'nlerp' | 'slerp' | 'squad' | 'bezier' | 'hermite';
@@ -94,17 +94,11 @@ const PREPARE: Record<InterpMethod, PrepareFn> = {
     const q = flatten(keys);
     const s = flatten(squadControlPoints(keys, opts.squadEnds ?? 'clamp'));
     const arcs = new Float64Array(18);
-    const ends = new Float64Array(8);
     let at = -1;
     return (out, o, i, h) => {
-      if (i !== at) {
-        slerpArc(arcs, 0, q, 4 * i, q, 4 * i + 4);
-        slerpArc(arcs, 9, s, 4 * i, s, 4 * i + 4);
-      }
+      if (i !== at) squadArcs(arcs, 0, q, 4 * i, s, 4 * i);
       at = i;
-      slerpArcAt(ends, 0, arcs, 0, h);
-      slerpArcAt(ends, 4, arcs, 9, h);
-      slerpFlat(out, o, ends, 0, ends, 4, 2 * h * (1 - h));
+      squadArcsAt(out, o, arcs, 0, h);
     };
   },
   bezier: (keys) => {

@@ -3,7 +3,7 @@ import { InputError } from '../quat/errors.ts';
 import { conj, mul } from '../quat/algebra.ts';
 import { exp, log } from '../quat/explog.ts';
 import type { Quat } from '../quat/types.ts';
-import { slerpFlat } from './slerp.ts';
+import { slerpArc, slerpArcAt, slerpFlat } from './slerp.ts';
 
 /** How s_0 and s_n are chosen where eq. 6.15 would need the missing q_{−1} and q_{n+1} (report 6.2.1). */
 export type SquadEnds = 'clamp' | 'phantom';
@@ -63,24 +63,44 @@ export function squadControlPoints(keys: readonly Quat[], ends: SquadEnds = 'cla
   return s;
 }
 
-const inner = new Float64Array(8);
+/**
+ * The two great circles of one Squad segment (eq. 6.14), built once: arc (q_i, q_{i+1}) at arcs[ao..ao+8] and
+ * arc (s_i, s_{i+1}) at arcs[ao+9..ao+17] (see slerpArc), with q_i at q[qo..], q_{i+1} at q[qo+4..],
+ * s_i at s[so..] and s_{i+1} at s[so+4..].
+ */
+export function squadArcs(arcs: Float64Array, ao: number, q: Float64Array, qo: number, s: Float64Array, so: number): void {
+  slerpArc(arcs, ao, q, qo, q, qo + 4);
+  slerpArc(arcs, ao + 9, s, so, s, so + 4);
+}
+
+const ends = new Float64Array(8);
 
 /**
- * Allocation-free eq. 6.14 on flat arrays: out[o..] = Slerp(Slerp(q_i, q_{i+1}, h), Slerp(s_i, s_{i+1}, h), 2h(1 − h)),
- * with q_i at q[qo..], q_{i+1} at q[qo+4..], s_i at s[so..], s_{i+1} at s[so+4..].
+ * Report eq. 6.14 on a segment's arcs from {@link squadArcs}:
+ * out[o..] = Slerp(Slerp(q_i, q_{i+1}, h), Slerp(s_i, s_{i+1}, h), 2h(1 − h)). Samplers build the arcs once
+ * per interval and call this per frame.
  */
-export function squadFlat(
-  out: Float64Array,
-  o: number,
-  q: Float64Array,
-  qo: number,
-  s: Float64Array,
-  so: number,
-  h: number,
-): void {
-  slerpFlat(inner, 0, q, qo, q, qo + 4, h);
-  slerpFlat(inner, 4, s, so, s, so + 4, h);
-  slerpFlat(out, o, inner, 0, inner, 4, 2 * h * (1 - h));
+export function squadArcsAt(out: Float64Array, o: number, arcs: Float64Array, ao: number, h: number): void {
+  slerpArcAt(ends, 0, arcs, ao, h);
+  slerpArcAt(ends, 4, arcs, ao + 9, h);
+  slerpFlat(out, o, ends, 0, ends, 4, 2 * h * (1 - h));
+}
+
+const arcScratch = new Float64Array(18);
+
+/**
+ * Allocation-free eq. 6.14 on flat arrays: {@link squadArcs} then {@link squadArcsAt}, with q_i at q[qo..],
+ * q_{i+1} at q[qo+4..], s_i at s[so..], s_{i+1} at s[so+4..]. h = 0 and h = 1 return q_i and q_{i+1}
+ * bit for bit (prop. 30's first step: Squad passes through its keys).
+ */
+export function squadFlat(out: Float64Array, o: number, q: Float64Array, qo: number, s: Float64Array, so: number, h: number): void {
+  if (h === 0 || h === 1) {
+    const k = h === 0 ? qo : qo + 4;
+    out[o] = q[k]!; out[o + 1] = q[k + 1]!; out[o + 2] = q[k + 2]!; out[o + 3] = q[k + 3]!;
+    return;
+  }
+  squadArcs(arcScratch, 0, q, qo, s, so);
+  squadArcsAt(out, o, arcScratch, 0, h);
 }
 
 const pair = new Float64Array(16);
