@@ -55,6 +55,8 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
   const moved = [...t51.keys];
   moved[2] = normalize(mul(fromAxisAngle([0, 0, 1], (5 * Math.PI) / 180), moved[2]));
   const warmOpts = { warm: { frames: cold.frames, keyIndices: cold.keyIndices } };
+  // A dragged key re-solves many times in a row: let the JIT compile the warm path first.
+  for (let i = 0; i < 20; i++) solveFast(moved, 550, warmOpts);
   const warmMs = timeMedian(() => solveFast(moved, 550, warmOpts), quick ? 3 : 15);
   const warm = solveFast(moved, 550, warmOpts);
   const coldMs = timeMedian(() => solveFast(t51.keys, 550, {}), quick ? 3 : 15);
