@@ -11,6 +11,7 @@ import { createBallView } from './ball.ts';
 import { createObjectView } from './object.ts';
 import { createSphereView } from './sphere.ts';
 import type { CurveData } from './plot.ts';
+import { runSceneSelfTest } from './selftest.ts';
 
 const METHODS: { name: InterpMethod; color: string }[] = [
   { name: 'slerp', color: '#0072B2' },
@@ -145,4 +146,7 @@ $('suspend').addEventListener('click', () => {
 
 frame = Number(params.get('frame') ?? 0);
 recompute();
-Object.assign(window, { quatlabViews: { sphere, ball, object, get keys() { return keys; } } });
+Object.assign(window, {
+  quatlabViews: { sphere, ball, object, get keys() { return keys; } },
+  quatlabSceneSelfTest: runSceneSelfTest,
+});

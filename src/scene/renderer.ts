@@ -53,7 +53,7 @@ export interface RenderHostOptions {
   readonly suspended?: boolean;
   /** Called when the browser takes the context away (not when `suspend()` does). */
   readonly onContextLost?: () => void;
-  /** Called when a context lost by the browser is back and the view has been redrawn. */
+  /** Called when a context lost by the browser is back (a redraw is already scheduled). */
   readonly onContextRestored?: () => void;
   /**
    * Largest device pixel ratio used for the drawing buffer (default 2: sharp, yet cheap on phones;
@@ -106,6 +106,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
   let suspended = opts.suspended ?? false;
   let lost = false;
   let restorePending = false;
+  let lostByBrowser = false;
   let disposed = false;
   let frame = 0;
   let width = Math.max(1, canvas.clientWidth || canvas.width || 300);
@@ -116,6 +117,9 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
     event.preventDefault(); // allows restoration (three.js does the same)
     lost = true;
     cancel();
+    // Drop the GPU objects of the dead context now (WebGL ignores calls on a lost context), so none
+    // is deleted later against the restored one.
+    if (!suspended) hooks.release?.();
     if (restorePending) {
       // resume() came before the browser had delivered the loss. Restoring is allowed only once this
       // event's dispatch is over, so ask in a fresh task.
@@ -124,6 +128,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
         if (!disposed && !suspended && lost) renderer?.forceContextRestore();
       }, 0);
     } else if (!suspended) {
+      lostByBrowser = true;
       opts.onContextLost?.();
     }
   }
@@ -136,7 +141,10 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       return;
     }
     invalidate();
-    opts.onContextRestored?.();
+    if (lostByBrowser) {
+      lostByBrowser = false;
+      opts.onContextRestored?.();
+    }
   }
 
   canvas.addEventListener('webglcontextlost', onLost);
