@@ -37,20 +37,27 @@ export function timeMedian(fn: () => unknown, runs = 7): number {
 
 /**
  * Times several competitors interleaved (a, b, c, a, b, c, ...) so that a slow spell of the machine hits
- * all of them alike; returns each one's median in ms.
+ * all of them alike; returns each one's median in ms. `clock` (ms) defaults to wall time; pass
+ * {@link cpuClock} to count only this process's CPU time, which a crowded machine disturbs far less.
  */
-export function timeInterleaved(fns: Record<string, () => unknown>, runs = 7): Record<string, number> {
+export function timeInterleaved(fns: Record<string, () => unknown>, runs = 7, clock: () => number = () => performance.now()): Record<string, number> {
   const names = Object.keys(fns);
   const times: Record<string, number[]> = Object.fromEntries(names.map((n) => [n, []]));
   for (const n of names) sink = fns[n]();
   for (let r = 0; r < runs; r++) {
     for (const n of names) {
-      const t0 = performance.now();
+      const t0 = clock();
       sink = fns[n]();
-      times[n].push(performance.now() - t0);
+      times[n].push(clock() - t0);
     }
   }
   return Object.fromEntries(names.map((n) => [n, median(times[n])]));
+}
+
+/** CPU time (user + system) this process has used, in ms: immune to time slices given to other processes. */
+export function cpuClock(): number {
+  const u = process.cpuUsage();
+  return (u.user + u.system) / 1000;
 }
 
 /** Keeps benchmark results alive. */

@@ -13,6 +13,7 @@ import {
   scale,
   toAxisAngle,
   toRotationVector,
+  twoOverNormSq,
   type Quat,
   type Vec3,
 } from '../../src/lib/index.ts';
@@ -213,5 +214,18 @@ describe('extreme inputs', () => {
     expect(maxDiff(half.axis, [0, 0, 1])).toBe(0);
     expect(half.angle).toBe(Math.PI);
     expect(halfNeg.angle).toBe(Math.PI);
+  });
+});
+
+describe('twoOverNormSq', () => {
+  it('twoOverNormSq(n²) is within an ulp of 2/n² near 1 (the division-free branch) and equals it elsewhere', () => {
+    fc.assert(
+      fc.property(fc.integer({ min: -(2 ** 20), max: 2 ** 20 }), fc.double({ min: 1e-3, max: 1e3, noNaN: true }), (k, far) => {
+        const near = 1 + k * 2 ** -52;
+        expect(Math.abs(twoOverNormSq(near) - 2 / near)).toBeLessThanOrEqual(2 ** -51);
+        if (Math.abs(far - 1) >= 2 ** -26) expect(twoOverNormSq(far)).toBe(2 / far);
+      }),
+      fcOptions,
+    );
   });
 });

@@ -7,11 +7,13 @@
  * array as an input: every item is read completely before it is written.
  *
  * Each function computes what its tuple counterpart computes, term for term, so results agree bit for bit.
- * Like the tuple API, log, exp and rotate throw a RangeError naming the item for input they cannot handle;
- * `out` then holds the items before it.
+ * Like the tuple API, rotate, log and exp throw a RangeError naming the item for input they cannot handle,
+ * and so does matrix → quaternion for a non-finite matrix; `out` then holds the items before it. mul, like
+ * `mul`, checks nothing.
  */
 import { sinc, vectorLength } from './explog.ts';
 import { matrixToQuatFlat } from './matrix.ts';
+import { twoOverNormSq } from './rotation.ts';
 
 function checkSizes(fn: string, count: number, arrays: readonly (readonly [string, ArrayLike<number>, number])[]): void {
   if (!Number.isInteger(count) || count < 0) throw new RangeError(`${fn}: count must be a non-negative integer, got ${count}`);
@@ -48,7 +50,7 @@ export function rotateBatch(out: Float64Array, q: Float64Array, v: Float64Array,
     const a = v[vo], b = v[vo + 1], c = v[vo + 2];
     const n2 = w * w + x * x + y * y + z * z;
     if (!(n2 > 0 && n2 < Infinity)) throw new RangeError(`rotateBatch: quaternion ${i} is not a rotation (norm² = ${n2})`);
-    const s = 2 / n2;
+    const s = twoOverNormSq(n2);
     const tx = y * c - z * b;
     const ty = z * a - x * c;
     const tz = x * b - y * a;

@@ -168,8 +168,10 @@ export interface LogTangent {
  * coordinates). It solves dexp_{log q}(v) = q̇ for v by the left inverse, v = (AᵀA)⁻¹Aᵀ q̇ with
  * A = dexp_{log q}. Hanotaux and Peroche's guess v = q̇ q⁻¹ = ½ω_space, which the seed shows to be wrong,
  * agrees with it only when ω is parallel to the rotation axis of q, q = 1 included (seed Theorem 3).
- * Throws a RangeError when |log q| is at or within ≈1e-7 of π (q ≈ −1), where dexp is singular: the caller
- * can use −q, the same rotation (report prop. 18), whose log is short.
+ * A's singular values are 1, sinc|log q|, sinc|log q|, so the tangent grows like 1/sinc as q approaches −1;
+ * a RangeError is thrown when |log q| is within ≈4e-7 of π (see {@link leftInverse}). Callers that may pick
+ * the sign should use the representative with w ≥ 0 (report prop. 18: the same rotation), where
+ * |log q| ≤ π/2 and A's condition number is at most π/2.
  */
 export function angularVelocityToTangent(q: Quat, omega: Vec3, frame: AngularVelocityFrame = 'space'): LogTangent {
   const qdot = quatDerivative(q, omega, frame);

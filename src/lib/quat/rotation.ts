@@ -4,19 +4,29 @@ import { log, exp } from './explog.ts';
 import type { Quat, Vec3 } from './types.ts';
 
 /**
+ * 2/‖q‖² for the rotation formulas. When ‖q‖² = 1 + δ with |δ| < 2^-26 — every unit quaternion up to
+ * rounding — 1/(1 + δ) = 1 − δ + δ² − … and δ² is below half an ulp of 1, so 2(2 − ‖q‖²) is within an ulp of
+ * 2/‖q‖² without a division; other norms divide.
+ */
+export function twoOverNormSq(n2: number): number {
+  const d = n2 - 1;
+  return d < 2 ** -26 && d > -(2 ** -26) ? 2 * (1 - d) : 2 / n2;
+}
+
+/**
  * Rotates the vector r by q: the vector part of q [0, r] q⁻¹ (report prop. 21), a rotation of 2θ about n
  * for q = [cos θ, sin θ n]. The report expands it as ((w² − u·u) r + 2 (u·r) u + 2w (u × r)) / ‖q‖²; with
  * w² = ‖q‖² − u·u and u × (u × r) = (u·r) u − (u·u) r this is
  * r′ = r + (2/‖q‖²) (w t + u × t),  t = u × r,
- * the same vector in about half the multiplications. Exact for unit q and, by prop. 18, the same rotation for
- * any non-zero multiple of it. Throws a RangeError for the zero quaternion or a non-finite one.
+ * the same vector in about half the multiplications. The division by ‖q‖² makes any non-zero multiple of a
+ * unit q give the same rotation (prop. 18). Throws a RangeError for the zero quaternion or a non-finite one.
  */
 export function rotate(q: Quat, r: Vec3): Vec3 {
   const [w, x, y, z] = q;
   const [a, b, c] = r;
   const n2 = w * w + x * x + y * y + z * z;
   if (!(n2 > 0 && n2 < Infinity)) throw new RangeError(`rotate: quaternion [${q.join(', ')}] is not a rotation (norm² = ${n2})`);
-  const s = 2 / n2;
+  const s = twoOverNormSq(n2);
   const tx = y * c - z * b;
   const ty = z * a - x * c;
   const tz = x * b - y * a;
