@@ -23,6 +23,7 @@ import {
   breakSymmetry,
   initialCurve,
   maxAbs,
+  springKeys,
   positiveInteger,
   positiveNumber,
   type SolverState,
@@ -96,12 +97,12 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   const tolerance = positiveNumber('tolerance', opts.tolerance, 1e-10);
   let frames: Float64Array;
   let keyIndices: Int32Array;
-  const init = initialCurve(keys, n, opts);
-  const warm = opts.warm ? warmFrames(opts.warm, init.keys, n) : null;
+  const warm = opts.warm ? warmFrames(opts.warm, springKeys(keys, n, opts), n) : null;
   if (opts.warm && warm) {
     frames = warm;
     keyIndices = Int32Array.from(opts.warm.keyIndices);
   } else {
+    const init = initialCurve(keys, n, opts);
     frames = init.curve.frames;
     keyIndices = init.curve.keyIndices;
   }

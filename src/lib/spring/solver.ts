@@ -70,14 +70,20 @@ export interface SpringSolver {
   step(iterations?: number): SolverState;
 }
 
+/** The keys Spring holds fixed: validated, normalized once and aligned (unless `align: false`); n checked against them. */
+export function springKeys(keys: readonly Quat[], n: number, opts: SpringSolverOptions): Quat[] {
+  const q = prepareKeys(keys, { align: opts.align });
+  validateFrameCount(n, q.length);
+  return q;
+}
+
 /** The aligned, validated keys, the key indices and the initial guess for n frames. */
 export function initialCurve(keys: readonly Quat[], n: number, opts: SpringSolverOptions): { keys: Quat[]; curve: Curve } {
   const initial = opts.initial ?? 'slerp';
   if (initial !== 'slerp' && initial !== 'squad') {
     throw new InputError(`Spring option initial must be 'slerp' or 'squad', got ${String(initial)}`);
   }
-  const q = prepareKeys(keys, { align: opts.align });
-  validateFrameCount(n, q.length);
+  const q = springKeys(keys, n, opts);
   const curve = sampleCurve(initial, q, n, { distribute: opts.distribute, align: false });
   // The sampler normalizes its keys again, which can move a key that is unit only to rounding by an
   // ulp; the solvers hold the keys of `prepareKeys(keys)` fixed bit for bit, so write those.
