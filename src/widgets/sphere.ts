@@ -6,7 +6,8 @@
  *
  * Keyboard (the view is focusable; focus shows an orange ring):
  *   [ and ]            select the previous / next key
- *   arrow keys         move the selected key by 2° (with Shift 10°, with Alt 0.5°)
+ *   arrow keys         move the selected key on screen by 6 px (with Shift 30 px, with Alt 1.5 px);
+ *                      a key behind the sphere moves by 2° (10°, 0.5°) in longitude and latitude
  *   + or Insert        add a key after the selected one
  *   Delete, Backspace  delete the selected key (two keys always remain)
  *   < and >            move the selected key earlier / later in the sequence
@@ -30,6 +31,8 @@ type KeyView = SphereView | BallView;
 type Mode = 'sphere' | 'ball';
 
 const DEG = Math.PI / 180;
+/** Screen pixels per arrow-key step at the 2° step (Shift: 5×, Alt: ¼×). */
+const STEP_PX = 3;
 /** Shortest interval between two cursor redraws of the sphere, ms. */
 const CURSOR_MS = 100;
 
@@ -112,6 +115,8 @@ export class QuatSphereElement extends QuatElement {
     if (!this.#webgl) {
       const note = h('div', 'no-webgl', 'This browser has no WebGL, so the 3-D sphere is not shown. The keys can still be edited from the keyboard and the buttons below, and the charts and numbers still work.');
       this.#viewBox.replaceChildren(note, this.#badge);
+      this.#objectBox.replaceChildren();
+      this.#modeSelect.disabled = true;
     }
     this.wireInput();
   }
@@ -405,15 +410,19 @@ export class QuatSphereElement extends QuatElement {
   }
 
   /**
-   * Moves a key by a small turn. On the sphere: longitude (dx) about the third kept axis and latitude
-   * (dy) towards it, then lifted back into the key's hyperplane. In the ball: a turn of the rotation
-   * itself about the world y axis (dx) and x axis (dy).
+   * Moves a key by a small step. On the sphere, where the key faces the camera: along the screen (the
+   * key's handle moves by dx, dy steps of STEP_PX pixels and is lifted back onto the sphere), so the
+   * arrows mean what they show from any camera angle. For a key on the far side, or without WebGL:
+   * longitude (dx) about the third kept axis and latitude (dy) towards it. In the ball: a turn of the
+   * rotation itself about the world y axis (dx) and x axis (dy).
    */
   private nudge(q: Quat, dx: number, dy: number): Quat {
     if (this.#mode === 'ball') {
       const r = dx !== 0 ? fromAxisAngle([0, 1, 0], dx) : fromAxisAngle([1, 0, 0], -dy);
       return mul(r, q);
     }
+    const viaScreen = this.nudgeOnScreen(q, dx / DEG, dy / DEG);
+    if (viaScreen) return viaScreen;
     const dropped = this.store.state.dropped;
     const keepRaw = q[DROPPED.indexOf(dropped)];
     const keep = Math.abs(keepRaw) < 0.999 ? keepRaw : 0;
@@ -434,5 +443,23 @@ export class QuatSphereElement extends QuatElement {
       [a, b, c] = [r * Math.cos(l) * ua, r * Math.cos(l) * ub, r * Math.sin(l)];
     }
     return liftFromSphere([a, b, c], dropped, keep);
+  }
+
+  /** The screen-relative step of `nudge`, or null when the key is hidden behind the sphere (or no view). */
+  private nudgeOnScreen(q: Quat, stepsX: number, stepsY: number): Quat | null {
+    const view = this.#view as SphereView | undefined;
+    const i = this.store.selected;
+    const at = view?.screenPositionOfKey(i);
+    if (!view || !at) return null;
+    const dropped = this.store.state.dropped;
+    const here = view.pointOnSphere(at.x, at.y);
+    const p = project(q, dropped);
+    const r = Math.hypot(...p) || 1;
+    // The front hit under the handle is the key itself only if the key faces the camera.
+    if (!here || Math.hypot(here[0] - p[0] / r, here[1] - p[1] / r, here[2] - p[2] / r) > 0.02) return null;
+    const target = view.pointOnSphere(at.x + stepsX * STEP_PX, at.y - stepsY * STEP_PX, true);
+    if (!target) return null;
+    const keepRaw = q[DROPPED.indexOf(dropped)];
+    return liftFromSphere(target, dropped, Math.abs(keepRaw) < 0.999 ? keepRaw : 0);
   }
 }

@@ -1,0 +1,152 @@
+/**
+ * The single widgets in a real browser: configured by attributes alone, the shared element API
+ * (`keys`, `curves`, `change`, `screenPositionOfKey`), the keyboard, and untrusted attribute values.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { collectErrors, hasChromium, launch, startSite, waitForExplorer, type Site } from './harness.ts';
+
+type El = HTMLElement & { keys: number[][]; curves: Record<string, { frames: number[][]; keyIndices: number[]; energy: number }>; screenPositionOfKey(i: number): { x: number; y: number } | null };
+
+describe.skipIf(!hasChromium)('the widgets on their own', () => {
+  let site: Site;
+  let browser: Browser;
+  let page: Page;
+  let errors: string[];
+
+  beforeAll(async () => {
+    [site, browser] = await Promise.all([startSite(), launch()]);
+    page = await browser.newPage({ viewport: { width: 1000, height: 900 }, reducedMotion: 'reduce' });
+    errors = collectErrors(page);
+    await page.goto(site.url);
+    await waitForExplorer(page);
+    // A bare host page: the explorer goes, single widgets come in by tag name.
+    await page.evaluate(() => {
+      document.body.replaceChildren();
+      const add = (html: string) => {
+        const t = document.createElement('template');
+        t.innerHTML = html;
+        document.body.append(t.content);
+      };
+      add('<quat-velocity id="v" preset="cusp" methods="squad,slerp"></quat-velocity>');
+      add(`<quat-sphere id="s" keys='{"keys":[{"angle":0.5,"axis":[1,0,0]},{"angle":1,"axis":[0,1,0]},{"angle":1.5,"axis":[1,1,0]}]}' methods="slerp" frames="60" style="width:420px"></quat-sphere>`);
+      add('<quat-object id="bad" keys="[{&quot;w&quot;:1,&quot;x&quot;:0}]" methods="slerp,&lt;img src=x onerror=window.__pwned=1&gt;" frames="ten"></quat-object>');
+      add('<quat-energy id="e" preset="pendulum" methods="slerp,squad,spring"></quat-energy>');
+    });
+  });
+
+  afterAll(async () => {
+    await browser?.close();
+    await site?.close();
+  });
+
+  it('quat-velocity draws the preset with the methods named in its attributes', async () => {
+    await expect.poll(() => page.locator('#v svg path[data-method]').count()).toBe(2);
+    const r = await page.evaluate(() => {
+      const c = (document.getElementById('v') as El).curves;
+      return { methods: Object.keys(c), frames: c.squad.frames.length, keys: c.squad.keyIndices.length };
+    });
+    expect(r).toEqual({ methods: ['squad', 'slerp'], frames: 200, keys: 5 });
+    // Three interior keys on each of two lines: six asterisks.
+    expect(await page.locator('#v svg .key-marks path').count()).toBe(6);
+  });
+
+  it('quat-sphere reads key-frame JSON from its keys attribute and places key handles on screen', async () => {
+    const r = await page.evaluate(() => {
+      const el = document.getElementById('s') as El;
+      return { keys: el.keys, frames: el.curves.slerp.frames.length };
+    });
+    expect(r.frames).toBe(60);
+    expect(r.keys.length).toBe(3);
+    // {angle 0.5, axis x} is [cos 0.25, sin 0.25, 0, 0].
+    expect(r.keys[0][0]).toBeCloseTo(Math.cos(0.25), 12);
+    expect(r.keys[0][1]).toBeCloseTo(Math.sin(0.25), 12);
+    await expect.poll(() => page.evaluate(() => (document.getElementById('s') as El).screenPositionOfKey(0) !== null)).toBe(true);
+  });
+
+  it('setting the keys property recomputes the curves and fires change', async () => {
+    const r = await page.evaluate(async () => {
+      const el = document.getElementById('s') as El;
+      const fired = new Promise<boolean>((res) => el.addEventListener('change', () => res(true), { once: true }));
+      el.keys = [
+        [1, 0, 0, 0],
+        [0, 0, 2, 0],
+      ];
+      const f = el.curves.slerp.frames;
+      return { fired: await fired, n: f.length, mid: f[30], keys: el.keys };
+    });
+    expect(r.fired).toBe(true);
+    expect(r.n).toBe(60);
+    expect(r.keys[1]).toEqual([0, 0, 1, 0]);
+    // Slerp from 1 to j over 60 frames: frame 30 is at h = 30/59, angle (π/2)·h from the identity.
+    const h = 30 / 59;
+    expect(r.mid[0]).toBeCloseTo(Math.cos((Math.PI / 2) * h), 9);
+    expect(r.mid[2]).toBeCloseTo(Math.sin((Math.PI / 2) * h), 9);
+  });
+
+  it('the sphere is driven by the keyboard alone: ] selects, arrows move, + adds, Delete removes', async () => {
+    // Keys facing the default camera (x towards the viewer, w up, y to the right).
+    await page.evaluate(() => {
+      (document.getElementById('s') as El).keys = [
+        [1, 0, 0, 0],
+        [0.3, 0.9, 0.3, 0],
+        [0.2, 0.5, -0.8, 0],
+      ];
+    });
+    await page.waitForTimeout(100);
+    const view = page.locator('#s .view').first();
+    await view.focus();
+    const before = await page.evaluate(() => (document.getElementById('s') as El).keys);
+    await page.keyboard.press(']');
+    const at = await page.evaluate(() => (document.getElementById('s') as El).screenPositionOfKey(1));
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('ArrowRight');
+    const moved = await page.evaluate(() => (document.getElementById('s') as El).keys);
+    expect(moved[0]).toEqual(before[0]);
+    expect(moved[2]).toEqual(before[2]);
+    // Key 1 moved a little, stays a unit quaternion in the z = 0 hyperplane, and its handle went right.
+    const dot = moved[1].reduce((s, c, i) => s + c * before[1][i], 0);
+    const angle = Math.acos(Math.min(1, Math.abs(dot)));
+    expect(angle).toBeGreaterThan(0.005);
+    expect(angle).toBeLessThan(0.4);
+    expect(Math.hypot(...moved[1])).toBeCloseTo(1, 12);
+    expect(moved[1][3]).toBe(0);
+    const after = await page.evaluate(() => (document.getElementById('s') as El).screenPositionOfKey(1));
+    // Two presses of 6 px each (STEP_PX = 3 per degree of the 2° step) move the handle 12 px to the right.
+    expect((after?.x ?? 0) - (at?.x ?? 0)).toBeGreaterThan(10);
+    expect((after?.x ?? 0) - (at?.x ?? 0)).toBeLessThan(14);
+    expect(Math.abs((after?.y ?? 0) - (at?.y ?? 0))).toBeLessThan(2);
+    await page.keyboard.press('+');
+    expect(await page.evaluate(() => (document.getElementById('s') as El).keys.length)).toBe(4);
+    for (let i = 0; i < 3; i++) await page.keyboard.press('Delete');
+    // Two keys always remain; the refusal is shown, not thrown.
+    expect(await page.evaluate(() => (document.getElementById('s') as El).keys.length)).toBe(2);
+    await expect(page.locator('#s .errors').innerText()).resolves.toMatch(/at least two key frames/);
+  });
+
+  it('untrusted attribute values show as text in an error box, run nothing, and leave the widget working', async () => {
+    const box = page.locator('#bad .errors');
+    await expect(box.isVisible()).resolves.toBe(true);
+    const text = await box.innerText();
+    expect(text).toMatch(/keys attribute: key 0 lacks "y"/);
+    expect(text).toMatch(/unknown method "<img src=x onerror=window.__pwned=1>"/);
+    expect(text).toMatch(/frames: "ten" is not a whole number/);
+    const r = await page.evaluate(() => {
+      const el = document.getElementById('bad') as El;
+      return { pwned: (window as unknown as { __pwned?: number }).__pwned, imgs: el.shadowRoot?.querySelectorAll('img').length, methods: Object.keys(el.curves), keys: el.keys.length };
+    });
+    expect(r).toEqual({ pwned: undefined, imgs: 0, methods: ['slerp', 'squad'], keys: 6 });
+  });
+
+  it('quat-energy shows Spring’s energy falling below the closed-form levels, and no console error occurred', async () => {
+    await expect.poll(() => page.evaluate(() => 'spring' in (document.getElementById('e') as El).curves), { timeout: 15_000 }).toBe(true);
+    const e = await page.evaluate(() => {
+      const c = (document.getElementById('e') as El).curves;
+      return { spring: c.spring.energy, squad: c.squad.energy, slerp: c.slerp.energy };
+    });
+    expect(e.spring).toBeLessThan(e.squad);
+    expect(e.spring).toBeLessThan(e.slerp);
+    await expect.poll(() => page.locator('#e svg .lines path[data-method="spring"]').getAttribute('d')).toMatch(/^M/);
+    expect(errors).toEqual([]);
+  });
+});
