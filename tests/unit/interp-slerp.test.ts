@@ -9,6 +9,8 @@ import {
   normalize,
   sampleCurve,
   slerp,
+  slerpArc,
+  slerpArcAt,
   slerpFlat,
   type Quat,
 } from '../../src/lib/index.ts';
@@ -110,6 +112,24 @@ describe('slerp (eq. 6.13, sine form)', () => {
     const total = angularSpeed(c.frames).reduce((a, b) => a + b, 0);
     // The rotation angle between p and q is 2·acos(|p·q|); the long way would be 2π minus that.
     expect(Math.abs(total - 2 * Math.acos(Math.abs(dot(p, q))))).toBeLessThan(1e-12);
+  });
+
+  it('slerpArc + slerpArcAt (the samplers\' per-interval form) equal slerpFlat to 1e-16, also for equal, antipodal and nearly antipodal keys', () => {
+    const arc = new Float64Array(9);
+    const out = new Float64Array(4);
+    const check = (p: Quat, q: Quat, h: number) => {
+      const a = Float64Array.from(p);
+      const b = Float64Array.from(q);
+      slerpArc(arc, 0, a, 0, b, 0);
+      slerpArcAt(out, 0, arc, 0, h);
+      expect(diff(Array.from(out), slerp(p, q, h))).toBeLessThan(1e-16 * (2 + Math.abs(h)));
+    };
+    fc.assert(fc.property(unit, unit, fc.double({ min: -2, max: 3, noNaN: true }), check), pointRuns);
+    const p = normalize([0.3, -0.5, 0.7, 0.4]);
+    const perp = normalize([-p[1], p[0], p[3], -p[2]]);
+    for (const h of [0.1, 0.5, 0.9, 1.7]) {
+      for (const q of [p, [-p[0], -p[1], -p[2], -p[3]] as Quat, onCircle(p, perp, Math.PI - 1e-8), onCircle(p, perp, 1e-8)]) check(p, q, h);
+    }
   });
 
   it('the flat kernel writes the same numbers as the tuple version at any offsets', () => {

@@ -4,19 +4,61 @@ import { pow } from '../quat/explog.ts';
 import type { Quat } from '../quat/types.ts';
 
 /**
- * The great circle of report eq. 6.13 through unit p = a[ia..ia+3] toward unit q = b[ib..ib+3], written to
- * arc[ao..ao+8] as p (4 numbers), a unit u ⊥ p (4) and the angle Ω between p and q (1), so that
- * Slerp(p, q, h) = cos(hΩ) p + sin(hΩ) u (see {@link slerpArcAt}). With cos Ω = p·q, eq. 6.13 reads
+ * Allocation-free Slerp of unit quaternions p = a[ia..ia+3] and q = b[ib..ib+3] into out[o..o+3]
+ * (report eq. 6.13, rearranged). With cos Ω = p·q, eq. 6.13 reads
  *   (p sin((1 − h)Ω) + q sin(hΩ)) / sin Ω = p cos(hΩ) + r · sin(hΩ) / ‖r‖,   r = q − (p·q) p,
- * since ‖r‖ = sin Ω; u = r/‖r‖. This form has no 0/0 as p → q, Ω = atan2(‖r‖, p·q) never sees a dot
- * product rounded above 1 (unlike acos), and since u is a unit vector perpendicular to p the result has
- * unit norm to rounding for every h. r is orthogonalized against p twice (Gram–Schmidt, "twice is enough"):
- * one pass leaves a rounding-sized part along p, harmless when ‖r‖ ≈ 1 but as large as ‖r‖ itself for
- * (nearly) equal or antipodal keys, which would throw the result off the sphere or, when extrapolating far,
- * off the circle. For p = −q every great circle through p is a shortest path; when ‖r‖ ≤ 3e-16 (q is −p to
- * rounding, so r's direction is noise) the one through p·i is taken (u = p·[0, (1, 0, 0)]), the choice the
- * power form 6.4 makes with the library's log(−1) = [0, (π, 0, 0)]. For q = p exactly, Ω = 0 and u = 0.
- * That is the only branch on the angle: there is no small-angle switch to Lerp.
+ * since ‖r‖ = sin Ω. The right-hand form has no 0/0 as p → q (sin(hΩ)/‖r‖ → h with no cancellation),
+ * Ω = atan2(‖r‖, p·q) never sees a dot product rounded above 1 (unlike acos), and r/‖r‖ is a unit vector
+ * perpendicular to p, so the result has unit norm to rounding for every h. r is orthogonalized against p
+ * twice (Gram–Schmidt, "twice is enough"): one pass leaves a rounding-sized part along p, harmless when
+ * ‖r‖ ≈ 1 but as large as ‖r‖ itself for (nearly) equal or antipodal keys, which would throw the result
+ * off the sphere or, when extrapolating far, off the circle. For p = −q every great circle through p is a
+ * shortest path; when ‖r‖ ≤ 3e-16 (q is −p to rounding, so r's direction is noise) the one through p·i is
+ * taken (r = p·[0, (1, 0, 0)]), the choice the power form 6.4 makes with the library's
+ * log(−1) = [0, (π, 0, 0)]. That is the only branch on the angle: there is no small-angle switch to Lerp,
+ * so h outside [0, 1] extrapolates along the great circle at any scale. h = 0 and h = 1 return p and q bit
+ * for bit. No hemisphere alignment happens here (report footnote 7): the caller aligns, see alignHemispheres.
+ */
+export function slerpFlat(out: Float64Array, o: number, a: Float64Array, ia: number, b: Float64Array, ib: number, h: number): void {
+  if (h === 0 || h === 1) {
+    const src = h === 0 ? a : b;
+    const so = h === 0 ? ia : ib;
+    out[o] = src[so]!; out[o + 1] = src[so + 1]!; out[o + 2] = src[so + 2]!; out[o + 3] = src[so + 3]!;
+    return;
+  }
+  const pw = a[ia]!, px = a[ia + 1]!, py = a[ia + 2]!, pz = a[ia + 3]!;
+  const qw = b[ib]!, qx = b[ib + 1]!, qy = b[ib + 2]!, qz = b[ib + 3]!;
+  const d = pw * qw + px * qx + py * qy + pz * qz;
+  let rw = qw - d * pw, rx = qx - d * px, ry = qy - d * py, rz = qz - d * pz;
+  const e = pw * rw + px * rx + py * ry + pz * rz;
+  rw -= e * pw; rx -= e * px; ry -= e * py; rz -= e * pz;
+  const r2 = rw * rw + rx * rx + ry * ry + rz * rz;
+  let c: number, k: number;
+  if (d < 0 && r2 <= 1e-31) {
+    rw = -px; rx = pw; ry = pz; rz = -py;
+    c = Math.cos(h * Math.PI);
+    k = Math.sin(h * Math.PI);
+  } else if (r2 > 0) {
+    const r = Math.sqrt(r2);
+    const t = h * Math.atan2(r, d);
+    c = Math.cos(t);
+    k = Math.sin(t) / r;
+  } else {
+    c = 1; k = 0;
+  }
+  out[o] = c * pw + k * rw;
+  out[o + 1] = c * px + k * rx;
+  out[o + 2] = c * py + k * ry;
+  out[o + 3] = c * pz + k * rz;
+}
+
+/**
+ * The great circle of {@link slerpFlat} through unit p = a[ia..ia+3] toward unit q = b[ib..ib+3], written to
+ * arc[ao..ao+8] as p (4 numbers), the unit u = r/‖r‖ ⊥ p (4; zero when q = p exactly) and Ω (1), so that
+ * Slerp(p, q, h) = cos(hΩ) p + sin(hΩ) u ({@link slerpArcAt}). The r and Ω are computed exactly as in
+ * slerpFlat, including the antipodal choice; slerpFlat keeps its own copy of these lines because going
+ * through this function and a scratch array costs it about 15% per call (tests/bench/interp.bench.ts), and
+ * a unit test holds the two to 1e-16 of each other.
  */
 export function slerpArc(arc: Float64Array, ao: number, a: Float64Array, ia: number, b: Float64Array, ib: number): void {
   const pw = a[ia]!, px = a[ia + 1]!, py = a[ia + 2]!, pz = a[ia + 3]!;
@@ -55,32 +97,13 @@ export function slerpArcAt(out: Float64Array, o: number, arc: Float64Array, ao: 
   out[o + 3] = c * arc[ao + 3]! + k * arc[ao + 7]!;
 }
 
-const arcScratch = new Float64Array(9);
-
-/**
- * Allocation-free Slerp (report eq. 6.13) of unit quaternions a[ia..ia+3] and b[ib..ib+3] into out[o..o+3]:
- * {@link slerpArc} then {@link slerpArcAt}, where the form and its numerics are explained. h = 0 and h = 1
- * return p and q bit for bit. No hemisphere alignment happens here (report footnote 7): the caller aligns,
- * see alignHemispheres.
- */
-export function slerpFlat(out: Float64Array, o: number, a: Float64Array, ia: number, b: Float64Array, ib: number, h: number): void {
-  if (h === 0 || h === 1) {
-    const src = h === 0 ? a : b;
-    const so = h === 0 ? ia : ib;
-    out[o] = src[so]!; out[o + 1] = src[so + 1]!; out[o + 2] = src[so + 2]!; out[o + 3] = src[so + 3]!;
-    return;
-  }
-  slerpArc(arcScratch, 0, a, ia, b, ib);
-  slerpArcAt(out, o, arcScratch, 0, h);
-}
-
 const scratch = new Float64Array(12);
 
 /**
  * Report eq. 6.13: Slerp(p, q, h), the great-arc interpolation of unit p and q (prop. 28: on the unit sphere,
  * constant angular speed; prop. 29: the shorter great arc between p and q themselves, not between their
  * rotations, unless the caller aligned them). Stable as p → q, defined for p = −q, extrapolates along the
- * great circle for h outside [0, 1]. See {@link slerpArc} for the form used and why.
+ * great circle for h outside [0, 1]. See {@link slerpFlat} for the form used and why.
  */
 export function slerp(p: Quat, q: Quat, h: number): Quat {
   scratch.set(p, 4);
