@@ -289,11 +289,7 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
   const segScratch: { buf: Float32Array } = { buf: new Float32Array(0) };
   function fillLayer(l: CurveLayer, curve: CurveData, index: number): void {
     const frames = curve.frames;
-    if (frames.length % 4 !== 0) throw new RangeError(`curve ${index} (${curve.name}): frames has ${frames.length} numbers, not 4 per frame`);
     const n = frames.length / 4;
-    for (let i = 0; i < frames.length; i++) {
-      if (!Number.isFinite(frames[i])) throw new RangeError(`curve ${index} (${curve.name}): frame ${(i / 4) | 0} is not finite`);
-    }
     const p = l.points;
     for (let i = 0; i < n; i++) config.place(frames, i, p, i);
     l.frameCount = n;
@@ -360,13 +356,34 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     l.cursor.visible = true;
   }
 
+  /** Checks everything before anything is drawn, so bad data leaves the last good picture in place. */
+  function validate(data: { keys: readonly Quat[]; curves: readonly CurveData[] }): void {
+    if (!data || !Array.isArray(data.keys) || !Array.isArray(data.curves)) {
+      throw new RangeError('view data must have arrays `keys` and `curves`');
+    }
+    data.keys.forEach((q, i) => {
+      if (!q || q.length !== 4 || !q.every(Number.isFinite)) throw new RangeError(`key ${i} must be four finite numbers [w, x, y, z]`);
+    });
+    data.curves.forEach((curve, index) => {
+      const where = `curve ${index} (${String(curve?.name)})`;
+      const frames = curve?.frames as Float64Array | undefined;
+      if (!(frames instanceof Float64Array) || frames.length % 4 !== 0) {
+        throw new RangeError(`${where}: frames must be a Float64Array of 4 numbers per frame, not ${frames?.length ?? typeof frames}`);
+      }
+      for (let i = 0; i < frames.length; i++) {
+        if (!Number.isFinite(frames[i])) throw new RangeError(`${where}: frame ${(i / 4) | 0} is not finite`);
+      }
+      parseColor(curve.color, where);
+    });
+  }
+
   /** Redraws keys and curves from new data. Throws RangeError naming a bad curve or key. */
   function setData(data: { keys: readonly Quat[]; curves: readonly CurveData[]; cursorFrame?: number }): void {
+    validate(data);
     const kp = new Float32Array(3 * data.keys.length);
     const flat = new Float64Array(4 * data.keys.length);
     const ref = data.curves[0];
     data.keys.forEach((q, i) => {
-      if (!q || q.length !== 4 || !q.every(Number.isFinite)) throw new RangeError(`key ${i} must be four finite numbers [w, x, y, z]`);
       flat.set(q, 4 * i);
       // q and −q are one rotation; a sampler may have flipped a key to align hemispheres, so draw the
       // key on the side the first curve passes through it.

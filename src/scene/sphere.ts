@@ -128,12 +128,18 @@ export function createSphereView(canvas: HTMLCanvasElement, opts: PlotViewOption
   return {
     ...plot.view,
     update(data) {
-      const k = ['w', 'x', 'y', 'z'].indexOf(data.dropped);
-      if (k < 0) throw new RangeError(`sphere view: dropped must be one of w, x, y, z, not ${String(data.dropped)}`);
-      dropped = data.dropped;
+      const k = ['w', 'x', 'y', 'z'].indexOf(data?.dropped);
+      if (k < 0) throw new RangeError(`sphere view: dropped must be one of w, x, y, z, not ${String(data?.dropped)}`);
+      const previous = d;
       d = k;
+      try {
+        plot.setData(data);
+      } catch (e) {
+        d = previous; // keep the last good picture
+        throw e;
+      }
+      dropped = data.dropped;
       setLabels();
-      plot.setData(data);
     },
     setCursor: plot.setCursor,
     pointOnSphere(clientX, clientY, clampToRim = false) {
