@@ -15,18 +15,22 @@ import { sinc, vectorLength } from './explog.ts';
 import { matrixToQuatFlat } from './matrix.ts';
 import { twoOverNormSq } from './rotation.ts';
 
-function checkSizes(fn: string, count: number, arrays: readonly (readonly [string, ArrayLike<number>, number])[]): void {
+function checkCount(fn: string, count: number): void {
   if (!Number.isInteger(count) || count < 0) throw new RangeError(`${fn}: count must be a non-negative integer, got ${count}`);
-  for (const [name, a, stride] of arrays) {
-    if (a.length < stride * count) {
-      throw new RangeError(`${fn}: ${name} holds ${a.length} numbers, fewer than ${stride} × ${count} = ${stride * count}`);
-    }
+}
+
+function checkLength(fn: string, name: string, a: ArrayLike<number>, stride: number, count: number): void {
+  if (a.length < stride * count) {
+    throw new RangeError(`${fn}: ${name} holds ${a.length} numbers, fewer than ${stride} × ${count} = ${stride * count}`);
   }
 }
 
 /** Hamilton product out_i = a_i b_i (report prop. 4), the same expression as `mul`. */
 export function mulBatch(out: Float64Array, a: Float64Array, b: Float64Array, count: number): Float64Array {
-  checkSizes('mulBatch', count, [['out', out, 4], ['a', a, 4], ['b', b, 4]]);
+  checkCount('mulBatch', count);
+  checkLength('mulBatch', 'out', out, 4, count);
+  checkLength('mulBatch', 'a', a, 4, count);
+  checkLength('mulBatch', 'b', b, 4, count);
   for (let o = 0, end = 4 * count; o < end; o += 4) {
     const qa = a[o], qb = a[o + 1], qc = a[o + 2], qd = a[o + 3];
     const e = b[o], f = b[o + 1], g = b[o + 2], h = b[o + 3];
@@ -44,7 +48,10 @@ export function mulBatch(out: Float64Array, a: Float64Array, b: Float64Array, co
  * `out` holds 3 numbers per item.
  */
 export function rotateBatch(out: Float64Array, q: Float64Array, v: Float64Array, count: number): Float64Array {
-  checkSizes('rotateBatch', count, [['out', out, 3], ['q', q, 4], ['v', v, 3]]);
+  checkCount('rotateBatch', count);
+  checkLength('rotateBatch', 'out', out, 3, count);
+  checkLength('rotateBatch', 'q', q, 4, count);
+  checkLength('rotateBatch', 'v', v, 3, count);
   for (let i = 0, qo = 0, vo = 0; i < count; i++, qo += 4, vo += 3) {
     const w = q[qo], x = q[qo + 1], y = q[qo + 2], z = q[qo + 3];
     const a = v[vo], b = v[vo + 1], c = v[vo + 2];
@@ -66,7 +73,9 @@ export function rotateBatch(out: Float64Array, q: Float64Array, v: Float64Array,
  * identity and near w = −1; log(−1) = [0, (π, 0, 0)] by convention. A zero or non-finite q_i is a RangeError.
  */
 export function logBatch(out: Float64Array, q: Float64Array, count: number): Float64Array {
-  checkSizes('logBatch', count, [['out', out, 4], ['q', q, 4]]);
+  checkCount('logBatch', count);
+  checkLength('logBatch', 'out', out, 4, count);
+  checkLength('logBatch', 'q', q, 4, count);
   for (let i = 0, o = 0; i < count; i++, o += 4) {
     const w = q[o], x = q[o + 1], y = q[o + 2], z = q[o + 3];
     const s = vectorLength(x, y, z);
@@ -97,7 +106,9 @@ export function logBatch(out: Float64Array, q: Float64Array, count: number): Flo
  * correct for θ ≥ π. A non-finite u_i, or one whose e^s overflows, is a RangeError.
  */
 export function expBatch(out: Float64Array, u: Float64Array, count: number): Float64Array {
-  checkSizes('expBatch', count, [['out', out, 4], ['u', u, 4]]);
+  checkCount('expBatch', count);
+  checkLength('expBatch', 'out', out, 4, count);
+  checkLength('expBatch', 'u', u, 4, count);
   for (let i = 0, o = 0; i < count; i++, o += 4) {
     const s = u[o], x = u[o + 1], y = u[o + 2], z = u[o + 3];
     const theta = vectorLength(x, y, z);
@@ -121,7 +132,9 @@ export function expBatch(out: Float64Array, u: Float64Array, count: number): Flo
  * non-finite entry is a RangeError (it would otherwise come out as NaN).
  */
 export function matrixToQuatBatch(out: Float64Array, m: Float64Array, count: number): Float64Array {
-  checkSizes('matrixToQuatBatch', count, [['out', out, 4], ['m', m, 9]]);
+  checkCount('matrixToQuatBatch', count);
+  checkLength('matrixToQuatBatch', 'out', out, 4, count);
+  checkLength('matrixToQuatBatch', 'm', m, 9, count);
   for (let i = 0, mo = 0, o = 0; i < count; i++, mo += 9, o += 4) {
     matrixToQuatFlat(m, mo, out, o);
     // Any ±∞ or NaN entry reaches at least one output component as NaN (∞ · 0 or ∞ − ∞), so one test suffices.
