@@ -267,7 +267,7 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     dots.renderOrder = 2;
     const dropGeometry = new BufferGeometry();
     dropGeometry.setAttribute('position', new BufferAttribute(new Float32Array(6 * capacity), 3));
-    const drops = new LineSegments(dropGeometry, new LineBasicMaterial({ color: c, transparent: true, opacity: 0.55 }));
+    const drops = new LineSegments(dropGeometry, new LineBasicMaterial({ color: c, transparent: true, opacity: 0.4 }));
     drops.frustumCulled = false;
     const cursor = new Mesh(keyGeometry, new MeshPhongMaterial({ color: c, emissive: c.clone().multiplyScalar(0.35), shininess: 80 }));
     cursor.visible = false;
@@ -323,7 +323,7 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     const dotPos = l.dots.geometry.getAttribute('position').array as Float32Array;
     const dotCol = l.dots.geometry.getAttribute('color').array as Float32Array;
     let d = 0;
-    const dropStride = Math.max(1, Math.ceil(n / 80));
+    const dropStride = Math.max(1, Math.ceil(n / 50));
     for (let i = 0; i < n; i++) {
       const x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
       const inside = config.surfaceAbove?.(p, i, surface) ?? false;

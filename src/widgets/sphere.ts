@@ -48,6 +48,7 @@ export class QuatSphereElement extends QuatElement {
   #selectLabel!: HTMLSpanElement;
   #droppedSelect!: HTMLSelectElement;
   #modeSelect!: HTMLSelectElement;
+  #dropLabel!: HTMLLabelElement;
   #deleteButton!: HTMLButtonElement;
   #mode: Mode = 'sphere';
   #modeChosen = false;
@@ -93,6 +94,7 @@ export class QuatSphereElement extends QuatElement {
       button('Later', 'Move the selected key later in the sequence (>)', () => this.guard(() => this.store.moveKey(this.store.selected, 1))),
     );
     const dropLabel = h('label', undefined, 'Drop');
+    this.#dropLabel = dropLabel;
     this.#droppedSelect = h('select');
     this.#droppedSelect.setAttribute('aria-label', 'Quaternion coordinate left out of the sphere view');
     for (const c of DROPPED) this.#droppedSelect.append(new Option(c, c));
@@ -182,6 +184,7 @@ export class QuatSphereElement extends QuatElement {
     this.#mode = mode;
     this.#modeSelect.value = mode;
     this.#objectBox.hidden = mode !== 'ball';
+    this.#dropLabel.hidden = mode === 'ball';
     if (this.#view) {
       this.disposeViews();
       this.createViews();
@@ -201,6 +204,14 @@ export class QuatSphereElement extends QuatElement {
 
   private createViews(): void {
     if (!this.#webgl) return;
+    // A canvas keeps the context of the view it first served, lost once that view is disposed: each
+    // new view gets a fresh canvas.
+    const canvas = h('canvas');
+    this.#canvas.replaceWith(canvas);
+    this.#canvas = canvas;
+    const mini = h('canvas');
+    this.#objectCanvas.replaceWith(mini);
+    this.#objectCanvas = mini;
     const view: KeyView = this.#mode === 'sphere' ? createSphereView(this.#canvas) : createBallView(this.#canvas);
     this.#view = view;
     if (this.#mode === 'ball') {
