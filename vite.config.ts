@@ -1,4 +1,4 @@
-// Vite: the explorer (index.html) plus one page per chapter, generated from content/*.md by the
+// Vite: the explorer (index.html), the iframe embed page (embed.html) and one page per chapter, generated from content/*.md by the
 // chapters plugin in dev and in the build; base './' so dist works from any folder.
 import { resolve } from 'node:path';
 import { defineConfig } from 'vite';
@@ -17,7 +17,7 @@ export default defineConfig({
     outDir: 'dist',
     emptyOutDir: true,
     rollupOptions: {
-      input: { main: resolve(root, 'index.html'), ...chapterInputs(root) },
+      input: { main: resolve(root, 'index.html'), embed: resolve(root, 'embed.html'), ...chapterInputs(root) },
     },
   },
 });

@@ -1,0 +1,108 @@
+/**
+ * Builds the script embed: `dist/embed/quatlab-widgets.js`, ONE ES module that registers every widget
+ * of src/widgets/registry.ts and needs no other file and no other host. Its CSS is already inlined
+ * (`widgets.css?inline` into each shadow root); this build also inlines the Spring worker, so a page on
+ * another origin can run it (see src/embed/worker.ts), and checks the output: a single file, no
+ * `import`/`fetch` of another file, no bare import. Run by `npm run build:embed` (part of `npm run build`);
+ * the embed browser test calls `buildEmbed` into a scratch folder.
+ */
+import { readFileSync, readdirSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { dirname, join, relative, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { build, transformWithEsbuild, type Plugin } from 'vite';
+
+export const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');
+export const EMBED_FILE = 'quatlab-widgets.js';
+
+/** The site's worker constructor in src/worker/client.ts, which the embed build swaps for the inline worker. */
+const SITE_WORKER = "new Worker(new URL('./spring.worker.ts', import.meta.url), { type: 'module' })";
+const CLIENT = resolve(ROOT, 'src/worker/client.ts');
+const EMBED_WORKER = resolve(ROOT, 'src/embed/worker.ts');
+
+/**
+ * Points the Spring client at `createEmbedWorker` (blob worker, main-thread fallback). Fails the build
+ * if the site's constructor line changed, so the embed never silently ships a cross-origin worker URL.
+ */
+function inlineSpringWorker(): Plugin {
+  return {
+    name: 'quatlab-embed-inline-worker',
+    enforce: 'pre',
+    transform(code, id) {
+      if (id.split('?')[0] !== CLIENT) return null;
+      if (!code.includes(SITE_WORKER)) {
+        this.error(`build-embed: src/worker/client.ts no longer contains ${SITE_WORKER}; update scripts/build-embed.ts`);
+      }
+      const out = `import { createEmbedWorker as __quatlabEmbedWorker } from ${JSON.stringify(EMBED_WORKER)};\n${code.replace(SITE_WORKER, '__quatlabEmbedWorker()')}`;
+      return { code: out, map: null };
+    },
+  };
+}
+
+export interface EmbedBuild {
+  /** Absolute path of quatlab-widgets.js. */
+  file: string;
+  bytes: number;
+}
+
+/** Builds the embed into `outDir` (default dist/embed), emptying it first, and checks the result. */
+export async function buildEmbed(outDir = resolve(ROOT, 'dist/embed'), opts: { minify?: boolean } = {}): Promise<EmbedBuild> {
+  rmSync(outDir, { recursive: true, force: true });
+  await build({
+    root: ROOT,
+    configFile: false,
+    logLevel: 'warn',
+    base: './',
+    publicDir: false,
+    plugins: [inlineSpringWorker()],
+    define: { 'process.env.NODE_ENV': JSON.stringify('production') },
+    worker: { format: 'es' },
+    build: {
+      outDir,
+      emptyOutDir: true,
+      minify: opts.minify ?? true,
+      sourcemap: false,
+      target: 'es2022',
+      // Everything, fonts and images included, goes into the one file.
+      assetsInlineLimit: Number.MAX_SAFE_INTEGER,
+      copyPublicDir: false,
+      lib: { entry: resolve(ROOT, 'src/embed/widgets.ts'), formats: ['es'], fileName: () => EMBED_FILE },
+      rollupOptions: { output: { inlineDynamicImports: true } },
+    },
+  });
+  const files = listFiles(outDir);
+  if (files.length !== 1 || files[0] !== EMBED_FILE) {
+    throw new Error(`build-embed: expected only ${EMBED_FILE} in ${outDir}, got ${files.join(', ')}`);
+  }
+  const file = join(outDir, EMBED_FILE);
+  let js = readFileSync(file, 'utf8');
+  // Vite's library mode keeps an ES bundle's whitespace; one esbuild pass makes it about 40% smaller.
+  if (opts.minify ?? true) {
+    js = (await transformWithEsbuild(js, file, { minify: true, format: 'esm', target: 'es2022', legalComments: 'none' })).code;
+    writeFileSync(file, js);
+  }
+  checkSelfContained(js);
+  return { file, bytes: statSync(file).size };
+}
+
+function listFiles(dir: string): string[] {
+  return readdirSync(dir, { recursive: true, withFileTypes: true })
+    .filter((d) => d.isFile())
+    .map((d) => relative(dir, join(d.parentPath, d.name)));
+}
+
+/**
+ * Throws if the bundle imports another module or builds a URL of a file next to itself (it must need
+ * nothing else). That no request leaves for another host is checked in the browser (tests/browser/embed.test.ts).
+ */
+export function checkSelfContained(js: string): void {
+  const problems: string[] = [];
+  if (/(^|[;\n}])\s*import\s*[\w{*"'`]/.test(js) || /\bimport\(\s*["'`]/.test(js)) problems.push('an import of another module');
+  if (/new URL\(\s*["'`][^"'`]*\.js["'`]\s*,\s*import\.meta\.url/.test(js)) problems.push('a file URL next to the script');
+  if (problems.length > 0) throw new Error(`build-embed: ${EMBED_FILE} is not self-contained: ${problems.join('; ')}`);
+}
+
+if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
+  const t0 = performance.now();
+  const r = await buildEmbed();
+  console.log(`${relative(ROOT, r.file)}: ${(r.bytes / 1024).toFixed(0)} KiB in ${((performance.now() - t0) / 1000).toFixed(1)} s`);
+}
