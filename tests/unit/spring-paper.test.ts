@@ -146,6 +146,29 @@ describe('createPaperSolver', () => {
     }
   });
 
+  it('stays on the arc of the symmetric pendulum (A, B, A) exactly, and leaves it only after a symmetry break', () => {
+    const p = getPreset('pendulum');
+    // Largest |y|, |z| over the frames: the keys lie in the (w, x) plane.
+    const off = (f: Float64Array): number => {
+      let o = 0;
+      for (let i = 0; i < f.length; i += 4) o = Math.max(o, Math.abs(f[i + 2]), Math.abs(f[i + 3]));
+      return o;
+    };
+    const plain = createPaperSolver(p.keys, 200, { ck: p.ck }).step();
+    expect(off(plain.frames)).toBe(0);
+    // l = 1: the arc is a local minimum, so a break of 0.3 rad decays (by three orders in 450 iterations).
+    const broken = createPaperSolver(p.keys, 200, { ck: p.ck, breakSymmetry: 0.3, seed: 7 }).step();
+    expect(off(broken.frames)).toBeGreaterThan(0);
+    expect(off(broken.frames)).toBeLessThan(1e-3);
+    // l of eq. 6.24: the arc is a saddle; the broken start leaves it for a much lower energy.
+    const avgPlain = createPaperSolver(p.keys, 200, { ck: p.ck, l: 'average' }).step();
+    const avgBroken = createPaperSolver(p.keys, 200, { ck: p.ck, l: 'average', breakSymmetry: 0.3, seed: 7 }).step();
+    expect(off(avgPlain.frames)).toBe(0);
+    expect(off(avgBroken.frames)).toBeGreaterThan(0.1);
+    const problem = createSpringProblem(200, avgPlain.keyIndices, { ck: p.ck, l: 'average' });
+    expect(springEnergy(problem, avgBroken.frames)).toBeLessThan(0.2 * springEnergy(problem, avgPlain.frames));
+  });
+
   it('rejects a bad schedule or step with an InputError naming it', () => {
     expect(() => createPaperSolver(table51.keys, 100, { schedule: [{ frames: 50, iterations: 10 }] })).toThrow(/end at 100/);
     expect(() => createPaperSolver(table51.keys, 100, { schedule: [{ frames: 60, iterations: 1 }, { frames: 40, iterations: 1 }, { frames: 100, iterations: 1 }] })).toThrow(/increase/);
