@@ -102,7 +102,7 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
     attrs: { keys },
   },
   'quat-calculator': {
-    implemented: false,
+    implemented: true,
     doc: 'edit p and q; see pq, qp, conjugates, inverses and norms side by side',
     attrs: {
       p: { type: { kind: 'quat' }, doc: 'first operand w,x,y,z' },
@@ -110,17 +110,17 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
     },
   },
   'quat-rotate-vector': {
-    implemented: false,
+    implemented: true,
     doc: 'a vector r and its image q[0,r]q* for a draggable axis and angle',
     attrs: { axis, angle, vector: { type: { kind: 'vec3' }, doc: 'the vector r' } },
   },
   'quat-double-cover': {
-    implemented: false,
+    implemented: true,
     doc: 'q and -q on the sphere, rotating the object identically',
     attrs: { axis, angle },
   },
   'quat-power': {
-    implemented: false,
+    implemented: true,
     doc: 'log q in the tangent space, exp(t log q) = q^t walking the great circle as t varies',
     attrs: { axis, angle, t: { type: { kind: 'number', min: -3, max: 3 }, doc: 'exponent t' } },
   },

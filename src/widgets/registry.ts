@@ -4,6 +4,7 @@ import { QuatExplorerElement } from './explorer.ts';
 import { QuatObjectElement } from './object.ts';
 import { QuatSphereElement } from './sphere.ts';
 import { QuatVelocityElement } from './velocity.ts';
+import { FIGURE_ELEMENTS } from './figures/index.ts';
 
 /**
  * Every widget, by the id content and embeds name it with. Composing widgets come after their parts:
@@ -15,6 +16,8 @@ export const WIDGET_ELEMENTS: Readonly<Record<string, CustomElementConstructor>>
   'quat-velocity': QuatVelocityElement,
   'quat-energy': QuatEnergyElement,
   'quat-explorer': QuatExplorerElement,
+  // The chapter pages' own figures (src/widgets/figures): SVG only, no WebGL context.
+  ...FIGURE_ELEMENTS,
 };
 
 /** The registered widget ids. */

@@ -1,0 +1,269 @@
+/**
+ * The base of the chapter figures (small widgets for one idea each: a calculator, a gimbal, a planar
+ * construction…): a shadow root with the shared widget styles, an error box, attribute parsing that
+ * names what is wrong, and the controls they share (sliders, number fields, read-outs). They draw into
+ * SVG (src/charts/svg3d.ts and the d3 charts), so they hold no WebGL context.
+ */
+import { InputError } from '../../lib/quat/errors.ts';
+import { normalize } from '../../lib/quat/algebra.ts';
+import type { Quat, Vec3 } from '../../lib/quat/types.ts';
+import { rotate } from '../../lib/quat/rotation.ts';
+import type { View3d } from '../../charts/svg3d.ts';
+import { letterROutline } from '../../scene/letter-r.ts';
+import css from '../widgets.css?inline';
+import figureCss from './figures.css?inline';
+import { h } from '../base.ts';
+
+export { h };
+
+/** Numbers shown to the reader: fixed decimals, no "-0". */
+export function fixed(v: number, digits = 3): string {
+  if (!Number.isFinite(v)) return '—';
+  const s = v.toFixed(digits);
+  return /^-0(\.0*)?$/.test(s) ? s.slice(1) : s;
+}
+
+export const deg = (rad: number) => `${fixed((rad * 180) / Math.PI, 1)}°`;
+
+export function quatText(q: readonly number[], digits = 3): string {
+  return `[${fixed(q[0], digits)}, (${fixed(q[1], digits)}, ${fixed(q[2], digits)}, ${fixed(q[3], digits)})]`;
+}
+
+export function vecText(v: readonly number[], digits = 3): string {
+  return `(${v.map((c) => fixed(c, digits)).join(', ')})`;
+}
+
+function numbers(text: string, count: number, what: string): number[] {
+  const parts = text.split(',').map((s) => s.trim());
+  if (parts.length !== count) throw new InputError(`${what}: expected ${count} comma-separated numbers, got "${text}"`);
+  return parts.map((p, i) => {
+    const v = p === '' ? NaN : Number(p);
+    if (!Number.isFinite(v)) throw new InputError(`${what}: entry ${i + 1} "${p}" is not a finite number`);
+    return v;
+  });
+}
+
+export const parseVec3 = (text: string, what: string): Vec3 => numbers(text, 3, what) as unknown as Vec3;
+
+export function parseQuat(text: string, what: string): Quat {
+  const q = numbers(text, 4, what) as unknown as Quat;
+  if (q.every((c) => c === 0)) throw new InputError(`${what}: the zero quaternion has no inverse and is no rotation`);
+  return q;
+}
+
+export function parseNumber(text: string, what: string, min: number, max: number): number {
+  const v = text.trim() === '' ? NaN : Number(text);
+  if (!Number.isFinite(v) || v < min || v > max) throw new InputError(`${what}: "${text}" is not a number in [${min}, ${max}]`);
+  return v;
+}
+
+export function parseChoice<T extends string>(text: string, values: readonly T[], what: string): T {
+  if (!(values as readonly string[]).includes(text)) throw new InputError(`${what}: "${text}" is not one of ${values.join(', ')}`);
+  return text as T;
+}
+
+export interface SliderOptions {
+  readonly label: string;
+  readonly min: number;
+  readonly max: number;
+  readonly step: number;
+  readonly value: number;
+  readonly format?: (v: number) => string;
+  readonly onInput: (v: number) => void;
+}
+
+/** A labelled range input with its value read out beside it. */
+export function slider(o: SliderOptions): { root: HTMLLabelElement; input: HTMLInputElement; set(v: number): void } {
+  const root = h('label', 'slider');
+  const name = h('span', 'slider-name', o.label);
+  const input = h('input');
+  input.type = 'range';
+  input.min = String(o.min);
+  input.max = String(o.max);
+  input.step = String(o.step);
+  input.value = String(o.value);
+  const out = h('output', 'slider-value');
+  const fmt = o.format ?? ((v: number) => fixed(v, 2));
+  const show = () => (out.textContent = fmt(Number(input.value)));
+  input.addEventListener('input', () => {
+    show();
+    o.onInput(Number(input.value));
+  });
+  show();
+  root.append(name, input, out);
+  return {
+    root,
+    input,
+    set(v: number) {
+      input.value = String(v);
+      show();
+    },
+  };
+}
+
+/** A row of number fields (a quaternion's w,x,y,z or a vector's x,y,z); `onChange` gets every value when all are finite. */
+export function numberRow(label: string, names: readonly string[], values: readonly number[], onChange: (v: number[]) => void, step = 0.1): { root: HTMLElement; set(v: readonly number[]): void; inputs: HTMLInputElement[] } {
+  const root = h('div', 'numrow');
+  root.append(h('span', 'numrow-label', label));
+  const inputs = names.map((n, i) => {
+    const l = h('label', 'num');
+    const inp = h('input');
+    inp.type = 'number';
+    inp.step = String(step);
+    inp.value = fixed(values[i], 3);
+    inp.setAttribute('aria-label', `${label} ${n}`);
+    inp.addEventListener('input', () => {
+      const v = inputs.map((x) => (x.value.trim() === '' ? NaN : Number(x.value)));
+      const bad = v.some((x) => !Number.isFinite(x));
+      inputs.forEach((x, j) => x.classList.toggle('invalid', !Number.isFinite(v[j])));
+      if (!bad) onChange(v);
+    });
+    l.append(h('span', 'num-name', n), inp);
+    root.append(l);
+    return inp;
+  });
+  return {
+    root,
+    inputs,
+    set(v) {
+      inputs.forEach((inp, i) => {
+        if (inp !== (inp.getRootNode() as ShadowRoot | Document).activeElement) inp.value = fixed(v[i], 3);
+        inp.classList.remove('invalid');
+      });
+    },
+  };
+}
+
+/**
+ * The report's object, the letter R (outline of src/scene/letter-r.ts), extruded: two faces and the side
+ * walls as SVG polygons painted back to front. At the identity it stands upright in the y–z plane,
+ * facing +x (its front, orange; the back is blue), so the default camera reads it.
+ */
+const OUTLINE = letterROutline(1.1, 8);
+export function drawLetter(view: View3d, q: Quat, opts: { opacity?: number; offset?: Vec3 } = {}): void {
+  const o = opts.offset ?? [0, 0, 0];
+  const t = 0.1;
+  const place = (p: readonly number[], x: number): Vec3 => {
+    const v = rotate(q, [x, p[0], p[1]]);
+    return [v[0] + o[0], v[1] + o[1], v[2] + o[2]];
+  };
+  const opacity = opts.opacity ?? 1;
+  const line = { stroke: '#1d232b', width: 0.7, opacity };
+  view.shape([OUTLINE.outer.map((p) => place(p, t)), OUTLINE.hole.map((p) => place(p, t))], { ...line, fill: '#e8743b' });
+  view.shape([OUTLINE.outer.map((p) => place(p, -t)), OUTLINE.hole.map((p) => place(p, -t))], { ...line, fill: '#3b6fb6' });
+  for (const ring of [OUTLINE.outer, OUTLINE.hole]) {
+    for (let i = 0; i < ring.length; i++) {
+      const a = ring[i];
+      const b = ring[(i + 1) % ring.length];
+      view.polygon([place(a, t), place(b, t), place(b, -t), place(a, -t)], { fill: '#f3ead8', stroke: '#1d232b', width: 0.4, opacity });
+    }
+  }
+}
+
+/** Body axes of a rotation q (rotated x, y, z) as coloured arrows. */
+export function drawFrame(view: View3d, q: Quat, length = 1, opts: { opacity?: number; dash?: string } = {}): void {
+  const colors = ['#D55E00', '#009E73', '#0072B2'];
+  for (let i = 0; i < 3; i++) {
+    const e: [number, number, number] = [0, 0, 0];
+    e[i] = length;
+    view.arrow([0, 0, 0], rotate(q, e), { stroke: colors[i], width: 2.2, opacity: opts.opacity, dash: opts.dash });
+  }
+}
+
+export const unit = (q: Quat) => normalize(q);
+
+/** Common frame of a chapter figure; subclasses set `attrs` and implement `build` and `render`. */
+export abstract class FigureElement extends HTMLElement {
+  protected readonly shadow: ShadowRoot;
+  protected readonly frame: HTMLDivElement;
+  protected readonly errorBox: HTMLDivElement;
+  #built = false;
+  #io: IntersectionObserver | undefined;
+  #visible = false;
+
+  constructor() {
+    super();
+    this.shadow = this.attachShadow({ mode: 'open' });
+    const style = document.createElement('style');
+    style.textContent = css + '\n' + figureCss;
+    this.frame = h('div', 'frame figure-frame');
+    this.errorBox = h('div', 'errors');
+    this.errorBox.hidden = true;
+    this.errorBox.setAttribute('role', 'alert');
+    this.shadow.append(style, this.frame);
+  }
+
+  connectedCallback(): void {
+    if (!this.#built) {
+      this.#built = true;
+      const errors = this.readAttributes();
+      this.build();
+      this.frame.prepend(this.errorBox);
+      this.showErrors(errors);
+      this.render();
+    }
+    if (typeof IntersectionObserver === 'function') {
+      this.#io = new IntersectionObserver((es) => this.setVisible(es[es.length - 1].isIntersecting), { rootMargin: '200px' });
+      this.#io.observe(this);
+    } else this.setVisible(true);
+  }
+
+  disconnectedCallback(): void {
+    this.#io?.disconnect();
+    this.#io = undefined;
+    this.setVisible(false);
+  }
+
+  attributeChangedCallback(_n: string, old: string | null, value: string | null): void {
+    if (old === value || !this.#built) return;
+    this.showErrors(this.readAttributes());
+    this.onAttributes();
+    this.render();
+  }
+
+  private setVisible(v: boolean): void {
+    if (v === this.#visible) return;
+    this.#visible = v;
+    if (v) this.start();
+    else this.pause();
+  }
+
+  protected get visible(): boolean {
+    return this.#visible;
+  }
+
+  /**
+   * Reads one attribute with `parse`; a missing attribute keeps the current value, a rejected one is
+   * reported in `errors` and keeps it too.
+   */
+  protected attr<T>(name: string, parse: (text: string, what: string) => T, errors: string[], apply: (v: T) => void): void {
+    const text = this.getAttribute(name);
+    if (text === null) return;
+    try {
+      apply(parse(text, `attribute ${name}`));
+    } catch (e) {
+      errors.push(e instanceof Error ? e.message : String(e));
+    }
+  }
+
+  protected showErrors(errors: readonly string[]): void {
+    this.errorBox.replaceChildren();
+    this.errorBox.hidden = errors.length === 0;
+    if (!errors.length) return;
+    this.errorBox.append(h('p', 'title', errors.length === 1 ? 'Something in the input was not accepted:' : 'Some of the input was not accepted:'));
+    const ul = h('ul');
+    for (const e of errors) ul.append(h('li', undefined, e));
+    this.errorBox.append(ul);
+  }
+
+  /** Reads the attributes into the figure's state; returns the problems found. */
+  protected abstract readAttributes(): string[];
+  /** Creates the DOM once. */
+  protected abstract build(): void;
+  /** Redraws from the current state. */
+  protected abstract render(): void;
+  /** After attributes changed: sync the controls with the state. */
+  protected onAttributes(): void {}
+  protected start(): void {}
+  protected pause(): void {}
+}
