@@ -43,6 +43,8 @@ export interface RenderedBody {
 /** The markdown-it instance the site uses: HTML in Markdown off, typographic quotes on. */
 export function createMarkdown(): Markdown {
   const md = new MarkdownIt({ html: false, linkify: false, typographer: true });
+  // Curly quotes yes, but not the replacements rule: it turns the report's list labels "(c)" into "©".
+  md.disable('replacements');
   md.use(mathPlugin).use(directivePlugin).use(headingsPlugin);
   return md;
 }

@@ -97,7 +97,7 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
     attrs: curveAttrs,
   },
   'quat-euler-theorem': {
-    implemented: false,
+    implemented: true,
     doc: 'two orientations of an object and the single axis and angle that takes one to the other',
     attrs: { keys },
   },
@@ -125,20 +125,20 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
     attrs: { axis, angle, t: { type: { kind: 'number', min: -3, max: 3 }, doc: 'exponent t' } },
   },
   'quat-gimbal': {
-    implemented: false,
+    implemented: true,
     doc: 'three nested rings driven by Euler angles; lock appears when the middle angle is ±π/2',
     attrs: { angles: eulerAngles, order },
   },
   'quat-euler-order': {
-    implemented: false,
-    doc: 'the same three angles applied in two different orders, side by side',
+    implemented: true,
+    doc: 'the same turns about x, y and z applied in two different orders, side by side',
     attrs: {
-      angles: eulerAngles,
-      orders: { type: { kind: 'enums', values: EULER_ORDERS }, doc: 'orders to compare' },
+      angles: { type: { kind: 'vec3' }, doc: 'the angles about x, y and z, radians' },
+      orders: { type: { kind: 'enums', values: EULER_ORDERS.filter((o) => new Set(o.toLowerCase()).size === 3) }, doc: 'two orders of three distinct axes to compare' },
     },
   },
   'quat-plane-curves': {
-    implemented: false,
+    implemented: true,
     doc: 'planar interpolation through points: polyline, Bézier with handles, C0/C1/C2, spline',
     attrs: {
       kind: {
@@ -148,7 +148,7 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
     },
   },
   'quat-lerp-slerp': {
-    implemented: false,
+    implemented: true,
     doc: 'the planar construction of Lerp (equal chords) against Slerp (equal angles)',
     attrs: {
       angle: { type: { kind: 'number', min: 0, max: 3.2 }, doc: 'angle spanned, radians' },
@@ -181,7 +181,7 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
     wide: true,
   },
   'quat-converter': {
-    implemented: false,
+    implemented: true,
     doc: 'Euler angles (all orders), matrix, axis-angle and quaternion, edited in any and converted',
     attrs: {
       from: {

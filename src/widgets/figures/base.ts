@@ -84,19 +84,20 @@ export function slider(o: SliderOptions): { root: HTMLLabelElement; input: HTMLI
   input.value = String(o.value);
   const out = h('output', 'slider-value');
   const fmt = o.format ?? ((v: number) => fixed(v, 2));
-  const show = () => (out.textContent = fmt(Number(input.value)));
+  // The read-out shows the state's value (an attribute's 1.5707963 stays 90.0°), not the range's snapped one.
+  const show = (v: number) => (out.textContent = fmt(v));
   input.addEventListener('input', () => {
-    show();
+    show(Number(input.value));
     o.onInput(Number(input.value));
   });
-  show();
+  show(o.value);
   root.append(name, input, out);
   return {
     root,
     input,
     set(v: number) {
       input.value = String(v);
-      show();
+      show(v);
     },
   };
 }
@@ -148,6 +149,11 @@ export function drawLetter(view: View3d, q: Quat, opts: { opacity?: number; offs
     return [v[0] + o[0], v[1] + o[1], v[2] + o[2]];
   };
   const opacity = opts.opacity ?? 1;
+  if (opacity < 1) {
+    // A ghost: the two outlines only, dashed, so it never hides the solid letter.
+    for (const x of [t, -t]) view.shape([OUTLINE.outer.map((p) => place(p, x)), OUTLINE.hole.map((p) => place(p, x))], { stroke: '#5b6472', width: 1, dash: '4 3', opacity: Math.max(0.5, opacity) });
+    return;
+  }
   const line = { stroke: '#1d232b', width: 0.7, opacity };
   view.shape([OUTLINE.outer.map((p) => place(p, t)), OUTLINE.hole.map((p) => place(p, t))], { ...line, fill: '#e8743b' });
   view.shape([OUTLINE.outer.map((p) => place(p, -t)), OUTLINE.hole.map((p) => place(p, -t))], { ...line, fill: '#3b6fb6' });

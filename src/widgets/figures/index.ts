@@ -1,5 +1,11 @@
 /** The chapter figures, by widget id (merged into src/widgets/registry.ts). */
 import { QuatCalculatorElement } from './calculator.ts';
+import { QuatConverterElement } from './converter.ts';
+import { QuatEulerOrderElement } from './euler-order.ts';
+import { QuatEulerTheoremElement } from './euler-theorem.ts';
+import { QuatGimbalElement } from './gimbal.ts';
+import { QuatLerpSlerpElement } from './lerp-slerp.ts';
+import { QuatPlaneCurvesElement } from './plane-curves.ts';
 import { QuatDoubleCoverElement } from './double-cover.ts';
 import { QuatPowerElement } from './power.ts';
 import { QuatRotateVectorElement } from './rotate-vector.ts';
@@ -9,4 +15,10 @@ export const FIGURE_ELEMENTS: Readonly<Record<string, CustomElementConstructor>>
   'quat-rotate-vector': QuatRotateVectorElement,
   'quat-double-cover': QuatDoubleCoverElement,
   'quat-power': QuatPowerElement,
+  'quat-euler-theorem': QuatEulerTheoremElement,
+  'quat-gimbal': QuatGimbalElement,
+  'quat-euler-order': QuatEulerOrderElement,
+  'quat-converter': QuatConverterElement,
+  'quat-lerp-slerp': QuatLerpSlerpElement,
+  'quat-plane-curves': QuatPlaneCurvesElement,
 };
