@@ -5,17 +5,10 @@
  * evaluated or inserted as HTML; a name that is not known is reported, never applied.
  */
 
-/** Attributes an element observes that are its own business, not the embedder's. */
-const INTERNAL_ATTRIBUTES = ['url-state', 'embedded'];
+import { embeddableAttributes } from '../widgets/embed-code.ts';
 
 /** Longest parameter value passed on (a key-frame JSON of 200 keys fits many times over). */
 export const MAX_VALUE_LENGTH = 100_000;
-
-/** The attribute names an embed may set on a registered element: its observed attributes, minus internal ones. */
-export function embedAttributes(cls: CustomElementConstructor): string[] {
-  const observed = (cls as unknown as { observedAttributes?: readonly string[] }).observedAttributes ?? [];
-  return observed.filter((a) => !INTERNAL_ATTRIBUTES.includes(a));
-}
 
 /** `quat-explorer` → `explorer`: the short id used in embed URLs. */
 export function shortId(tag: string): string {
@@ -56,7 +49,7 @@ export function parseEmbedParams(hash: string, search: string, widgets: Readonly
   }
   const attributes: [string, string][] = [];
   if (tag) {
-    const allowed = embedAttributes(widgets[tag]);
+    const allowed = embeddableAttributes(widgets[tag]);
     const seen = new Set<string>();
     for (const [name, value] of params) {
       if (name === 'widget') continue;

@@ -7,6 +7,7 @@ import { InputError } from '../lib/quat/errors.ts';
 import { normalize } from '../lib/quat/algebra.ts';
 import type { Quat } from '../lib/quat/types.ts';
 import css from './widgets.css?inline';
+import { createEmbedCodePanel } from './embed-code.ts';
 import { createEngine } from './engine.ts';
 import { WidgetStore, type StoreEvent } from './store.ts';
 import { decodeState, defaultState, type WidgetState } from './url-state.ts';
@@ -125,7 +126,11 @@ export abstract class QuatElement extends HTMLElement {
     if (!this.#built) {
       this.#built = true;
       this.build();
-      if (!this.#embedded) this.frame.prepend(this.errorBox);
+      if (!this.#embedded) {
+        this.frame.prepend(this.errorBox);
+        // "Embed code" for this widget's current state; `no-embed-code` leaves it out.
+        if (!this.hasAttribute('no-embed-code')) this.frame.append(createEmbedCodePanel({ element: this, state: () => this.store.state, stateAttributes: COMMON_ATTRIBUTES }));
+      }
     }
     this.listen(store, 'curves', () => {
       this.onCurves();

@@ -1,0 +1,202 @@
+/**
+ * "Embed code" for every widget: the two ways to put a widget with its current state into another
+ * page — one `<script>` and one tag, or one `<iframe>` of embed.html with the state in the fragment —
+ * as text to copy, plus the small panel that offers them (attached by `QuatElement` to each widget
+ * that is not part of another one). Attribute values are escaped for HTML; the state comes from
+ * `encodeState`, so a pasted snippet reproduces what the reader sees.
+ */
+import { encodeState, type WidgetState } from './url-state.ts';
+
+/** Attributes an element observes that are not the embedder's to set (see src/embed/params.ts). */
+const INTERNAL_ATTRIBUTES = ['url-state', 'embedded'];
+
+/** Default iframe heights (px) before the embed reports its own; the explorer's panel is tall. */
+const IFRAME_HEIGHT: Readonly<Record<string, number>> = { 'quat-explorer': 1000 };
+const DEFAULT_IFRAME_HEIGHT = 620;
+
+/** Short human names for the iframe's `title` (screen readers announce it). */
+const TITLES: Readonly<Record<string, string>> = {
+  'quat-explorer': 'explorer of rotation interpolation',
+  'quat-sphere': 'key frames on the quaternion sphere',
+  'quat-object': 'the rotating object',
+  'quat-velocity': 'angular velocity graph',
+  'quat-energy': 'Spring energy',
+};
+
+/** Escapes text for a double-quoted HTML attribute or for element content. */
+export function escapeHtml(s: string): string {
+  return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;').replace(/'/g, '&#39;');
+}
+
+/** The site's root URL, from where this module was loaded (dev: /src/widgets/, builds: /assets/ or /embed/). */
+export function siteRoot(): string {
+  return new URL(import.meta.env.DEV ? '../../' : '../', import.meta.url).href;
+}
+
+/** The attribute names an embed of `cls` may set: its observed attributes minus the internal ones. */
+export function embeddableAttributes(cls: CustomElementConstructor): string[] {
+  const observed = (cls as unknown as { observedAttributes?: readonly string[] }).observedAttributes ?? [];
+  return observed.filter((a) => !INTERNAL_ATTRIBUTES.includes(a));
+}
+
+/**
+ * The attributes that reproduce an element's current view: the state's URL parameters (`encodeState`,
+ * defaults left out) that the element observes, then every other observed attribute set on it now.
+ * `stateAttributes` are the ones the state covers (an unset one equals the default, so it is left out).
+ */
+export function embedParams(
+  cls: CustomElementConstructor,
+  state: WidgetState | undefined,
+  stateAttributes: readonly string[],
+  current: (name: string) => string | null,
+): [string, string][] {
+  const allowed = embeddableAttributes(cls);
+  const out: [string, string][] = [];
+  if (state) {
+    for (const [k, v] of new URLSearchParams(encodeState(state))) if (allowed.includes(k)) out.push([k, v]);
+  }
+  for (const a of allowed) {
+    if ((state && stateAttributes.includes(a)) || out.some(([k]) => k === a)) continue;
+    const v = current(a);
+    if (v !== null) out.push([a, v]);
+  }
+  return out;
+}
+
+export interface EmbedSnippets {
+  /** `<script type="module" src="…/embed/quatlab-widgets.js"></script>` and the element with its attributes. */
+  readonly script: string;
+  /** `<iframe src="…/embed.html#widget=…">` with title and allow="fullscreen". */
+  readonly iframe: string;
+  /** The few lines a host page adds so iframes take the height the embed reports. */
+  readonly hostResize: string;
+  /** The iframe's URL alone. */
+  readonly url: string;
+}
+
+/** URL-encodes a parameter value, keeping `,` and `;` readable as encodeState does. */
+function encodeValue(v: string): string {
+  return encodeURIComponent(v).replace(/%2C/gi, ',').replace(/%3B/gi, ';');
+}
+
+/** Both embed forms of `tag` with `params`, for a site whose root is `root` (ends with `/`). */
+export function embedSnippets(tag: string, params: readonly (readonly [string, string])[], root: string): EmbedSnippets {
+  const base = root.endsWith('/') ? root : `${root}/`;
+  const id = tag.replace(/^quat-/, '');
+  const attrs = params.map(([k, v]) => ` ${k}="${escapeHtml(v)}"`).join('');
+  const script = `<script type="module" src="${escapeHtml(`${base}embed/quatlab-widgets.js`)}"></script>\n<${tag}${attrs}></${tag}>`;
+  const fragment = [`widget=${id}`, ...params.map(([k, v]) => `${encodeURIComponent(k)}=${encodeValue(v)}`)].join('&');
+  const url = `${base}embed.html#${fragment}`;
+  const title = `quatlab: ${TITLES[tag] ?? id}`;
+  const height = IFRAME_HEIGHT[tag] ?? DEFAULT_IFRAME_HEIGHT;
+  const iframe = `<iframe src="${escapeHtml(url)}" title="${escapeHtml(title)}" width="100%" height="${height}" style="border: 0; max-width: 100%" allow="fullscreen" loading="lazy"></iframe>`;
+  const hostResize = [
+    '<script>',
+    '  // quatlab iframes report their content height; size each one to it.',
+    "  addEventListener('message', (e) => {",
+    "    if (!e.data || e.data.type !== 'quatlab:resize' || !Number.isFinite(e.data.height)) return;",
+    "    for (const f of document.querySelectorAll('iframe')) {",
+    "      if (f.contentWindow === e.source) f.style.height = `${Math.ceil(e.data.height)}px`;",
+    '    }',
+    '  });',
+    '</script>',
+  ].join('\n');
+  return { script, iframe, hostResize, url };
+}
+
+const PANEL_CSS = `
+.embed-code { border-top: 1px solid var(--q-line, #d9dde3); background: var(--q-panel, #f6f7f9); font-size: 13px; }
+.embed-code > summary { cursor: pointer; padding: 6px 10px; color: var(--q-muted, #5b6472); list-style-position: inside; }
+.embed-code > summary:hover { color: var(--q-fg, #1d232b); }
+.embed-code .body { padding: 0 10px 10px; display: grid; gap: 8px; }
+.embed-code .form { display: grid; gap: 4px; }
+.embed-code .head { display: flex; align-items: center; justify-content: space-between; gap: 8px; font-weight: 600; color: var(--q-fg, #1d232b); }
+.embed-code textarea { width: 100%; min-height: 4.6em; resize: vertical; font: 12px/1.4 ui-monospace, SFMono-Regular, Menlo, Consolas, monospace; padding: 6px; border: 1px solid #c3c9d2; border-radius: 6px; background: #fff; color: inherit; }
+.embed-code .note { margin: 0; color: var(--q-muted, #5b6472); }
+.embed-code .status { min-height: 1.2em; margin: 0; color: var(--q-muted, #5b6472); }
+`;
+
+/** What the panel needs of its widget. */
+export interface EmbedSource {
+  /** The custom element (its tag name, class and attributes). */
+  readonly element: HTMLElement;
+  /** The widget's state now, or undefined for a widget without the shared store. */
+  state(): WidgetState | undefined;
+  /** The attributes that state covers. */
+  readonly stateAttributes: readonly string[];
+}
+
+/**
+ * A collapsed "Embed code" panel: opening it (or pressing its Copy buttons) writes both snippets for
+ * the widget's state at that moment. Text only, built with textContent and value, never as HTML.
+ */
+export function createEmbedCodePanel(source: EmbedSource, root: string = siteRoot()): HTMLDetailsElement {
+  const details = document.createElement('details');
+  details.className = 'embed-code';
+  const style = document.createElement('style');
+  style.textContent = PANEL_CSS;
+  const summary = document.createElement('summary');
+  summary.textContent = 'Embed code';
+  summary.title = 'Copy code that puts this widget, as it is now, into another page';
+  const body = document.createElement('div');
+  body.className = 'body';
+  const status = document.createElement('p');
+  status.className = 'status';
+  status.setAttribute('aria-live', 'polite');
+
+  const el = source.element;
+  const tag = el.tagName.toLowerCase();
+  const snippets = () => embedSnippets(tag, embedParams(el.constructor as CustomElementConstructor, source.state(), source.stateAttributes, (n) => el.getAttribute(n)), root);
+  const areas: Record<'script' | 'iframe', HTMLTextAreaElement> = { script: document.createElement('textarea'), iframe: document.createElement('textarea') };
+  const refresh = () => {
+    const s = snippets();
+    areas.script.value = s.script;
+    areas.iframe.value = s.iframe;
+  };
+  const form = (kind: 'script' | 'iframe', label: string, note: string) => {
+    const wrap = document.createElement('div');
+    wrap.className = 'form';
+    const head = document.createElement('div');
+    head.className = 'head';
+    const l = document.createElement('span');
+    l.textContent = label;
+    const copy = document.createElement('button');
+    copy.type = 'button';
+    copy.textContent = 'Copy';
+    copy.title = `Copy the ${label.toLowerCase()} code`;
+    copy.dataset.copy = kind;
+    copy.addEventListener('click', () => {
+      refresh();
+      const text = areas[kind].value;
+      const done = () => (status.textContent = `${label} code copied.`);
+      const fallback = () => {
+        areas[kind].focus();
+        areas[kind].select();
+        status.textContent = 'Selected: press Ctrl+C (⌘C) to copy.';
+      };
+      if (navigator.clipboard?.writeText) navigator.clipboard.writeText(text).then(done, fallback);
+      else fallback();
+    });
+    head.append(l, copy);
+    const area = areas[kind];
+    area.readOnly = true;
+    area.spellcheck = false;
+    area.dataset.form = kind;
+    area.setAttribute('aria-label', `${label} code`);
+    const p = document.createElement('p');
+    p.className = 'note';
+    p.textContent = note;
+    wrap.append(head, area, p);
+    return wrap;
+  };
+  body.append(
+    form('script', 'Script', 'One script per page, then one tag per widget. The script file must be served with Access-Control-Allow-Origin (most static hosts and CDNs do).'),
+    form('iframe', 'Iframe', 'For platforms that allow only iframes. The state sits after #, so it is never sent to a server. For automatic height, see the Embedding page.'),
+    status,
+  );
+  details.addEventListener('toggle', () => {
+    if (details.open) refresh();
+  });
+  details.append(style, summary, body);
+  return details;
+}
