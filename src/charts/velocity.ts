@@ -63,6 +63,18 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
   const linesG = plot.append('g').attr('class', 'lines');
   const marksG = plot.append('g').attr('class', 'key-marks');
   const cursorLine = plot.append('line').attr('class', 'cursor').attr('display', 'none');
+  // In a container of its own, the playback cursor is an HTML line moved by a CSS transform: moving it
+  // every animation frame then repaints nothing (an SVG line would repaint the whole chart each frame).
+  const cursorDiv = ownsSvg ? document.createElement('div') : undefined;
+  if (cursorDiv) {
+    cursorDiv.className = 'chart-cursor';
+    cursorDiv.hidden = true;
+    cursorDiv.setAttribute('aria-hidden', 'true');
+    (target as HTMLElement).append(cursorDiv);
+  }
+  /** The plot area's origin inside the container, measured at each draw. */
+  let originX = 0;
+  let originY = 0;
   const hoverLine = plot.append('line').attr('class', 'hover').attr('display', 'none');
   const legendG = root.append('g').attr('class', 'legend');
   const readout = root.append('text').attr('class', 'readout').attr('text-anchor', 'start');
@@ -146,6 +158,14 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
       .attr('transform', (m) => `translate(${x(m.frame)},${y(m.v)})`);
 
     drawLegend(w);
+    if (cursorDiv) {
+      // The SVG is the container's first block child: its origin is the container's padding corner.
+      const cs = getComputedStyle(target as HTMLElement);
+      originX = (parseFloat(cs.paddingLeft) || 0) + MARGIN.left;
+      originY = (parseFloat(cs.paddingTop) || 0) + MARGIN.top;
+      cursorDiv.style.top = `${originY}px`;
+      cursorDiv.style.height = `${h}px`;
+    }
     placeCursor(cursorLine, data.cursor, h);
     placeCursor(hoverLine, hoverFrame, h);
     drawReadout();
@@ -193,7 +213,13 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
   }
 
   function placeCursor(el: Selection<SVGLineElement, unknown, null, undefined>, frame: number | undefined, h: number): void {
-    if (frame === undefined || !Number.isFinite(frame) || data.series.length === 0) {
+    const none = frame === undefined || !Number.isFinite(frame) || data.series.length === 0;
+    if (el === cursorLine && cursorDiv) {
+      cursorDiv.hidden = none;
+      if (!none) cursorDiv.style.transform = `translate3d(${(originX + x(frame)).toFixed(1)}px, 0, 0)`;
+      return;
+    }
+    if (none) {
       el.attr('display', 'none');
       return;
     }
@@ -250,6 +276,7 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
     dispose() {
       ro?.disconnect();
       overlay.on('pointermove', null).on('pointerleave', null);
+      cursorDiv?.remove();
       if (ownsSvg) svgEl.remove();
       else svg.selectAll('*').remove();
     },

@@ -61,6 +61,10 @@ export interface ObjectView {
   update(data: ObjectData): void;
   setRotation(q: Quat): void;
   setGhosts(qs: readonly Quat[]): void;
+  /** Playback on or off: while on, the resolution follows the frame rate (renderer.ts `setMoving`). */
+  setMoving(moving: boolean): void;
+  /** The current fraction of the full resolution (for the benchmark). */
+  readonly resolutionScale: number;
   readonly arcball: ObjectArcball;
   resize(width: number, height: number): void;
   suspend(): void;
@@ -142,9 +146,13 @@ export function createObjectView(canvas: HTMLCanvasElement, opts: ObjectViewOpti
     opts,
   );
 
+  const previous = body.quaternion.clone();
   function setRotation(q: Quat): void {
     checkQuat(q, 'object view: rotation');
     toThree(q, body.quaternion).normalize();
+    // An unchanged rotation needs no frame (each frame is a full render, and a read-back under software compositing).
+    if (body.quaternion.equals(previous)) return;
+    previous.copy(body.quaternion);
     host.invalidate();
   }
 
@@ -198,6 +206,10 @@ export function createObjectView(canvas: HTMLCanvasElement, opts: ObjectViewOpti
     },
     setRotation,
     setGhosts,
+    setMoving: (m) => host.setMoving(m),
+    get resolutionScale() {
+      return host.resolutionScale;
+    },
     arcball,
     resize,
     suspend: () => host.suspend(),

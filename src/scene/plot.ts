@@ -57,6 +57,13 @@ export interface PlotViewOptions extends RenderHostOptions {
   readonly camera?: CameraState;
   /** Called after the person orbits or zooms (for keeping the camera in the URL). */
   readonly onCameraChange?: (camera: CameraState) => void;
+  /**
+   * An element laid exactly over the canvas (same box). When given, the playback cursor of each curve
+   * is an HTML dot in it, moved by a CSS transform: following playback then costs no WebGL frame at
+   * all (with software WebGL a frame of the sphere costs tens of milliseconds). A cursor behind the
+   * view's centre is drawn fainter.
+   */
+  readonly cursorOverlay?: HTMLElement;
 }
 
 /** What a view adds to the core. */
@@ -91,6 +98,11 @@ export interface PlotView {
   setHover(i: number): void;
   /** While true the camera does not orbit, so a pointer drag moves a key instead. */
   setDragging(dragging: boolean): void;
+  /**
+   * A key drag (or other animation) in progress: the resolution then follows the frame rate
+   * (renderer.ts `setMoving`). Orbiting the camera does this by itself.
+   */
+  setMoving(moving: boolean): void;
   getCamera(): CameraState;
   setCamera(camera: CameraState): void;
   resetCamera(): void;
@@ -118,6 +130,8 @@ interface CurveLayer {
   dots: Points;
   drops: LineSegments;
   cursor: Mesh;
+  /** The cursor's HTML dot when the view has a cursor overlay. */
+  cursorDot?: HTMLDivElement;
   capacity: number;
   /** World radius of a frame's dot. */
   dotRadius: number;
@@ -160,6 +174,10 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
   const layers: CurveLayer[] = [];
   let cursorFrame: number | undefined;
 
+  const overlay = opts.cursorOverlay;
+  /** The canvas's CSS size, as last passed to resize (read by the overlay without forcing a layout). */
+  let cssWidth = 0;
+  let cssHeight = 0;
   const host = createRenderHost(canvas, { draw, release: () => releaseGpu(scene) }, opts);
   const controls = new OrbitControls(camera, canvas);
   controls.enablePan = false;
@@ -174,6 +192,10 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     host.invalidate();
   };
   controls.addEventListener('change', onChange);
+  const onOrbitStart = (): void => host.setMoving(true);
+  const onOrbitEnd = (): void => host.setMoving(false);
+  controls.addEventListener('start', onOrbitStart);
+  controls.addEventListener('end', onOrbitEnd);
 
   function draw(renderer: import('three').WebGLRenderer): boolean {
     const moving = controls.enableDamping && controls.enabled ? controls.update() : false;
@@ -182,6 +204,8 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     const k = (2 * camera.zoom) / Math.tan((camera.fov * Math.PI) / 360);
     for (const l of layers) (l.dots.material as PointsMaterial).size = k * l.dotRadius;
     renderer.render(scene, camera);
+    // The overlay dots follow the camera (orbit, zoom, resize).
+    if (overlay) for (const l of layers) placeCursor(l);
     if (notifyCamera && !moving) {
       notifyCamera = false;
       opts.onCameraChange?.(getCamera());
@@ -273,6 +297,14 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     cursor.visible = false;
     cursor.renderOrder = 4;
     const layer: CurveLayer = { color, line, dots, drops, cursor, capacity, dotRadius: 0, points: new Float32Array(3 * capacity), frameCount: 0 };
+    if (overlay) {
+      const dot = document.createElement('div');
+      dot.className = 'cursor-dot';
+      dot.style.background = `#${c.getHexString()}`;
+      dot.hidden = true;
+      overlay.append(dot);
+      layer.cursorDot = dot;
+    }
     content.add(line, dots, drops, cursor);
     return layer;
   }
@@ -283,6 +315,7 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     l.dots.removeFromParent();
     (l.cursor.material as MeshPhongMaterial).dispose();
     l.cursor.removeFromParent();
+    l.cursorDot?.remove();
   }
 
   const surface = new Vector3();
@@ -344,13 +377,33 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     l.drops.geometry.setDrawRange(0, 2 * d);
     placeCursor(l);
   }
+  const cursorWorld = new Vector3();
+  const cursorNdc = new Vector3();
+  const cursorToCam = new Vector3();
   function placeCursor(l: CurveLayer): void {
     const f = cursorFrame;
     if (f === undefined || !(f >= 0) || l.frameCount === 0) {
       l.cursor.visible = false;
+      if (l.cursorDot) l.cursorDot.hidden = true;
       return;
     }
     const i = Math.min(l.frameCount - 1, Math.round(f));
+    if (l.cursorDot) {
+      l.cursor.visible = false;
+      const w = cursorWorld.set(l.points[3 * i], l.points[3 * i + 1], l.points[3 * i + 2]).applyQuaternion(content.quaternion);
+      cursorNdc.copy(w).project(camera);
+      if (!(cssWidth > 0) || !Number.isFinite(cursorNdc.x) || !Number.isFinite(cursorNdc.y)) {
+        l.cursorDot.hidden = true;
+        return;
+      }
+      const x = ((cursorNdc.x + 1) / 2) * cssWidth;
+      const y = ((1 - cursorNdc.y) / 2) * cssHeight;
+      cursorToCam.copy(camera.position).sub(w);
+      l.cursorDot.hidden = false;
+      l.cursorDot.style.transform = `translate3d(${x.toFixed(1)}px, ${y.toFixed(1)}px, 0)`;
+      l.cursorDot.classList.toggle('behind', w.dot(cursorToCam) < 0);
+      return;
+    }
     l.cursor.position.set(l.points[3 * i], l.points[3 * i + 1], l.points[3 * i + 2]);
     l.cursor.scale.setScalar(keyRadius * 0.8);
     l.cursor.visible = true;
@@ -418,8 +471,9 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
 
   function setCursor(frame: number | undefined): void {
     cursorFrame = frame;
+    if (overlay) camera.updateMatrixWorld();
     for (const l of layers) placeCursor(l);
-    host.invalidate();
+    if (!overlay) host.invalidate();
   }
 
   // --- picking ----------------------------------------------------------------------------------
@@ -469,6 +523,9 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     setDragging(dragging) {
       controls.enabled = !dragging;
     },
+    setMoving(moving) {
+      host.setMoving(moving);
+    },
     getCamera,
     setCamera,
     resetCamera() {
@@ -477,6 +534,8 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     resize(width, height) {
       if (!(width > 0 && height > 0)) return;
       aspect = width / height;
+      cssWidth = width;
+      cssHeight = height;
       applyAspect();
       host.resize(width, height);
     },
@@ -485,6 +544,8 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     capture: () => host.capture(),
     dispose() {
       controls.removeEventListener('change', onChange);
+      controls.removeEventListener('start', onOrbitStart);
+      controls.removeEventListener('end', onOrbitEnd);
       controls.dispose();
       for (const l of layers.splice(0)) disposeLayer(l);
       keyMesh.dispose();
@@ -498,6 +559,8 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
 
   const rect = canvas.getBoundingClientRect();
   aspect = rect.width > 0 && rect.height > 0 ? rect.width / rect.height : 1;
+  cssWidth = rect.width;
+  cssHeight = rect.height;
   applyAspect();
   setCamera(opts.camera ?? DEFAULT_CAMERA);
 

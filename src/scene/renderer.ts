@@ -65,6 +65,12 @@ export interface RenderHostOptions {
    * doubles the cost of a frame).
    */
   readonly antialias?: boolean;
+  /**
+   * Treat frames rendered back to back (less than ~120 ms apart: a drag, a stream of solver updates)
+   * as animation, with the adaptive resolution of `setMoving`, and redraw at full resolution once they
+   * stop. Default: on under software WebGL only, where each frame's pixels cost main-thread time.
+   */
+  readonly adaptive?: boolean;
 }
 
 /** What a view hands to its host besides the options. */
@@ -95,9 +101,27 @@ export interface RenderHost {
   resume(): void;
   /** The current picture as ImageData, rendered now; null when no context is live. */
   capture(): ImageData | null;
+  /**
+   * Marks the view as animating (playback) or still. While animating, the drawing buffer's resolution
+   * follows the frame rate: below about 52 frames a second it steps down (to half the linear
+   * resolution at most), and back up when frames come fast again. A still view is always drawn at
+   * full resolution. With software WebGL the cost of a frame is its pixel count, so this is what keeps
+   * playback at 60 frames a second there; with a GPU the resolution does not move.
+   */
+  setMoving(moving: boolean): void;
+  /** The current fraction of the full pixel ratio (1 unless animating on a slow renderer). */
+  readonly resolutionScale: number;
   /** Frees the renderer, its context and its listeners. The host is unusable afterwards. */
   dispose(): void;
 }
+
+/** Adaptive resolution while animating: lowest scale, step, and the frame-time band kept, ms. */
+const MIN_SCALE = 0.5;
+const SCALE_STEP = 0.1;
+const SLOW_MS = 19.2;
+const FAST_MS = 17.6;
+/** Frames between two resolution changes (a change reallocates the drawing buffer). */
+const ADAPT_EVERY = 4;
 
 /** Creates the renderer host of a view drawing into `canvas`. */
 export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHooks, opts: RenderHostOptions = {}): RenderHost {
@@ -112,6 +136,15 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
   let width = Math.max(1, canvas.clientWidth || canvas.width || 300);
   let height = Math.max(1, canvas.clientHeight || canvas.height || 150);
   const maxRatio = opts.maxPixelRatio ?? (isSoftwareWebGL() ? 1 : 2);
+  let moving = false;
+  /** Resolution scale while moving; kept between playbacks, so the next one starts where this one ended. */
+  let motionScale = 1;
+  let scale = 1;
+  let lastFrameAt = 0;
+  let meanFrameMs = 0;
+  let framesSinceAdapt = 0;
+  const adaptive = opts.adaptive ?? isSoftwareWebGL();
+  let settleTimer = 0;
 
   function onLost(event: Event): void {
     event.preventDefault(); // allows restoration (three.js does the same)
@@ -158,7 +191,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
 
   function applySize(): void {
     if (!renderer) return;
-    const ratio = Math.min(maxRatio, typeof devicePixelRatio === 'number' ? devicePixelRatio : 1);
+    const ratio = Math.min(maxRatio, typeof devicePixelRatio === 'number' ? devicePixelRatio : 1) * scale;
     renderer.setPixelRatio(ratio);
     renderer.setSize(width, height, false);
   }
@@ -172,9 +205,55 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
     return !disposed && !suspended && !lost && renderer !== null;
   }
 
-  function tick(): void {
+  /** Tracks the interval between animation frames while moving and adapts the resolution. */
+  function adapt(dt: number): void {
+    if (!(dt > 0) || dt > 250) return; // first frame, or a pause (tab hidden, GC): not a frame time
+    meanFrameMs = meanFrameMs > 0 ? 0.75 * meanFrameMs + 0.25 * dt : dt;
+    if (++framesSinceAdapt < ADAPT_EVERY) return;
+    let next = motionScale;
+    // A frame's cost is about proportional to its pixel count, the square of the scale: far too slow
+    // frames jump most of the way at once, nearly right ones step.
+    if (meanFrameMs > SLOW_MS) next = Math.max(MIN_SCALE, Math.min(motionScale - SCALE_STEP, motionScale * Math.sqrt(FAST_MS / meanFrameMs)));
+    else if (meanFrameMs < FAST_MS) next = Math.min(1, motionScale + SCALE_STEP);
+    if (next !== motionScale) {
+      motionScale = Math.round(next * 100) / 100;
+      scale = motionScale;
+      framesSinceAdapt = 0;
+      meanFrameMs = 0;
+      applySize();
+    }
+  }
+
+  /** After back-to-back frames at a lowered resolution: one sharp frame once they have stopped. */
+  function settleSoon(): void {
+    clearTimeout(settleTimer);
+    settleTimer = window.setTimeout(() => {
+      settleTimer = 0;
+      if (moving || scale === 1 || disposed) return;
+      scale = 1;
+      applySize();
+      lastFrameAt = 0;
+      invalidate();
+    }, 160);
+  }
+
+  function tick(now: number): void {
     frame = 0;
     if (!live()) return;
+    const dt = lastFrameAt > 0 ? now - lastFrameAt : Infinity;
+    lastFrameAt = now;
+    if (moving) adapt(dt);
+    else if (adaptive && dt < 120) {
+      if (scale !== motionScale) {
+        scale = motionScale;
+        applySize();
+      }
+      adapt(dt);
+      settleSoon();
+    } else {
+      meanFrameMs = 0;
+      framesSinceAdapt = 0;
+    }
     if (draw(renderer as WebGLRenderer)) invalidate();
   }
 
@@ -234,6 +313,11 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
     },
     capture() {
       if (!live()) return null;
+      if (scale !== 1) {
+        // Exports and tests get the full resolution, whatever the last animation left.
+        scale = 1;
+        applySize();
+      }
       draw(renderer as WebGLRenderer);
       // Read back in the same task as the render: the drawing buffer is not preserved.
       const out = document.createElement('canvas');
@@ -244,10 +328,28 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       ctx.drawImage(canvas, 0, 0);
       return ctx.getImageData(0, 0, out.width, out.height);
     },
+    setMoving(m) {
+      if (m === moving) return;
+      moving = m;
+      lastFrameAt = 0;
+      meanFrameMs = 0;
+      framesSinceAdapt = 0;
+      clearTimeout(settleTimer);
+      const want = m ? motionScale : 1;
+      if (want !== scale) {
+        scale = want;
+        applySize();
+        invalidate();
+      }
+    },
+    get resolutionScale() {
+      return scale;
+    },
     dispose() {
       if (disposed) return;
       disposed = true;
       cancel();
+      clearTimeout(settleTimer);
       canvas.removeEventListener('webglcontextlost', onLost);
       canvas.removeEventListener('webglcontextrestored', onRestored);
       if (renderer) {

@@ -61,6 +61,8 @@ export class QuatExplorerElement extends QuatElement {
     const store = this.store;
     this.#sphere = new QuatSphereElement();
     this.#object = new QuatObjectElement();
+    // Six or more translucent copies crowd the letter (and cost the most per frame): off until ticked.
+    this.#object.setAttribute('ghosts', 'off');
     this.#velocity = new QuatVelocityElement();
     this.#energy = new QuatEnergyElement();
     for (const el of [this.#sphere, this.#object, this.#velocity, this.#energy]) el.useStore(store, true);

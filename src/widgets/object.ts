@@ -163,6 +163,7 @@ export class QuatObjectElement extends QuatElement {
     this.#play.textContent = 'Pause';
     this.#play.setAttribute('aria-pressed', 'true');
     this.#last = performance.now();
+    this.#view?.setMoving(true);
     const tick = (t: number) => {
       if (!this.#playing) return;
       const dt = Math.min(0.1, (t - this.#last) / 1000);
@@ -187,6 +188,7 @@ export class QuatObjectElement extends QuatElement {
     if (!this.#playing) return;
     this.#playing = false;
     cancelAnimationFrame(this.#raf);
+    this.#view?.setMoving(false);
     this.#play.textContent = 'Play';
     this.#play.setAttribute('aria-pressed', 'false');
   }

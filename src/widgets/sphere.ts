@@ -33,8 +33,6 @@ type Mode = 'sphere' | 'ball';
 const DEG = Math.PI / 180;
 /** Screen pixels per arrow-key step at the 2° step (Shift: 5×, Alt: ¼×). */
 const STEP_PX = 3;
-/** Shortest interval between two cursor redraws of the sphere, ms. */
-const CURSOR_MS = 100;
 
 export class QuatSphereElement extends QuatElement {
   #view: KeyView | undefined;
@@ -42,6 +40,8 @@ export class QuatSphereElement extends QuatElement {
   #viewBox!: HTMLDivElement;
   #canvas!: HTMLCanvasElement;
   #objectBox!: HTMLDivElement;
+  /** The playback cursor's dots, over the canvas (scene/plot.ts `cursorOverlay`). */
+  #cursorLayer!: HTMLDivElement;
   #objectCanvas!: HTMLCanvasElement;
   #badge!: HTMLParagraphElement;
   #hint!: HTMLParagraphElement;
@@ -56,8 +56,6 @@ export class QuatSphereElement extends QuatElement {
   #ro: ResizeObserver | undefined;
   #webgl = true;
   #listeners: (() => void)[] = [];
-  #cursorTimer = 0;
-  #cursorAt = 0;
 
   protected build(): void {
     if (!this.embedded) this.frame.append(h('p', 'frame-title', 'Key frames on the sphere'));
@@ -69,7 +67,9 @@ export class QuatSphereElement extends QuatElement {
     this.#canvas = h('canvas');
     this.#badge = h('p', 'badge');
     this.#hint = h('p', 'hint');
-    this.#viewBox.append(this.#canvas, this.#badge, this.#hint);
+    this.#cursorLayer = h('div', 'cursor-layer');
+    this.#cursorLayer.setAttribute('aria-hidden', 'true');
+    this.#viewBox.append(this.#canvas, this.#cursorLayer, this.#badge, this.#hint);
     this.#objectBox = h('div', 'view object-mini');
     this.#objectBox.hidden = true;
     this.#objectCanvas = h('canvas');
@@ -126,23 +126,8 @@ export class QuatSphereElement extends QuatElement {
   protected override subscribe(store: WidgetStore): void {
     this.listen(store, 'selection', () => this.onSelection());
     this.listen(store, 'state', () => this.onState());
-    this.listen(store, 'cursor', () => this.cursorSoon());
+    this.listen(store, 'cursor', () => this.#view?.setCursor(store.cursor));
     this.onState();
-  }
-
-  /**
-   * The playback cursor on the sphere, at most every CURSOR_MS: each sphere render is a full WebGL
-   * frame, and during playback the object view already renders every frame. The last position is
-   * always drawn (trailing update).
-   */
-  private cursorSoon(): void {
-    if (this.#cursorTimer) return;
-    const wait = Math.max(0, this.#cursorAt + CURSOR_MS - performance.now());
-    this.#cursorTimer = window.setTimeout(() => {
-      this.#cursorTimer = 0;
-      this.#cursorAt = performance.now();
-      this.#view?.setCursor(this.store.cursor);
-    }, wait);
   }
 
   /** Keeps the mode in step with the keys: a hyperplane → sphere, none → ball (unless the person chose). */
@@ -212,7 +197,9 @@ export class QuatSphereElement extends QuatElement {
     const mini = h('canvas');
     this.#objectCanvas.replaceWith(mini);
     this.#objectCanvas = mini;
-    const view: KeyView = this.#mode === 'sphere' ? createSphereView(this.#canvas) : createBallView(this.#canvas);
+    this.#cursorLayer.replaceChildren();
+    const opts = { cursorOverlay: this.#cursorLayer };
+    const view: KeyView = this.#mode === 'sphere' ? createSphereView(this.#canvas, opts) : createBallView(this.#canvas, opts);
     this.#view = view;
     if (this.#mode === 'ball') {
       this.#object = createObjectView(this.#objectCanvas);
@@ -247,8 +234,6 @@ export class QuatSphereElement extends QuatElement {
   }
 
   protected override destroy(): void {
-    clearTimeout(this.#cursorTimer);
-    this.#cursorTimer = 0;
     this.disposeViews();
     for (const u of this.#listeners) u();
     this.#listeners = [];
@@ -306,6 +291,7 @@ export class QuatSphereElement extends QuatElement {
         box.setPointerCapture(ev.pointerId);
         box.classList.add('dragging');
         this.#view.setDragging(true);
+        this.#view.setMoving(true);
       },
       { capture: true },
     );
@@ -335,6 +321,7 @@ export class QuatSphereElement extends QuatElement {
       if (box.hasPointerCapture(ev.pointerId)) box.releasePointerCapture(ev.pointerId);
       box.classList.remove('dragging');
       this.#view?.setDragging(false);
+      this.#view?.setMoving(false);
       this.onState();
     };
     this.on(box, 'pointerup', end, { capture: true });
