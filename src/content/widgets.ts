@@ -161,18 +161,18 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
     attrs: { keys, preset, methods },
   },
   'quat-spring-steps': {
-    implemented: false,
+    implemented: true,
     doc: 'Spring one-step and multi-step side by side, iterating live',
     attrs: { preset, keys, frames },
     wide: true,
   },
   'quat-key-weight': {
-    implemented: false,
+    implemented: true,
     doc: 'Spring on a sharp curve with and without key-frame weighting c_k',
     attrs: { preset, keys, frames, ck: { type: { kind: 'number', min: 1, max: 10 }, doc: 'weight c_k' } },
   },
   'quat-comparison-table': {
-    implemented: false,
+    implemented: true,
     doc: 'energy and smoothness figures of several methods over several presets, computed live',
     attrs: {
       presets: { type: { kind: 'presets' }, doc: 'comma-separated presets (rows)' },

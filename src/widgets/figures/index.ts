@@ -1,5 +1,8 @@
 /** The chapter figures, by widget id (merged into src/widgets/registry.ts). */
 import { QuatCalculatorElement } from './calculator.ts';
+import { QuatComparisonTableElement } from './comparison-table.ts';
+import { QuatKeyWeightElement } from './key-weight.ts';
+import { QuatSpringStepsElement } from './spring-steps.ts';
 import { QuatConverterElement } from './converter.ts';
 import { QuatEulerOrderElement } from './euler-order.ts';
 import { QuatEulerTheoremElement } from './euler-theorem.ts';
@@ -21,4 +24,7 @@ export const FIGURE_ELEMENTS: Readonly<Record<string, CustomElementConstructor>>
   'quat-converter': QuatConverterElement,
   'quat-lerp-slerp': QuatLerpSlerpElement,
   'quat-plane-curves': QuatPlaneCurvesElement,
+  'quat-spring-steps': QuatSpringStepsElement,
+  'quat-key-weight': QuatKeyWeightElement,
+  'quat-comparison-table': QuatComparisonTableElement,
 };
