@@ -16,7 +16,9 @@ import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Browser, Frame, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { buildEmbed, EMBED_FILE } from '../../scripts/build-embed.ts';
+import { buildEmbed, checkSelfContained, EMBED_FILE } from '../../scripts/build-embed.ts';
+import { parseEmbedParams } from '../../src/embed/params.ts';
+import { embedSnippets, escapeHtml } from '../../src/widgets/embed-code.ts';
 import { collectErrors, hasChromium, launch, pixelStats, startSite, type Site } from './harness.ts';
 
 const FIXTURES = fileURLToPath(new URL('./fixtures/embed/', import.meta.url));
@@ -51,6 +53,65 @@ async function serve(files: () => Record<string, [string, string | Buffer]>, cor
 }
 
 const close = (s?: Static) => new Promise<void>((ok) => (s ? s.server.close(() => ok()) : ok()));
+
+
+/** Stand-ins for the registry: classes with the observed attributes of the real widgets. */
+const fakeWidgets = (() => {
+  const common = ['keys', 'preset', 'methods', 'frames', 'distribute', 'dropped', 'solver', 'ck'];
+  const cls = (extra: string[]) => ({ observedAttributes: [...common, ...extra] }) as unknown as CustomElementConstructor;
+  return { 'quat-sphere': cls([]), 'quat-explorer': cls(['url-state']) };
+})();
+
+describe('embed URLs and snippets (no browser)', () => {
+  it('parseEmbedParams reads the fragment, else the query; widget by short or full name', () => {
+    expect(parseEmbedParams('#widget=explorer&preset=cusp&methods=squad,spring', '', fakeWidgets)).toEqual({
+      tag: 'quat-explorer',
+      attributes: [
+        ['preset', 'cusp'],
+        ['methods', 'squad,spring'],
+      ],
+      errors: [],
+    });
+    expect(parseEmbedParams('', '?widget=quat-sphere&frames=80', fakeWidgets)).toEqual({ tag: 'quat-sphere', attributes: [['frames', '80']], errors: [] });
+    // The fragment wins when it has anything.
+    expect(parseEmbedParams('#widget=sphere', '?widget=explorer', fakeWidgets).tag).toBe('quat-sphere');
+  });
+
+  it('parseEmbedParams rejects unknown widgets and parameters by name, internal attributes included', () => {
+    const r = parseEmbedParams('#widget=explorer&url-state=&colour=red&preset=a&preset=b', '', fakeWidgets);
+    expect(r.tag).toBe('quat-explorer');
+    expect(r.attributes).toEqual([['preset', 'a']]);
+    expect(r.errors).toEqual([
+      'unknown parameter "url-state" for explorer (expected: widget, keys, preset, methods, frames, distribute, dropped, solver, ck)',
+      'unknown parameter "colour" for explorer (expected: widget, keys, preset, methods, frames, distribute, dropped, solver, ck)',
+      'preset: given more than once; the first value is used',
+    ]);
+    const bad = parseEmbedParams('#widget=%3Cscript%3Ealert(1)%3C%2Fscript%3E&preset=cusp', '', fakeWidgets);
+    expect(bad).toEqual({ tag: null, attributes: [], errors: ['widget: unknown widget "<script>alert(1)</script>" (expected one of: sphere, explorer)'] });
+    expect(parseEmbedParams('', '', fakeWidgets).errors).toEqual(['widget: no widget named (add widget=… with one of: sphere, explorer)']);
+    // Not an own property of the registry object: no prototype lookups.
+    expect(parseEmbedParams('#widget=constructor', '', fakeWidgets).tag).toBeNull();
+  });
+
+  it('embedSnippets escapes attribute values and carries title and allow="fullscreen"', () => {
+    const s = embedSnippets('quat-sphere', [['keys', '1,0,0,0;0,1,0,0'], ['methods', 'slerp"><script>x</script>']], 'https://example.org/quatlab/');
+    expect(s.script).toBe(
+      '<script type="module" src="https://example.org/quatlab/embed/quatlab-widgets.js"></script>\n' +
+        '<quat-sphere keys="1,0,0,0;0,1,0,0" methods="slerp&quot;&gt;&lt;script&gt;x&lt;/script&gt;"></quat-sphere>',
+    );
+    expect(s.url).toBe('https://example.org/quatlab/embed.html#widget=sphere&keys=1,0,0,0;0,1,0,0&methods=slerp%22%3E%3Cscript%3Ex%3C%2Fscript%3E');
+    expect(s.iframe).toMatch(/^<iframe src="https:\/\/example\.org\/quatlab\/embed\.html#widget=sphere&amp;keys=1,0,0,0;0,1,0,0&amp;methods=slerp%22%3E%3Cscript%3Ex%3C%2Fscript%3E" title="quatlab: key frames on the quaternion sphere" /);
+    expect(s.iframe).toMatch(/ allow="fullscreen"/);
+    expect(s.hostResize).toMatch(/quatlab:resize/);
+    expect(escapeHtml(`<a href='x'>&</a>`)).toBe('&lt;a href=&#39;x&#39;&gt;&amp;&lt;/a&gt;');
+  });
+
+  it('checkSelfContained refuses an import of another module or a file next to the script', () => {
+    expect(() => checkSelfContained('const a=1;export{a};')).not.toThrow();
+    expect(() => checkSelfContained('import{x}from"./chunk.js";')).toThrow(/import of another module/);
+    expect(() => checkSelfContained('const w=new Worker(new URL("./w.js",import.meta.url));')).toThrow(/file URL next to the script/);
+  });
+});
 
 describe.skipIf(!hasChromium)('embedding: script and iframe on a page of another origin', () => {
   let outDir: string;
@@ -109,7 +170,7 @@ describe.skipIf(!hasChromium)('embedding: script and iframe on a page of another
     let frame: Frame;
 
     beforeAll(async () => {
-      page = await browser.newPage({ viewport: { width: 1200, height: 900 }, reducedMotion: 'reduce' });
+      page = await browser.newPage({ viewport: { width: 1200, height: 900 }, reducedMotion: 'reduce', permissions: ['clipboard-read', 'clipboard-write'] });
       errors = collectErrors(page);
       page.on('request', (r) => requests.push(r.url()));
       page.on('worker', (w) => workers.push(w.url()));
@@ -233,10 +294,204 @@ describe.skipIf(!hasChromium)('embedding: script and iframe on a page of another
       expect(workers.filter((u) => !u.startsWith('blob:') && !u.startsWith(site.url))).toEqual([]);
     });
 
+
+    it('"Embed code" gives both forms for the current state, and each reproduces it', async () => {
+      // Edited keys (not a preset) and a method list other than the default Slerp + Squad.
+      await page.evaluate(() => {
+        const el = document.getElementById('sp') as El;
+        el.setAttribute('methods', 'squad,lerp');
+        el.keys = [
+          [1, 0, 0, 0],
+          [0.3, 0.9, 0.3, 0],
+          [0.2, 0.5, -0.8, 0.1],
+        ];
+      });
+      const panel = page.locator('#sp details.embed-code');
+      await panel.locator('summary').click();
+      const [script, iframe] = await panel.locator('textarea').evaluateAll((t) => (t as HTMLTextAreaElement[]).map((x) => x.value));
+      expect(script).toMatch(/^<script type="module" src="[^"]*\/embed\/quatlab-widgets\.js"><\/script>\n<quat-sphere keys="[-0-9.,;]+" methods="squad,lerp" frames="120"><\/quat-sphere>$/);
+      expect(iframe).toMatch(/^<iframe src="[^"]*\/embed\.html#widget=sphere&amp;keys=[-0-9.,;]+&amp;methods=squad,lerp&amp;frames=120" title="quatlab: [^"]+" [^>]*allow="fullscreen"/);
+      await panel.locator('button[data-copy="script"]').click();
+      await expect.poll(() => page.evaluate(() => navigator.clipboard.readText())).toBe(script);
+      // Paste both into the page (pointing the iframe at the test's site) and compare the keys.
+      const keys = await page.evaluate((snippets) => {
+        const t = document.createElement('template');
+        t.innerHTML = snippets.script.split('\n')[1];
+        const el = t.content.firstElementChild as El;
+        el.id = 'pasted';
+        document.body.append(el);
+        return el.keys;
+      }, { script });
+      const original = await page.evaluate(() => (document.getElementById('sp') as El).keys);
+      for (let i = 0; i < original.length; i++) for (let j = 0; j < 4; j++) expect(Math.abs(keys[i][j] - original[i][j])).toBeLessThan(2e-7);
+      const src = iframe.match(/src="([^"]+)"/)![1].replaceAll('&amp;', '&');
+      const fragment = src.slice(src.indexOf('#'));
+      const pasted = await browser.newPage();
+      await pasted.goto(`${site.url}embed.html${fragment}`);
+      await pasted.waitForFunction(() => Object.keys((document.querySelector('quat-sphere') as El | null)?.curves ?? {}).length === 2, null, { timeout: 30_000 });
+      const fromFrame = await pasted.evaluate(() => (document.querySelector('quat-sphere') as El).keys);
+      await pasted.close();
+      for (let i = 0; i < original.length; i++) for (let j = 0; j < 4; j++) expect(Math.abs(fromFrame[i][j] - original[i][j])).toBeLessThan(2e-7);
+      await page.evaluate(() => document.getElementById('pasted')?.remove());
+    });
+
     it('nothing was requested from any other place, and no console error occurred', () => {
       const origins = new Set(requests.map((u) => new URL(u).origin));
       for (const o of origins) expect([new URL(host.url).origin, new URL(cdn.url).origin, new URL(site.url).origin, 'null']).toContain(o);
       expect(cdn.requests.filter((p) => p !== `/${EMBED_FILE}`)).toEqual([]);
+      expect(errors).toEqual([]);
+    });
+  });
+
+  describe('the same embeds with malformed attributes and a <script> payload in URL parameters', () => {
+    let page: Page;
+    let errors: string[];
+
+    beforeAll(async () => {
+      page = await browser.newPage({ viewport: { width: 1000, height: 1400 }, reducedMotion: 'reduce' });
+      errors = collectErrors(page);
+      page.on('dialog', (d) => {
+        errors.push(`dialog: ${d.message()}`);
+        void d.dismiss();
+      });
+      await page.goto(`${host.url}bad.html`);
+      await page.waitForFunction(() => Object.keys((document.getElementById('ok') as El | null)?.curves ?? {}).length > 0, null, { timeout: 30_000 });
+      for (const id of ['fr-bad', 'fr-nowidget']) {
+        await page.frameLocator(`#${id}`).locator('.embed-errors').waitFor({ timeout: 30_000 });
+      }
+    });
+
+    it('bad attributes show in the widget’s own error box, as text; the other widget works', async () => {
+      const a = await page.locator('#bad-attr .errors').innerText();
+      expect(a).toMatch(/unknown method "<img src=x onerror="alert\(1\)">"/);
+      expect(a).toMatch(/frames: "-3" is not a whole number/);
+      const k = await page.locator('#bad-keys .errors').innerText();
+      expect(k).toMatch(/keys: key 1 has 1 components, expected 4/);
+      const r = await page.evaluate(() => {
+        const count = (id: string, sel: string) => document.getElementById(id)!.shadowRoot!.querySelectorAll(sel).length;
+        return {
+          imgs: count('bad-attr', 'img') + count('bad-keys', 'img'),
+          scripts: count('bad-attr', 'script') + count('bad-keys', 'script'),
+          // The last good state stays: the default keys and methods where the attribute was rejected.
+          badMethods: Object.keys((document.getElementById('bad-attr') as El).curves),
+          badKeys: (document.getElementById('bad-keys') as El).keys.length,
+          ok: Object.keys((document.getElementById('ok') as El).curves),
+          after: document.getElementById('after')!.textContent,
+        };
+      });
+      expect(r).toEqual({ imgs: 0, scripts: 0, badMethods: ['slerp', 'squad'], badKeys: 6, ok: ['slerp'], after: 'The host page keeps working.' });
+      expect(await page.locator('#ok svg path[data-method]').count()).toBe(1);
+    });
+
+    it('the iframe shows the rejected URL parameters as text, runs no payload and still shows a working widget', async () => {
+      const f = page.frameLocator('#fr-bad');
+      const pageBox = await f.locator('.embed-errors').innerText();
+      expect(pageBox).toMatch(/unknown parameter "colour" for explorer/);
+      const widgetBox = await f.locator('quat-explorer .errors').first().innerText();
+      expect(widgetBox).toMatch(/preset: unknown preset "<script>parent\.postMessage\('pwned','\*'\)<…"/);
+      expect(widgetBox).toMatch(/unknown method "<img src=x onerror=alert\(3\)>"/);
+      const none = await page.frameLocator('#fr-nowidget').locator('.embed-errors').innerText();
+      expect(none).toMatch(/widget: unknown widget "<script>alert\(4\)<\/script>" \(expected one of: .*explorer/);
+      for (const id of ['fr-bad', 'fr-nowidget']) {
+        const frame = page.frames().find((x) => x !== page.mainFrame() && x.url().includes(id === 'fr-bad' ? '#widget=explorer' : '?widget='));
+        expect(frame, id).toBeDefined();
+        const n = await frame!.evaluate(() => {
+          let imgs = 0;
+          let scripts = 0;
+          const walk = (root: Document | ShadowRoot) => {
+            imgs += root.querySelectorAll('img').length;
+            scripts += root.querySelectorAll('body script').length;
+            for (const el of root.querySelectorAll('*')) if (el.shadowRoot) walk(el.shadowRoot);
+          };
+          walk(document);
+          return { imgs, scripts, widget: document.querySelector('quat-explorer') ? Object.keys((document.querySelector('quat-explorer') as El).curves) : null };
+        });
+        expect(n.imgs + n.scripts, id).toBe(0);
+        if (id === 'fr-bad') expect(n.widget).toEqual(['slerp', 'squad']);
+      }
+      expect(await page.evaluate(() => (window as unknown as { strayMessages?: string[] }).strayMessages)).toBeUndefined();
+    });
+
+    it('no dialog opened and no console error occurred', () => {
+      expect(errors).toEqual([]);
+    });
+  });
+
+  describe('ten widgets on one page', () => {
+    let page: Page;
+    let errors: string[];
+
+    beforeAll(async () => {
+      page = await browser.newPage({ viewport: { width: 1100, height: 800 }, reducedMotion: 'reduce' });
+      errors = collectErrors(page);
+      // Count WebGL contexts as the page creates them; a live one is one the browser has not taken away.
+      await page.addInitScript(() => {
+        const made: WebGLRenderingContext[] = [];
+        (window as unknown as { __gl: () => { made: number; live: number } }).__gl = () => ({ made: made.length, live: made.filter((c) => !c.isContextLost()).length });
+        const orig = HTMLCanvasElement.prototype.getContext;
+        HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, opts?: unknown) {
+          const ctx = (orig as (t: string, o?: unknown) => RenderingContext | null).call(this, type, opts);
+          if (ctx && (type === 'webgl' || type === 'webgl2') && !made.includes(ctx as WebGLRenderingContext)) made.push(ctx as WebGLRenderingContext);
+          return ctx;
+        } as typeof orig;
+      });
+      await page.goto(`${host.url}many.html`);
+      await page.waitForFunction(() => customElements.get('quat-explorer') !== undefined, null, { timeout: 30_000 });
+    });
+
+    it('widgets start when scrolled into view and stay within the WebGL context limit', async () => {
+      const gl = () => page.evaluate(() => (window as unknown as { __gl: () => { made: number; live: number } }).__gl());
+      await page.waitForTimeout(500);
+      const atTop = await gl();
+      // Only the first explorer (two 3-D views) and what lies within the 300 px margin below it.
+      expect(atTop.made).toBeLessThanOrEqual(4);
+      let maxLive = atTop.live;
+      const height = await page.evaluate(() => document.documentElement.scrollHeight);
+      for (let y = 0; y <= height; y += 400) {
+        await page.evaluate((top) => scrollTo(0, top), y);
+        await page.waitForTimeout(120);
+        maxLive = Math.max(maxLive, (await gl()).live);
+      }
+      const end = await gl();
+      // Chromium keeps 16 contexts per page and drops the oldest beyond; quatlab stays well under.
+      expect(maxLive).toBeLessThanOrEqual(8);
+      expect(end.made).toBeGreaterThan(8);
+      console.log(`ten widgets: ${end.made} WebGL contexts made while scrolling, at most ${maxLive} live at once`);
+    });
+
+    it('each widget has its own state, and the Spring solves of the three explorers do not cross', async () => {
+      await expect
+        .poll(() => page.evaluate(() => ['w0', 'w4', 'w9'].every((id) => 'spring' in (document.getElementById(id) as El).curves)), { timeout: 40_000 })
+        .toBe(true);
+      const r = await page.evaluate(() =>
+        ['w0', 'w4', 'w9'].map((id) => {
+          const el = document.getElementById(id) as El;
+          const c = el.curves.spring;
+          const keyErr = Math.max(...c.keyIndices.map((f, k) => Math.max(...c.frames[f].map((v, j) => Math.abs(Math.abs(v) - Math.abs(el.keys[k][j]))))));
+          return { frames: c.frames.length, keys: el.keys.length, keyIndices: c.keyIndices.length, keyErr };
+        }),
+      );
+      // cusp: 5 keys over 200 frames; table51: 6 over the report's 550; pendulum at frames=150.
+      expect(r.map((x) => [x.frames, x.keyIndices])).toEqual([
+        [200, r[0].keys],
+        [550, r[1].keys],
+        [150, r[2].keys],
+      ]);
+      for (const x of r) expect(x.keyErr).toBeLessThan(1e-9);
+    });
+
+    it('the last widget answers the keyboard within a frame or two, and no console error occurred', async () => {
+      await page.locator('#w8').scrollIntoViewIfNeeded();
+      await page.waitForTimeout(300);
+      await page.locator('#w8 .view').first().focus();
+      await page.keyboard.press(']');
+      const before = await page.evaluate(() => (document.getElementById('w8') as El).keys);
+      const t0 = Date.now();
+      await page.keyboard.press('ArrowRight');
+      await page.waitForFunction((b) => (document.getElementById('w8') as El).keys.some((k, i) => k.some((c, j) => c !== b[i][j])), before, { timeout: 5_000 });
+      const ms = Date.now() - t0;
+      console.log(`ten widgets: a key step on the last one took ${ms} ms round trip`);
+      expect(ms).toBeLessThan(1000);
       expect(errors).toEqual([]);
     });
   });
