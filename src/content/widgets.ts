@@ -156,7 +156,7 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
     },
   },
   'quat-curvature': {
-    implemented: false,
+    implemented: true,
     doc: 'a curve on the sphere with γ″ split into its tangential and normal parts (definition 20)',
     attrs: { keys, preset, methods },
   },
@@ -192,17 +192,17 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
     },
   },
   'quat-dexp': {
-    implemented: false,
+    implemented: true,
     doc: 'a point v of R³ and the three columns of dexp_v drawn as tangent vectors at exp v',
     attrs: { v: { type: { kind: 'vec3' }, doc: 'the point v = log q' } },
   },
   'quat-bezier-ends': {
-    implemented: false,
+    implemented: true,
     doc: 'a spherical Bézier curve with its end derivatives against (n−1) times the end arcs',
     attrs: { keys },
   },
   'quat-hermite': {
-    implemented: false,
+    implemented: true,
     doc: 'a Hermite curve between two keys whose end angular velocities the reader sets',
     attrs: {
       keys,

@@ -1,5 +1,9 @@
 /** The chapter figures, by widget id (merged into src/widgets/registry.ts). */
+import { QuatBezierEndsElement } from './bezier-ends.ts';
 import { QuatCalculatorElement } from './calculator.ts';
+import { QuatCurvatureElement } from './curvature.ts';
+import { QuatDexpElement } from './dexp.ts';
+import { QuatHermiteElement } from './hermite.ts';
 import { QuatComparisonTableElement } from './comparison-table.ts';
 import { QuatKeyWeightElement } from './key-weight.ts';
 import { QuatSpringStepsElement } from './spring-steps.ts';
@@ -27,4 +31,8 @@ export const FIGURE_ELEMENTS: Readonly<Record<string, CustomElementConstructor>>
   'quat-spring-steps': QuatSpringStepsElement,
   'quat-key-weight': QuatKeyWeightElement,
   'quat-comparison-table': QuatComparisonTableElement,
+  'quat-curvature': QuatCurvatureElement,
+  'quat-dexp': QuatDexpElement,
+  'quat-bezier-ends': QuatBezierEndsElement,
+  'quat-hermite': QuatHermiteElement,
 };
