@@ -32,8 +32,8 @@ interface Static {
   requests: string[];
 }
 
-/** A plain static server: `files` maps a path to [content type, body]; CORS on when asked (a CDN sends it). */
-async function serve(files: () => Record<string, [string, string | Buffer]>, cors = false): Promise<Static> {
+/** A plain static server: `files` maps a path to [content type, body, headers?]; CORS on when asked (a CDN sends it). */
+async function serve(files: () => Record<string, [string, string | Buffer, Record<string, string>?]>, cors = false): Promise<Static> {
   const requests: string[] = [];
   const server = createServer((req, res) => {
     const path = new URL(req.url ?? '/', 'http://x').pathname;
@@ -43,7 +43,7 @@ async function serve(files: () => Record<string, [string, string | Buffer]>, cor
       res.writeHead(404, { 'content-type': 'text/plain' }).end('not found');
       return;
     }
-    res.writeHead(200, { 'content-type': f[0], 'cache-control': 'no-store', ...(cors ? { 'access-control-allow-origin': '*' } : {}) });
+    res.writeHead(200, { 'content-type': f[0], 'cache-control': 'no-store', ...(cors ? { 'access-control-allow-origin': '*' } : {}), ...(f[2] ?? {}) });
     res.end(f[1]);
   });
   await new Promise<void>((ok) => server.listen(0, '127.0.0.1', ok));
@@ -133,7 +133,7 @@ describe.skipIf(!hasChromium)('embedding: script and iframe on a page of another
       }),
     ]);
     cdn = await serve(() => ({ [`/${EMBED_FILE}`]: ['text/javascript', built as Buffer] }), true);
-    const page = (name: string) => (): [string, string] => [
+    const page = (name: string) => (): [string, string, Record<string, string>?] => [
       'text/html',
       readFileSync(resolve(FIXTURES, name), 'utf8').replaceAll('{{SCRIPT}}', `${cdn.url}${EMBED_FILE}`).replaceAll('{{FRAME}}', `${site.url}embed.html`),
     ];
@@ -141,6 +141,8 @@ describe.skipIf(!hasChromium)('embedding: script and iframe on a page of another
       '/host.html': page('host.html')(),
       '/bad.html': page('bad.html')(),
       '/many.html': page('many.html')(),
+      // Scripts from itself and the CDN only; workers from itself only (so no blob: worker).
+      '/strict.html': ['text/html', page('strict.html')()[1], { 'content-security-policy': `script-src 'self' ${new URL(cdn.url).origin}; worker-src 'self'` }],
       '/host.js': ['text/javascript', readFileSync(resolve(FIXTURES, 'host.js'), 'utf8')],
     }));
     // Warm the dev server's transform of embed.html's modules, so the first iframe is not the slow one.
@@ -415,6 +417,27 @@ describe.skipIf(!hasChromium)('embedding: script and iframe on a page of another
     it('no dialog opened and no console error occurred', () => {
       expect(errors).toEqual([]);
     });
+  });
+
+  it('under a host CSP without blob: workers, Spring runs on the main thread and still solves', async () => {
+    const page = await browser.newPage({ viewport: { width: 1200, height: 900 }, reducedMotion: 'reduce' });
+    const errors = collectErrors(page);
+    const workers: string[] = [];
+    page.on('worker', (w) => workers.push(w.url()));
+    await page.goto(`${host.url}strict.html`);
+    await expect.poll(() => page.evaluate(() => 'spring' in ((document.getElementById('ex') as El | null)?.curves ?? {})), { timeout: 30_000 }).toBe(true);
+    const r = await page.evaluate(() => {
+      const el = document.getElementById('ex') as El;
+      return { frames: el.curves.spring.frames.length, energy: el.curves.spring.energy, squad: el.curves.squad.energy };
+    });
+    await page.close();
+    expect(workers).toEqual([]);
+    expect(r.frames).toBe(200);
+    // The same solve as in a worker: below Squad's energy on the cusp (2.5e-5 against 3.2e-5).
+    expect(r.energy).toBeLessThan(r.squad);
+    // The one console error is the browser's own report of the blocked worker.
+    expect(errors.length).toBe(1);
+    expect(errors[0]).toMatch(/Creating a worker from 'blob:.*violates the following Content Security Policy directive/);
   });
 
   describe('ten widgets on one page', () => {
