@@ -35,6 +35,8 @@ const allowed: Record<string, { layers: string[]; packages: RegExp }> = {
   widgets: { layers: [...LIB_ALL, 'worker', 'scene', 'charts', 'widgets'], packages: /^(three(\/|$)|d3(-[a-z]+)?$|gifenc$)/ },
   content: { layers: [...LIB_ALL, 'content', 'widgets'], packages: /^(node:|markdown-it|katex|vite$)/ },
   app: { layers: [...LIB_ALL, 'widgets', 'content', 'app'], packages: /^$/ },
+  // The embed entries (script bundle, iframe page): widgets by registry, the worker for the inline Spring worker.
+  embed: { layers: [...LIB_ALL, 'worker', 'widgets', 'embed'], packages: /^$/ },
   cli: { layers: [...LIB_ALL, 'cli'], packages: /^node:/ },
 };
 
