@@ -17,7 +17,7 @@ import { pow } from '../quat/explog.ts';
 import type { Quat } from '../quat/types.ts';
 import type { Curve } from '../interp/curve.ts';
 import { bandCholesky, bandCholeskySolve, createBandMatrix } from './banded.ts';
-import { springEnergy } from './energy.ts';
+import { springEnergy, springGradient } from './energy.ts';
 import { createSpringProblem } from './problem.ts';
 import {
   breakSymmetry,
@@ -30,7 +30,7 @@ import {
   type SpringSolver,
   type SpringSolverOptions,
 } from './solver.ts';
-import { retract, TANGENT_BANDWIDTH, tangentNewtonSystem } from './tangent.ts';
+import { retract, TANGENT_BANDWIDTH, tangentGradient, tangentNewtonSystem } from './tangent.ts';
 
 /** Options of the fast solver. */
 export interface FastOptions extends SpringSolverOptions {
@@ -119,6 +119,13 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   const ambient = new Float64Array(4 * n);
   let cand: Float64Array = new Float64Array(4 * n);
   let mu = 0;
+  /**
+   * True while `work` holds the Cholesky factor of an undamped Hessian whose quadratic model just
+   * predicted an accepted full step to 10%: the next iterations try that factor again (see `chord`).
+   */
+  let factorFresh = false;
+  /** The predicted decrease of the last chord step, to see that chord steps still shrink fast. */
+  let lastChordPred = Infinity;
 
   const state: SolverState = {
     frames,
@@ -133,8 +140,73 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   };
   if (!Number.isFinite(state.energy)) throw new InputError('Spring: the initial guess has a non-finite energy');
 
-  /** One Newton iteration; returns true if it took a step, and sets `status` when the solver is done. */
+  /** The step δ = −(factored H)⁻¹ grad into `delta`; returns gᵀδ, ‖δ‖² and the largest per-frame |δ_j|. */
+  function solveStep(): { gd: number; dd: number; big: number } {
+    for (let r = 0; r < m; r++) rhs[r] = -grad[r];
+    bandCholeskySolve(work, rhs, delta);
+    let gd = 0, dd = 0, big = 0;
+    for (let j = 0; j < n; j++) {
+      const a = delta[3 * j], b = delta[3 * j + 1], c = delta[3 * j + 2];
+      gd += grad[3 * j] * a + grad[3 * j + 1] * b + grad[3 * j + 2] * c;
+      const s = a * a + b * b + c * c;
+      dd += s;
+      if (s > big) big = s;
+    }
+    return { gd, dd, big: Math.sqrt(big) };
+  }
+
+  /**
+   * A chord (simplified Newton) iteration: the gradient at the current frames with the Hessian factor of
+   * the previous iteration, whose frames differ from these by one small, well-predicted Newton step. It
+   * costs a gradient and two triangular solves instead of a Hessian assembly and factorization. The
+   * factor is positive definite, so δ is a descent direction, and its decrement ½gᵀH⁻¹g estimates how far
+   * F is above the minimum. Returns 'converged' when that is below tolerance·F, 'step' when it took an
+   * accepted step, or 'newton' when a full Newton iteration must follow (the step failed, or chord steps
+   * shrink too slowly to be worth it).
+   */
+  function chord(): 'converged' | 'step' | 'newton' {
+    factorFresh = false;
+    const E = state.energy;
+    springGradient(problem, state.frames, ambient);
+    tangentGradient(problem, state.frames, ambient, grad);
+    state.gradientNorm = maxAbs(grad);
+    if (!Number.isFinite(state.gradientNorm)) return 'newton';
+    const { gd, big } = solveStep();
+    const pred = -0.5 * gd;
+    if (!Number.isFinite(pred)) return 'newton';
+    if (!(pred > tolerance * E)) {
+      state.status = 'converged';
+      return 'converged';
+    }
+    // Linear convergence at a rate below 1e-2 per step, or back to Newton.
+    if (big > MAX_STEP || pred > 1e-2 * lastChordPred) return 'newton';
+    retract(problem, state.frames, delta, 1, cand);
+    const Ec = springEnergy(problem, cand);
+    if (!(Number.isFinite(Ec) && Ec <= E)) return 'newton';
+    const rho = (E - Ec) / pred;
+    const old = state.frames;
+    state.frames = cand;
+    cand = old;
+    state.energy = Ec;
+    if (Math.abs(rho - 1) < 0.1) {
+      factorFresh = true;
+      lastChordPred = pred;
+    }
+    return 'step';
+  }
+
+  /** One iteration; returns true if it took a step, and sets `status` when the solver is done. */
   function iterate(): boolean {
+    if (factorFresh) {
+      const c = chord();
+      if (c === 'converged') return false;
+      if (c === 'step') return true;
+    }
+    return newton();
+  }
+
+  /** One Newton iteration; returns true if it took a step, and sets `status` when the solver is done. */
+  function newton(): boolean {
     const E = tangentNewtonSystem(problem, state.frames, grad, hess, ambient);
     state.gradientNorm = maxAbs(grad);
     if (!Number.isFinite(E) || !Number.isFinite(state.gradientNorm)) {
@@ -143,23 +215,13 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
     let scale = 0;
     for (let r = 0; r < m; r++) scale = Math.max(scale, Math.abs(hess.data[r * (TANGENT_BANDWIDTH + 1)]));
     const muMin = 1e-12 * (scale || 1);
-    for (let r = 0; r < m; r++) rhs[r] = -grad[r];
     for (let tries = 0; tries < MAX_TRIES; tries++) {
       work.data.set(hess.data);
       if (!bandCholesky(work, mu)) {
         mu = Math.max(10 * mu, muMin);
         continue;
       }
-      bandCholeskySolve(work, rhs, delta);
-      let gd = 0, dd = 0, big = 0;
-      for (let j = 0; j < n; j++) {
-        const a = delta[3 * j], b = delta[3 * j + 1], c = delta[3 * j + 2];
-        gd += grad[3 * j] * a + grad[3 * j + 1] * b + grad[3 * j + 2] * c;
-        const s = a * a + b * b + c * c;
-        dd += s;
-        if (s > big) big = s;
-      }
-      big = Math.sqrt(big);
+      const { gd, dd, big } = solveStep();
       const t = big > MAX_STEP ? MAX_STEP / big : 1;
       // Model decrease for the step tδ: −t gᵀδ − ½t² δᵀHδ, where δᵀHδ = −gᵀδ − μ‖δ‖².
       const pred = -t * gd - 0.5 * t * t * (-gd - mu * dd);
@@ -183,6 +245,9 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
         if (mu === 0 && t === 1 && Math.abs(rho - 1) < 0.01 && pred <= Math.sqrt(tolerance) * E) {
           state.status = 'converged';
         }
+        // A full undamped step the model predicted well: the next iteration tries this factor again.
+        factorFresh = mu === 0 && t === 1 && Math.abs(rho - 1) < 0.1;
+        lastChordPred = Infinity;
         mu = rho > 0.75 ? (mu / 10 < muMin ? 0 : mu / 10) : rho < 0.25 ? Math.max(4 * mu, muMin) : mu;
         return true;
       }

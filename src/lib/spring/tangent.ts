@@ -262,6 +262,23 @@ export function tangentNewtonSystem(
 }
 
 /**
+ * The Riemannian gradient Bᵀ∇F (3N, into `grad`; zero at key frames) from an ambient gradient (4N) of F
+ * or of any function equal to F on the sphere: only the tangent part counts, so `springGradient` (with
+ * its q·q denominators) and the polynomial F̃ of `tangentNewtonSystem` give the same numbers.
+ */
+export function tangentGradient(problem: SpringProblem, f: Float64Array, ambient: Float64Array, grad: Float64Array): void {
+  const { n, isKey } = problem;
+  for (let j = 0; j < n; j++) {
+    const o = 4 * j, r0 = 3 * j;
+    if (isKey[j]) {
+      grad[r0] = 0; grad[r0 + 1] = 0; grad[r0 + 2] = 0;
+      continue;
+    }
+    project(f, o, ambient[o], ambient[o + 1], ambient[o + 2], ambient[o + 3], grad, r0);
+  }
+}
+
+/**
  * The retraction: out_i = normalize(q_i + B_i δ_i) = normalize(q_i·(1 + δ_i)) for free frames, the key
  * frames copied bit for bit. `t` scales δ. Frames must be unit quaternions.
  */
