@@ -102,16 +102,36 @@ describe.skipIf(!hasChromium)('chapter pages in the browser', () => {
     });
   }
 
-  it('a pending widget says it is not built yet, and the caption stays', async () => {
-    const { page, problems } = await open('rotational-modalities');
-    await scrollTo(page, 'figure-1');
-    await page.waitForFunction(() => document.getElementById('figure-1')?.classList.contains('pending'), undefined, { timeout: 15_000 });
-    await expect(page.locator('#figure-1 .widget-placeholder')).toBeDefined();
-    expect(await page.locator('#figure-1 .widget-placeholder').textContent()).toMatch(/quat-calculator.*not built yet/);
-    expect(await page.locator('#figure-1 figcaption').textContent()).toMatch(/quaternion calculator/);
-    expect(problems).toEqual([]);
-    await page.close();
-  });
+  for (const { meta, markdown } of pages.filter((p) => /^::: widget /m.test(p.markdown))) {
+    it(`every figure of chapters/${meta.slug}.html mounts its widget, which draws and shows no error box`, async () => {
+      const { page, problems } = await open(meta.slug);
+      const figures = await page.evaluate(() => [...document.querySelectorAll<HTMLElement>('figure.widget')].map((f) => [f.id, f.dataset.widget ?? '']));
+      expect(figures.length).toBe((markdown.match(/^::: widget /gm) ?? []).length);
+      for (const [fid, tag] of figures) {
+        expect(WIDGETS[tag]?.implemented, `${tag} is built`).toBe(true);
+        await scrollTo(page, fid);
+        await page.waitForFunction(
+          ([id, t]) => {
+            const el = document.getElementById(id)?.querySelector(`.widget-slot > ${t}`);
+            // Drawn: an SVG, canvas, table or form inside its shadow root, or composed widgets (the explorer's parts).
+            const root = el?.shadowRoot;
+            return !!root && (!!root.querySelector('svg, canvas, table, input, .no-webgl') || [...root.querySelectorAll('*')].some((n) => n.tagName.includes('-')));
+          },
+          [fid, tag],
+          { timeout: 20_000 },
+        );
+        const state = await page.evaluate(([id, t]) => {
+          const el = document.getElementById(id)!.querySelector(`.widget-slot > ${t}`)!;
+          const box = el.shadowRoot!.querySelector<HTMLElement>('.errors');
+          const text = el.shadowRoot!.textContent ?? '';
+          return { error: box && !box.hidden ? box.textContent : null, nan: /\bNaN\b/.test(text), pending: document.getElementById(id)!.classList.contains('pending') };
+        }, [fid, tag]);
+        expect(state, `${meta.slug} ${fid} (${tag})`).toEqual({ error: null, nan: false, pending: false });
+      }
+      expect(problems).toEqual([]);
+      await page.close();
+    });
+  }
 
   it('scrolling through the longest widget page keeps at most six widgets live', async () => {
     const { page, problems } = await open('squad-and-spring');
