@@ -8,7 +8,10 @@
  * consecutive frames, so in the tangent coordinates of `tangent.ts` the Hessian is banded (half-bandwidth
  * 8) and a Newton step costs one O(N) banded Cholesky. Levenberg–Marquardt damping H + μI handles
  * Hessians that are not positive definite (far from the minimum, or at a saddle), and every step is
- * accepted only if F does not rise, so the energy never increases and no NaN is ever kept.
+ * accepted only if F does not rise, so the energy never increases and no NaN is ever kept. Close to the
+ * minimum, where a full Newton step was predicted well, the next steps reuse its Hessian factor with the
+ * new gradient (chord steps: a gradient and two triangular solves), which also tells when F is within the
+ * tolerance of the minimum without assembling the Hessian again: a warm re-solve factors it once.
  * Unit norm holds by construction (each step ends in a normalization) and key frames are never written.
  */
 import { conj, dot, mul, normalize } from '../quat/algebra.ts';
@@ -90,7 +93,8 @@ function warmFrames(warm: Curve, keys: readonly Quat[], n: number): Float64Array
 
 /**
  * Creates the fast solver for the keys over n frames (key frames included). Each `step()` iteration is
- * one accepted Newton step. Throws InputError for bad keys or options.
+ * one accepted step: a Newton step, or a chord step reusing the last Newton step's Hessian factor.
+ * Throws InputError for bad keys or options.
  */
 export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOptions = {}): SpringSolver {
   const maxIterations = positiveInteger('maxIterations', opts.maxIterations, 100);
