@@ -2,7 +2,7 @@
  * The view boundary: quatlab's `[w, x, y, z]` to three.js `(x, y, z, w)` and back, and the report's
  * hyperplane projection of quaternion space onto R³ (report section 5.3).
  */
-import { Quaternion } from 'three';
+import type { Quaternion } from 'three';
 import type { Quat, Vec3 } from '../lib/quat/types.ts';
 
 /** A quaternion coordinate; the one dropped by the hyperplane projection. */
@@ -30,11 +30,13 @@ export function keptCoords(dropped: Coord): [Coord, Coord, Coord] {
 }
 
 /**
- * Our scalar-first `[w, x, y, z]` as a three.js Quaternion `(x, y, z, w)`, written into `target`
- * when given. This and {@link fromThree} are the only places the two orders meet.
+ * Our scalar-first `[w, x, y, z]` written into `target`, a three.js Quaternion `(x, y, z, w)`. The
+ * target is required so that this module needs no three.js at run time (the widgets import it before
+ * three.js is loaded). This and {@link fromThree} are the only places the two orders meet.
  */
-export function toThree(q: Quat, target: Quaternion = new Quaternion()): Quaternion {
-  return target.set(q[1], q[2], q[3], q[0]);
+export function toThree<T extends Pick<Quaternion, 'set'>>(q: Quat, target: T): T {
+  target.set(q[1], q[2], q[3], q[0]);
+  return target;
 }
 
 /** A three.js Quaternion `(x, y, z, w)` as our scalar-first `[w, x, y, z]`. */

@@ -6,4 +6,5 @@ export { createBallView, type BallData, type BallView } from './ball.ts';
 export { createObjectView, type ObjectData, type ObjectView, type ObjectViewOptions, type ObjectArcball } from './object.ts';
 export { DEFAULT_CAMERA, type CameraState, type CurveData, type PlotView, type PlotViewOptions } from './plot.ts';
 export { arcballPoint, arcRotation, arcballDrag, clientToArcball, viewToWorld, type ClientRect } from './arcball.ts';
-export { letterROutline, createLetterRGeometry, DEFAULT_LETTER_COLORS, type LetterColors } from './letter-r.ts';
+export { letterROutline, DEFAULT_LETTER_COLORS, type LetterColors } from './letter-r.ts';
+export { createLetterRGeometry } from './letter-r-geometry.ts';

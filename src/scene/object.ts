@@ -20,7 +20,8 @@ import { IDENTITY } from '../lib/quat/algebra.ts';
 import type { Quat } from '../lib/quat/types.ts';
 import { arcballDrag, viewToWorld, type ClientRect } from './arcball.ts';
 import { fromThree, toThree } from './convert.ts';
-import { createLetterRGeometry, type LetterColors } from './letter-r.ts';
+import { createLetterRGeometry } from './letter-r-geometry.ts';
+import type { LetterColors } from './letter-r.ts';
 import { disposeObject, makeLabel, releaseGpu } from './parts.ts';
 import { createRenderHost, type RenderHostOptions } from './renderer.ts';
 

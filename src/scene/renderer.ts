@@ -9,43 +9,9 @@
  */
 import { WebGLRenderer } from 'three';
 
-let webglAvailable: boolean | undefined;
-let softwareRenderer = false;
+import { hasWebGL, isSoftwareWebGL } from './webgl.ts';
 
-function probe(): void {
-  if (webglAvailable !== undefined) return;
-  try {
-    const canvas = document.createElement('canvas');
-    const gl = canvas.getContext('webgl2');
-    webglAvailable = gl !== null;
-    if (gl) {
-      const info = gl.getExtension('WEBGL_debug_renderer_info');
-      const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER) ?? '');
-      softwareRenderer = /swiftshader|llvmpipe|softpipe|software/i.test(name);
-      gl.getExtension('WEBGL_lose_context')?.loseContext();
-    }
-  } catch {
-    webglAvailable = false;
-  }
-}
-
-/**
- * Whether this browser can give three.js (r163+, WebGL 2 only) a context. Tried once on a scratch
- * canvas whose context is released at once, so the probe does not count against the page's limit.
- */
-export function hasWebGL(): boolean {
-  probe();
-  return webglAvailable as boolean;
-}
-
-/**
- * Whether WebGL runs on the CPU (SwiftShader, llvmpipe: school machines without a GPU driver, headless
- * test browsers). There every pixel counts, so views then skip multisampling and draw at pixel ratio 1.
- */
-export function isSoftwareWebGL(): boolean {
-  probe();
-  return softwareRenderer;
-}
+export { hasWebGL, isSoftwareWebGL };
 
 /** Options shared by every view's renderer. */
 export interface RenderHostOptions {

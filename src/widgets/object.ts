@@ -4,8 +4,9 @@
  * when the reader asks for reduced motion.
  */
 import type { Quat } from '../lib/quat/types.ts';
-import { hasWebGL } from '../scene/renderer.ts';
-import { createObjectView } from '../scene/object.ts';
+import { hasWebGL } from '../scene/webgl.ts';
+import type { ObjectView } from '../scene/object.ts';
+import { loadViews } from './views.ts';
 import { methodLabel } from '../charts/palette.ts';
 import { QuatElement, button, h } from './base.ts';
 import type { WidgetStore } from './store.ts';
@@ -18,7 +19,9 @@ export class QuatObjectElement extends QuatElement {
     return [...super.observedAttributes, 'autoplay', 'ghosts'];
   }
 
-  #view: ReturnType<typeof createObjectView> | undefined;
+  #view: ObjectView | undefined;
+  /** Between start() and pause()/destroy(): the view is wanted. */
+  #active = false;
   #viewBox!: HTMLDivElement;
   #canvas!: HTMLCanvasElement;
   #badge!: HTMLParagraphElement;
@@ -111,14 +114,23 @@ export class QuatObjectElement extends QuatElement {
   }
 
   protected override start(): void {
+    this.#active = true;
     if (this.#webgl) {
       if (this.#view) this.#view.resume();
       else {
-        this.#view = createObjectView(this.#canvas);
-        this.#ro = new ResizeObserver(() => this.resizeView());
-        this.#ro.observe(this.#viewBox);
-        this.resizeView();
-        this.pushGhosts();
+        loadViews().then(
+          (m) => {
+            if (!this.#active || this.#view) return;
+            this.#view = m.createObjectView(this.#canvas);
+            this.#ro = new ResizeObserver(() => this.resizeView());
+            this.#ro.observe(this.#viewBox);
+            this.resizeView();
+            this.pushGhosts();
+            this.showFrame();
+            if (this.#playing) this.#view.setMoving(true);
+          },
+          (e: unknown) => this.store.reportError(`3-D view: could not load (${e instanceof Error ? e.message : String(e)})`),
+        );
       }
     }
     this.showFrame();
@@ -133,11 +145,13 @@ export class QuatObjectElement extends QuatElement {
   }
 
   protected override pause(): void {
+    this.#active = false;
     this.pausePlayback();
     this.#view?.suspend();
   }
 
   protected override destroy(): void {
+    this.#active = false;
     this.pausePlayback();
     this.#ro?.disconnect();
     this.#ro = undefined;
@@ -234,7 +248,7 @@ export class QuatObjectElement extends QuatElement {
   }
 
   /** The object view (the explorer's GIF export renders through it). */
-  get view(): ReturnType<typeof createObjectView> | undefined {
+  get view(): ObjectView | undefined {
     return this.#view;
   }
 

@@ -17,11 +17,12 @@ import { mul } from '../lib/quat/algebra.ts';
 import { fromAxisAngle } from '../lib/quat/rotation.ts';
 import type { Quat } from '../lib/quat/types.ts';
 import { findHyperplane, keptCoords, liftFromSphere, project } from '../scene/convert.ts';
-import { hasWebGL } from '../scene/renderer.ts';
-import { createBallView, type BallView } from '../scene/ball.ts';
-import { createObjectView } from '../scene/object.ts';
-import { createSphereView, type SphereView } from '../scene/sphere.ts';
+import { hasWebGL } from '../scene/webgl.ts';
+import type { BallView } from '../scene/ball.ts';
+import type { ObjectView } from '../scene/object.ts';
+import type { SphereView } from '../scene/sphere.ts';
 import { QuatElement, button, h } from './base.ts';
+import { loadViews } from './views.ts';
 import type { WidgetStore } from './store.ts';
 import { DROPPED, type Dropped } from './url-state.ts';
 
@@ -36,7 +37,11 @@ const STEP_PX = 3;
 
 export class QuatSphereElement extends QuatElement {
   #view: KeyView | undefined;
-  #object: ReturnType<typeof createObjectView> | undefined;
+  #object: ObjectView | undefined;
+  /** The three.js views module, once loaded (widgets/views.ts). */
+  #scene: Awaited<ReturnType<typeof loadViews>> | undefined;
+  /** Between start() and pause()/destroy(): views are wanted. */
+  #active = false;
   #viewBox!: HTMLDivElement;
   #canvas!: HTMLCanvasElement;
   #objectBox!: HTMLDivElement;
@@ -178,6 +183,7 @@ export class QuatSphereElement extends QuatElement {
   }
 
   protected override start(): void {
+    this.#active = true;
     if (!this.#webgl) return;
     if (this.#view) {
       this.#view.resume();
@@ -189,6 +195,17 @@ export class QuatSphereElement extends QuatElement {
 
   private createViews(): void {
     if (!this.#webgl) return;
+    const scene = this.#scene;
+    if (!scene) {
+      loadViews().then(
+        (m) => {
+          this.#scene = m;
+          if (this.#active && !this.#view) this.createViews();
+        },
+        (e: unknown) => this.store.reportError(`3-D view: could not load (${e instanceof Error ? e.message : String(e)})`),
+      );
+      return;
+    }
     // A canvas keeps the context of the view it first served, lost once that view is disposed: each
     // new view gets a fresh canvas.
     const canvas = h('canvas');
@@ -199,10 +216,10 @@ export class QuatSphereElement extends QuatElement {
     this.#objectCanvas = mini;
     this.#cursorLayer.replaceChildren();
     const opts = { cursorOverlay: this.#cursorLayer };
-    const view: KeyView = this.#mode === 'sphere' ? createSphereView(this.#canvas, opts) : createBallView(this.#canvas, opts);
+    const view: KeyView = this.#mode === 'sphere' ? scene.createSphereView(this.#canvas, opts) : scene.createBallView(this.#canvas, opts);
     this.#view = view;
     if (this.#mode === 'ball') {
-      this.#object = createObjectView(this.#objectCanvas);
+      this.#object = scene.createObjectView(this.#objectCanvas);
     }
     this.#ro = new ResizeObserver(() => this.resizeViews());
     this.#ro.observe(this.#viewBox);
@@ -229,11 +246,13 @@ export class QuatSphereElement extends QuatElement {
   }
 
   protected override pause(): void {
+    this.#active = false;
     this.#view?.suspend();
     this.#object?.suspend();
   }
 
   protected override destroy(): void {
+    this.#active = false;
     this.disposeViews();
     for (const u of this.#listeners) u();
     this.#listeners = [];

@@ -5,7 +5,12 @@
  *
  *   npm run bench:browser            (about 20 s)
  */
+import { mkdtempSync, rmSync } from 'node:fs';
+import { loadavg, tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import type { Page } from 'playwright-core';
+import { build, preview } from 'vite';
 import { launch, startSite } from '../browser/harness.ts';
 
 interface Result {
@@ -175,10 +180,55 @@ async function measurePipeline(page: Page, seconds: number): Promise<Result> {
   };
 }
 
+/**
+ * The production build (what a school's web server would serve), built into a temporary folder and
+ * served by `vite preview` on localhost: the time to interactive is measured there, as the issue asks.
+ */
+async function startBuiltSite(): Promise<{ url: string; close(): Promise<void> }> {
+  const root = fileURLToPath(new URL('../..', import.meta.url));
+  const outDir = mkdtempSync(join(tmpdir(), 'quatlab-bench-'));
+  await build({ root, configFile: resolve(root, 'vite.config.ts'), logLevel: 'error', build: { outDir, emptyOutDir: true } });
+  const server = await preview({ root, configFile: resolve(root, 'vite.config.ts'), logLevel: 'error', build: { outDir }, preview: { port: 0, host: '127.0.0.1', strictPort: false } });
+  const url = server.resolvedUrls?.local[0];
+  if (!url) throw new Error('vite preview has no URL');
+  return {
+    url,
+    async close() {
+      await server.close();
+      rmSync(outDir, { recursive: true, force: true });
+    },
+  };
+}
+
+/** Time to interactive of the built site: the median of `runs` fresh pages (the first warms the disk cache). */
+async function measureBuiltLoad(browser: Awaited<ReturnType<typeof launch>>, url: string, runs: number): Promise<Result> {
+  const times: number[] = [];
+  const dcl: number[] = [];
+  for (let i = 0; i <= runs; i++) {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+    const page = await context.newPage();
+    await page.addInitScript(INIT);
+    const r = await measureLoad(page, `${url}#preset=table51&methods=slerp,squad,spring`);
+    await context.close();
+    if (i === 0) continue;
+    times.push(r.ms as number);
+    dcl.push(r.domcontentloaded_ms as number);
+  }
+  const median = (a: number[]) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
+  return { name: 'explorer.interactive.build', ms: median(times), runs, min_ms: Math.min(...times), max_ms: Math.max(...times), domcontentloaded_ms: median(dcl) };
+}
+
 async function main(): Promise<void> {
   const [site, browser] = await Promise.all([startSite(), launch()]);
   const results: Result[] = [];
+  const load0 = loadavg()[0];
   try {
+    const built = await startBuiltSite();
+    try {
+      results.push(await measureBuiltLoad(browser, built.url, 5));
+    } finally {
+      await built.close();
+    }
     // Warm the dev server's transform cache, so "interactive" measures the page, not vite's first compile.
     const warm = await browser.newPage();
     await warm.goto(`${site.url}#preset=table51&methods=slerp,squad,spring`);
@@ -187,7 +237,8 @@ async function main(): Promise<void> {
 
     const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
     await page.addInitScript(INIT);
-    results.push(await measureLoad(page, `${site.url}#preset=table51&methods=slerp,squad,spring`));
+    // The dev server (unbundled modules, transformed on request), for reference.
+    results.push({ ...(await measureLoad(page, `${site.url}#preset=table51&methods=slerp,squad,spring`)), name: 'explorer.interactive.devserver' });
     await page.waitForTimeout(1000);
     results.push(await measurePipeline(page, 4));
     await page.waitForTimeout(500);
@@ -199,7 +250,9 @@ async function main(): Promise<void> {
     await browser.close();
     await site.close();
   }
-  process.stdout.write(`${JSON.stringify({ results }, null, 2)}\n`);
+  // The machine is shared: the load average says how much of it the browser had.
+  const machine = { cpus: (await import('node:os')).cpus().length, loadavg_start: Math.round(load0 * 100) / 100, loadavg_end: Math.round(loadavg()[0] * 100) / 100 };
+  process.stdout.write(`${JSON.stringify({ machine, results }, null, 2)}\n`);
 }
 
 await main();

@@ -30,7 +30,7 @@ describe('toThree and fromThree', () => {
     const r = rng(11);
     for (let n = 0; n < 50; n++) {
       const q = randomUnit(r);
-      const q3 = toThree(q);
+      const q3 = toThree(q, new Quaternion());
       expect([q3.x, q3.y, q3.z, q3.w]).toEqual([q[1], q[2], q[3], q[0]]);
       const v: [number, number, number] = [r() - 0.5, r() - 0.5, r() - 0.5];
       const a = new Vector3(...v).applyQuaternion(q3);

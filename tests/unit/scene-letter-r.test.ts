@@ -1,7 +1,8 @@
 /** The letter R of src/scene/letter-r.ts: a simple, asymmetric outline with its hole, and its coloured extrusion. */
 import { describe, expect, it } from 'vitest';
 import { Color } from 'three';
-import { createLetterRGeometry, DEFAULT_LETTER_COLORS, letterROutline, type Point2 } from '../../src/scene/letter-r.ts';
+import { createLetterRGeometry } from '../../src/scene/letter-r-geometry.ts';
+import { DEFAULT_LETTER_COLORS, letterROutline, type Point2 } from '../../src/scene/letter-r.ts';
 
 /** Signed area (shoelace) and area centroid of a closed polygon. */
 function areaCentroid(poly: readonly Point2[]): { area: number; cx: number; cy: number } {
