@@ -40,7 +40,7 @@ export class QuatDoubleCoverElement extends FigureElement {
     views.append(c0, c1, c2);
     this.#views = [c1, c2].map((c, i) => createView3d(c, { title: `The letter R rotated by ${i ? '−q' : 'q'}`, width: 300, height: 260, extent: 1.05, onOrbit: () => this.render() }));
     const panel = h('div', 'fig-panel');
-    this.#slider = slider({ label: 'angle θ', min: 0, max: 4 * Math.PI, step: 0.01, value: this.#angle, format: deg, onInput: (v) => ((this.#angle = v), this.render()) });
+    this.#slider = slider({ label: 'rotation angle 2θ', min: 0, max: 4 * Math.PI, step: 0.01, value: this.#angle, format: deg, onInput: (v) => ((this.#angle = v), this.render()) });
     this.#out = h('div', 'readout');
     panel.append(this.#slider.root, this.#out);
     this.frame.append(views, panel);
@@ -71,7 +71,7 @@ export class QuatDoubleCoverElement extends FigureElement {
     const tw = svgEl('text', { x: cx + R + 4, y: cy - 6, class: 'label', fill: '#5b6472' }, svg);
     tw.textContent = 'w';
     const tn = svgEl('text', { x: cx + 6, y: cy - R - 6, class: 'label', fill: '#5b6472' }, svg);
-    tn.textContent = 'sin(θ/2) along n';
+    tn.textContent = 'along [0, n]';
     const half = this.#angle / 2;
     // The path q has travelled since θ = 0: half the angle of the object's turn.
     let d = `M${cx + R} ${cy}`;
@@ -104,8 +104,8 @@ export class QuatDoubleCoverElement extends FigureElement {
     const b = rotate(mq, e);
     const dev = Math.max(...a.map((c, i) => Math.abs(c - b[i])));
     this.#out.replaceChildren(
-      h('div', undefined, `θ = ${deg(this.#angle)}: q = ${quatText(q)}, −q = ${quatText(mq)}`),
-      h('div', undefined, `On the sphere q has turned through θ/2 = ${deg(half)}; the object through θ.`),
+      h('div', undefined, `2θ = ${deg(this.#angle)}: q = [cos θ, sin θ n] = ${quatText(q)}, −q = ${quatText(mq)}`),
+      h('div', undefined, `On the sphere q has moved through θ = ${deg(half)} from 1; the object has turned through 2θ.`),
       h('div', 'ok', `q r q* and (−q) r (−q)* agree to ${dev === 0 ? 'the last bit' : dev.toExponential(1)}: the two signs flip twice and cancel.`),
     );
   }

@@ -42,7 +42,7 @@ export class QuatPowerElement extends FigureElement {
     this.#view = createView3d(c1, { title: 'The letter R rotated by q to the power t', width: 320, height: 300, extent: 1.05, onOrbit: () => this.render() });
     const panel = h('div', 'fig-panel');
     this.#tSlider = slider({ label: 'exponent t', min: -3, max: 3, step: 0.01, value: this.#t, onInput: (v) => ((this.#t = v), this.render()) });
-    this.#aSlider = slider({ label: 'angle of q', min: -2 * Math.PI, max: 2 * Math.PI, step: 0.01, value: this.#angle, format: deg, onInput: (v) => ((this.#angle = v), this.render()) });
+    this.#aSlider = slider({ label: 'rotation angle 2θ', min: -2 * Math.PI, max: 2 * Math.PI, step: 0.01, value: this.#angle, format: deg, onInput: (v) => ((this.#angle = v), this.render()) });
     this.#out = h('div', 'readout');
     panel.append(this.#tSlider.root, this.#aSlider.root, this.#out);
     this.frame.append(views, panel);
@@ -115,7 +115,7 @@ export class QuatPowerElement extends FigureElement {
     }
     const dev = Math.max(...qt.map((c, i) => Math.abs(c - viaExp[i])));
     this.#out.replaceChildren(
-      h('div', undefined, `q = ${quatText(q)}, log q = ${quatText(lq)} (half angle ${fixed(Math.abs(s))} = ${deg(Math.abs(s))})`),
+      h('div', undefined, `q = ${quatText(q)}, log q = ${quatText(lq)} (θ = ${fixed(Math.abs(s))} = ${deg(Math.abs(s))})`),
       h('div', undefined, `q^t = ${quatText(qt)}: the object turns ${deg(2 * this.#t * s)} about n (t = ${fixed(this.#t, 2)} of the full ${deg(2 * s)})`),
       h('div', 'ok', `pow(q, t) and exp(t log q) agree to ${dev < 1e-15 ? 'the last bit' : dev.toExponential(1)}.`),
     );

@@ -72,6 +72,12 @@ export class QuatRotateVectorElement extends FigureElement {
     // Report section 3.4: the image of r is the vector part of q [0, r] q*.
     const image = mul(mul(q, [0, r[0], r[1], r[2]]), conj(q));
     const rr: Vec3 = [image[1], image[2], image[3]];
+    // Rodrigues' formula (3.4) with φ = θ, computed with vectors only.
+    const c = Math.cos(this.#angle);
+    const sn = Math.sin(this.#angle);
+    const rn = dotv(r, n);
+    const nr = crossv(n, r);
+    const viaRodrigues: Vec3 = [0, 1, 2].map((k) => (1 - c) * rn * n[k] + c * r[k] + sn * nr[k]) as unknown as Vec3;
     const viaMatrix = matVec(quatToMatrix(q), r);
     const par = scalev(n, dotv(r, n));
     const perp: Vec3 = addv(r, scalev(par, -1));
@@ -107,12 +113,13 @@ export class QuatRotateVectorElement extends FigureElement {
     v.arrow([0, 0, 0], rr, { stroke: '#D55E00', width: 3 });
     v.label(rr, 'q r q*', { fill: '#b34d00' });
     v.end();
-    const dev = Math.max(...rr.map((c, i) => Math.abs(c - viaMatrix[i])));
+    const dev = Math.max(...rr.map((x, i) => Math.abs(x - viaRodrigues[i])));
+    const devM = Math.max(...rr.map((x, i) => Math.abs(x - viaMatrix[i])));
     this.#out.replaceChildren(
       h('div', undefined, `q = [cos θ/2, sin θ/2 n] = ${quatText(q)}`),
       h('div', undefined, `q [0, r] q* = ${quatText(image)} → rotated r = ${vecText(rr)}`),
       h('div', undefined, `r∥ = (r·n) n = ${vecText(par)}, ‖r⊥‖ = ${fixed(rp)}; the length stays ${fixed(Math.hypot(...r))} → ${fixed(Math.hypot(...rr))}`),
-      h('div', 'ok', `The rotation matrix of q gives the same vector (largest difference ${dev < 1e-15 ? '0' : dev.toExponential(1)}).`),
+      h('div', dev < 1e-12 ? 'ok' : 'warn', `Rodrigues' formula (3.4) gives the same vector (largest difference ${dev < 1e-16 ? '0' : dev.toExponential(1)}), and so does the rotation matrix of q (${devM < 1e-16 ? '0' : devM.toExponential(1)}).`),
     );
   }
 
