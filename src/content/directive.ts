@@ -101,7 +101,7 @@ function renderOpen(md: MarkdownIt, token: Token): string {
     .map(([k, v]) => ` ${k}="${esc(v)}"`)
     .join('');
   return (
-    `<figure class="widget${WIDGETS[use.id].wide ? ' wide' : ''}" id="${esc(use.figureId)}" data-widget="${esc(use.id)}">\n` +
+    `<figure class="widget${WIDGETS[use.id].wide ? ' wide' : ''}" id="${esc(use.figureId)}" data-widget="${esc(use.id)}"${WIDGETS[use.id].contexts ? ` data-contexts="${WIDGETS[use.id].contexts}"` : ''}>\n` +
     `<div class="widget-slot">` +
     `<template><${use.id}${attrs}></${use.id}></template>` +
     `<p class="widget-placeholder">Interactive figure <code>${esc(use.id)}</code>: it starts when scrolled into view.</p>` +

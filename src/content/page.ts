@@ -9,8 +9,16 @@
  */
 /** Start a figure this far before it scrolls into view (Distill's habit). */
 const ROOT_MARGIN = '600px 0px';
-/** At most this many figures live at once; with two contexts each that stays under the ~16 limit. */
-const MAX_LIVE = 6;
+/**
+ * At most this many WebGL contexts in live figures (each figure's `data-contexts`, from src/content/widgets.ts;
+ * SVG figures count 0), leaving room under the browser's limit of about 16 for the explorer link and slack.
+ */
+const MAX_CONTEXTS = 12;
+/** How many figures may start at once when the browser has no IntersectionObserver. */
+const MAX_EAGER = 4;
+
+const contextsOf = (figure: HTMLElement) => Number(figure.dataset.contexts ?? 0) || 0;
+const liveContexts = () => [...live].reduce((n, f) => n + contextsOf(f), 0);
 
 interface Registry {
   defineAll?: () => void | Promise<void>;
@@ -87,9 +95,11 @@ async function mount(figure: HTMLElement): Promise<void> {
   slot.append(template.content.cloneNode(true));
   live.add(figure);
   setNote(figure, null);
-  if (live.size > MAX_LIVE) {
-    const farthest = [...live].filter((f) => f !== figure).sort((a, b) => distance(b) - distance(a))[0];
-    if (farthest && distance(farthest) > 0) unmount(farthest);
+  // Over budget: free the farthest off-screen figures that hold contexts.
+  while (liveContexts() > MAX_CONTEXTS) {
+    const farthest = [...live].filter((f) => f !== figure && contextsOf(f) > 0).sort((a, b) => distance(b) - distance(a))[0];
+    if (!farthest || distance(farthest) === 0) break;
+    unmount(farthest);
   }
 }
 
@@ -97,7 +107,7 @@ function start(): void {
   const figures = [...document.querySelectorAll<HTMLElement>('figure.widget')];
   if (!figures.length) return;
   if (!('IntersectionObserver' in window)) {
-    figures.slice(0, MAX_LIVE).forEach((f) => void mount(f));
+    figures.slice(0, MAX_EAGER).forEach((f) => void mount(f));
     return;
   }
   const io = new IntersectionObserver(

@@ -53,6 +53,11 @@ export interface WidgetSpec {
   readonly attrs: Readonly<Record<string, AttrSpec>>;
   /** A full control panel that needs more width than the text column: its figure spans the page. */
   readonly wide?: boolean;
+  /**
+   * WebGL contexts the element may hold at once (default 0: SVG only). The page script keeps the sum over
+   * live figures under the browser's limit of about 16 by unmounting the farthest off-screen ones.
+   */
+  readonly contexts?: number;
 }
 
 /** Key-frame JSON (DESIGN.md) as the library reads it, or the widgets' compact `w,x,y,z;…` form. */
@@ -87,9 +92,11 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
     doc: 'sphere, animated object and velocity graph of one or more methods over the same keys',
     attrs: curveAttrs,
     wide: true,
+    // Sphere and object views, plus the sphere's small object view in ball mode.
+    contexts: 3,
   },
-  'quat-sphere': { implemented: true, doc: 'the curves on the unit sphere, keys draggable', attrs: curveAttrs },
-  'quat-object': { implemented: true, doc: 'the letter R rotated along the curve, with playback', attrs: curveAttrs },
+  'quat-sphere': { implemented: true, doc: 'the curves on the unit sphere, keys draggable', attrs: curveAttrs, contexts: 2 },
+  'quat-object': { implemented: true, doc: 'the letter R rotated along the curve, with playback', attrs: curveAttrs, contexts: 1 },
   'quat-velocity': { implemented: true, doc: 'the angular-velocity graph of report eq. 5.1', attrs: curveAttrs },
   'quat-energy': {
     implemented: true,

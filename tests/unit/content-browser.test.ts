@@ -133,18 +133,29 @@ describe.skipIf(!hasChromium)('chapter pages in the browser', () => {
     });
   }
 
-  it('scrolling through the longest widget page keeps at most six widgets live', async () => {
+  it('scrolling through the longest widget page keeps the live WebGL canvases under the browser limit', async () => {
     const { page, problems } = await open('squad-and-spring');
     const ids = await page.evaluate(() => [...document.querySelectorAll('figure.widget')].map((f) => f.id));
+    // Every canvas in the page, through nested shadow roots (the explorer composes sphere and object views).
+    const canvases = () =>
+      page.evaluate(() => {
+        const count = (root: Document | ShadowRoot): number =>
+          root.querySelectorAll('canvas').length + [...root.querySelectorAll('*')].reduce((n, el) => n + (el.shadowRoot ? count(el.shadowRoot) : 0), 0);
+        return count(document);
+      });
     let maxLive = 0;
+    let maxCanvases = 0;
     for (const id of ids) {
       await scrollTo(page, id);
       await page.waitForTimeout(150);
       maxLive = Math.max(maxLive, await liveCount(page));
+      maxCanvases = Math.max(maxCanvases, await canvases());
     }
     expect(ids.length).toBeGreaterThan(6);
     expect(maxLive).toBeGreaterThan(1);
-    expect(maxLive).toBeLessThanOrEqual(6);
+    // page.ts budgets 12 contexts (src/content/widgets.ts `contexts`); the browser's limit is about 16.
+    expect(maxCanvases).toBeGreaterThan(0);
+    expect(maxCanvases).toBeLessThanOrEqual(12);
     expect(problems).toEqual([]);
     await page.close();
   });
