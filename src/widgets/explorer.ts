@@ -189,6 +189,7 @@ export class QuatExplorerElement extends QuatElement {
     this.#fileInput.accept = '.json,application/json';
     this.#fileInput.className = 'sr-only';
     this.#fileInput.tabIndex = -1;
+    this.#fileInput.setAttribute('aria-label', 'Key-frame JSON file to import');
     this.#fileInput.addEventListener('change', () => void this.importFile());
     const row1 = h('div', 'buttons');
     row1.append(
