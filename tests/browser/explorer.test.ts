@@ -140,4 +140,28 @@ describe.skipIf(!hasChromium)('the explorer in Chromium', () => {
     expect(s.colors).toBeGreaterThan(200);
     await page3.close();
   });
+
+  it('reduced motion stops autoplay; Play advances the frame, and the chart and sphere cursors follow it', async () => {
+    expect(await page.evaluate(() => (document.querySelector('quat-explorer') as unknown as { parts: { object: { playing: boolean } } }).parts.object.playing)).toBe(false);
+    const cursors = () =>
+      page.evaluate(() => {
+        const el = document.querySelector('quat-explorer') as unknown as { store: { cursor: number }; parts: { velocity: HTMLElement; sphere: HTMLElement } };
+        const line = el.parts.velocity.shadowRoot?.querySelector('.chart-cursor') as HTMLElement | null;
+        const dot = el.parts.sphere.shadowRoot?.querySelector('.cursor-dot:not([hidden])') as HTMLElement | null;
+        const num = (t: string | undefined) => Number(/translate3d\(([-\d.]+)px/.exec(t ?? '')?.[1] ?? NaN);
+        return { frame: el.store.cursor, chartX: num(line?.style.transform), dot: dot?.style.transform ?? '' };
+      });
+    await page.locator('quat-explorer quat-object input[type="range"]').fill('0');
+    const a = await cursors();
+    await page.locator('quat-explorer quat-object button', { hasText: 'Play' }).click();
+    await expect.poll(async () => (await cursors()).frame, { timeout: 10_000 }).toBeGreaterThan(a.frame + 10);
+    await page.locator('quat-explorer quat-object button', { hasText: 'Pause' }).click();
+    const b = await cursors();
+    expect(await page.evaluate(() => (document.querySelector('quat-explorer') as unknown as { parts: { object: { playing: boolean } } }).parts.object.playing)).toBe(false);
+    // The chart's cursor line sits at the frame's x: it moved right with the frame.
+    expect(b.chartX).toBeGreaterThan(a.chartX + 5);
+    // Each shown curve has a cursor dot on the sphere, moved with the frame.
+    expect(b.dot).not.toBe('');
+    expect(b.dot).not.toBe(a.dot);
+  });
 });
