@@ -13,6 +13,7 @@ import { letterROutline } from '../../scene/letter-r.ts';
 import css from '../widgets.css?inline';
 import figureCss from './figures.css?inline';
 import { h } from '../base.ts';
+import { createEmbedCodePanel } from '../embed-code.ts';
 
 export { h };
 
@@ -205,6 +206,8 @@ export abstract class FigureElement extends HTMLElement {
       const errors = this.readAttributes();
       this.build();
       this.frame.prepend(this.errorBox);
+      // "Embed code" (src/widgets/embed-code.ts): the figure's attributes as set; `no-embed-code` leaves it out.
+      if (!this.hasAttribute('no-embed-code')) this.frame.append(createEmbedCodePanel({ element: this, state: () => undefined, stateAttributes: [] }));
       this.showErrors(errors);
       this.render();
     }
