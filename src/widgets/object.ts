@@ -56,7 +56,7 @@ export class QuatObjectElement extends QuatElement {
     }
 
     const bar = h('div', 'toolbar');
-    this.#play = button('Play', 'Play or pause the animation (Space)', () => this.toggle());
+    this.#play = button('Play', 'Play or pause the animation (Space on the view)', () => this.toggle());
     this.#play.setAttribute('aria-pressed', 'false');
     this.#scrub = h('input');
     this.#scrub.type = 'range';
@@ -91,13 +91,45 @@ export class QuatObjectElement extends QuatElement {
     methodLabelEl.append(this.#methodSelect);
     bar.append(this.#play, this.#scrub, this.#readout, loopLabel, speedLabel, methodLabelEl, ghostLabel);
     this.frame.append(this.#viewBox, bar);
-    this.#viewBox.tabIndex = -1;
-    this.addEventListener('keydown', (ev) => {
-      if (ev.key === ' ' && ev.target === this) {
-        ev.preventDefault();
+    // The view is focusable: Space plays or pauses, ← → step one frame (Shift: ten), Home / End jump
+    // to the first / last frame. Keys pressed in the toolbar's own controls are theirs.
+    this.#viewBox.tabIndex = 0;
+    this.#viewBox.setAttribute('role', 'application');
+    this.#viewBox.setAttribute('aria-roledescription', 'animation');
+    this.#viewBox.setAttribute('aria-label', 'The rotating letter R. Space plays or pauses, arrow keys step through the frames, Home and End jump to the ends.');
+    this.#viewBox.addEventListener('keydown', (ev) => this.onKey(ev));
+  }
+
+  private onKey(ev: KeyboardEvent): void {
+    const store = this.store;
+    const step = ev.shiftKey ? 10 : 1;
+    const go = (f: number) => {
+      this.pausePlayback();
+      this.#position = Math.max(0, Math.min(store.state.frames - 1, f));
+      store.setCursor(this.#position);
+    };
+    switch (ev.key) {
+      case ' ':
+      case 'k':
         this.toggle();
-      }
-    });
+        break;
+      case 'ArrowRight':
+        go(store.cursor + step);
+        break;
+      case 'ArrowLeft':
+        go(store.cursor - step);
+        break;
+      case 'Home':
+        go(0);
+        break;
+      case 'End':
+        go(store.state.frames - 1);
+        break;
+      default:
+        return;
+    }
+    ev.preventDefault();
+    ev.stopPropagation();
   }
 
   protected override subscribe(store: WidgetStore): void {

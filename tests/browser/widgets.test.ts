@@ -138,6 +138,37 @@ describe.skipIf(!hasChromium)('the widgets on their own', () => {
     expect(r).toEqual({ pwned: undefined, imgs: 0, methods: ['slerp', 'squad'], keys: 6 });
   });
 
+  it('quat-object from the keyboard: its view takes focus, arrows step frames, End jumps, Space plays and pauses', async () => {
+    const view = page.locator('#bad .view').first();
+    await view.focus();
+    const frame = () => page.evaluate(() => Number(/frame (\d+)/.exec((document.getElementById('bad') as El).shadowRoot?.querySelector('.readout')?.textContent ?? '')?.[1]));
+    await page.keyboard.press('Home');
+    expect(await frame()).toBe(0);
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('Shift+ArrowRight');
+    expect(await frame()).toBe(11);
+    await page.keyboard.press('ArrowLeft');
+    expect(await frame()).toBe(10);
+    await page.keyboard.press('End');
+    const last = await frame();
+    expect(last).toBeGreaterThan(10);
+    await page.keyboard.press('Home');
+    await page.keyboard.press(' ');
+    await expect.poll(frame, { timeout: 10_000 }).toBeGreaterThan(3);
+    await page.keyboard.press(' ');
+    const paused = await frame();
+    await page.waitForTimeout(200);
+    expect(await frame()).toBe(paused);
+    // Space in the toolbar's own checkbox is the checkbox's, not Play's.
+    const loop = page.locator('#bad input[type="checkbox"]').first();
+    const was = await loop.isChecked();
+    await loop.focus();
+    await page.keyboard.press(' ');
+    expect(await loop.isChecked()).toBe(!was);
+    await page.waitForTimeout(200);
+    expect(await frame()).toBe(paused);
+  });
+
   it('quat-energy shows Spring’s energy falling below the closed-form levels, and no console error occurred', async () => {
     await expect.poll(() => page.evaluate(() => 'spring' in (document.getElementById('e') as El).curves), { timeout: 15_000 }).toBe(true);
     const e = await page.evaluate(() => {
