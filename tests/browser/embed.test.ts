@@ -19,6 +19,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { buildEmbed, checkSelfContained, EMBED_FILE } from '../../scripts/build-embed.ts';
 import { parseEmbedParams } from '../../src/embed/params.ts';
 import { embedSnippets, escapeHtml } from '../../src/widgets/embed-code.ts';
+import { WIDGETS } from '../../src/content/widgets.ts';
 import { collectErrors, hasChromium, launch, pixelStats, startSite, type Site } from './harness.ts';
 
 const FIXTURES = fileURLToPath(new URL('./fixtures/embed/', import.meta.url));
@@ -104,6 +105,18 @@ describe('embed URLs and snippets (no browser)', () => {
     expect(s.iframe).toMatch(/ allow="fullscreen"/);
     expect(s.hostResize).toMatch(/quatlab:resize/);
     expect(escapeHtml(`<a href='x'>&</a>`)).toBe('&lt;a href=&#39;x&#39;&gt;&amp;&lt;/a&gt;');
+  });
+
+  it('the Embedding page names every built widget and each of its attributes', () => {
+    const page = readFileSync(resolve(FIXTURES, '../../../../content/embedding.md'), 'utf8');
+    const missing: string[] = [];
+    for (const [tag, spec] of Object.entries(WIDGETS)) {
+      if (!spec.implemented) continue;
+      if (!page.includes(`\`${tag}\``)) missing.push(tag);
+      for (const a of Object.keys(spec.attrs)) if (!page.includes(`\`${a}\``)) missing.push(`${tag} ${a}`);
+    }
+    for (const a of ['autoplay', 'ghosts', 'no-embed-code', 'quatlab:resize', 'allow="fullscreen"']) if (!page.includes(a)) missing.push(a);
+    expect(missing).toEqual([]);
   });
 
   it('checkSelfContained refuses an import of another module or a file next to the script', () => {
@@ -417,6 +430,42 @@ describe.skipIf(!hasChromium)('embedding: script and iframe on a page of another
     it('no dialog opened and no console error occurred', () => {
       expect(errors).toEqual([]);
     });
+  });
+
+  it('embed.html reaches every registered widget by its short name, each drawing with no error box', async () => {
+    const page = await browser.newPage({ viewport: { width: 1000, height: 800 }, reducedMotion: 'reduce' });
+    const errors = collectErrors(page);
+    await page.goto(`${site.url}embed.html`);
+    // With no widget named, the frame lists them all.
+    const listed = (await page.locator('.embed-errors').innerText()).match(/one of: ([^)]*)\)/)?.[1].split(', ') ?? [];
+    expect(listed).toEqual(expect.arrayContaining(['explorer', 'sphere', 'object', 'velocity', 'energy']));
+    const bad: string[] = [];
+    for (const id of listed) {
+      await page.evaluate((w) => (location.hash = `widget=${w}`), id);
+      try {
+        await page.waitForFunction(
+          (t) => {
+            const root = document.querySelector(t)?.shadowRoot;
+            return !!root && (!!root.querySelector('svg, canvas, table, input, .no-webgl') || [...root.querySelectorAll('*')].some((n) => n.tagName.includes('-')));
+          },
+          `quat-${id}`,
+          { timeout: 15_000 },
+        );
+      } catch {
+        bad.push(`${id}: did not draw`);
+        continue;
+      }
+      const r = await page.evaluate((t) => {
+        const box = document.querySelector(t)!.shadowRoot!.querySelector<HTMLElement>('.errors');
+        return { frame: document.querySelector('.embed-errors')?.textContent ?? null, widget: box && !box.hidden ? box.textContent : null, title: document.title };
+      }, `quat-${id}`);
+      if (r.frame || r.widget) bad.push(`${id}: ${r.frame ?? ''} ${r.widget ?? ''}`);
+      if (r.title !== `quatlab ${id}`) bad.push(`${id}: title ${r.title}`);
+    }
+    await page.close();
+    console.log(`embed.html: ${listed.length} widgets reachable`);
+    expect(bad).toEqual([]);
+    expect(errors).toEqual([]);
   });
 
   it('under a host CSP without blob: workers, Spring runs on the main thread and still solves', async () => {
