@@ -43,6 +43,14 @@ describe('math', () => {
   });
 });
 
+describe('typography', () => {
+  it('keeps list labels such as (c) and (r) as typed (markdown-it\'s replacements rule would make them © and ®)', () => {
+    const { html } = renderBody('# T\n\nFaults (a), (b) and (c); also (r) and (tm).\n');
+    expect(html).toContain('(a), (b) and (c); also (r) and (tm).');
+    expect(html).not.toMatch(/[©®™]/);
+  });
+});
+
 describe('widget directives', () => {
   const src = [
     '::: widget quat-explorer preset=table51 methods=slerp,squad frames=550',
@@ -52,7 +60,7 @@ describe('widget directives', () => {
 
   it('render as a figure with the element inert in a template and the caption typeset', () => {
     const { html, widgets } = renderBody(src);
-    expect(html).toContain('<figure class="widget wide" id="fig-5.1" data-widget="quat-explorer">');
+    expect(html).toContain('<figure class="widget wide" id="fig-5.1" data-widget="quat-explorer" data-contexts="3">');
     expect(html).toContain('<template><quat-explorer preset="table51" methods="slerp,squad" frames="550"></quat-explorer></template>');
     expect(html).toMatch(/<figcaption>Figure 5\.1: the <span class="katex">/);
     expect(widgets).toEqual([
