@@ -35,6 +35,17 @@ function curvatureAt(c: Cubic, t: number): number {
   return sp < 1e-9 ? 0 : -(d1[0] * d2[1] - d1[1] * d2[0]) / sp ** 3;
 }
 
+/**
+ * The report's Bézier form after Watt & Watt, lin(lin(P1, P2, h), lin(B1, A2, h), 2h(1−h)), as the cubic
+ * Bézier it equals: its end velocities are (P2 − P1) + 2(B1 − P1) and (P2 − P1) − 2(A2 − P2).
+ */
+function wattBezier(p1: P, p2: P, b1: P, a2: P): Cubic {
+  const chord = sub(p2, p1);
+  const d0 = add(chord, mul(sub(b1, p1), 2));
+  const d1 = sub(chord, mul(sub(a2, p2), 2));
+  return [p1, add(p1, mul(d0, 1 / 3)), sub(p2, mul(d1, 1 / 3)), p2];
+}
+
 /** Catmull–Rom pieces through the points (tangent (P_{i+1} − P_{i−1})/2), as cubic Béziers. */
 function catmullRom(pts: readonly P[]): Cubic[] {
   const out: Cubic[] = [];
@@ -96,7 +107,7 @@ function bending(cubics: readonly Cubic[]): number {
 const INITIAL: Record<Kind, P[]> = {
   polyline: [[60, 220], [170, 80], [290, 200], [400, 70], [500, 190]],
   // P1, B1, A2, P2, B2, A3, P3
-  bezier: [[70, 220], [150, 60], [260, 60], [300, 170], [340, 280], [460, 230], [500, 100]],
+  bezier: [[70, 220], [150, 60], [260, 60], [300, 170], [340, 250], [460, 230], [500, 100]],
   continuity: [[80, 200], [280, 90], [480, 200]],
   spline: [[50, 200], [140, 120], [230, 210], [330, 90], [420, 180], [510, 110]],
 };
@@ -189,7 +200,12 @@ export class QuatPlaneCurvesElement extends FigureElement {
         };
       case 'bezier': {
         if (this.#smooth) p[4] = add(p[3], sub(p[3], p[2]));
-        return { curves: [[[p[0], p[1], p[2], p[3]], [p[3], p[4], p[5], p[6]]]], colors: ['#0072B2'], labels: ['two cubic Bézier pieces'], derived: this.#smooth ? 4 : undefined };
+        return {
+          curves: [[wattBezier(p[0], p[3], p[1], p[2]), wattBezier(p[3], p[6], p[4], p[5])], [[p[0], p[1], p[2], p[3]], [p[3], p[4], p[5], p[6]]]],
+          colors: ['#D55E00', '#0072B2'],
+          labels: ['three-lerp form lin(lin(P, P′), lin(B, A), 2h(1−h)) (dashed)', 'cubic Bézier with control polygon P B A P′'],
+          derived: this.#smooth ? 4 : undefined,
+        };
       }
       case 'continuity': {
         const [a, b, c] = p;
@@ -226,7 +242,7 @@ export class QuatPlaneCurvesElement extends FigureElement {
       const p = this.#pts;
       for (const [i, j] of [[0, 1], [2, 3], [3, 4], [5, 6]]) svgEl('line', { x1: p[i][0], y1: p[i][1], x2: p[j][0], y2: p[j][1], stroke: '#9aa3ae', 'stroke-dasharray': '4 3' }, svg);
     }
-    curves.forEach((cs, k) => svgEl('path', { d: pathOf(cs), fill: 'none', stroke: colors[k], 'stroke-width': k === curves.length - 1 ? 3 : 2 }, svg));
+    curves.forEach((cs, k) => svgEl('path', { d: pathOf(cs), fill: 'none', stroke: colors[k], 'stroke-width': k === curves.length - 1 ? 3 : 2, 'stroke-dasharray': this.#kind === 'bezier' && k === 0 ? '7 4' : 'none' }, svg));
     const names = this.#kind === 'bezier' ? ['P₁', 'B₁', 'A₂', 'P₂', 'B₂', 'A₃', 'P₃'] : this.#pts.map((_, i) => `P${'₁₂₃₄₅₆₇₈'[i]}`);
     this.#pts.forEach((pt, i) => {
       const isCtl = this.#kind === 'bezier' && ![0, 3, 6].includes(i);
@@ -259,7 +275,17 @@ export class QuatPlaneCurvesElement extends FigureElement {
     });
     const legend = labels.map((l, i) => `${i ? ' · ' : ''}${l}`).join('');
     const energy = bending(last);
-    const parts = [h('div', undefined, legend), h('div', undefined, `Bending energy ∫κ² ds of the ${labels[labels.length - 1].split(':')[0]}: ${fixed(energy * 1000, 2)} × 10⁻³${curves.length > 1 ? ` (the other curve: ${fixed(bending(curves[0]) * 1000, 2)} × 10⁻³, its corners not counted)` : ''}.`)];
+    const parts = [h('div', undefined, legend), h('div', undefined, `Bending energy ∫κ² ds of the ${labels[labels.length - 1].split(':')[0]}: ${fixed(energy * 1000, 2)} × 10⁻³${curves.length > 1 && this.#kind !== 'bezier' ? ` (the other curve: ${fixed(bending(curves[0]) * 1000, 2)} × 10⁻³, its corners not counted)` : ''}.`)];
+    if (this.#kind === 'bezier') {
+      // Turn of the tangent at the joint P₂ for both forms: 0° means the pieces join without a corner.
+      const turn = (a: Cubic, b: Cubic) => {
+        const u = sub(a[3], a[2]);
+        const v = sub(b[1], b[0]);
+        return (Math.abs(Math.atan2(u[0] * v[1] - u[1] * v[0], u[0] * v[0] + u[1] * v[1])) * 180) / Math.PI;
+      };
+      const [w, c] = curves;
+      parts.push(h('div', undefined, `Corner at P₂: cubic Bézier ${fixed(turn(c[0], c[1]), 1)}°, three-lerp form ${fixed(turn(w[0], w[1]), 1)}°. The three-lerp form leaves P₁ along (P₂ − P₁) + 2(B₁ − P₁), so its aux points must also account for the chords — as Squad's s_i do (6.15).`));
+    }
     this.#out.replaceChildren(...parts);
   }
 
