@@ -53,6 +53,24 @@ async function serve(files: () => Record<string, [string, string | Buffer, Recor
   return { server, url: `http://127.0.0.1:${addr.port}/`, requests };
 }
 
+/** Distinct colours in a PNG, counted by the page's canvas (as pixelStats does for a page's element). */
+async function colorsOf(page: Page, png: Buffer): Promise<number> {
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const ctx = c.getContext('2d') as CanvasRenderingContext2D;
+    ctx.drawImage(img, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    const set = new Set<number>();
+    for (let i = 0; i < d.length; i += 4) set.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+    return set.size;
+  }, png.toString('base64'));
+}
+
 const close = (s?: Static) => new Promise<void>((ok) => (s ? s.server.close(() => ok()) : ok()));
 
 
@@ -425,9 +443,20 @@ describe.skipIf(!hasChromium)('embedding: script and iframe on a page of another
         if (id === 'fr-bad') expect(n.widget).toEqual(['slerp', 'squad']);
       }
       expect(await page.evaluate(() => (window as unknown as { strayMessages?: string[] }).strayMessages)).toBeUndefined();
+      // The explorer under the error boxes draws its sphere.
+      const view = page.frameLocator('#fr-bad').locator('quat-explorer quat-sphere .view').first();
+      await page.locator('#fr-bad').scrollIntoViewIfNeeded();
+      await expect.poll(async () => colorsOf(page, await view.screenshot()), { timeout: 20_000 }).toBeGreaterThan(50);
     });
 
-    it('no dialog opened and no console error occurred', () => {
+    it('no dialog opened and no console error occurred', async () => {
+      if (SHOTS) {
+        const height = await page.evaluate(() => document.documentElement.scrollHeight);
+        await page.setViewportSize({ width: 1000, height });
+        await page.waitForTimeout(1500);
+        await page.locator('#fr-bad').screenshot({ path: join(SHOTS, 'embed-bad-frame.png') });
+        await page.screenshot({ path: join(SHOTS, 'embed-bad.png') });
+      }
       expect(errors).toEqual([]);
     });
   });
