@@ -104,7 +104,7 @@ function renderOpen(md: MarkdownIt, token: Token): string {
     `<figure class="widget${WIDGETS[use.id].wide ? ' wide' : ''}" id="${esc(use.figureId)}" data-widget="${esc(use.id)}"${WIDGETS[use.id].contexts ? ` data-contexts="${WIDGETS[use.id].contexts}"` : ''}>\n` +
     `<div class="widget-slot">` +
     `<template><${use.id}${attrs}></${use.id}></template>` +
-    `<p class="widget-placeholder">Interactive figure <code>${esc(use.id)}</code>: it starts when scrolled into view.</p>` +
+    `<p class="widget-placeholder"><span>Interactive figure <code>${esc(use.id)}</code>: it starts when scrolled into view.</span></p>` +
     `</div>\n<figcaption>`
   );
 }
