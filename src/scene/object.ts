@@ -148,6 +148,7 @@ export function createObjectView(canvas: HTMLCanvasElement, opts: ObjectViewOpti
   );
 
   const previous = body.quaternion.clone();
+  const scratch = body.quaternion.clone();
   function setRotation(q: Quat): void {
     checkQuat(q, 'object view: rotation');
     toThree(q, body.quaternion).normalize();
@@ -159,6 +160,8 @@ export function createObjectView(canvas: HTMLCanvasElement, opts: ObjectViewOpti
 
   function setGhosts(qs: readonly Quat[]): void {
     qs.forEach((q, i) => checkQuat(q, `object view: ghost ${i}`));
+    // Unchanged ghosts (none, typically, on every key edit) need no frame.
+    if (qs.length === ghosts.children.length && qs.every((q, i) => toThree(q, scratch).normalize().equals(ghosts.children[i].quaternion))) return;
     while (ghosts.children.length > qs.length) ghosts.children[ghosts.children.length - 1].removeFromParent();
     while (ghosts.children.length < qs.length) {
       const g = new Mesh(geometry, ghostMaterial);

@@ -63,10 +63,21 @@ export class QuatEnergyElement extends QuatElement {
       s.append(sw, `${c.label}: energy ${formatNumber(c.energy)}${extra}`);
       items.push(s);
     }
+    this.setStats(...items);
+  }
+
+  #statsKey = '';
+
+  /** Replaces the stats line only when its text changed (a drag redraws 30+ times a second). */
+  private setStats(...items: HTMLElement[]): void {
+    const key = items.map((i) => `${i.textContent}|${(i.firstElementChild as HTMLElement | null)?.style.background ?? ''}`).join('\n');
+    if (key === this.#statsKey) return;
+    this.#statsKey = key;
     this.#stats.replaceChildren(...items);
   }
 
   protected override destroy(): void {
+    this.#statsKey = '';
     this.#chart?.dispose();
     this.#chart = undefined;
   }

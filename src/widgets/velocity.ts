@@ -46,7 +46,7 @@ export class QuatVelocityElement extends QuatElement {
     const store = this.store;
     const series = [...store.curves.values()].map((c) => ({ name: c.method, label: c.label, color: c.color, values: c.velocity, keyIndices: c.curve.keyIndices }));
     this.#chart?.update({ series, cursor: store.cursor });
-    this.#stats.replaceChildren(
+    this.setStats(
       ...[...store.curves.values()].map((c) => {
         const s = h('span');
         const sw = h('span', 'swatch');
@@ -63,7 +63,18 @@ export class QuatVelocityElement extends QuatElement {
     );
   }
 
+  #statsKey = '';
+
+  /** Replaces the stats line only when its text changed (a drag redraws 30+ times a second). */
+  private setStats(...items: HTMLElement[]): void {
+    const key = items.map((i) => `${i.textContent}|${(i.firstElementChild as HTMLElement | null)?.style.background ?? ''}`).join('\n');
+    if (key === this.#statsKey) return;
+    this.#statsKey = key;
+    this.#stats.replaceChildren(...items);
+  }
+
   protected override destroy(): void {
+    this.#statsKey = '';
     this.#chart?.dispose();
     this.#chart = undefined;
   }

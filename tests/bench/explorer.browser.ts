@@ -37,7 +37,7 @@ type W = Window & { __longtasks: { start: number; ms: number }[]; __firstChange?
 async function measureLoad(page: Page, url: string): Promise<Result> {
   const t0 = Date.now();
   await page.goto(url);
-  await page.waitForFunction(() => (window as unknown as W).__firstChange !== undefined, undefined, { timeout: 20_000 });
+  await page.waitForFunction(() => (window as unknown as W).__firstChange !== undefined, undefined, { timeout: 90_000 });
   const wall = Date.now() - t0;
   const r = await page.evaluate(() => {
     const nav = performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming | undefined;
@@ -232,13 +232,15 @@ async function main(): Promise<void> {
     // Warm the dev server's transform cache, so "interactive" measures the page, not vite's first compile.
     const warm = await browser.newPage();
     await warm.goto(`${site.url}#preset=table51&methods=slerp,squad,spring`);
-    await warm.waitForTimeout(1500);
+    // Until the lazily loaded 3-D views are up (their modules are transformed on first request).
+    await warm.waitForFunction(() => (document.querySelector('quat-explorer') as unknown as { screenPositionOfKey(i: number): unknown } | null)?.screenPositionOfKey(0) != null, undefined, { timeout: 90_000 });
     await warm.close();
 
     const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
     await page.addInitScript(INIT);
     // The dev server (unbundled modules, transformed on request), for reference.
     results.push({ ...(await measureLoad(page, `${site.url}#preset=table51&methods=slerp,squad,spring`)), name: 'explorer.interactive.devserver' });
+    await page.waitForFunction(() => (document.querySelector('quat-explorer') as unknown as { screenPositionOfKey(i: number): unknown }).screenPositionOfKey(0) != null, undefined, { timeout: 90_000 });
     await page.waitForTimeout(1000);
     results.push(await measurePipeline(page, 4));
     await page.waitForTimeout(500);
