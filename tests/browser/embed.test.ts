@@ -176,10 +176,18 @@ describe.skipIf(!hasChromium)('embedding: script and iframe on a page of another
       '/strict.html': ['text/html', page('strict.html')()[1], { 'content-security-policy': `script-src 'self' ${new URL(cdn.url).origin}; worker-src 'self'` }],
       '/host.js': ['text/javascript', readFileSync(resolve(FIXTURES, 'host.js'), 'utf8')],
     }));
-    // Warm the dev server's transform of embed.html's modules, so the first iframe is not the slow one.
+    // Warm the dev server on embed.html and its lazily loaded 3-D views, so the first iframe is not the
+    // slow one. A first visit may race the dev server's dependency optimizer (the lazy chunk fails to
+    // load once); the second visit then finds everything optimized.
     const warm = await browser.newPage();
-    await warm.goto(`${site.url}embed.html#widget=velocity`);
-    await warm.waitForFunction(() => !!document.querySelector('quat-velocity')?.shadowRoot?.querySelector('svg'), null, { timeout: 60_000 });
+    for (let attempt = 0; attempt < 2; attempt++) {
+      await warm.goto(`${site.url}embed.html#widget=sphere`);
+      const drawn = await warm
+        .waitForFunction(() => !!document.querySelector('quat-sphere')?.shadowRoot?.querySelector('.view canvas'), null, { timeout: 60_000 })
+        .then(() => true, () => false);
+      const failed = await warm.evaluate(() => /could not load/.test(document.querySelector('quat-sphere')?.shadowRoot?.querySelector('.errors')?.textContent ?? ''));
+      if (drawn && !failed) break;
+    }
     await warm.close();
   });
 
