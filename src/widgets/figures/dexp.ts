@@ -37,9 +37,9 @@ export class QuatDexpElement extends FigureElement {
       views.append(c);
       return c;
     });
-    this.#views = cells.map((c, i) => createView3d(c, { title: i ? 'exp v on the quaternion sphere with the columns of dexp' : 'The point v in R³', width: 320, height: 300, extent: i ? 1.25 : 2.2, onOrbit: () => this.render() }));
+    this.#views = cells.map((c, i) => createView3d(c, { title: i ? 'exp v on the quaternion sphere with the columns of dexp' : 'The point v in R³', width: 320, height: 300, extent: i ? 1.25 : 1.7, onOrbit: () => this.render() }));
     const panel = h('div', 'fig-panel');
-    this.#sliders = [0, 1, 2].map((i) => slider({ label: `v, ${'xyz'[i]} component`, min: -3.1, max: 3.1, step: 0.01, value: this.#v[i], onInput: (x) => ((this.#v[i] = x), this.render()) }));
+    this.#sliders = [0, 1, 2].map((i) => slider({ label: `v, ${'xyz'[i]}`, min: -3.1, max: 3.1, step: 0.01, value: this.#v[i], onInput: (x) => ((this.#v[i] = x), this.render()) }));
     this.#out = h('div', 'readout');
     panel.append(...this.#sliders.map((s) => s.root), this.#out);
     this.frame.append(views, panel);
@@ -78,7 +78,9 @@ export class QuatDexpElement extends FigureElement {
       lengths.push(Math.hypot(...col));
       const tip: Vec3 = [p[0] + ARROW * col[0], p[1] + ARROW * col[1], p[2] + ARROW * col[2]];
       right.arrow(p, tip, { stroke: COLORS[i], width: 2.5 });
-      right.label(tip, `a${'₁₂₃'[i]}${Math.abs(col[3]) > 1e-9 ? ` (z part ${fixed(col[3], 2)})` : ''}`, { fill: COLORS[i] });
+      // A column (nearly) along z leaves the drawn slice: say so below the point instead of at a zero-length tip.
+      const flat = Math.hypot(col[0], col[1], col[2]) < 0.15;
+      right.label(flat ? p : tip, `a${'₁₂₃'[i]}${Math.abs(col[3]) > 1e-9 ? ` (z part ${fixed(col[3], 2)})` : ''}`, { fill: COLORS[i] }, flat ? -30 : 6, flat ? 34 : -6);
     }
     right.end();
     // Central differences of exp along each coordinate direction against the columns.

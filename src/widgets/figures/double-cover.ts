@@ -28,7 +28,7 @@ export class QuatDoubleCoverElement extends FigureElement {
   }
 
   protected build(): void {
-    const views = h('div', 'fig-views');
+    const views = h('div', 'fig-views compact');
     const c0 = h('div', 'fig-view');
     c0.append(h('p', 'fig-view-title', 'The great circle through 1, q and −q'));
     this.#circle = svgEl('svg', { viewBox: '0 0 320 300', class: 'plane', role: 'img', 'aria-label': 'q and −q on the great circle of the quaternion sphere through 1 and the axis' });

@@ -45,7 +45,7 @@ export class QuatEulerOrderElement extends FigureElement {
   }
 
   protected build(): void {
-    const views = h('div', 'fig-views');
+    const views = h('div', 'fig-views compact');
     const cells = [0, 1, 2].map(() => h('div', 'fig-view'));
     this.#titles = cells.map((c) => {
       const t = h('p', 'fig-view-title');

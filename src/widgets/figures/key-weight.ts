@@ -36,7 +36,7 @@ export class QuatKeyWeightElement extends FigureElement {
   }
 
   protected build(): void {
-    const views = h('div', 'fig-views');
+    const views = h('div', 'fig-views compact');
     const cells = [0, 1].map(() => {
       const c = h('div', 'fig-view');
       const t = h('p', 'fig-view-title');
