@@ -64,7 +64,7 @@ export function createEmbedWorker(): WorkerLike & { readonly mode: EmbedWorkerMo
 
   let inner: WorkerLike;
   try {
-    const w = new SpringWorker() as unknown as WorkerLike & { addEventListener?: Worker['addEventListener'] };
+    const w = new SpringWorker() as unknown as WorkerLike;
     w.onmessage = (e) => {
       heard = true;
       deliver(e.data);
@@ -72,7 +72,7 @@ export function createEmbedWorker(): WorkerLike & { readonly mode: EmbedWorkerMo
     w.onerror = (e) => {
       // A load failure (CSP, no blob: support) comes before any answer; a crash after one is reported.
       if (!heard) {
-        (e as Event).preventDefault?.();
+        (e as unknown as Event).preventDefault?.();
         toMainThread();
       } else {
         outer.onerror?.(e);
