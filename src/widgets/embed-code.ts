@@ -124,6 +124,8 @@ export interface EmbedSource {
   state(): WidgetState | undefined;
   /** The attributes that state covers. */
   readonly stateAttributes: readonly string[];
+  /** The value to write for another observed attribute (default: the element's attribute as set now). */
+  current?(name: string): string | null;
 }
 
 /**
@@ -146,7 +148,7 @@ export function createEmbedCodePanel(source: EmbedSource, root: string = siteRoo
 
   const el = source.element;
   const tag = el.tagName.toLowerCase();
-  const snippets = () => embedSnippets(tag, embedParams(el.constructor as CustomElementConstructor, source.state(), source.stateAttributes, (n) => el.getAttribute(n)), root);
+  const snippets = () => embedSnippets(tag, embedParams(el.constructor as CustomElementConstructor, source.state(), source.stateAttributes, (n) => (source.current ? source.current(n) : el.getAttribute(n))), root);
   const areas: Record<'script' | 'iframe', HTMLTextAreaElement> = { script: document.createElement('textarea'), iframe: document.createElement('textarea') };
   const refresh = () => {
     const s = snippets();

@@ -206,8 +206,10 @@ export abstract class FigureElement extends HTMLElement {
       const errors = this.readAttributes();
       this.build();
       this.frame.prepend(this.errorBox);
-      // "Embed code" (src/widgets/embed-code.ts): the figure's attributes as set; `no-embed-code` leaves it out.
-      if (!this.hasAttribute('no-embed-code')) this.frame.append(createEmbedCodePanel({ element: this, state: () => undefined, stateAttributes: [] }));
+      // "Embed code" (src/widgets/embed-code.ts) from `embedAttribute`; `no-embed-code` leaves it out.
+      if (!this.hasAttribute('no-embed-code')) {
+        this.frame.append(createEmbedCodePanel({ element: this, state: () => undefined, stateAttributes: [], current: (n) => this.embedAttribute(n) }));
+      }
       this.showErrors(errors);
       this.render();
     }
@@ -235,6 +237,14 @@ export abstract class FigureElement extends HTMLElement {
     this.#visible = v;
     if (v) this.start();
     else this.pause();
+  }
+
+  /**
+   * The value of attribute `name` that reproduces what the figure shows now, for its "Embed code"; null
+   * leaves it out. By default the attribute as set: a figure whose controls change it overrides this.
+   */
+  protected embedAttribute(name: string): string | null {
+    return this.getAttribute(name);
   }
 
   protected get visible(): boolean {
