@@ -181,6 +181,32 @@ async function measurePipeline(page: Page, seconds: number): Promise<Result> {
 }
 
 /**
+ * How fast this browser is right now, without quatlab: pointer moves a second that playwright gets
+ * through on an empty page with the button down (each waits for a frame: about 60 on an idle
+ * machine), and the time of a fixed JavaScript loop. On a shared machine these say how much of it the
+ * other figures had.
+ */
+async function measureCalibration(browser: Awaited<ReturnType<typeof launch>>): Promise<Result> {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+  await page.setContent('<div style="height:100vh"></div>');
+  await page.mouse.move(100, 100);
+  await page.mouse.down();
+  const t0 = Date.now();
+  let n = 0;
+  while (Date.now() - t0 < 2000) await page.mouse.move(100 + (n++ % 60), 100);
+  await page.mouse.up();
+  const moves = n / ((Date.now() - t0) / 1000);
+  const js = await page.evaluate(() => {
+    const t = performance.now();
+    let s = 0;
+    for (let i = 0; i < 2e7; i++) s += Math.sin(i * 1e-3);
+    return { ms: performance.now() - t, s };
+  });
+  await page.close();
+  return { name: 'calibration', ms: 2000, blank_page_moves_per_s: Math.round(moves * 10) / 10, js_loop_2e7_sin_ms: Math.round(js.ms) };
+}
+
+/**
  * The production build (what a school's web server would serve), built into a temporary folder and
  * served by `vite preview` on localhost: the time to interactive is measured there, as the issue asks.
  */
@@ -223,6 +249,7 @@ async function main(): Promise<void> {
   const results: Result[] = [];
   const load0 = loadavg()[0];
   try {
+    results.push(await measureCalibration(browser));
     const built = await startBuiltSite();
     try {
       results.push(await measureBuiltLoad(browser, built.url, 5));

@@ -84,6 +84,13 @@ describe.skipIf(!hasChromium)('the explorer in Chromium', () => {
     // The dragged key's handle followed the pointer.
     const moved = await page.evaluate(() => (document.querySelector('quat-explorer') as unknown as { screenPositionOfKey(i: number): { x: number; y: number } }).screenPositionOfKey(1));
     expect(Math.hypot(moved.x - (x + 45), moved.y - (y - 35))).toBeLessThan(12);
+    // A drag may lower the drawing resolution under software WebGL; once it stops, the still picture is sharp again.
+    const sharp = () =>
+      page.evaluate(() => {
+        const c = (document.querySelector('quat-explorer') as unknown as { parts: { sphere: HTMLElement } }).parts.sphere.shadowRoot?.querySelector('.view canvas') as HTMLCanvasElement;
+        return c.width / Math.floor(c.clientWidth * Math.min(devicePixelRatio, 1));
+      });
+    await expect.poll(sharp, { timeout: 5000 }).toBeGreaterThanOrEqual(1);
   });
 
   it('switching methods adds and removes a line in the velocity chart', async () => {
