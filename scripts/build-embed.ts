@@ -38,6 +38,26 @@ function inlineSpringWorker(): Plugin {
   };
 }
 
+/**
+ * three.js announces itself as `window.__THREE__` (and warns when it finds one). The embed must add no
+ * global but its element names and may share a page with the host's own three.js, so this build drops
+ * that block. The embed test checks that no global appears.
+ */
+function noThreeGlobal(): Plugin {
+  const block = /if \( typeof window !== 'undefined' \) \{\s*if \( window\.__THREE__ \) \{[\s\S]*?window\.__THREE__ = REVISION;\s*\}\s*\}/;
+  return {
+    name: 'quatlab-embed-no-three-global',
+    transform(code, id) {
+      if (!/[\\/]three[\\/]build[\\/]three\.core(\.min)?\.js$/.test(id.split('?')[0])) return null;
+      if (!block.test(code)) {
+        this.warn('build-embed: the window.__THREE__ block of three.js was not found; the embed test will tell if the global is back');
+        return null;
+      }
+      return { code: code.replace(block, '/* window.__THREE__ left out by scripts/build-embed.ts */'), map: null };
+    },
+  };
+}
+
 export interface EmbedBuild {
   /** Absolute path of quatlab-widgets.js. */
   file: string;
@@ -53,7 +73,7 @@ export async function buildEmbed(outDir = resolve(ROOT, 'dist/embed'), opts: { m
     logLevel: 'warn',
     base: './',
     publicDir: false,
-    plugins: [inlineSpringWorker()],
+    plugins: [inlineSpringWorker(), noThreeGlobal()],
     define: { 'process.env.NODE_ENV': JSON.stringify('production') },
     worker: { format: 'es' },
     build: {

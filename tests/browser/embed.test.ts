@@ -272,8 +272,13 @@ describe.skipIf(!hasChromium)('embedding: script and iframe on a page of another
         const tags = ['quat-explorer', 'quat-sphere', 'quat-object', 'quat-velocity', 'quat-energy'];
         const body = getComputedStyle(document.body).fontFamily;
         const inside = getComputedStyle(document.getElementById('sp')!.shadowRoot!.querySelector('.frame')!);
-        return { d3: w.d3, THREE: w.THREE, defined: tags.filter((t) => customElements.get(t)), body, insideFont: inside.fontFamily, insideDisplay: inside.display, insideBorder: inside.borderTopStyle };
+        const before = new Set(w.namesBefore as string[]);
+        // Names the host page itself adds (its script's, and window[0], its iframe) are not the embed's.
+        const host = ['namesBefore', 'd3', 'THREE', 'hostMessages', 'strayMessages'];
+        const added = Object.getOwnPropertyNames(window).filter((n) => !before.has(n) && !host.includes(n) && !/^\d+$/.test(n));
+        return { added, d3: w.d3, THREE: w.THREE, defined: tags.filter((t) => customElements.get(t)), body, insideFont: inside.fontFamily, insideDisplay: inside.display, insideBorder: inside.borderTopStyle };
       });
+      expect(r.added).toEqual([]);
       expect(r.d3).toBe('the host page’s d3');
       expect(r.THREE).toBe('the host page’s THREE');
       expect(r.defined).toEqual(['quat-explorer', 'quat-sphere', 'quat-object', 'quat-velocity', 'quat-energy']);
