@@ -18,6 +18,7 @@ import {
 } from 'three';
 import type { Quat, Vec3 } from '../lib/quat/types.ts';
 import { keptCoords, type Coord } from './convert.ts';
+import { isSoftwareWebGL } from './webgl.ts';
 import { disposeObject, makeGraticule, makeLabel } from './parts.ts';
 import { createPlot, type CurveData, type PlotView, type PlotViewOptions } from './plot.ts';
 
@@ -84,8 +85,12 @@ export function createSphereView(canvas: HTMLCanvasElement, opts: PlotViewOption
     opts,
   );
 
+  // The translucent backdrop is most of a frame's cost under software WebGL (its triangles, not its
+  // pixels: a frame of the 96 × 64 sphere costs about twice the CPU time of a 48 × 32 one in
+  // SwiftShader), so there it is coarser; lit and translucent, its outline still reads as round.
+  const segments = isSoftwareWebGL() ? [48, 32] : [96, 64];
   const ball = new Mesh(
-    new SphereGeometry(1, 96, 64),
+    new SphereGeometry(1, segments[0], segments[1]),
     new MeshPhongMaterial({
       color: '#d5dfeb',
       specular: '#ffffff',
