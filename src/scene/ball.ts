@@ -7,6 +7,7 @@ import { BufferGeometry, Float32BufferAttribute, LineBasicMaterial, LineSegments
 import { toRotationVector } from '../lib/quat/rotation.ts';
 import type { Quat } from '../lib/quat/types.ts';
 import { makeGraticule, makeLabel } from './parts.ts';
+import { isSoftwareWebGL } from './webgl.ts';
 import { createPlot, type CurveData, type PlotView, type PlotViewOptions } from './plot.ts';
 
 /** What the ball view draws. */
@@ -49,8 +50,9 @@ export function createBallView(canvas: HTMLCanvasElement, opts: PlotViewOptions 
     opts,
   );
 
+  // Coarser under software WebGL, where the shell's triangles dominate a frame's cost (see sphere.ts).
   const shell = new Mesh(
-    new SphereGeometry(R, 72, 48),
+    isSoftwareWebGL() ? new SphereGeometry(R, 40, 28) : new SphereGeometry(R, 72, 48),
     new MeshPhongMaterial({ color: '#dfe6ef', transparent: true, opacity: 0.18, depthWrite: false }),
   );
   shell.renderOrder = 6;
