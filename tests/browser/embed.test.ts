@@ -288,6 +288,22 @@ describe.skipIf(!hasChromium)('embedding: script and iframe on a page of another
       expect(r.insideBorder).toBe('solid');
     });
 
+    it('a widget follows its container when the host resizes it', async () => {
+      await page.locator('#sp').scrollIntoViewIfNeeded();
+      const size = () =>
+        page.evaluate(() => {
+          const canvas = document.getElementById('sp')!.shadowRoot!.querySelector('.view canvas') as HTMLCanvasElement;
+          return { css: Math.round(canvas.getBoundingClientRect().width), buffer: canvas.width };
+        });
+      const before = await size();
+      await page.evaluate(() => (document.getElementById('c-sp')!.style.width = '600px'));
+      await expect.poll(async () => (await size()).css).toBeGreaterThan(before.css + 150);
+      // The drawing buffer follows the new size too (not just a stretched picture).
+      await expect.poll(async () => (await size()).buffer).toBeGreaterThan(before.buffer * 1.3);
+      await page.evaluate(() => (document.getElementById('c-sp')!.style.width = '380px'));
+      await expect.poll(async () => (await size()).css).toBe(before.css);
+    });
+
     it('the keyboard moves a key of the script-embedded sphere and of the explorer: their curves change', async () => {
       for (const sel of ['#sp', '#ex']) {
         const el = page.locator(sel);
