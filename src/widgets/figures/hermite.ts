@@ -119,7 +119,7 @@ export class QuatHermiteElement extends FigureElement {
     this.#out.replaceChildren(
       h('div', undefined, 'Dashed blue: the velocity ½[0, ω]q you set at each key. Thick orange: the velocity the curve has there.'),
       h('div', undefined, `Set ω₀ = ${vecText(omegas[0], 2)}, the curve's ω(0) = ${vecText(got[0], 3)}; set ω₁ = ${vecText(omegas[1], 2)}, the curve's ω(1) = ${vecText(got[1], 3)}.`),
-      h('div', Math.max(...miss) < 1e-5 ? 'ok' : 'warn', `Missed by ${fixed(miss[0], 6)} and ${fixed(miss[1], 6)} (${this.#variant === 'exact' ? 'exact tangents: only the difference quotient’s error' : 'naive tangents: dexp bends them unless ω is parallel to the key’s axis'}).`),
+      h('div', Math.max(...miss) < 1e-5 ? 'ok' : 'warn', `Missed by ${miss[0].toExponential(1)} and ${miss[1].toExponential(1)} rad per unit parameter (${this.#variant === 'exact' ? 'exact tangents: only the difference quotient’s error' : 'naive tangents: dexp bends them unless ω is parallel to the key’s axis'}).`),
     );
   }
 }
