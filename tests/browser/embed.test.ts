@@ -18,7 +18,8 @@ import type { Browser, Frame, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { buildEmbed, checkSelfContained, EMBED_FILE } from '../../scripts/build-embed.ts';
 import { parseEmbedParams } from '../../src/embed/params.ts';
-import { embedSnippets, escapeHtml } from '../../src/widgets/embed-code.ts';
+import { embedParams, embedSnippets, escapeHtml } from '../../src/widgets/embed-code.ts';
+import { decodeState } from '../../src/widgets/url-state.ts';
 import { WIDGETS } from '../../src/content/widgets.ts';
 import { collectErrors, hasChromium, launch, pixelStats, startSite, type Site } from './harness.ts';
 
@@ -75,8 +76,9 @@ const close = (s?: Static) => new Promise<void>((ok) => (s ? s.server.close(() =
 
 
 /** Stand-ins for the registry: classes with the observed attributes of the real widgets. */
+/** COMMON_ATTRIBUTES of src/widgets/base.ts (which needs a DOM to import). */
+const common = ['keys', 'preset', 'methods', 'frames', 'distribute', 'dropped', 'solver', 'ck'];
 const fakeWidgets = (() => {
-  const common = ['keys', 'preset', 'methods', 'frames', 'distribute', 'dropped', 'solver', 'ck'];
   const cls = (extra: string[]) => ({ observedAttributes: [...common, ...extra] }) as unknown as CustomElementConstructor;
   return { 'quat-sphere': cls([]), 'quat-explorer': cls(['url-state']) };
 })();
@@ -110,6 +112,24 @@ describe('embed URLs and snippets (no browser)', () => {
     expect(parseEmbedParams('', '', fakeWidgets).errors).toEqual(['widget: no widget named (add widget=… with one of: sphere, explorer)']);
     // Not an own property of the registry object: no prototype lookups.
     expect(parseEmbedParams('#widget=constructor', '', fakeWidgets).tag).toBeNull();
+  });
+
+  it('embedParams writes the state that differs from the defaults, then other observed attributes as set', () => {
+    const cls = { observedAttributes: [...common, 'autoplay', 'ghosts', 'url-state'] } as unknown as CustomElementConstructor;
+    const { state, errors } = decodeState('preset=cusp&methods=squad,spring&dropped=w', { methods: ['slerp', 'squad', 'spring'] });
+    expect(errors).toEqual([]);
+    const attrs: Record<string, string> = { autoplay: 'off', 'url-state': '', frames: '999' };
+    expect(embedParams(cls, state, common, (n) => attrs[n] ?? null)).toEqual([
+      ['preset', 'cusp'],
+      ['methods', 'squad,spring'],
+      ['dropped', 'w'],
+      ['autoplay', 'off'],
+    ]);
+    // Without a store (a chapter figure), the attributes as set, internal ones left out.
+    expect(embedParams(cls, undefined, [], (n) => attrs[n] ?? null)).toEqual([
+      ['frames', '999'],
+      ['autoplay', 'off'],
+    ]);
   });
 
   it('embedSnippets escapes attribute values and carries title and allow="fullscreen"', () => {
