@@ -3,9 +3,18 @@
  * 550 frames, the fast solver's warm re-solve after a 5° key move, and the time each solver needs to come
  * within 1% of the minimum on table51 at 550 frames (paper: the report's schedule, its last step continued
  * up to 100,000 iterations).
+ *
+ * Every `spring.fast.<preset>.<frames>` entry also carries what the goals are checked against, measured in
+ * the same run: `energy_ck` (the F the solver minimizes: l = 1, the preset's c_k, on the returned unit
+ * frames), `min` (the independent optimizer's minimum of that F, tests/fixtures/spring-minima.json) and
+ * `gap` = energy_ck / min − 1, the largest |‖q‖ − 1| (`unit_err`), whether the key frames are the
+ * prepared keys bit for bit (`keys_exact`), and Squad's and Slerp's eq. 6.23 energies on the same frame
+ * count and key indices (`squad_energy`, `slerp_energy`, `same_key_indices`).
  */
+import { readFileSync } from 'node:fs';
 import {
   CHAPTER7_PRESETS,
+  computeCurve,
   createFastSolver,
   createPaperSolver,
   createSpringProblem,
@@ -13,15 +22,24 @@ import {
   getPreset,
   mul,
   normalize,
+  prepareKeys,
   solveFast,
   spring,
   springEnergy,
   type SpringOptions,
 } from '../../src/lib/index.ts';
-import { timeInterleaved, timeMedian, type BenchResult } from './harness.ts';
+import { cpuClock, timeInterleaved, timeMedian, type BenchResult } from './harness.ts';
 
 const PAPER_CAP = 100_000;
 
+interface Minimum { preset: string; frames: number; ck: number; energyMin: number }
+const fixture = JSON.parse(readFileSync(new URL('../fixtures/spring-minima.json', import.meta.url), 'utf8')) as { minima: Minimum[] };
+
+function fixtureMin(preset: string, frames: number): number {
+  const m = fixture.minima.find((x) => x.preset === preset && x.frames === frames);
+  if (!m) throw new Error(`bench: tests/fixtures/spring-minima.json has no entry for ${preset} at ${frames} frames`);
+  return m.energyMin;
+}
 
 /** F of the problem (c_k-weighted, l = 1) on the normalized copy of `frames`. */
 function unitEnergy(frames: Float64Array, keyIndices: Int32Array, ck: number): number {
@@ -33,18 +51,55 @@ function unitEnergy(frames: Float64Array, keyIndices: Int32Array, ck: number): n
   return springEnergy(createSpringProblem(f.length >> 2, keyIndices, { ck }), f);
 }
 
+/** Largest |‖q‖ − 1| over the frames. */
+function normError(f: Float64Array): number {
+  let m = 0;
+  for (let i = 0; i < f.length; i += 4) m = Math.max(m, Math.abs(Math.hypot(f[i], f[i + 1], f[i + 2], f[i + 3]) - 1));
+  return m;
+}
+
+/** True when the key frames are the prepared keys, every component identical (Object.is). */
+function keysExact(f: Float64Array, keyIndices: Int32Array, keys: readonly (readonly number[])[]): boolean {
+  return keys.every((q, k) => q.every((v, c) => Object.is(f[4 * keyIndices[k] + c], v)));
+}
+
 export function run({ quick }: { quick: boolean }): BenchResult[] {
   const out: BenchResult[] = [];
-  const runs = quick ? 1 : 5;
+  const runs = quick ? 1 : 7;
+  // Let the JIT compile both solvers before the first timed preset.
+  for (let i = 0; i < (quick ? 2 : 10); i++) {
+    for (const name of ['table51', 'global']) {
+      const p = getPreset(name);
+      spring(p.keys, 550, { solver: 'fast', ck: p.ck });
+      spring(p.keys, 200, { solver: 'paper', ck: p.ck });
+    }
+  }
 
   for (const name of ['table51', ...CHAPTER7_PRESETS]) {
     const p = getPreset(name);
+    const keys = prepareKeys(p.keys);
     for (const n of [200, 550]) {
       const opts = (solver: 'fast' | 'paper'): SpringOptions => ({ solver, ck: p.ck });
       const t = timeInterleaved({ fast: () => spring(p.keys, n, opts('fast')), paper: () => spring(p.keys, n, opts('paper')) }, runs);
+      const min = fixtureMin(name, n);
+      const squad = computeCurve('squad', p.keys, n);
+      const slerp = computeCurve('slerp', p.keys, n);
       for (const solver of ['fast', 'paper'] as const) {
         const r = spring(p.keys, n, opts(solver));
-        out.push({ name: `spring.${solver}.${name}.${n}`, ms: t[solver], energy: r.energy ?? NaN, iterations: r.iterations });
+        const energyCk = unitEnergy(r.curve.frames, r.curve.keyIndices, p.ck);
+        const entry: BenchResult = { name: `spring.${solver}.${name}.${n}`, ms: t[solver], energy: r.energy ?? NaN, iterations: r.iterations, status: r.status ?? '', energy_ck: energyCk, min, gap: energyCk / min - 1 };
+        if (solver === 'fast') {
+          const same = Array.from(squad.curve.keyIndices).join() === Array.from(r.curve.keyIndices).join()
+            && Array.from(slerp.curve.keyIndices).join() === Array.from(r.curve.keyIndices).join();
+          Object.assign(entry, {
+            unit_err: normError(r.curve.frames),
+            keys_exact: keysExact(r.curve.frames, r.curve.keyIndices, keys),
+            squad_energy: squad.energy ?? NaN,
+            slerp_energy: slerp.energy ?? NaN,
+            same_key_indices: same,
+          });
+        }
+        out.push(entry);
       }
     }
   }
@@ -57,32 +112,56 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
   const warmOpts = { warm: { frames: cold.frames, keyIndices: cold.keyIndices } };
   // A dragged key re-solves many times in a row: let the JIT compile the warm path first.
   for (let i = 0; i < 20; i++) solveFast(moved, 550, warmOpts);
-  const warmMs = timeMedian(() => solveFast(moved, 550, warmOpts), quick ? 3 : 15);
+  // Warm and cold interleaved, on wall time and on this process's CPU time (which other processes on a
+  // crowded machine disturb far less; the goals are read off the wall times).
+  const reps = quick ? 3 : 15;
+  const pair = { warm: () => solveFast(moved, 550, warmOpts), cold: () => solveFast(t51.keys, 550, {}) };
+  const wall = timeInterleaved(pair, reps);
+  const cpu = timeInterleaved(pair, reps, cpuClock);
   const warm = solveFast(moved, 550, warmOpts);
-  const coldMs = timeMedian(() => solveFast(t51.keys, 550, {}), quick ? 3 : 15);
-  out.push({ name: 'spring.fast.warm.table51.550', ms: warmMs, energy: warm.energy, iterations: warm.iteration, cold_ms: coldMs });
+  const movedCold = solveFast(moved, 550, {});
+  out.push({
+    name: 'spring.fast.warm.table51.550',
+    ms: wall.warm,
+    cpu_ms: cpu.warm,
+    energy: warm.energy,
+    iterations: warm.iteration,
+    status: warm.status,
+    // A cold solve of the moved keys: the warm re-solve must reach the same minimum.
+    energy_cold_moved: movedCold.energy,
+    cold_ms: wall.cold,
+    cold_cpu_ms: cpu.cold,
+    cold_iterations: cold.iteration,
+  });
 
-  // Time to 1% of the minimum (F with l = 1, c_k of the preset, on unit frames).
-  const target = 1.01 * cold.energy;
+  // Time to 1% of the minimum (F with l = 1, c_k of the preset, on unit frames): the lower of the fast
+  // solver's and the independent optimizer's.
+  const minimum = Math.min(cold.energy, fixtureMin('table51', 550));
+  const target = 1.01 * minimum;
   // Fast: Newton steps from the Slerp start (set-up included) until F is within 1%.
-  const fastMs = timeMedian(() => {
+  const toTarget = (): number => {
     const s = createFastSolver(t51.keys, 550, {});
     while (!s.state.done && s.state.energy > target) s.step(1);
     if (s.state.energy > target) throw new Error('bench: the fast solver did not reach 1% of the minimum');
-    return s.state.energy;
-  }, quick ? 3 : 15);
+    return s.state.iteration;
+  };
+  const fastMs = timeMedian(toTarget, reps);
+  const fastCpuMs = timeInterleaved({ toTarget }, reps, cpuClock).toTarget;
+  const fastIterations = toTarget();
   // Paper: the report's 22/110/550 schedule, the last step continued; stepping time only is counted.
   const paper = createPaperSolver(t51.keys, 550, {
     schedule: [{ frames: 22, iterations: 200 }, { frames: 110, iterations: 150 }, { frames: 550, iterations: PAPER_CAP }],
   });
   let paperMs = 0;
+  let paperCpuMs = 0;
   let reached = false;
   let paperIter = 0;
   let paperE = Infinity;
   while (!paper.state.done) {
-    const t0 = performance.now();
+    const t0 = performance.now(), c0 = cpuClock();
     paper.step(10);
     paperMs += performance.now() - t0;
+    paperCpuMs += cpuClock() - c0;
     if (paper.state.frames.length !== 4 * 550) continue;
     paperE = unitEnergy(paper.state.frames, paper.state.keyIndices, t51.ck);
     if (paperE <= target) {
@@ -97,12 +176,43 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
     fast_ms: fastMs,
     paper_ms: paperMs,
     ratio: paperMs / fastMs,
+    fast_iterations: fastIterations,
+    fast_cpu_ms: fastCpuMs,
+    paper_cpu_ms: paperCpuMs,
+    cpu_ratio: paperCpuMs / fastCpuMs,
     // If the paper solver never got within 1%, paper_ms is its time for the whole capped run and ratio a lower bound.
     paper_reached: reached,
     ratio_is_lower_bound: !reached,
     paper_iterations: reached ? paperIter : paper.state.iteration,
     paper_cap: PAPER_CAP + 350,
-    paper_energy_over_min: paperE / cold.energy,
+    paper_energy_over_min: paperE / minimum,
+    min: minimum,
+  });
+
+  // The goals of issue 4, each read off the entries above (true = met in this run).
+  const fast = out.filter((r) => /^spring\.fast\.[^.]+\.(200|550)$/.test(r.name) && !r.name.startsWith('spring.fast.warm'));
+  const num = (r: BenchResult, k: string): number => r[k] as number;
+  const t51Fast = out.find((r) => r.name === 'spring.fast.table51.550')!;
+  const warmEntry = out.find((r) => r.name === 'spring.fast.warm.table51.550')!;
+  const ttp = out.find((r) => r.name === 'spring.time_to_1pct.table51.550')!;
+  out.push({
+    name: 'spring.goals',
+    ms: 0,
+    max_gap: Math.max(...fast.map((r) => num(r, 'gap'))),
+    min_gap: Math.min(...fast.map((r) => num(r, 'gap'))),
+    within_0_1pct: fast.every((r) => Math.abs(num(r, 'gap')) <= 1e-3),
+    max_unit_err: Math.max(...fast.map((r) => num(r, 'unit_err'))),
+    keys_exact: fast.every((r) => r.keys_exact === true),
+    all_converged: fast.every((r) => r.status === 'converged'),
+    cold_ms: t51Fast.ms,
+    cold_under_10ms: t51Fast.ms < 10 && num(warmEntry, 'cold_ms') < 10,
+    warm_ms: warmEntry.ms,
+    warm_under_2ms: warmEntry.ms < 2,
+    warm_same_minimum: Math.abs(num(warmEntry, 'energy') / num(warmEntry, 'energy_cold_moved') - 1) < 1e-8,
+    ratio: num(ttp, 'ratio'),
+    ratio_at_least_100: num(ttp, 'ratio') >= 100,
+    below_squad_and_slerp: fast.every((r) => r.same_key_indices === true && num(r, 'energy') < num(r, 'squad_energy') && num(r, 'energy') < num(r, 'slerp_energy')),
+    fast_entries: fast.length,
   });
   return out;
 }
