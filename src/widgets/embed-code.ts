@@ -2,7 +2,7 @@
  * "Embed code" for every widget: the two ways to put a widget with its current state into another
  * page — one `<script>` and one tag, or one `<iframe>` of embed.html with the state in the fragment —
  * as text to copy, plus the small panel that offers them (attached by `QuatElement` to each widget
- * that is not part of another one). Attribute values are escaped for HTML; the state comes from
+ * that is not part of another one, and by `FigureElement` to each chapter figure). Attribute values are escaped for HTML; the state comes from
  * `encodeState`, so a pasted snippet reproduces what the reader sees.
  */
 import { encodeState, type WidgetState } from './url-state.ts';
