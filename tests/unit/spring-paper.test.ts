@@ -85,6 +85,23 @@ describe('createPaperSolver', () => {
     for (const v of s.state.frames) expect(Number.isFinite(v)).toBe(true);
   });
 
+  it('starts every stage from the given step: a step halved on 8 frames does not stall the 40- and 200-frame stages', () => {
+    const p = getPreset('semicircle');
+    const s = createPaperSolver(p.keys, 200, { ck: p.ck });
+    const smallest = [Infinity, Infinity, Infinity];
+    while (!s.state.done) {
+      s.step(1);
+      smallest[s.state.stage] = Math.min(smallest[s.state.stage], s.state.stepLength);
+    }
+    // On 8 frames (two per key interval) the stage-0 minimum is reached and e is halved to nothing there.
+    expect(smallest[0]).toBeLessThan(1e-6);
+    expect(smallest[1]).toBe(0.05);
+    expect(smallest[2]).toBe(0.05);
+    // Carrying the halved e on left the curve 19× above the minimum; restarting at e ends within 20%.
+    const problem = createSpringProblem(200, s.state.keyIndices, { ck: p.ck });
+    expect(springEnergy(problem, s.state.frames)).toBeLessThan(1.2 * solveFast(p.keys, 200, { ck: p.ck }).energy);
+  });
+
   it('takes normalized steps q − e∇F/‖∇F‖ and lowers F', () => {
     const s = createPaperSolver(table51.keys, 110, { normalized: true, step: 0.002, schedule: [{ frames: 110, iterations: 200 }] });
     const E0 = s.state.energy;

@@ -8,7 +8,8 @@
  * "Projection"). The multi-step schedule solves on few frames first and resamples each step's result to
  * the next frame count as its initial guess (see `resampleCurve`). One safeguard the report does not
  * have: an iteration that would raise F or make it non-finite is retried with half the step length, so
- * the iteration cannot diverge (the halved e is kept and shown in `stepLength`).
+ * the iteration cannot diverge (the halved e is kept for the rest of the stage and shown in `stepLength`;
+ * each stage starts again from the given e, since a step fit for few frames says nothing about many).
  */
 import { InputError } from '../quat/errors.ts';
 import type { Quat } from '../quat/types.ts';
@@ -71,7 +72,7 @@ export function reportSchedule(n: number, keyCount: number): ScheduleStage[] {
 
 /** The paper solver's state: SolverState plus the current step length. */
 export interface PaperState extends SolverState {
-  /** Current step length e (halved whenever an iteration would have raised F). */
+  /** Current step length e (halved whenever an iteration would have raised F; back to the given e at each stage). */
   stepLength: number;
 }
 
@@ -91,7 +92,8 @@ function projectAll(f: Float64Array, problem: SpringProblem): void {
  */
 export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperOptions = {}): SpringSolver & { readonly state: PaperState } {
   const normalized = opts.normalized ?? false;
-  let e = positiveNumber('step', opts.step, normalized ? 0.002 : 0.05);
+  const e0 = positiveNumber('step', opts.step, normalized ? 0.002 : 0.05);
+  let e = e0;
   const project = opts.project ?? 'end';
   if (project !== 'each' && project !== 'end' && project !== 'none') {
     throw new InputError(`Spring option project must be 'each', 'end' or 'none', got ${String(project)}`);
@@ -134,6 +136,8 @@ export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperO
     E = springGradient(problem, cur, grad);
     if (!Number.isFinite(E)) throw new InputError('Spring: the initial guess has a non-finite energy');
     stageIter = 0;
+    e = e0;
+    state.stepLength = e;
     state.frames = cur;
     state.keyIndices = keyIndices;
     state.energy = E;
