@@ -130,8 +130,9 @@ interface CurveLayer {
   dots: Points;
   drops: LineSegments;
   cursor: Mesh;
-  /** The cursor's HTML dot when the view has a cursor overlay. */
+  /** The cursor's HTML dot when the view has a cursor overlay, and its last transform. */
   cursorDot?: HTMLDivElement;
+  cursorTransform?: string;
   capacity: number;
   /** World radius of a frame's dot. */
   dotRadius: number;
@@ -384,7 +385,7 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     const f = cursorFrame;
     if (f === undefined || !(f >= 0) || l.frameCount === 0) {
       l.cursor.visible = false;
-      if (l.cursorDot) l.cursorDot.hidden = true;
+      if (l.cursorDot && !l.cursorDot.hidden) l.cursorDot.hidden = true;
       return;
     }
     const i = Math.min(l.frameCount - 1, Math.round(f));
@@ -399,9 +400,16 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
       const x = ((cursorNdc.x + 1) / 2) * cssWidth;
       const y = ((1 - cursorNdc.y) / 2) * cssHeight;
       cursorToCam.copy(camera.position).sub(w);
-      l.cursorDot.hidden = false;
-      l.cursorDot.style.transform = `translate3d(${x.toFixed(1)}px, ${y.toFixed(1)}px, 0)`;
-      l.cursorDot.classList.toggle('behind', w.dot(cursorToCam) < 0);
+      // Write only what changed: this runs for every curve on every frame of the view.
+      const dot = l.cursorDot;
+      if (dot.hidden) dot.hidden = false;
+      const t = `translate3d(${x.toFixed(1)}px, ${y.toFixed(1)}px, 0)`;
+      if (t !== l.cursorTransform) {
+        l.cursorTransform = t;
+        dot.style.transform = t;
+      }
+      const behind = w.dot(cursorToCam) < 0;
+      if (behind !== dot.classList.contains('behind')) dot.classList.toggle('behind', behind);
       return;
     }
     l.cursor.position.set(l.points[3 * i], l.points[3 * i + 1], l.points[3 * i + 2]);

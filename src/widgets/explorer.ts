@@ -21,6 +21,11 @@ import { decodeState, encodeState, parseCk, parseFrames, type Distribution, type
 /** Methods offered in the picker, in the report's order (the engine may know more). */
 const PICKER = ['lineuler', 'linmat', 'lerp', 'slerp', 'squad', 'bezier', 'spring'];
 
+/** Sets an element's text only when it changes (no relayout for an unchanged readout). */
+function setText(el: HTMLElement, text: string): void {
+  if (el.textContent !== text) el.textContent = text;
+}
+
 function download(name: string, type: string, data: BlobPart | Blob): void {
   const blob = data instanceof Blob ? data : new Blob([data], { type });
   const url = URL.createObjectURL(blob);
@@ -269,32 +274,39 @@ export class QuatExplorerElement extends QuatElement {
     }
   }
 
+  /** Brings the controls to the state, touching only what differs (it runs on every step of a drag). */
   private syncControls(): void {
     const s = this.store.state;
-    this.#presetSelect.value = s.preset ?? '';
+    const set = <T extends { value: string }>(el: T, v: string) => {
+      if (el.value !== v) el.value = v;
+    };
+    set(this.#presetSelect, s.preset ?? '');
     const p = s.preset ? getPreset(s.preset) : undefined;
-    this.#presetNote.textContent = p ? p.description : `${s.keys.length} key frames, edited. Pick a preset to start again.`;
-    for (const [m, box] of this.#methodBoxes) box.checked = s.methods.includes(m);
-    if (this.shadow.activeElement !== this.#frames) this.#frames.value = String(s.frames);
-    this.#distribution.value = s.distribution;
-    this.#solver.value = s.solver;
-    if (this.shadow.activeElement !== this.#ck) this.#ck.value = String(s.ck);
+    setText(this.#presetNote, p ? p.description : `${s.keys.length} key frames, edited. Pick a preset to start again.`);
+    for (const [m, box] of this.#methodBoxes) {
+      const on = s.methods.includes(m);
+      if (box.checked !== on) box.checked = on;
+    }
+    if (this.shadow.activeElement !== this.#frames) set(this.#frames, String(s.frames));
+    set(this.#distribution, s.distribution);
+    set(this.#solver, s.solver);
+    if (this.shadow.activeElement !== this.#ck) set(this.#ck, String(s.ck));
     this.showProgress();
   }
 
   private showProgress(): void {
     const t = this.store.traces.get('spring');
     if (!this.store.state.methods.includes('spring')) {
-      this.#progress.textContent = 'Tick Spring above to minimize the curve’s energy in the background.';
+      setText(this.#progress, 'Tick Spring above to minimize the curve’s energy in the background.');
       return;
     }
     if (!t || t.iterations.length === 0) {
-      this.#progress.textContent = t?.running ? 'Solving…' : '';
+      setText(this.#progress, t?.running ? 'Solving…' : '');
       return;
     }
     const it = t.iterations[t.iterations.length - 1];
     const e = t.energies[t.energies.length - 1];
-    this.#progress.textContent = `${t.running ? 'Solving' : 'Done'}: iteration ${it}, energy ${formatNumber(e)}, ${formatNumber(t.ms)} ms`;
+    setText(this.#progress, `${t.running ? 'Solving' : 'Done'}: iteration ${it}, energy ${formatNumber(e)}, ${formatNumber(t.ms)} ms`);
   }
 
   private exportCurves(kind: 'csv' | 'json'): void {

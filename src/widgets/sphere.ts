@@ -466,6 +466,9 @@ export class QuatSphereElement extends QuatElement {
   private nudgeOnScreen(q: Quat, stepsX: number, stepsY: number): Quat | null {
     const view = this.#view as SphereView | undefined;
     const i = this.store.selected;
+    // The handle must be where the key is now: a previous press may not have been drawn yet (curves
+    // are computed once per frame), so bring the view up to date first.
+    this.store.flush();
     const at = view?.screenPositionOfKey(i);
     if (!view || !at) return null;
     const dropped = this.store.state.dropped;
