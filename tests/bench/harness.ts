@@ -2,6 +2,7 @@
  * Benchmark harness: every suite measures its subject and its baseline in the same run, several times,
  * and reports medians, so the ratios survive a noisy shared machine.
  */
+import { mulberry32 } from '../../src/lib/spring/solver.ts';
 
 /** One line of `npm run bench -- --json`. Extra numeric or string fields are allowed. */
 export interface BenchResult {
@@ -63,14 +64,5 @@ export function cpuClock(): number {
 /** Keeps benchmark results alive. */
 export let sink: unknown = null;
 
-/** Seeded PRNG (mulberry32) so every run benchmarks the same inputs. */
-export function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+/** Seeded PRNG (the library's mulberry32) so every run benchmarks the same inputs. */
+export const rng: (seed: number) => () => number = mulberry32;

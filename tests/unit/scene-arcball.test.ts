@@ -4,19 +4,10 @@ import { mul, rotationDistance } from '../../src/lib/quat/algebra.ts';
 import { fromAxisAngle, rotate, toAxisAngle } from '../../src/lib/quat/rotation.ts';
 import type { Vec3 } from '../../src/lib/quat/types.ts';
 import { arcballDrag, arcballPoint, arcRotation, clientToArcball, viewToWorld } from '../../src/scene/arcball.ts';
+import { mulberry32 as rng } from '../../src/lib/spring/solver.ts';
 
 const TOL = 1e-12;
 
-function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 function dist3(a: Vec3, b: Vec3): number {
   return Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);

@@ -6,20 +6,10 @@ import { rotate } from '../../src/lib/quat/rotation.ts';
 import type { Quat } from '../../src/lib/quat/types.ts';
 import { getPreset } from '../../src/lib/presets/index.ts';
 import { findHyperplane, fromThree, keptCoords, liftFromSphere, project, projectFrames, toThree } from '../../src/scene/convert.ts';
+import { mulberry32 as rng } from '../../src/lib/spring/solver.ts';
 
 const TOL = 1e-12;
 
-/** Seeded mulberry32, as in tests/bench/harness.ts. */
-function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 function randomUnit(r: () => number): Quat {
   return normalize([r() * 2 - 1, r() * 2 - 1, r() * 2 - 1, r() * 2 - 1]);

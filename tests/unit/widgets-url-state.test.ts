@@ -14,6 +14,7 @@ import {
   parseMethods,
   type WidgetState,
 } from '../../src/widgets/url-state.ts';
+import { mulberry32 as rng } from '../../src/lib/spring/solver.ts';
 
 const METHODS = ['lineuler', 'linmat', 'lerp', 'slerp', 'squad', 'spring'];
 const known = { methods: METHODS };
@@ -29,17 +30,6 @@ function rotDiff(a: Quat, b: Quat): number {
   return Math.min(plus, minus);
 }
 
-/** mulberry32, seeded: deterministic random keys. */
-function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 describe('encodeKeys / decodeKeys', () => {
   it('round-trips 50 seeded random unit keys to within 1e-7 per component (as quaternions)', () => {
