@@ -72,7 +72,7 @@ const list: Preset[] = [
   {
     name: 'cusp',
     title: 'A curve with a cusp (report 7.3)',
-    description: 'The path turns back on itself at the third key: Squad slows to a stop there and draws a point.',
+    description: 'The path turns sharply at the third key: Squad dips to a fifth of its mean speed there, and Spring rounds the turn.',
     keys: [chart(-0.8, 0), chart(0, 0.05), chart(0.8, 0), chart(0, 0.3), chart(-0.8, 0.35)],
     frames: 200,
     ck: 1.3,
