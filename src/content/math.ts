@@ -66,13 +66,29 @@ function mathInline(state: StateInline, silent: boolean): boolean {
     end++;
   }
   if (end >= state.posMax || src.charCodeAt(end - 1) === 0x20) return false;
+  // Punctuation right after the formula ("… of $s_i$.") travels with it, so a line never starts with it.
+  const tail = /^[.,;:!?)]+/.exec(src.slice(end + 1, state.posMax))?.[0] ?? '';
   if (!silent) {
     const token = state.push('math_inline', 'math', 0);
     token.content = src.slice(start + 1, end);
     token.markup = '$';
+    token.meta = { tail };
   }
-  state.pos = end + 1;
+  state.pos = end + 1 + tail.length;
   return true;
+}
+
+/**
+ * Inline math with the punctuation that follows it. A formula KaTeX lays out as one box (one `base`)
+ * cannot break inside anyway, so formula and punctuation go in one `white-space: nowrap` span
+ * (class `math-nobr`, src/content/prose.css); a longer
+ * formula keeps its own break points, and the punctuation simply follows it.
+ */
+function renderInline(tex: string, tail: string, escape: (s: string) => string): string {
+  const html = typeset(tex, false);
+  if (!tail) return html;
+  const bases = html.match(/class="(?:katex-)?base"/g)?.length ?? 0; // KaTeX ≥ 0.17 names them katex-base
+  return bases === 1 ? `<span class="math-nobr">${html}${escape(tail)}</span>` : `${html}${escape(tail)}`;
 }
 
 function mathBlock(state: StateBlock, startLine: number, endLine: number, silent: boolean): boolean {
@@ -121,7 +137,8 @@ function mathBlock(state: StateBlock, startLine: number, endLine: number, silent
 export function mathPlugin(md: MarkdownIt): void {
   md.inline.ruler.after('escape', 'math_inline', mathInline);
   md.block.ruler.before('fence', 'math_block', mathBlock, { alt: ['paragraph', 'reference', 'blockquote', 'list'] });
-  md.renderer.rules.math_inline = (tokens, idx) => typeset(tokens[idx].content, false);
+  md.renderer.rules.math_inline = (tokens, idx) =>
+    renderInline(tokens[idx].content, (tokens[idx].meta as { tail?: string } | null)?.tail ?? '', md.utils.escapeHtml);
   md.renderer.rules.math_block = (tokens, idx) => {
     const tex = tokens[idx].content;
     const tag = equationTag(tex);

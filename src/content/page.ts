@@ -74,6 +74,9 @@ function unmount(figure: HTMLElement): void {
     saved.setAttribute('keys', JSON.stringify({ keys: keys.map(([w, x, y, z]) => ({ w, x, y, z })) }));
     saved.removeAttribute('preset');
   }
+  // The paused slot keeps the widget's height, so the text around it does not move (an explorer is
+  // far taller than the placeholder, and a jump above the viewport would shift what the reader sees).
+  slot.style.minHeight = `${slot.getBoundingClientRect().height}px`;
   el.remove();
   live.delete(figure);
   setNote(figure, 'Interactive figure paused off screen; it resumes when scrolled back.');
@@ -95,6 +98,8 @@ async function mount(figure: HTMLElement): Promise<void> {
   slot.append(template.content.cloneNode(true));
   live.add(figure);
   setNote(figure, null);
+  // Once the widget has laid itself out, it sets the height again (see unmount).
+  if (slot.style.minHeight) requestAnimationFrame(() => requestAnimationFrame(() => (slot.style.minHeight = '')));
   // Over budget: free the farthest off-screen figures that hold contexts.
   while (liveContexts() > MAX_CONTEXTS) {
     const farthest = [...live].filter((f) => f !== figure && contextsOf(f) > 0).sort((a, b) => distance(b) - distance(a))[0];

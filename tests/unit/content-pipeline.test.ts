@@ -24,6 +24,15 @@ describe('math', () => {
     expect(html).not.toContain('katex');
   });
 
+  it('keeps punctuation after a one-box formula on its line, and after a longer one in the text', () => {
+    const short = renderBody('the derivation of $s_i$. Next').html;
+    expect(short).toMatch(/<span class="math-nobr"><span class="katex">[\s\S]*<\/span>\.<\/span> Next/);
+    const long = renderBody('so $a = b + c$, and').html;
+    expect(long).not.toContain('math-nobr');
+    expect(long).toMatch(/<\/span>, and/);
+    expect(renderBody('$x$ y').html).not.toContain('math-nobr');
+  });
+
   it('renders a $$ block with \\tag as a numbered display equation with an anchor', () => {
     const { html } = renderBody('$$\n\\Slerp(p,q,h) = p(p^*q)^h \\tag{6.4}\n$$\n');
     expect(html).toContain('<div class="math-display" id="eq-6.4">');

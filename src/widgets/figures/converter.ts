@@ -81,6 +81,9 @@ export class QuatConverterElement extends FigureElement {
         return normalize(v as unknown as Quat);
       }),
     );
+    // Four inputs do not fit beside a label in a half-width box: those rows put the label above.
+    this.#axis.root.classList.add('stack');
+    this.#quat.root.classList.add('stack');
     const readMatrix = () => this.#matrix.map((r) => r.inputs.map((i) => Number(i.value))) as unknown as Mat3;
     this.#matrix = [0, 1, 2].map((i) =>
       numberRow(`row ${i + 1}`, ['', '', ''], [0, 0, 0], () =>

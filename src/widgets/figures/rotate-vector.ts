@@ -107,7 +107,8 @@ export class QuatRotateVectorElement extends FigureElement {
       v.label(addv(par, nxr), 'n×r', { fill: '#00734f' });
     }
     v.arrow([0, 0, 0], par, { stroke: '#7a7a7a', width: 2.5 });
-    v.label(par, 'r∥', { fill: '#5b6472' }, 6, 14);
+    // r∥ vanishes when r is perpendicular to n; its label would then sit on top of r⊥'s at the origin.
+    if (Math.hypot(...par) > 0.08) v.label(par, 'r∥', { fill: '#5b6472' }, 6, 14);
     v.arrow([0, 0, 0], r, { stroke: '#0072B2', width: 3 });
     v.label(r, 'r', { fill: '#0072B2' });
     v.arrow([0, 0, 0], rr, { stroke: '#D55E00', width: 3 });
@@ -119,7 +120,7 @@ export class QuatRotateVectorElement extends FigureElement {
       h('div', undefined, `q = [cos θ/2, sin θ/2 n] = ${quatText(q)}`),
       h('div', undefined, `q [0, r] q* = ${quatText(image)} → rotated r = ${vecText(rr)}`),
       h('div', undefined, `r∥ = (r·n) n = ${vecText(par)}, ‖r⊥‖ = ${fixed(rp)}; the length stays ${fixed(Math.hypot(...r))} → ${fixed(Math.hypot(...rr))}`),
-      h('div', dev < 1e-12 ? 'ok' : 'warn', `Rodrigues' formula (3.4) gives the same vector (largest difference ${dev < 1e-16 ? '0' : dev.toExponential(1)}), and so does the rotation matrix of q (${devM < 1e-16 ? '0' : devM.toExponential(1)}).`),
+      h('div', dev < 1e-12 ? 'ok' : 'warn', `Rodrigues' formula (3.4) gives the same vector (largest difference ${dev < 1e-16 ? '0' : dev.toExponential(1)}), and so does the rotation matrix of q (difference ${devM < 1e-16 ? '0' : devM.toExponential(1)}).`),
     );
   }
 
