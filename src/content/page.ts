@@ -42,6 +42,12 @@ function loadRegistry(): Promise<boolean> {
 }
 
 const live = new Set<HTMLElement>();
+/** The key frames each live figure held just after it mounted, to tell a reader's edits from none. */
+const keysAtMount = new WeakMap<HTMLElement, string>();
+
+function keysOf(el: Element | null | undefined): readonly (readonly number[])[] | undefined {
+  return (el as (Element & { keys?: readonly (readonly number[])[] }) | null | undefined)?.keys;
+}
 
 function slotOf(figure: HTMLElement): HTMLElement | null {
   return figure.querySelector<HTMLElement>(':scope > .widget-slot');
@@ -68,9 +74,11 @@ function unmount(figure: HTMLElement): void {
   const el = slot?.querySelector<HTMLElement>(':scope > :not(template):not(.widget-placeholder)');
   if (!slot || !template || !el) return;
   // Keep the reader's edits: the key frames the widget holds now go back into the template.
-  const keys = (el as HTMLElement & { keys?: readonly (readonly number[])[] }).keys;
+  const keys = keysOf(el);
   const saved = template.content.firstElementChild;
-  if (saved && Array.isArray(keys) && keys.length >= 2) {
+  // Only real edits: a figure that comes back unedited keeps its preset (and its name in the picker).
+  const edited = Array.isArray(keys) && JSON.stringify(keys) !== keysAtMount.get(figure);
+  if (saved && edited && keys && keys.length >= 2) {
     saved.setAttribute('keys', JSON.stringify({ keys: keys.map(([w, x, y, z]) => ({ w, x, y, z })) }));
     saved.removeAttribute('preset');
   }
@@ -98,8 +106,15 @@ async function mount(figure: HTMLElement): Promise<void> {
   slot.append(template.content.cloneNode(true));
   live.add(figure);
   setNote(figure, null);
-  // Once the widget has laid itself out, it sets the height again (see unmount).
-  if (slot.style.minHeight) requestAnimationFrame(() => requestAnimationFrame(() => (slot.style.minHeight = '')));
+  // Once the widget has laid itself out, it sets the height again (see unmount), and its key frames
+  // are the unedited ones.
+  requestAnimationFrame(() =>
+    requestAnimationFrame(() => {
+      slot.style.minHeight = '';
+      const keys = keysOf(slot.querySelector(':scope > :not(template):not(.widget-placeholder)'));
+      if (Array.isArray(keys)) keysAtMount.set(figure, JSON.stringify(keys));
+    }),
+  );
   // Over budget: free the farthest off-screen figures that hold contexts.
   while (liveContexts() > MAX_CONTEXTS) {
     const farthest = [...live].filter((f) => f !== figure && contextsOf(f) > 0).sort((a, b) => distance(b) - distance(a))[0];
