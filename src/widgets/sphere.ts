@@ -124,6 +124,7 @@ export class QuatSphereElement extends QuatElement {
       this.#viewBox.replaceChildren(note, this.#badge);
       this.#objectBox.replaceChildren();
       this.#modeSelect.disabled = true;
+      cam.disabled = true;
     }
     this.wireInput();
   }
