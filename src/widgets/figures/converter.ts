@@ -81,7 +81,8 @@ export class QuatConverterElement extends FigureElement {
         return normalize(v as unknown as Quat);
       }),
     );
-    // Four inputs do not fit beside a label in a half-width box: those rows put the label above.
+    // Three or four inputs do not fit beside a label in a half-width box: those rows put the label above.
+    this.#euler.root.classList.add('stack');
     this.#axis.root.classList.add('stack');
     this.#quat.root.classList.add('stack');
     const readMatrix = () => this.#matrix.map((r) => r.inputs.map((i) => Number(i.value))) as unknown as Mat3;
