@@ -2,7 +2,7 @@
  * Markdown → static HTML for one chapter page: prose, KaTeX math, headings with ids and ¶ links,
  * widget figures, a per-page table of contents, previous/next links, all inside the site template.
  */
-import MarkdownIt, { type MarkdownIt as Markdown } from 'markdown-it';
+import MarkdownIt, { type MarkdownIt as Markdown, type Token } from 'markdown-it';
 import { directivePlugin, type WidgetUse } from './directive.ts';
 import { headingsPlugin, type Heading } from './headings.ts';
 import { mathPlugin } from './math.ts';
@@ -46,7 +46,30 @@ export function createMarkdown(): Markdown {
   // Curly quotes yes, but not the replacements rule: it turns the report's list labels "(c)" into "©".
   md.disable('replacements');
   md.use(mathPlugin).use(directivePlugin).use(headingsPlugin);
+  md.core.ruler.push('lead_in', leadIn);
   return md;
+}
+
+/**
+ * A bold run that opens a paragraph ("**Definition 17.**", a proof's "**Step 2: …**", also right after
+ * "*Proof.*") is a lead-in label, set in the UI face by the class `lead-in` (src/content/prose.css).
+ * CSS alone cannot tell it from a bold word after plain text: `:first-child` ignores text nodes.
+ */
+function leadIn(state: { tokens: Token[] }): void {
+  const { tokens } = state;
+  for (let i = 1; i < tokens.length; i++) {
+    const inline = tokens[i]!;
+    if (inline.type !== 'inline' || tokens[i - 1]!.type !== 'paragraph_open' || !inline.children) continue;
+    const kids = inline.children;
+    let k = 0;
+    // Skip an opening "*Proof.*" (emphasis, then optional spaces).
+    if (kids[0]?.type === 'em_open' && kids[2]?.type === 'em_close' && /^Proof\b/.test(kids[1]?.content ?? '')) {
+      k = 3;
+      while (kids[k]?.type === 'text' && kids[k]!.content.trim() === '') k++;
+    }
+    if (k === 0 && kids[0]?.type === 'text' && kids[0].content === '') k = 1;
+    if (kids[k]?.type === 'strong_open') kids[k]!.attrJoin('class', 'lead-in');
+  }
 }
 
 const md = createMarkdown();

@@ -24,6 +24,13 @@ describe('math', () => {
     expect(html).not.toContain('katex');
   });
 
+  it('marks a bold run that opens a paragraph (or follows *Proof.*) as a lead-in, and no other', () => {
+    expect(renderBody('**Definition 17.** For h').html).toContain('<strong class="lead-in">Definition 17.</strong>');
+    expect(renderBody('*Proof.* **(1) = (3).** Insert').html).toContain('<em>Proof.</em> <strong class="lead-in">(1) = (3).</strong>');
+    expect(renderBody('The one that **Slerp** is').html).toContain('<strong>Slerp</strong>');
+    expect(renderBody('*Proof.* The arc **bold**').html).not.toContain('lead-in');
+  });
+
   it('keeps punctuation after a one-box formula on its line, and after a longer one in the text', () => {
     const short = renderBody('the derivation of $s_i$. Next').html;
     expect(short).toMatch(/<span class="math-nobr"><span class="katex">[\s\S]*<\/span>\.<\/span> Next/);
