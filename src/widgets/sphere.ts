@@ -156,14 +156,10 @@ export class QuatSphereElement extends QuatElement {
   private onSelection(): void {
     const s = this.store.state;
     const i = this.store.selected;
-    const [a, b, c] = keptCoords(s.dropped);
     this.#selectLabel.textContent = `key ${i + 1} of ${s.keys.length}`;
     const q = s.keys[i];
     this.#badge.textContent = q ? `key ${i + 1}: [${q.map((v) => v.toFixed(3)).join(', ')}]` : '';
-    this.#hint.textContent =
-      this.#mode === 'sphere'
-        ? `Axes ${a}, ${b}, ${c} (${s.dropped} left out). Drag a key; drag elsewhere to turn the view. Keys: [ ] select, arrows move.`
-        : 'Rotation vectors (axis·angle) in the ball of radius π. Select a key and drag the R to turn it.';
+    this.updateHint();
     this.#viewBox.setAttribute('aria-label', `Key frames, ${this.#mode} view. Key ${i + 1} of ${s.keys.length} selected. Use [ and ] to select, arrow keys to move, + to add, Delete to remove.`);
     this.#view?.setSelected(i);
     if (this.#object && q) {
@@ -263,7 +259,45 @@ export class QuatSphereElement extends QuatElement {
     this.pushData();
   }
 
+  /** The hint under the view; in the sphere view it says which curves have frames drawn inside it. */
+  private updateHint(): void {
+    const s = this.store.state;
+    const [a, b, c] = keptCoords(s.dropped);
+    const hint =
+      this.#mode === 'sphere'
+        ? `Axes ${a}, ${b}, ${c} (${s.dropped} left out). ${this.insideNote()}Drag a key; drag elsewhere to turn the view. Keys: [ ] select, arrows move.`
+        : 'Rotation vectors (axis·angle) in the ball of radius π. Select a key and drag the R to turn it.';
+    if (this.#hint.textContent !== hint) this.#hint.textContent = hint;
+  }
+
+  /**
+   * Which shown curves have frames inside the sphere (pale dots, as the view counts them: 0.004 of the
+   * radius below the surface), and why: off the hyperplane of the view (the dropped coordinate is not
+   * 0, as LinEuler's frames, report figure 5.3) or not of unit length (Lerp).
+   */
+  private insideNote(): string {
+    const d = DROPPED.indexOf(this.store.state.dropped);
+    const offPlane: string[] = [];
+    const offUnit: string[] = [];
+    for (const c of this.store.curves.values()) {
+      const f = c.curve.frames;
+      for (let i = 0; i < f.length; i += 4) {
+        let r2 = 0;
+        for (let k = 0; k < 4; k++) if (k !== d) r2 += f[i + k] * f[i + k];
+        if (r2 < 0.996 * 0.996) {
+          (Math.abs(f[i + d]) > 1e-6 ? offPlane : offUnit).push(c.label);
+          break;
+        }
+      }
+    }
+    const parts: string[] = [];
+    if (offPlane.length > 0) parts.push(`${offPlane.join(', ')} leave${offPlane.length === 1 ? 's' : ''} the ${this.store.state.dropped} = 0 hyperplane`);
+    if (offUnit.length > 0) parts.push(`${offUnit.join(', ')} ${offUnit.length === 1 ? 'is' : 'are'} not of unit length`);
+    return parts.length > 0 ? `Pale dots lie inside the sphere: ${parts.join('; ')}. ` : '';
+  }
+
   private pushData(): void {
+    this.updateHint();
     if (!this.#view) return;
     const store = this.store;
     const s = store.state;
