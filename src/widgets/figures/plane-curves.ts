@@ -112,7 +112,7 @@ export class QuatPlaneCurvesElement extends FigureElement {
         return {
           curves: [[wattBezier(p[0], p[3], p[1], p[2]), wattBezier(p[3], p[6], p[4], p[5])], [[p[0], p[1], p[2], p[3]], [p[3], p[4], p[5], p[6]]]],
           colors: ['#D55E00', '#0072B2'],
-          labels: ['three-lerp form lin(lin(P, P′), lin(B, A), 2h(1−h)) (dashed)', 'cubic Bézier with control polygon P B A P′'],
+          labels: ['dashed, the three-lerp form lin(lin(P₁, P₂), lin(B₁, A₂), 2h(1−h))', 'solid, the cubic Bézier curve with control polygon P₁ B₁ A₂ P₂ (then P₂ B₂ A₃ P₃)'],
           derived: this.#smooth ? 4 : undefined,
         };
       }
@@ -184,7 +184,7 @@ export class QuatPlaneCurvesElement extends FigureElement {
     });
     const legend = labels.map((l, i) => `${i ? ' · ' : ''}${l}`).join('');
     const energy = bending(last);
-    const parts = [h('div', undefined, legend), h('div', undefined, `Bending energy ∫κ² ds of the ${labels[labels.length - 1].split(':')[0]}: ${fixed(energy * 1000, 2)} × 10⁻³${curves.length > 1 && this.#kind !== 'bezier' ? ` (the other curve: ${fixed(bending(curves[0]) * 1000, 2)} × 10⁻³, its corners not counted)` : ''}.`)];
+    const parts = [h('div', undefined, legend), h('div', undefined, `Bending energy ∫κ² ds of the ${this.#kind === 'bezier' ? 'cubic Bézier curve' : labels[labels.length - 1].split(':')[0]}: ${fixed(energy * 1000, 2)} × 10⁻³${curves.length > 1 && this.#kind !== 'bezier' ? ` (the other curve: ${fixed(bending(curves[0]) * 1000, 2)} × 10⁻³, its corners not counted)` : ''}.`)];
     if (this.#kind === 'bezier') {
       // Turn of the tangent at the joint P₂ for both forms: 0° means the pieces join without a corner.
       const turn = (a: Cubic, b: Cubic) => {
