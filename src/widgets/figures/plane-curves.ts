@@ -171,7 +171,7 @@ export class QuatPlaneCurvesElement extends FigureElement {
     const y0 = 56;
     svgEl('line', { x1: 30, y1: y0, x2: W - 10, y2: y0, stroke: '#c3c9d2' }, plot);
     const lbl = svgEl('text', { x: 30, y: 12, fill: '#5b6472', 'font-size': 11 }, plot);
-    lbl.textContent = `curvature κ along the ${labels[labels.length - 1].split(':')[0]} (scale ±${fixed(kmax, 3)})`;
+    lbl.textContent = `curvature κ along the ${this.#kind === 'bezier' ? 'cubic Bézier curve' : labels[labels.length - 1].split(':')[0]} (scale ±${fixed(kmax, 3)})`;
     const per = 41;
     last.forEach((_, pi) => {
       let d = '';

@@ -34,10 +34,10 @@ export class QuatPowerElement extends FigureElement {
     const views = h('div', 'fig-views');
     const c0 = h('div', 'fig-view');
     c0.append(h('p', 'fig-view-title', 'The plane of 1 and the axis: the tangent line at 1 and the great circle'));
-    this.#plane = svgEl('svg', { viewBox: '0 0 360 300', class: 'plane', role: 'img', 'aria-label': 'log q on the tangent line at 1, q^t on the great circle' });
+    this.#plane = svgEl('svg', { viewBox: '0 0 360 300', class: 'plane', role: 'img', 'aria-label': 'log q on the tangent line at 1, qᵗ on the great circle' });
     c0.append(this.#plane);
     const c1 = h('div', 'fig-view');
-    c1.append(h('p', 'fig-view-title', 'The R rotated by q^t (ghost: q)'));
+    c1.append(h('p', 'fig-view-title', 'The R rotated by qᵗ (ghost: q)'));
     views.append(c0, c1);
     this.#view = createView3d(c1, { title: 'The letter R rotated by q to the power t', width: 320, height: 300, extent: 1.05, onOrbit: () => this.render() });
     const panel = h('div', 'fig-panel');
@@ -104,7 +104,7 @@ export class QuatPowerElement extends FigureElement {
     };
     pt(0, '#5b6472', '1', -16, 18);
     pt(s, '#0072B2', 'q', -22, -8);
-    pt(this.#t * s, '#D55E00', 'q^t', 8, -8);
+    pt(this.#t * s, '#D55E00', 'qᵗ', 8, -8);
     const v = this.#view;
     if (v) {
       v.begin();
@@ -116,7 +116,7 @@ export class QuatPowerElement extends FigureElement {
     const dev = Math.max(...qt.map((c, i) => Math.abs(c - viaExp[i])));
     this.#out.replaceChildren(
       h('div', undefined, `q = ${quatText(q)}, log q = ${quatText(lq)} (θ = ${fixed(Math.abs(s))} = ${deg(Math.abs(s))})`),
-      h('div', undefined, `q^t = ${quatText(qt)}: the object turns ${deg(2 * this.#t * s)} about n (t = ${fixed(this.#t, 2)} of the full ${deg(2 * s)})`),
+      h('div', undefined, `qᵗ = ${quatText(qt)}: the object turns ${deg(2 * this.#t * s)} about n (t = ${fixed(this.#t, 2)} of the full ${deg(2 * s)})`),
       h('div', 'ok', `pow(q, t) and exp(t log q) agree to ${dev < 1e-15 ? 'the last bit' : dev.toExponential(1)}.`),
     );
   }
