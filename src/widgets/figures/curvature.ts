@@ -81,7 +81,9 @@ export class QuatCurvatureElement extends FigureElement {
     const dropped = quietestCoordinate([frames]);
     const P = (p: ArrayLike<number>, o = 0) => projectQuat(p, dropped, o);
     const color = methodColor(this.#method);
-    const scale = 0.6 / Math.max(1e-9, Math.hypot(...d2));
+    // γ″ drawn 0.9 long (its two parts to the same scale), γ′ 0.35: long enough that the labels, set a
+    // little beyond each tip, do not pile up on the point.
+    const scale = 0.9 / Math.max(1e-9, Math.hypot(...d2));
     v.begin();
     drawSphere(v, dropped);
     const pts: Vec3[] = [];
@@ -90,12 +92,13 @@ export class QuatCurvatureElement extends FigureElement {
     for (const k of keyIndices) v.dot(pts[k], 4, { fill: '#fff', stroke: '#1d232b', width: 1.5 });
     const here = P(q);
     const tip = (d: number[], s: number) => P(q.map((x, c) => x + s * d[c]));
-    v.arrow(here, tip(d1, 0.25 / Math.max(1e-9, Math.hypot(...d1))), { stroke: '#1d232b', width: 2 });
-    v.label(tip(d1, 0.25 / Math.max(1e-9, Math.hypot(...d1))), "γ′", { fill: '#1d232b' });
+    const s1 = 0.35 / Math.max(1e-9, Math.hypot(...d1));
+    v.arrow(here, tip(d1, s1), { stroke: '#1d232b', width: 2 });
+    v.label(tip(d1, 1.15 * s1), 'γ′', { fill: '#1d232b' });
     v.arrow(here, tip(normal, scale), { stroke: '#7A7A7A', width: 3 });
-    v.label(tip(normal, scale), 'γ″ₒ', { fill: '#5b6472' });
+    v.label(tip(normal, 1.15 * scale), 'γ″ₒ', { fill: '#5b6472' });
     v.arrow(here, tip(tangential, scale), { stroke: '#D55E00', width: 3 });
-    v.label(tip(tangential, scale), 'γ″ₜ', { fill: '#b34d00' });
+    v.label(tip(tangential, 1.15 * scale), 'γ″ₜ', { fill: '#b34d00' });
     v.dot(here, 5, { fill: '#1d232b' });
     v.end();
     // The plot of ‖κ̃‖ (per frame step, eq. 6.25 with l = 1) with the chosen frame marked.

@@ -138,7 +138,7 @@ export class QuatPlaneCurvesElement extends FigureElement {
       }
       case 'spline': {
         const lin = p.slice(0, -1).map((a, i) => [a, add(a, mul(sub(p[i + 1], a), 1 / 3)), add(a, mul(sub(p[i + 1], a), 2 / 3)), p[i + 1]] as Cubic);
-        return { curves: [lin, naturalSpline(p)], colors: ['#56B4E9', '#009E73'], labels: ['piecewise linear', 'spline: least bending energy ∫κ² ds through the pegs'] };
+        return { curves: [lin, naturalSpline(p)], colors: ['#56B4E9', '#009E73'], labels: ['piecewise linear', 'spline: the natural cubic spline, least ∫‖γ″‖² dt through the pegs (uniform parameter)'] };
       }
     }
   }
