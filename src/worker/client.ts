@@ -13,6 +13,8 @@ import type { ProgressMessage, SolveOptions, WorkerRequest, WorkerResponse } fro
 export interface SpringResult {
   curve: Curve;
   energy: number;
+  /** The solver's own energy F at the end: the quantity the progress messages carry. */
+  objective: number;
   iterations: number;
   ms: number;
   status: SolverStatus;
@@ -96,7 +98,7 @@ export function createSpringClient(makeWorker: () => WorkerLike | null = default
     else if (msg.type === 'done') {
       const p = pending;
       pending = null;
-      p.resolve({ curve: msg.curve, energy: msg.energy, iterations: msg.iterations, ms: msg.ms, status: msg.status });
+      p.resolve({ curve: msg.curve, energy: msg.energy, objective: msg.objective, iterations: msg.iterations, ms: msg.ms, status: msg.status });
     } else if (msg.type === 'error') {
       const p = pending;
       pending = null;

@@ -81,7 +81,7 @@ export function createSpringHandler(post: Post, opts: HandlerOptions = {}): (msg
         for (const k of s.keyIndices) frames.set(s.frames.subarray(4 * k, 4 * k + 4), 4 * k);
         const keyIndices = Int32Array.from(s.keyIndices);
         post(
-          { type: 'done', id: job.id, curve: { frames, keyIndices }, energy: comparisonEnergy(frames) ?? 0, iterations: s.iteration, ms: t - job.start, status: s.status },
+          { type: 'done', id: job.id, curve: { frames, keyIndices }, energy: comparisonEnergy(frames) ?? 0, objective: s.energy, iterations: s.iteration, ms: t - job.start, status: s.status },
           [frames.buffer as ArrayBuffer, keyIndices.buffer as ArrayBuffer],
         );
         return;

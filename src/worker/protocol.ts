@@ -50,6 +50,8 @@ export interface DoneMessage {
   curve: Curve;
   /** Report eq. 6.23 with l = 1, c_k = 1 on the returned frames (as the CLI reports it). */
   energy: number;
+  /** The solver's own energy F at the end, the quantity of `ProgressMessage.energy` (with c_k, and for `paper` its penalty). */
+  objective: number;
   iterations: number;
   /** Wall time from receiving the request to finishing, in ms, yields included. */
   ms: number;
