@@ -20,12 +20,15 @@ export interface ComputedCurve {
   readonly curve: FlatCurve;
   /** Report eq. 6.23 with l = 1, c_k = 1, on the returned frames. */
   readonly energy: number;
+  /** An iterative solve only: its solver's own energy F at the end, the quantity of `SolveProgress.energy`. */
+  readonly objective?: number;
   readonly iterations: number;
   readonly ms: number;
 }
 
 export interface SolveProgress {
   readonly iteration: number;
+  /** The solver's own energy F (with c_k, and for `paper` its unit-norm penalty), not eq. 6.23 alone. */
   readonly energy: number;
   /** The current iterate, when the worker sends one (throttled). */
   readonly frames?: Float64Array;
@@ -46,6 +49,8 @@ export interface Engine {
   solve(method: string, keys: readonly Quat[], frames: number, opts: CurveOptions, onProgress: (p: SolveProgress) => void): Promise<ComputedCurve | null>;
   /** Report eq. 5.1: V(q_i) for i = 1..N−2. */
   velocity(frames: Float64Array): Float64Array;
+  /** Report eq. 6.23 (l = 1, c_k = 1) on the frames normalized, as `ComputedCurve.energy`; NaN for a frame at the origin. */
+  energy(frames: Float64Array): number;
   /** Where the keys sit among N frames (report section 6.2). */
   keyIndices(keys: readonly Quat[], frames: number, distribution: Distribution): Int32Array;
   /** Key-frame JSON (DESIGN.md's file format) → unit keys; InputError naming the entry otherwise. */

@@ -5,7 +5,7 @@
  */
 import { velocity } from '../lib/analysis/index.ts';
 import { distributeFrames } from '../lib/interp/distribute.ts';
-import { computeCurve, isMethod, METHODS } from '../lib/methods.ts';
+import { comparisonEnergy, computeCurve, isMethod, METHODS } from '../lib/methods.ts';
 import { keyFramesToJson, parseKeyFrameText } from '../lib/quat/keyframes.ts';
 import { InputError } from '../lib/quat/errors.ts';
 import { createSpringClient, type SpringClient } from '../worker/client.ts';
@@ -30,6 +30,15 @@ export function createEngine(): Engine {
       return client.solve(keys, frames, options, onProgress);
     },
     velocity,
+    energy(frames) {
+      // A paper iterate is off the sphere: measure it as the finished solve will be, on unit frames.
+      const unit = Float64Array.from(frames);
+      for (let i = 0; i < unit.length; i += 4) {
+        const r = Math.hypot(unit[i], unit[i + 1], unit[i + 2], unit[i + 3]);
+        if (r !== 1 && r > 0) for (let c = 0; c < 4; c++) unit[i + c] /= r;
+      }
+      return comparisonEnergy(unit) ?? NaN;
+    },
     keyIndices: (keys, frames, distribution) => distributeFrames(keys, frames, distribution),
     parseKeyText: parseKeyFrameText,
     keysToJson: keyFramesToJson,
