@@ -18,6 +18,7 @@ export interface CurveEntry {
   readonly curve: FlatCurve;
   /** V(q_i) of report eq. 5.1, i = 1..N−2. */
   readonly velocity: Float64Array;
+  /** Report eq. 6.23 (l = 1, c_k = 1) on the curve's unit frames, for Spring's live iterates too. */
   readonly energy: number;
   readonly iterations: number;
   readonly ms: number;
@@ -25,10 +26,16 @@ export interface CurveEntry {
   readonly pending: boolean;
 }
 
-/** Spring's progress for the energy chart: one point per reported iteration of the newest solve. */
+/**
+ * Spring's progress for the energy chart: one point per reported iteration of the newest solve. Every
+ * point, the last included, is the solver's own energy F, the quantity it minimizes: eq. 6.23 (l = 1)
+ * with the key weight c_k on interior key frames, plus for `paper` its penalty on frames off the sphere.
+ * It equals `CurveEntry.energy` (plain eq. 6.23) only for `fast` with c_k = 1.
+ */
 export interface SolveTrace {
   readonly method: string;
   readonly iterations: number[];
+  /** The solver's own energy F after each reported iteration (not eq. 6.23 alone; see above). */
   readonly energies: number[];
   running: boolean;
   ms: number;
@@ -242,7 +249,9 @@ export class WidgetStore extends EventTarget {
         trace.ms = (typeof performance !== 'undefined' ? performance.now() : Date.now()) - started;
         if (p.frames && p.frames.length === 4 * s.frames) {
           keyIndices = p.keyIndices ?? keyIndices ?? this.engine.keyIndices(s.keys, s.frames, s.distribution);
-          this.curves.set(method, this.entry(method, { curve: { frames: p.frames, keyIndices }, energy: p.energy, iterations: p.iteration, ms: trace.ms }, true));
+          // p.energy is the solver's F; the entry's energy is eq. 6.23, as for a finished curve.
+          const energy = this.engine.energy(p.frames);
+          this.curves.set(method, this.entry(method, { curve: { frames: p.frames, keyIndices }, energy, iterations: p.iteration, ms: trace.ms }, true));
           this.updates++;
           this.emit('curves');
         }
@@ -253,9 +262,15 @@ export class WidgetStore extends EventTarget {
           if (r === null || gen !== this.#generation) return;
           trace.running = false;
           trace.ms = r.ms;
-          if (trace.iterations.length === 0 || trace.iterations[trace.iterations.length - 1] !== r.iterations) {
-            trace.iterations.push(r.iterations);
-            trace.energies.push(r.energy);
+          // The last point is the solver's final F, so the line ends where it was heading; r.energy
+          // (eq. 6.23) differs from F when c_k ≠ 1 or for `paper`, and would make it jump.
+          const last = trace.iterations.length - 1;
+          if (r.objective !== undefined && Number.isFinite(r.objective)) {
+            if (last >= 0 && trace.iterations[last] === r.iterations) trace.energies[last] = r.objective;
+            else {
+              trace.iterations.push(r.iterations);
+              trace.energies.push(r.objective);
+            }
           }
           this.curves.set(method, this.entry(method, r, false));
           this.sortCurves();
