@@ -71,8 +71,19 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
   let data: EnergyData = { series: [] };
   let lastAxes = '';
 
+  /**
+   * The container's width, read once and then again only when the ResizeObserver reports a change:
+   * reading clientWidth on every draw forces a synchronous layout when other widgets have just
+   * written to the page, which a drag does every frame.
+   */
+  let knownWidth = -1;
+  function measuredWidth(): number {
+    if (knownWidth <= 0 || !ro) knownWidth = Math.round(ownsSvg ? (target as HTMLElement).clientWidth : svgEl.clientWidth);
+    return knownWidth;
+  }
+
   function draw(): void {
-    const width = Math.max(200, Math.round(ownsSvg ? (target as HTMLElement).clientWidth : svgEl.clientWidth) || 400);
+    const width = Math.max(200, measuredWidth() || 400);
     svg.attr('width', width).attr('height', height).attr('viewBox', `0 0 ${width} ${height}`);
     root.attr('transform', `translate(${MARGIN.left},${MARGIN.top})`);
     const w = width - MARGIN.left - MARGIN.right;
@@ -162,7 +173,10 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
     empty.attr('x', w / 2).attr('y', h / 2).text(anyPoints ? '' : 'Add Spring to the methods to watch its energy fall.');
   }
 
-  const ro = ownsSvg && typeof ResizeObserver !== 'undefined' ? new ResizeObserver(() => draw()) : undefined;
+  const ro = ownsSvg && typeof ResizeObserver !== 'undefined' ? new ResizeObserver(() => {
+        knownWidth = -1;
+        draw();
+      }) : undefined;
   ro?.observe(target as HTMLElement);
   draw();
 
@@ -172,7 +186,10 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
       data = next;
       draw();
     },
-    resize: draw,
+    resize() {
+      knownWidth = -1;
+      draw();
+    },
     dispose() {
       ro?.disconnect();
       if (ownsSvg) svgEl.remove();

@@ -96,8 +96,20 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
     return n;
   }
 
+  /**
+   * The container's width, read once and then again only when the ResizeObserver reports a change:
+   * reading clientWidth on every draw forces a synchronous layout when other widgets have just
+   * written to the page, which a drag does every frame.
+   */
+  let knownWidth = -1;
+  let knownPadding: [number, number] | undefined;
+  function measuredWidth(): number {
+    if (knownWidth <= 0 || !ro) knownWidth = Math.round(ownsSvg ? (target as HTMLElement).clientWidth : svgEl.clientWidth);
+    return knownWidth;
+  }
+
   function draw(): void {
-    width = Math.max(200, Math.round(ownsSvg ? (target as HTMLElement).clientWidth : svgEl.clientWidth) || 480);
+    width = Math.max(200, measuredWidth() || 480);
     svg.attr('width', width).attr('height', height).attr('viewBox', `0 0 ${width} ${height}`);
     root.attr('transform', `translate(${MARGIN.left},${MARGIN.top})`);
     const w = width - MARGIN.left - MARGIN.right;
@@ -160,9 +172,13 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
     drawLegend(w);
     if (cursorDiv) {
       // The SVG is the container's first block child: its origin is the container's padding corner.
-      const cs = getComputedStyle(target as HTMLElement);
-      originX = (parseFloat(cs.paddingLeft) || 0) + MARGIN.left;
-      originY = (parseFloat(cs.paddingTop) || 0) + MARGIN.top;
+      // (Padding read with the width: once per resize, not per draw.)
+      if (knownPadding === undefined || knownWidth <= 0 || !ro) {
+        const cs = getComputedStyle(target as HTMLElement);
+        knownPadding = [parseFloat(cs.paddingLeft) || 0, parseFloat(cs.paddingTop) || 0];
+      }
+      originX = knownPadding[0] + MARGIN.left;
+      originY = knownPadding[1] + MARGIN.top;
       cursorDiv.style.top = `${originY}px`;
       cursorDiv.style.height = `${h}px`;
     }
@@ -258,7 +274,11 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
   }
   overlay.on('pointermove', onMove).on('pointerleave', onLeave);
 
-  const ro = ownsSvg && typeof ResizeObserver !== 'undefined' ? new ResizeObserver(() => draw()) : undefined;
+  const ro = ownsSvg && typeof ResizeObserver !== 'undefined' ? new ResizeObserver(() => {
+        knownWidth = -1;
+        knownPadding = undefined;
+        draw();
+      }) : undefined;
   ro?.observe(target as HTMLElement);
   draw();
 
@@ -272,7 +292,11 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
       data = { ...data, cursor: frame };
       placeCursor(cursorLine, frame, y.range()[0]);
     },
-    resize: draw,
+    resize() {
+      knownWidth = -1;
+      knownPadding = undefined;
+      draw();
+    },
     dispose() {
       ro?.disconnect();
       overlay.on('pointermove', null).on('pointerleave', null);

@@ -3,19 +3,25 @@ import { createEnergyChart, type EnergyChart } from '../charts/energy.ts';
 import { formatNumber } from '../charts/format.ts';
 import { methodColor, methodLabel } from '../charts/palette.ts';
 import { QuatElement, h } from './base.ts';
+import { DrawGate, StatsLine, solving } from './draw-gate.ts';
 import type { WidgetStore } from './store.ts';
 
 export class QuatEnergyElement extends QuatElement {
   #chart: EnergyChart | undefined;
   #host!: HTMLDivElement;
   #stats!: HTMLDivElement;
-  #pending = false;
+  #statsLine: StatsLine | undefined;
+  readonly #gate = new DrawGate(
+    () => this.draw(),
+    () => solving(this.store),
+  );
 
   protected build(): void {
     if (!this.embedded) this.frame.append(h('p', 'frame-title', 'Energy'));
     this.#host = h('div', 'chart');
     this.#stats = h('div', 'stats');
     this.#stats.setAttribute('aria-live', 'polite');
+    this.#statsLine = new StatsLine(this.#stats);
     this.frame.append(
       this.#host,
       h('p', 'chart-caption', 'Σ‖κ̃(q_i)‖² over the interior frames (report eq. 6.23, l = 1): Spring’s iterations as a line, the other methods as dashed levels.'),
@@ -25,26 +31,16 @@ export class QuatEnergyElement extends QuatElement {
   }
 
   protected override subscribe(store: WidgetStore): void {
-    this.listen(store, 'progress', () => this.redrawSoon());
+    this.listen(store, 'progress', () => this.#gate.request());
   }
 
   get svg(): SVGSVGElement | undefined {
     return this.#chart?.svg;
   }
 
-  /** Progress can arrive every ~16 ms: draw at most once per animation frame. */
-  private redrawSoon(): void {
-    if (this.#pending) return;
-    this.#pending = true;
-    requestAnimationFrame(() => {
-      this.#pending = false;
-      this.draw();
-    });
-  }
-
   /** Curves can change several times per animation frame (closed form, then Spring's progress): draw once. */
   protected onCurves(): void {
-    this.redrawSoon();
+    this.#gate.request();
   }
 
   private draw(): void {
@@ -53,31 +49,18 @@ export class QuatEnergyElement extends QuatElement {
     const series = [...store.traces.values()].map((t) => ({ name: t.method, label: methodLabel(t.method), color: methodColor(t.method), iterations: t.iterations, energies: t.energies }));
     const references = [...store.curves.values()].filter((c) => !iterative.includes(c.method)).map((c) => ({ label: c.label, color: c.color, value: c.energy }));
     this.#chart?.update({ series, references });
-    const items: HTMLElement[] = [];
+    const items: { color: string; text: string }[] = [];
     for (const c of store.curves.values()) {
-      const s = h('span');
-      const sw = h('span', 'swatch');
-      sw.style.background = c.color;
       const t = store.traces.get(c.method);
       const extra = t ? ` · ${t.running ? 'solving, ' : ''}${t.iterations.length > 0 ? t.iterations[t.iterations.length - 1] : 0} iterations, ${formatNumber(t.ms)} ms` : '';
-      s.append(sw, `${c.label}: energy ${formatNumber(c.energy)}${extra}`);
-      items.push(s);
+      items.push({ color: c.color, text: `${c.label}: energy ${formatNumber(c.energy)}${extra}` });
     }
-    this.setStats(...items);
-  }
-
-  #statsKey = '';
-
-  /** Replaces the stats line only when its text changed (a drag redraws 30+ times a second). */
-  private setStats(...items: HTMLElement[]): void {
-    const key = items.map((i) => `${i.textContent}|${(i.firstElementChild as HTMLElement | null)?.style.background ?? ''}`).join('\n');
-    if (key === this.#statsKey) return;
-    this.#statsKey = key;
-    this.#stats.replaceChildren(...items);
+    this.#statsLine?.set(items);
   }
 
   protected override destroy(): void {
-    this.#statsKey = '';
+    this.#gate.dispose();
+    this.#statsLine?.clear();
     this.#chart?.dispose();
     this.#chart = undefined;
   }

@@ -7,6 +7,7 @@ import type { Quat } from '../lib/quat/types.ts';
 import { hasWebGL } from '../scene/webgl.ts';
 import type { ObjectView } from '../scene/object.ts';
 import { loadViews } from './views.ts';
+import { DrawGate, solving } from './draw-gate.ts';
 import { methodLabel } from '../charts/palette.ts';
 import { QuatElement, button, h } from './base.ts';
 import type { WidgetStore } from './store.ts';
@@ -184,6 +185,7 @@ export class QuatObjectElement extends QuatElement {
 
   protected override destroy(): void {
     this.#active = false;
+    this.#gate.dispose();
     this.pausePlayback();
     this.#ro?.disconnect();
     this.#ro = undefined;
@@ -284,6 +286,12 @@ export class QuatObjectElement extends QuatElement {
     return this.#view;
   }
 
+  /** New curves are drawn once per frame, together with Spring's answer when it is on its way. */
+  readonly #gate = new DrawGate(
+    () => this.showFrame(),
+    () => solving(this.store),
+  );
+
   protected onCurves(): void {
     const methods = [...this.store.curves.keys()];
     const cur = this.#methodSelect.value;
@@ -292,6 +300,6 @@ export class QuatObjectElement extends QuatElement {
       this.#methodSelect.replaceChildren(...methods.map((m) => new Option(methodLabel(m), m)));
       if (methods.includes(cur)) this.#methodSelect.value = cur;
     }
-    this.showFrame();
+    this.#gate.request();
   }
 }

@@ -23,6 +23,7 @@ import type { ObjectView } from '../scene/object.ts';
 import type { SphereView } from '../scene/sphere.ts';
 import { QuatElement, button, h } from './base.ts';
 import { loadViews } from './views.ts';
+import { DrawGate, solving } from './draw-gate.ts';
 import type { WidgetStore } from './store.ts';
 import { DROPPED, type Dropped } from './url-state.ts';
 
@@ -61,6 +62,11 @@ export class QuatSphereElement extends QuatElement {
   #ro: ResizeObserver | undefined;
   #webgl = true;
   #listeners: (() => void)[] = [];
+  /** New curves are drawn once per frame, together with Spring's answer when it is on its way. */
+  readonly #gate = new DrawGate(
+    () => this.pushData(),
+    () => solving(this.store),
+  );
 
   protected build(): void {
     if (!this.embedded) this.frame.append(h('p', 'frame-title', 'Key frames on the sphere'));
@@ -250,13 +256,14 @@ export class QuatSphereElement extends QuatElement {
 
   protected override destroy(): void {
     this.#active = false;
+    this.#gate.dispose();
     this.disposeViews();
     for (const u of this.#listeners) u();
     this.#listeners = [];
   }
 
   protected onCurves(): void {
-    this.pushData();
+    this.#gate.request();
   }
 
   /** The hint under the view; in the sphere view it says which curves have frames drawn inside it. */
@@ -308,6 +315,8 @@ export class QuatSphereElement extends QuatElement {
   }
 
   override screenPositionOfKey(i: number): { x: number; y: number } | null {
+    // Where the key is now, even if its new position has not been drawn yet.
+    this.#gate.flush();
     return this.#view?.screenPositionOfKey(i) ?? null;
   }
 
@@ -333,6 +342,7 @@ export class QuatSphereElement extends QuatElement {
       'pointerdown',
       (ev) => {
         if (!this.#view || ev.button > 0) return;
+        this.#gate.flush();
         const k = this.#view.pickKey(ev.clientX, ev.clientY);
         if (k < 0) return;
         ev.stopPropagation();
@@ -504,6 +514,7 @@ export class QuatSphereElement extends QuatElement {
     // The handle must be where the key is now: a previous press may not have been drawn yet (curves
     // are computed once per frame), so bring the view up to date first.
     this.store.flush();
+    this.#gate.flush();
     const at = view?.screenPositionOfKey(i);
     if (!view || !at) return null;
     const dropped = this.store.state.dropped;
