@@ -5,7 +5,7 @@
  * that is not part of another one, and by `FigureElement` to each chapter figure). Attribute values are escaped for HTML; the state comes from
  * `encodeState`, so a pasted snippet reproduces what the reader sees.
  */
-import { encodeState, type WidgetState } from './url-state.ts';
+import { defaultState, encodeState, type WidgetState } from './url-state.ts';
 
 /** Attributes an element observes that are not the embedder's to set (see src/embed/params.ts). */
 const INTERNAL_ATTRIBUTES = ['url-state', 'embedded'];
@@ -31,6 +31,25 @@ export function escapeHtml(s: string): string {
 /** The site's root URL, from where this module was loaded (dev: /src/widgets/, builds: /assets/ or /embed/). */
 export function siteRoot(): string {
   return new URL(import.meta.env.DEV ? '../../' : '../', import.meta.url).href;
+}
+
+/**
+ * The explorer's URL parameters for `state`: those of `encodeState`, with `methods` always written,
+ * because the page that reads them may choose other methods by attribute (index.html adds Spring), and
+ * a parameter left out would take that page's value instead of this view's.
+ */
+export function explorerFragment(state: WidgetState): string {
+  return encodeState(state, { ...defaultState(), methods: [] });
+}
+
+/**
+ * A link that opens the site's explorer (index.html, whose explorer keeps its state in the fragment)
+ * on `state`: the site root, not the current page, so it works from embed.html, a chapter page or
+ * another site's page (script embed) alike.
+ */
+export function explorerLink(state: WidgetState, root: string = siteRoot()): string {
+  const base = root.endsWith('/') ? root : `${root}/`;
+  return `${base}index.html#${explorerFragment(state)}`;
 }
 
 /** The attribute names an embed of `cls` may set: its observed attributes minus the internal ones. */

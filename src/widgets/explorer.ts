@@ -15,8 +15,9 @@ import { QuatEnergyElement } from './energy.ts';
 import { QuatObjectElement } from './object.ts';
 import { QuatSphereElement } from './sphere.ts';
 import { QuatVelocityElement } from './velocity.ts';
+import { explorerFragment, explorerLink } from './embed-code.ts';
 import type { WidgetStore } from './store.ts';
-import { decodeState, encodeState, parseCk, parseFrames, type Distribution, type SpringSolver } from './url-state.ts';
+import { decodeState, parseCk, parseFrames, type Distribution, type SpringSolver } from './url-state.ts';
 
 /** Methods offered in the picker, in the report's order (the engine may know more). */
 const PICKER = ['lineuler', 'linmat', 'lerp', 'slerp', 'squad', 'bezier', 'spring'];
@@ -183,6 +184,7 @@ export class QuatExplorerElement extends QuatElement {
     cl.append(this.#ck);
     this.#progress = h('p', 'progress');
     this.#progress.setAttribute('aria-live', 'polite');
+    this.#progress.title = 'F is what the solver minimizes: eq. 6.23 with the key weight c_k (and, for paper, its penalty on frames off the sphere). The energy chart’s legend gives eq. 6.23 alone.';
     f.append(sl, cl, this.#progress);
     return f;
   }
@@ -209,7 +211,7 @@ export class QuatExplorerElement extends QuatElement {
       this.#gifButton,
     );
     const row3 = h('div', 'buttons');
-    row3.append(button('Copy link', 'Copy a link that reproduces this view', () => void this.copyLink()));
+    row3.append(button('Copy link', 'Copy a link that opens the explorer on this view', () => void this.copyLink()));
     this.#status = h('p', 'note');
     this.#status.setAttribute('aria-live', 'polite');
     f.append(this.#fileInput, row1, row2, row3, this.#status);
@@ -243,7 +245,7 @@ export class QuatExplorerElement extends QuatElement {
   private readUrl(): void {
     const text = location.hash.length > 1 ? location.hash : location.search;
     if (text.length <= 1) return;
-    if (text.replace(/^[?#]/, '') === encodeState(this.store.state)) return;
+    if (text.replace(/^[?#]/, '') === explorerFragment(this.store.state)) return;
     const store = this.store;
     const { state, errors } = decodeState(text, { methods: store.engine.methods, parseJsonKeys: (t) => store.engine.parseKeyText(t, 'URL keys') }, store.state);
     this.#suppressUrl = true;
@@ -258,7 +260,7 @@ export class QuatExplorerElement extends QuatElement {
     if (!this.hasAttribute('url-state') || this.#suppressUrl) return;
     clearTimeout(this.#urlTimer);
     this.#urlTimer = window.setTimeout(() => {
-      const url = `${location.pathname}${location.search}#${encodeState(this.store.state)}`;
+      const url = `${location.pathname}${location.search}#${explorerFragment(this.store.state)}`;
       history.replaceState(history.state, '', url);
     }, 150);
   }
@@ -306,7 +308,8 @@ export class QuatExplorerElement extends QuatElement {
     }
     const it = t.iterations[t.iterations.length - 1];
     const e = t.energies[t.energies.length - 1];
-    setText(this.#progress, `${t.running ? 'Solving' : 'Done'}: iteration ${it}, energy ${formatNumber(e)}, ${formatNumber(t.ms)} ms`);
+    // e is the solver's own F (c_k-weighted; for `paper` with its penalty), the quantity of the chart's line.
+    setText(this.#progress, `${t.running ? 'Solving' : 'Done'}: iteration ${it}, solver’s energy F ${formatNumber(e)}, ${formatNumber(t.ms)} ms`);
   }
 
   private exportCurves(kind: 'csv' | 'json'): void {
@@ -366,8 +369,9 @@ export class QuatExplorerElement extends QuatElement {
   }
 
   private async copyLink(): Promise<void> {
-    const base = `${location.origin}${location.pathname}`;
-    const url = `${base}#${encodeState(this.store.state)}`;
+    // From the site root, not this page: inside embed.html, a chapter page or a host page the
+    // current address would not open the explorer on this view.
+    const url = explorerLink(this.store.state);
     try {
       await navigator.clipboard.writeText(url);
       this.#status.textContent = 'Link copied.';
