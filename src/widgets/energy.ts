@@ -1,4 +1,4 @@
-/** `<quat-energy>`: Spring's energy per iteration on a log scale, live, against the energy of each closed-form curve. */
+/** `<quat-energy>`: Spring's own energy F per iteration on a log scale, live, against eq. 6.23 of each closed-form curve. */
 import { createEnergyChart, type EnergyChart } from '../charts/energy.ts';
 import { formatNumber } from '../charts/format.ts';
 import { methodColor, methodLabel } from '../charts/palette.ts';
@@ -24,7 +24,7 @@ export class QuatEnergyElement extends QuatElement {
     this.#statsLine = new StatsLine(this.#stats);
     this.frame.append(
       this.#host,
-      h('p', 'chart-caption', 'Σ‖κ̃(q_i)‖² over the interior frames (report eq. 6.23, l = 1): Spring’s iterations as a line, the other methods as dashed levels.'),
+      h('p', 'chart-caption', 'Line: the energy F Spring’s solver minimizes, per iteration (eq. 6.23, l = 1, with the key weight c_k; for paper also its penalty off the sphere). Dashed: Σ‖κ̃(q_i)‖² (eq. 6.23) of the other methods. The figures below give eq. 6.23 for every method.'),
       this.#stats,
     );
     this.#chart = createEnergyChart(this.#host, { height: this.embedded ? 200 : 220 });
