@@ -171,4 +171,44 @@ describe.skipIf(!hasChromium)('the explorer in Chromium', () => {
     expect(b.dot).not.toBe('');
     expect(b.dot).not.toBe(a.dot);
   });
+
+  it('Copy link inside embed.html gives a site-root index.html link that reopens the same view', async () => {
+    const page4 = await browser.newPage({ viewport: { width: 1280, height: 900 }, reducedMotion: 'reduce' });
+    const errors4 = collectErrors(page4);
+    // Record what the button writes to the clipboard (headless Chromium has no clipboard permission).
+    await page4.addInitScript(() => {
+      const w = window as unknown as { __copied: string[] };
+      w.__copied = [];
+      Object.defineProperty(navigator, 'clipboard', { value: { writeText: async (t: string) => void w.__copied.push(t) }, configurable: true });
+    });
+    await page4.goto(`${site.url}embed.html#widget=explorer&preset=cusp&methods=squad,spring&frames=250&ck=2.5`);
+    await waitForExplorer(page4);
+    // Change the view by its controls: Slerp on, Spring off, leaving Slerp, Squad: the library default, which index.html's attribute overrides.
+    await page4.locator('quat-explorer input[value="slerp"]').check();
+    await page4.locator('quat-explorer input[value="spring"]').uncheck();
+    await page4.locator('quat-explorer button', { hasText: 'Copy link' }).click();
+    await expect.poll(() => page4.evaluate(() => (window as unknown as { __copied: string[] }).__copied.length)).toBe(1);
+    const link = await page4.evaluate(() => (window as unknown as { __copied: string[] }).__copied[0]);
+    expect(link.startsWith(`${site.url}index.html#`)).toBe(true);
+    const view = (p: Page) =>
+      p.evaluate(() => {
+        const el = document.querySelector('quat-explorer') as unknown as { keys: number[][]; curves: Record<string, { frames: unknown[] }>; store: { state: { ck: number; frames: number; preset?: string } } };
+        return { keys: el.keys, methods: Object.keys(el.curves), frames: el.store.state.frames, ck: el.store.state.ck, preset: el.store.state.preset };
+      });
+    const before = await view(page4);
+    expect(before.methods).toEqual(['slerp', 'squad']);
+    const page5 = await browser.newPage({ viewport: { width: 1280, height: 900 }, reducedMotion: 'reduce' });
+    const errors5 = collectErrors(page5);
+    await page5.goto(link);
+    await waitForExplorer(page5);
+    await page5.waitForFunction(() => !('spring' in (document.querySelector('quat-explorer') as unknown as { curves: object }).curves));
+    const after = await view(page5);
+    expect(keysDiff(after.keys, before.keys)).toBeLessThan(1e-6);
+    expect(after.methods).toEqual(['slerp', 'squad']);
+    expect({ frames: after.frames, ck: after.ck, preset: after.preset }).toEqual({ frames: 250, ck: 2.5, preset: 'cusp' });
+    expect(errors4).toEqual([]);
+    expect(errors5).toEqual([]);
+    await page4.close();
+    await page5.close();
+  });
 });
