@@ -139,5 +139,36 @@ function start(): void {
   figures.forEach((f) => io.observe(f));
 }
 
-if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', start);
-else start();
+/**
+ * KaTeX pins an equation number to the right edge of the text column; an equation wider than the column
+ * runs under it. Such a display gets the class `tag-after` (src/content/prose.css), which sets the number
+ * after the equation instead, and the two scroll together. Checked once the fonts are in and on resize.
+ */
+function fitEquationNumbers(): void {
+  for (const d of document.querySelectorAll<HTMLElement>('.math-display')) {
+    const tag = d.querySelector<HTMLElement>('.katex-html > .katex-tag, .katex-html > .tag');
+    if (!tag) continue;
+    d.classList.remove('tag-after');
+    let right = -Infinity;
+    for (const b of d.querySelectorAll<HTMLElement>('.katex-html > .katex-base, .katex-html > .base')) right = Math.max(right, b.getBoundingClientRect().right);
+    if (right + 8 > tag.getBoundingClientRect().left) d.classList.add('tag-after');
+  }
+}
+
+function startEquations(): void {
+  void (document.fonts?.ready ?? Promise.resolve()).then(fitEquationNumbers);
+  let pending = false;
+  addEventListener('resize', () => {
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(() => ((pending = false), fitEquationNumbers()));
+  });
+}
+
+function boot(): void {
+  start();
+  startEquations();
+}
+
+if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', boot);
+else boot();
