@@ -68,7 +68,13 @@ function leadIn(state: { tokens: Token[] }): void {
       while (kids[k]?.type === 'text' && kids[k]!.content.trim() === '') k++;
     }
     if (k === 0 && kids[0]?.type === 'text' && kids[0].content === '') k = 1;
-    if (kids[k]?.type === 'strong_open') kids[k]!.attrJoin('class', 'lead-in');
+    if (kids[k]?.type !== 'strong_open') continue;
+    kids[k]!.attrJoin('class', 'lead-in');
+    // "**Definition 6** and **proposition 7.**": a second label joined by "and" is part of the lead-in.
+    const close = kids.findIndex((t, j) => j > k && t.type === 'strong_close');
+    if (close > 0 && kids[close + 1]?.type === 'text' && kids[close + 1]!.content === ' and ' && kids[close + 2]?.type === 'strong_open') {
+      kids[close + 2]!.attrJoin('class', 'lead-in');
+    }
   }
 }
 

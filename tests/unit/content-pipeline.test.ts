@@ -29,6 +29,9 @@ describe('math', () => {
     expect(renderBody('*Proof.* **(1) = (3).** Insert').html).toContain('<em>Proof.</em> <strong class="lead-in">(1) = (3).</strong>');
     expect(renderBody('The one that **Slerp** is').html).toContain('<strong>Slerp</strong>');
     expect(renderBody('*Proof.* The arc **bold**').html).not.toContain('lead-in');
+    expect(renderBody('**Definition 6** and **proposition 7.** Subtraction').html).toContain(
+      '<strong class="lead-in">Definition 6</strong> and <strong class="lead-in">proposition 7.</strong>',
+    );
   });
 
   it('keeps punctuation after a one-box formula on its line, and after a longer one in the text', () => {
