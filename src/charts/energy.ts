@@ -1,4 +1,4 @@
-/** Spring's energy (report eq. 6.23) per solver iteration on a log scale, redrawn as progress arrives. */
+/** Spring's objective F (report eq. 6.23 with c_k, eq. 6.28 with the paper solver's penalty) per solver iteration on a log scale, redrawn as progress arrives. */
 import { axisBottom, axisLeft, line, scaleLinear, scaleLog, select } from 'd3';
 import type { ScaleLinear, ScaleLogarithmic } from 'd3';
 import { formatNumber } from './format.ts';
