@@ -170,7 +170,10 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
       .attr('data-method', (d) => d.s.name)
       .attr('d', (d) => (d.p.length > 0 ? path(d.p) ?? '' : ''));
     const anyPoints = pts.some((p) => p.length > 0);
-    empty.attr('x', w / 2).attr('y', h / 2).text(anyPoints ? '' : 'Add Spring to the methods to watch its energy fall.');
+    // Two short lines, so the note fits a narrow chart without running over the axes.
+    empty.attr('x', w / 2).attr('y', h / 2).selectAll('tspan')
+      .data(anyPoints ? [] : ['Add Spring to the methods', 'to watch its energy fall.'])
+      .join('tspan').attr('x', w / 2).attr('dy', (_, i) => (i === 0 ? '-0.2em' : '1.3em')).text((d) => d);
   }
 
   const ro = ownsSvg && typeof ResizeObserver !== 'undefined' ? new ResizeObserver(() => {
