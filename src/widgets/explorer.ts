@@ -106,7 +106,7 @@ export class QuatExplorerElement extends QuatElement {
     const f = this.fieldset('Key frames');
     const label = h('label', 'stack', 'Preset');
     this.#presetSelect = h('select');
-    this.#presetSelect.append(new Option('(edited keys)', ''));
+    this.#presetSelect.append(new Option('(own keys)', ''));
     for (const p of PRESETS) this.#presetSelect.append(new Option(p.title, p.name));
     this.#presetSelect.addEventListener('change', () => {
       const name = this.#presetSelect.value;
@@ -284,7 +284,7 @@ export class QuatExplorerElement extends QuatElement {
     };
     set(this.#presetSelect, s.preset ?? '');
     const p = s.preset ? getPreset(s.preset) : undefined;
-    setText(this.#presetNote, p ? p.description : `${s.keys.length} key frames, edited. Pick a preset to start again.`);
+    setText(this.#presetNote, p ? p.description : `${s.keys.length} key frames of their own, not a preset's. Pick a preset to load its keys.`);
     for (const [m, box] of this.#methodBoxes) {
       const on = s.methods.includes(m);
       if (box.checked !== on) box.checked = on;
