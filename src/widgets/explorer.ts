@@ -284,7 +284,7 @@ export class QuatExplorerElement extends QuatElement {
     };
     set(this.#presetSelect, s.preset ?? '');
     const p = s.preset ? getPreset(s.preset) : undefined;
-    setText(this.#presetNote, p ? p.description : `${s.keys.length} key frames of their own, not a preset's. Pick a preset to load its keys.`);
+    setText(this.#presetNote, p ? p.description : `${s.keys.length} key frames, not from a preset. Pick a preset to load its keys.`);
     for (const [m, box] of this.#methodBoxes) {
       const on = s.methods.includes(m);
       if (box.checked !== on) box.checked = on;
