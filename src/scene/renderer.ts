@@ -9,6 +9,7 @@
  */
 import { WebGLRenderer } from 'three';
 
+import { createReadback, type Readback } from './readback.ts';
 import { hasWebGL, isSoftwareWebGL } from './webgl.ts';
 
 export { hasWebGL, isSoftwareWebGL };
@@ -37,6 +38,12 @@ export interface RenderHostOptions {
    * stop. Default: on under software WebGL only, where each frame's pixels cost main-thread time.
    */
   readonly adaptive?: boolean;
+  /**
+   * Draw into a canvas off the page and show each frame through the given canvas's 2-D context,
+   * copied without waiting (scene/readback.ts). Default: on under software WebGL only, where the
+   * compositor would otherwise read every frame back on the main thread and wait for it.
+   */
+  readonly asyncReadback?: boolean;
 }
 
 /** What a view hands to its host besides the options. */
@@ -111,11 +118,18 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
   let framesSinceAdapt = 0;
   const adaptive = opts.adaptive ?? isSoftwareWebGL();
   let settleTimer = 0;
+  const offPage = opts.asyncReadback ?? isSoftwareWebGL();
+  /** The canvas three.js draws into: the given one, or one off the page copied into it. */
+  const glCanvas = offPage ? document.createElement('canvas') : canvas;
+  let readback: Readback | undefined;
+  /** A frame was asked for while every readback slot was busy: draw it once one is free. */
+  let held = false;
 
   function onLost(event: Event): void {
     event.preventDefault(); // allows restoration (three.js does the same)
     lost = true;
     cancel();
+    readback?.reset();
     // Drop the GPU objects of the dead context now (WebGL ignores calls on a lost context), so none
     // is deleted later against the restored one.
     if (!suspended) hooks.release?.();
@@ -146,12 +160,20 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
     }
   }
 
-  canvas.addEventListener('webglcontextlost', onLost);
-  canvas.addEventListener('webglcontextrestored', onRestored);
+  glCanvas.addEventListener('webglcontextlost', onLost);
+  glCanvas.addEventListener('webglcontextrestored', onRestored);
 
   function create(): void {
-    renderer = new WebGLRenderer({ canvas, antialias: opts.antialias ?? !isSoftwareWebGL(), alpha: true, powerPreference: 'low-power' });
+    renderer = new WebGLRenderer({ canvas: glCanvas, antialias: opts.antialias ?? !isSoftwareWebGL(), alpha: true, powerPreference: 'low-power' });
     renderer.setClearColor(0x000000, 0);
+    if (offPage) {
+      readback = createReadback(renderer.getContext() as WebGL2RenderingContext, canvas, () => {
+        if (held) {
+          held = false;
+          invalidate();
+        }
+      });
+    }
     applySize();
   }
 
@@ -220,7 +242,19 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       meanFrameMs = 0;
       framesSinceAdapt = 0;
     }
-    if (draw(renderer as WebGLRenderer)) invalidate();
+    if (readback && !readback.ready()) {
+      // Every copy is still on its way: draw when one has arrived (the GPU process is the bottleneck).
+      held = true;
+      return;
+    }
+    render();
+  }
+
+  /** Draws the view and, off the page, queues the copy to the visible canvas. */
+  function render(): void {
+    const again = draw(renderer as WebGLRenderer);
+    readback?.queue(glCanvas.width, glCanvas.height);
+    if (again) invalidate();
   }
 
   function invalidate(): void {
@@ -244,7 +278,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
     renderNow() {
       if (!live()) return false;
       cancel();
-      if (draw(renderer as WebGLRenderer)) invalidate();
+      render();
       return true;
     },
     resize(w, h) {
@@ -261,6 +295,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       cancel();
       if (renderer && !lost) {
         hooks.release?.();
+        readback?.reset();
         renderer.forceContextLoss();
       }
     },
@@ -287,11 +322,12 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       draw(renderer as WebGLRenderer);
       // Read back in the same task as the render: the drawing buffer is not preserved.
       const out = document.createElement('canvas');
-      out.width = canvas.width;
-      out.height = canvas.height;
+      out.width = glCanvas.width;
+      out.height = glCanvas.height;
       const ctx = out.getContext('2d');
       if (!ctx) return null;
-      ctx.drawImage(canvas, 0, 0);
+      ctx.drawImage(glCanvas, 0, 0);
+      if (readback?.ready()) readback.queue(glCanvas.width, glCanvas.height);
       return ctx.getImageData(0, 0, out.width, out.height);
     },
     setMoving(m) {
@@ -316,8 +352,9 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       disposed = true;
       cancel();
       clearTimeout(settleTimer);
-      canvas.removeEventListener('webglcontextlost', onLost);
-      canvas.removeEventListener('webglcontextrestored', onRestored);
+      glCanvas.removeEventListener('webglcontextlost', onLost);
+      glCanvas.removeEventListener('webglcontextrestored', onRestored);
+      readback?.reset();
       if (renderer) {
         renderer.dispose();
         if (!lost) renderer.forceContextLoss();
