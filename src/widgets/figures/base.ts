@@ -46,6 +46,13 @@ function numbers(text: string, count: number, what: string): number[] {
 
 export const parseVec3 = (text: string, what: string): Vec3 => numbers(text, 3, what) as unknown as Vec3;
 
+/** A rotation axis: three finite numbers, not all zero (it need not be unit length). */
+export function parseAxis(text: string, what: string): Vec3 {
+  const v = parseVec3(text, what);
+  if (v.every((c) => c === 0)) throw new InputError(`${what}: the zero vector is no axis`);
+  return v;
+}
+
 export function parseQuat(text: string, what: string): Quat {
   const q = numbers(text, 4, what) as unknown as Quat;
   if (q.every((c) => c === 0)) throw new InputError(`${what}: the zero quaternion has no inverse and is no rotation`);

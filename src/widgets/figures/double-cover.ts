@@ -3,7 +3,7 @@ import { negate } from '../../lib/quat/algebra.ts';
 import { fromAxisAngle, rotate } from '../../lib/quat/rotation.ts';
 import type { Quat, Vec3 } from '../../lib/quat/types.ts';
 import { createView3d, svgEl, type View3d } from '../../charts/svg3d.ts';
-import { FigureElement, deg, drawFrame, drawLetter, h, parseNumber, parseVec3, quatText, slider } from './base.ts';
+import { deg, drawFrame, drawLetter, FigureElement, h, parseAxis, parseNumber, quatText, slider } from './base.ts';
 
 export class QuatDoubleCoverElement extends FigureElement {
   static get observedAttributes(): string[] {
@@ -19,10 +19,7 @@ export class QuatDoubleCoverElement extends FigureElement {
 
   protected readAttributes(): string[] {
     const e: string[] = [];
-    this.attr('axis', parseVec3, e, (v) => {
-      if (Math.hypot(...v) === 0) throw new Error('attribute axis: the zero vector is no axis');
-      this.#axis = v;
-    });
+    this.attr('axis', parseAxis, e, (v) => (this.#axis = v));
     this.attr('angle', (t, w) => parseNumber(t, w, -10, 10), e, (v) => (this.#angle = v));
     return e;
   }

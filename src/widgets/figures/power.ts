@@ -3,7 +3,7 @@ import { exp, log, pow } from '../../lib/quat/explog.ts';
 import { fromAxisAngle } from '../../lib/quat/rotation.ts';
 import type { Quat, Vec3 } from '../../lib/quat/types.ts';
 import { createView3d, svgEl, type View3d } from '../../charts/svg3d.ts';
-import { FigureElement, deg, drawLetter, fixed, h, parseNumber, parseVec3, quatText, slider } from './base.ts';
+import { deg, drawLetter, FigureElement, fixed, h, parseAxis, parseNumber, quatText, slider } from './base.ts';
 
 export class QuatPowerElement extends FigureElement {
   static get observedAttributes(): string[] {
@@ -21,10 +21,7 @@ export class QuatPowerElement extends FigureElement {
 
   protected readAttributes(): string[] {
     const e: string[] = [];
-    this.attr('axis', parseVec3, e, (v) => {
-      if (Math.hypot(...v) === 0) throw new Error('attribute axis: the zero vector is no axis');
-      this.#axis = v;
-    });
+    this.attr('axis', parseAxis, e, (v) => (this.#axis = v));
     this.attr('angle', (t, w) => parseNumber(t, w, -10, 10), e, (v) => (this.#angle = v));
     this.attr('t', (t, w) => parseNumber(t, w, -3, 3), e, (v) => (this.#t = v));
     return e;

@@ -4,7 +4,7 @@ import { matVec, quatToMatrix } from '../../lib/quat/matrix.ts';
 import { fromAxisAngle } from '../../lib/quat/rotation.ts';
 import type { Quat, Vec3 } from '../../lib/quat/types.ts';
 import { createView3d, drawAxes, type View3d } from '../../charts/svg3d.ts';
-import { FigureElement, deg, fixed, h, numberRow, parseNumber, parseVec3, quatText, slider, vecText } from './base.ts';
+import { deg, FigureElement, fixed, h, numberRow, parseAxis, parseNumber, parseVec3, quatText, slider, vecText } from './base.ts';
 
 const dotv = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const crossv = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
@@ -27,10 +27,7 @@ export class QuatRotateVectorElement extends FigureElement {
 
   protected readAttributes(): string[] {
     const e: string[] = [];
-    this.attr('axis', parseVec3, e, (v) => {
-      if (Math.hypot(...v) === 0) throw new Error('attribute axis: the zero vector is no axis');
-      this.#axis = v;
-    });
+    this.attr('axis', parseAxis, e, (v) => (this.#axis = v));
     this.attr('angle', (t, w) => parseNumber(t, w, -10, 10), e, (v) => (this.#angle = v));
     this.attr('vector', parseVec3, e, (v) => (this.#r = v));
     return e;
