@@ -303,9 +303,13 @@ export class QuatSphereElement extends QuatElement {
     return parts.length > 0 ? `Pale dots lie inside the sphere: ${parts.join('; ')}. ` : '';
   }
 
+  /** How many times new curves or keys went to the 3-D view (the browser benchmark reads it). */
+  curveDraws = 0;
+
   private pushData(): void {
     this.updateHint();
     if (!this.#view) return;
+    this.curveDraws++;
     const store = this.store;
     const s = store.state;
     const curves = [...store.curves.values()].map((c) => ({ name: c.method, color: c.color, frames: c.curve.frames, keyIndices: c.curve.keyIndices }));

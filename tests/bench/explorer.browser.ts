@@ -56,6 +56,7 @@ async function measureDrag(page: Page, seconds: number): Promise<Result> {
     const el = document.querySelector('quat-explorer') as unknown as {
       store: { curves: Map<string, unknown>; state: { keys: unknown } ; on(t: string, f: () => void): () => void };
       screenPositionOfKey(i: number): { x: number; y: number };
+      parts: { sphere: { curveDraws: number } };
     };
     const w = window as unknown as W;
     w.__springUpdates = [];
@@ -68,7 +69,7 @@ async function measureDrag(page: Page, seconds: number): Promise<Result> {
       }
     });
     w.__longtasks.length = 0;
-    return { p: el.screenPositionOfKey(2), t: performance.now() };
+    return { p: el.screenPositionOfKey(2), t: performance.now(), draws: el.parts.sphere.curveDraws };
   });
   const { x, y } = start.p;
   await page.mouse.move(x, y);
@@ -81,17 +82,20 @@ async function measureDrag(page: Page, seconds: number): Promise<Result> {
     moves++;
   }
   await page.mouse.up();
-  const r = await page.evaluate((t) => {
+  const r = await page.evaluate(([t, draws0]) => {
     const w = window as unknown as W;
     const ups = (w.__springUpdates ?? []).filter((u) => u >= t);
     const span = (performance.now() - t) / 1000;
     const lt = w.__longtasks.filter((e) => e.start >= t);
-    return { updates: ups.length, span, longtasks: lt.length, maxLongtask: lt.reduce((m, e) => Math.max(m, e.ms), 0) };
-  }, start.t);
+    const draws = (document.querySelector('quat-explorer') as unknown as { parts: { sphere: { curveDraws: number } } }).parts.sphere.curveDraws - draws0;
+    return { updates: ups.length, span, draws, longtasks: lt.length, maxLongtask: lt.reduce((m, e) => Math.max(m, e.ms), 0) };
+  }, [start.t, start.draws] as const);
   return {
     name: 'explorer.drag.spring.550',
     ms: Math.round(r.span * 1000),
     spring_updates_per_s: Math.round((r.updates / r.span) * 10) / 10,
+    // New curves handed to the sphere view (one WebGL frame each): what the reader sees change.
+    sphere_curve_draws_per_s: Math.round((r.draws / r.span) * 10) / 10,
     pointer_moves_per_s: Math.round((moves / r.span) * 10) / 10,
     longtasks: r.longtasks,
     max_longtask_ms: Math.round(r.maxLongtask),
