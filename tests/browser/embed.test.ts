@@ -21,7 +21,7 @@ import { parseEmbedParams } from '../../src/embed/params.ts';
 import { embedParams, embedSnippets, escapeHtml } from '../../src/widgets/embed-code.ts';
 import { decodeState } from '../../src/widgets/url-state.ts';
 import { WIDGETS } from '../../src/content/widgets.ts';
-import { collectErrors, hasChromium, launch, pixelStats, startSite, type Site } from './harness.ts';
+import { collectErrors, hasChromium, launch, pixelStats, pngStats, startSite, type Site } from './harness.ts';
 
 const FIXTURES = fileURLToPath(new URL('./fixtures/embed/', import.meta.url));
 const SHOTS = process.env.QUATLAB_SHOTS; // a folder to save screenshots in, when set
@@ -52,24 +52,6 @@ async function serve(files: () => Record<string, [string, string | Buffer, Recor
   const addr = server.address();
   if (!addr || typeof addr === 'string') throw new Error('static server has no port');
   return { server, url: `http://127.0.0.1:${addr.port}/`, requests };
-}
-
-/** Distinct colours in a PNG, counted by the page's canvas (as pixelStats does for a page's element). */
-async function colorsOf(page: Page, png: Buffer): Promise<number> {
-  return page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width;
-    c.height = img.height;
-    const ctx = c.getContext('2d') as CanvasRenderingContext2D;
-    ctx.drawImage(img, 0, 0);
-    const d = ctx.getImageData(0, 0, c.width, c.height).data;
-    const set = new Set<number>();
-    for (let i = 0; i < d.length; i += 4) set.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
-    return set.size;
-  }, png.toString('base64'));
 }
 
 const close = (s?: Static) => new Promise<void>((ok) => (s ? s.server.close(() => ok()) : ok()));
@@ -495,7 +477,7 @@ describe.skipIf(!hasChromium)('embedding: script and iframe on a page of another
       // The explorer under the error boxes draws its sphere.
       const view = page.frameLocator('#fr-bad').locator('quat-explorer quat-sphere .view').first();
       await page.locator('#fr-bad').scrollIntoViewIfNeeded();
-      await expect.poll(async () => colorsOf(page, await view.screenshot()), { timeout: 20_000 }).toBeGreaterThan(50);
+      await expect.poll(async () => (await pngStats(page, await view.screenshot())).colors, { timeout: 20_000 }).toBeGreaterThan(50);
     });
 
     it('no dialog opened and no console error occurred', async () => {

@@ -80,7 +80,11 @@ export async function waitForExplorer(page: Page, selector = 'quat-explorer'): P
  * WebGL buffer settings): the number of distinct colours and the standard deviation of luminance.
  */
 export async function pixelStats(page: Page, selector: string): Promise<{ colors: number; stdev: number; width: number; height: number }> {
-  const png = await page.locator(selector).first().screenshot();
+  return pngStats(page, await page.locator(selector).first().screenshot());
+}
+
+/** The same statistics of any PNG (e.g. a screenshot inside an iframe), decoded by the page's canvas. */
+export async function pngStats(page: Page, png: Buffer): Promise<{ colors: number; stdev: number; width: number; height: number }> {
   return page.evaluate(async (b64) => {
     const img = new Image();
     img.src = `data:image/png;base64,${b64}`;
