@@ -4,6 +4,7 @@
  * names what is wrong, and the controls they share (sliders, number fields, read-outs). They draw into
  * SVG (src/charts/svg3d.ts and the d3 charts), so they hold no WebGL context.
  */
+import { parseKeyFrameText } from '../../lib/quat/keyframes.ts';
 import { InputError } from '../../lib/quat/errors.ts';
 import { normalize } from '../../lib/quat/algebra.ts';
 import type { Quat, Vec3 } from '../../lib/quat/types.ts';
@@ -51,6 +52,15 @@ export function parseAxis(text: string, what: string): Vec3 {
   const v = parseVec3(text, what);
   if (v.every((c) => c === 0)) throw new InputError(`${what}: the zero vector is no axis`);
   return v;
+}
+
+/** A parser for a `keys` attribute (key-frame JSON) that must hold exactly `count` keys; `noun` names them in the error. */
+export function parseKeyCount(count: number, noun: string): (text: string, what: string) => Quat[] {
+  return (text, what) => {
+    const k = parseKeyFrameText(text, what);
+    if (k.length !== count) throw new InputError(`${what}: give exactly ${count} ${noun}, got ${k.length}`);
+    return k;
+  };
 }
 
 export function parseQuat(text: string, what: string): Quat {

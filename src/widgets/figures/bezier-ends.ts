@@ -7,11 +7,10 @@ import { deCasteljau } from '../../lib/interp/bezier.ts';
 import { slerp } from '../../lib/interp/slerp.ts';
 import { conj, mul } from '../../lib/quat/algebra.ts';
 import { log } from '../../lib/quat/explog.ts';
-import { parseKeyFrameText } from '../../lib/quat/keyframes.ts';
 import { fromAxisAngle, toAxisAngle } from '../../lib/quat/rotation.ts';
 import type { Quat, Vec3 } from '../../lib/quat/types.ts';
 import { createView3d, type View3d } from '../../charts/svg3d.ts';
-import { FigureElement, deg, h, slider } from './base.ts';
+import { deg, FigureElement, h, parseKeyCount, slider } from './base.ts';
 import { drawSphere, projectQuat, quietestCoordinate } from './curves.ts';
 
 const SCALE = 0.3;
@@ -32,11 +31,7 @@ export class QuatBezierEndsElement extends FigureElement {
     const e: string[] = [];
     this.attr(
       'keys',
-      (t, w) => {
-        const k = parseKeyFrameText(t, w);
-        if (k.length !== 4) throw new Error(`${w}: a cubic needs exactly 4 control points, got ${k.length}`);
-        return k;
-      },
+      parseKeyCount(4, 'control points of the cubic'),
       e,
       (k) => {
         const aa = k.map(toAxisAngle);

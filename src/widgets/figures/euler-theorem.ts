@@ -1,11 +1,10 @@
 /** `<quat-euler-theorem>`: two orientations and the one axis and angle that carries the first to the second (report 2.x, Euler's theorem). */
 import { conj, mul, sameRotation } from '../../lib/quat/algebra.ts';
-import { parseKeyFrameText } from '../../lib/quat/keyframes.ts';
 import { eulerToQuat, quatToEuler } from '../../lib/quat/euler.ts';
 import { fromAxisAngle, toAxisAngle } from '../../lib/quat/rotation.ts';
 import type { Quat } from '../../lib/quat/types.ts';
 import { createView3d, drawAxes, type View3d } from '../../charts/svg3d.ts';
-import { FigureElement, deg, drawLetter, h, quatText, slider, vecText } from './base.ts';
+import { deg, drawLetter, FigureElement, h, parseKeyCount, quatText, slider, vecText } from './base.ts';
 
 export class QuatEulerTheoremElement extends FigureElement {
   static get observedAttributes(): string[] {
@@ -25,11 +24,7 @@ export class QuatEulerTheoremElement extends FigureElement {
     const e: string[] = [];
     this.attr(
       'keys',
-      (t, what) => {
-        const k = parseKeyFrameText(t, what);
-        if (k.length !== 2) throw new Error(`${what}: give exactly two orientations, got ${k.length}`);
-        return k;
-      },
+      parseKeyCount(2, 'orientations'),
       e,
       (v) => (this.#keys = v),
     );

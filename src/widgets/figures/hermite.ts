@@ -5,10 +5,9 @@
  */
 import { hermiteLog, hermitePoints, hermiteTangents, type HermiteVariant } from '../../lib/interp/hermite.ts';
 import { angularVelocity, quatDerivative } from '../../lib/quat/calculus.ts';
-import { parseKeyFrameText } from '../../lib/quat/keyframes.ts';
 import type { Quat, Vec3 } from '../../lib/quat/types.ts';
 import { createView3d, type View3d } from '../../charts/svg3d.ts';
-import { FigureElement, fixed, h, parseVec3, slider, vecText } from './base.ts';
+import { FigureElement, fixed, h, parseKeyCount, parseVec3, slider, vecText } from './base.ts';
 import { drawSphere, projectQuat, quietestCoordinate } from './curves.ts';
 import { fromAxisAngle } from '../../lib/quat/rotation.ts';
 
@@ -30,11 +29,7 @@ export class QuatHermiteElement extends FigureElement {
     const e: string[] = [];
     this.attr(
       'keys',
-      (t, w) => {
-        const k = parseKeyFrameText(t, w);
-        if (k.length !== 2) throw new Error(`${w}: give exactly two keys, got ${k.length}`);
-        return k;
-      },
+      parseKeyCount(2, 'keys'),
       e,
       (k) => (this.#keys = k),
     );
