@@ -5,7 +5,7 @@
  *
  *   npm run bench:browser            (about 20 s)
  */
-import { mkdtempSync, rmSync } from 'node:fs';
+import { mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { loadavg, tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -46,6 +46,65 @@ async function measureLoad(page: Page, url: string): Promise<Result> {
   return { name: 'explorer.interactive', ms: Math.round(r.firstChange), domcontentloaded_ms: Math.round(r.domContentLoaded), wall_ms: wall };
 }
 
+/**
+ * CPU time (user + system, ms) of the browser and all its descendants (renderer, GPU process,
+ * utility processes), from /proc: less dependent on the machine's other load than rates are. NaN
+ * where /proc is not available.
+ */
+function browserCpuMs(rootPid: number | undefined): number {
+  if (rootPid === undefined) return NaN;
+  try {
+    const stats = new Map<number, { ppid: number; ticks: number }>();
+    for (const d of readdirSync('/proc')) {
+      if (!/^\d+$/.test(d)) continue;
+      try {
+        const t = readFileSync(`/proc/${d}/stat`, 'utf8');
+        const f = t.slice(t.lastIndexOf(')') + 2).split(' ');
+        // Fields after the name: state ppid ... utime (14th field overall) stime (15th).
+        stats.set(Number(d), { ppid: Number(f[1]), ticks: Number(f[11]) + Number(f[12]) });
+      } catch {
+        // the process ended meanwhile
+      }
+    }
+    let ticks = 0;
+    for (const [pid, st] of stats) {
+      let p: number | undefined = pid;
+      for (let depth = 0; p !== undefined && p > 1 && depth < 8; depth++) {
+        if (p === rootPid) {
+          ticks += st.ticks;
+          break;
+        }
+        p = stats.get(p)?.ppid;
+      }
+    }
+    return (ticks * 1000) / 100; // USER_HZ is 100 on Linux
+  } catch {
+    return NaN;
+  }
+}
+
+let browserPid: number | undefined;
+
+/** The Chromium that playwright started: a child process of this one. */
+function chromiumChild(): number | undefined {
+  try {
+    for (const d of readdirSync('/proc')) {
+      if (!/^\d+$/.test(d)) continue;
+      try {
+        const t = readFileSync(`/proc/${d}/stat`, 'utf8');
+        const name = t.slice(t.indexOf('(') + 1, t.lastIndexOf(')'));
+        const ppid = Number(t.slice(t.lastIndexOf(')') + 2).split(' ')[1]);
+        if (ppid === process.pid && /chrom/i.test(name)) return Number(d);
+      } catch {
+        // the process ended meanwhile
+      }
+    }
+  } catch {
+    // no /proc
+  }
+  return undefined;
+}
+
 async function measureDrag(page: Page, seconds: number): Promise<Result> {
   await page.evaluate(() => {
     const el = document.querySelector('quat-explorer') as unknown as { parts: { object: { pausePlayback(): void } } };
@@ -72,6 +131,7 @@ async function measureDrag(page: Page, seconds: number): Promise<Result> {
     return { p: el.screenPositionOfKey(2), t: performance.now(), draws: el.parts.sphere.curveDraws };
   });
   const { x, y } = start.p;
+  const cpu0 = browserCpuMs(browserPid);
   await page.mouse.move(x, y);
   await page.mouse.down();
   const t0 = Date.now();
@@ -82,12 +142,14 @@ async function measureDrag(page: Page, seconds: number): Promise<Result> {
     moves++;
   }
   await page.mouse.up();
+  const cpu = browserCpuMs(browserPid) - cpu0;
   const r = await page.evaluate(([t, draws0]) => {
     const w = window as unknown as W;
     const ups = (w.__springUpdates ?? []).filter((u) => u >= t);
     const span = (performance.now() - t) / 1000;
     const lt = w.__longtasks.filter((e) => e.start >= t);
     const draws = (document.querySelector('quat-explorer') as unknown as { parts: { sphere: { curveDraws: number } } }).parts.sphere.curveDraws - draws0;
+    // (NaN on builds without the counter)
     return { updates: ups.length, span, draws, longtasks: lt.length, maxLongtask: lt.reduce((m, e) => Math.max(m, e.ms), 0) };
   }, [start.t, start.draws] as const);
   return {
@@ -97,6 +159,8 @@ async function measureDrag(page: Page, seconds: number): Promise<Result> {
     // New curves handed to the sphere view (one WebGL frame each): what the reader sees change.
     sphere_curve_draws_per_s: Math.round((r.draws / r.span) * 10) / 10,
     pointer_moves_per_s: Math.round((moves / r.span) * 10) / 10,
+    // Chromium's CPU time (all its processes) per pointer step of the drag.
+    browser_cpu_ms_per_step: Math.round(cpu / Math.max(1, moves)),
     longtasks: r.longtasks,
     max_longtask_ms: Math.round(r.maxLongtask),
   };
@@ -251,6 +315,7 @@ async function measureBuiltLoad(browser: Awaited<ReturnType<typeof launch>>, url
 async function main(): Promise<void> {
   const [site, browser] = await Promise.all([startSite(), launch()]);
   const results: Result[] = [];
+  browserPid = chromiumChild();
   const load0 = loadavg()[0];
   try {
     results.push(await measureCalibration(browser));
