@@ -29,8 +29,11 @@ interface Slot {
 export interface Readback {
   /** Whether a newly drawn frame can be read now (false while every slot is in flight). */
   ready(): boolean;
-  /** Queues the read of the frame just drawn into the WebGL canvas (same task as the draw). */
-  queue(width: number, height: number): void;
+  /**
+   * Queues the read of the frame just drawn into the WebGL canvas (same task as the draw); false when
+   * every slot was busy (or the context is lost), so the frame will not reach the page.
+   */
+  queue(width: number, height: number): boolean;
   /** Forgets the GPU objects (context lost or about to be given up). */
   reset(): void;
 }
@@ -119,7 +122,7 @@ export function createReadback(gl: WebGL2RenderingContext, target: HTMLCanvasEle
     },
     queue(width, height) {
       const s = slots.find((x) => x.sync === null);
-      if (!s || gl.isContextLost()) return;
+      if (!s || gl.isContextLost()) return false;
       const bytes = 4 * width * height;
       // A fresh buffer per frame: Chromium keeps a shadow copy of a fenced pixel-pack buffer for a
       // read without a round trip, and drops it (with a console warning) when the same buffer is
@@ -137,6 +140,7 @@ export function createReadback(gl: WebGL2RenderingContext, target: HTMLCanvasEle
       s.seen = false;
       gl.flush();
       if (!poll) poll = requestAnimationFrame(check);
+      return true;
     },
     reset() {
       if (poll) cancelAnimationFrame(poll);

@@ -124,10 +124,13 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
   let readback: Readback | undefined;
   /** A frame was asked for while every readback slot was busy: draw it once one is free. */
   let held = false;
+  /** suspend() asked for the context loss and the browser has not delivered it yet. */
+  let lossRequested = false;
 
   function onLost(event: Event): void {
     event.preventDefault(); // allows restoration (three.js does the same)
     lost = true;
+    lossRequested = false;
     cancel();
     readback?.reset();
     // Drop the GPU objects of the dead context now (WebGL ignores calls on a lost context), so none
@@ -150,6 +153,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
     lost = false;
     if (suspended) {
       // Restored by the browser while we are meant to be idle: give it back again.
+      lossRequested = true;
       renderer?.forceContextLoss();
       return;
     }
@@ -253,7 +257,8 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
   /** Draws the view and, off the page, queues the copy to the visible canvas. */
   function render(): void {
     const again = draw(renderer as WebGLRenderer);
-    readback?.queue(glCanvas.width, glCanvas.height);
+    // No free slot (a draw outside tick()): draw again once a copy has arrived, or the frame is lost.
+    if (readback && !readback.queue(glCanvas.width, glCanvas.height)) held = true;
     if (again) invalidate();
   }
 
@@ -296,6 +301,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       if (renderer && !lost) {
         hooks.release?.();
         readback?.reset();
+        lossRequested = true;
         renderer.forceContextLoss();
       }
     },
@@ -327,7 +333,8 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       const ctx = out.getContext('2d');
       if (!ctx) return null;
       ctx.drawImage(glCanvas, 0, 0);
-      if (readback?.ready()) readback.queue(glCanvas.width, glCanvas.height);
+      // The visible canvas gets this full-resolution frame too, now or once a readback slot is free.
+      if (readback && !readback.queue(glCanvas.width, glCanvas.height)) held = true;
       return ctx.getImageData(0, 0, out.width, out.height);
     },
     setMoving(m) {
@@ -357,7 +364,8 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       readback?.reset();
       if (renderer) {
         renderer.dispose();
-        if (!lost) renderer.forceContextLoss();
+        // Asking twice (suspend() already did, the event is still on its way) makes WebGL warn.
+        if (!lost && !lossRequested) renderer.forceContextLoss();
         renderer = null;
       }
     },

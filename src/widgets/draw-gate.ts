@@ -53,6 +53,8 @@ export class DrawGate {
   /** Forgets a pending draw. */
   dispose(): void {
     this.#requested = false;
+    this.#heldSince = -1;
+    this.#overdue = false;
     this.#cancel();
   }
 
