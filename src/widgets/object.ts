@@ -6,7 +6,7 @@
 import type { Quat } from '../lib/quat/types.ts';
 import { hasWebGL } from '../scene/webgl.ts';
 import type { ObjectView } from '../scene/object.ts';
-import { loadViews } from './views.ts';
+import { withViews } from './views.ts';
 import { DrawGate, solving } from './draw-gate.ts';
 import { methodLabel } from '../charts/palette.ts';
 import { QuatElement, button, h } from './base.ts';
@@ -151,7 +151,7 @@ export class QuatObjectElement extends QuatElement {
     if (this.#webgl) {
       if (this.#view) this.#view.resume();
       else {
-        loadViews().then(
+        withViews(
           (m) => {
             if (!this.#active || this.#view) return;
             this.#view = m.createObjectView(this.#canvas);
@@ -162,7 +162,7 @@ export class QuatObjectElement extends QuatElement {
             this.showFrame();
             if (this.#playing) this.#view.setMoving(true);
           },
-          (e: unknown) => this.store.reportError(`3-D view: could not load (${e instanceof Error ? e.message : String(e)})`),
+          (message) => this.store.reportError(message),
         );
       }
     }

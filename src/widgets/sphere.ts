@@ -22,7 +22,7 @@ import type { BallView } from '../scene/ball.ts';
 import type { ObjectView } from '../scene/object.ts';
 import type { SphereView } from '../scene/sphere.ts';
 import { QuatElement, button, h } from './base.ts';
-import { loadViews } from './views.ts';
+import { withViews, type Views } from './views.ts';
 import { DrawGate, solving } from './draw-gate.ts';
 import type { WidgetStore } from './store.ts';
 import { DROPPED, type Dropped } from './url-state.ts';
@@ -40,7 +40,7 @@ export class QuatSphereElement extends QuatElement {
   #view: KeyView | undefined;
   #object: ObjectView | undefined;
   /** The three.js views module, once loaded (widgets/views.ts). */
-  #scene: Awaited<ReturnType<typeof loadViews>> | undefined;
+  #scene: Views | undefined;
   /** Between start() and pause()/destroy(): views are wanted. */
   #active = false;
   #viewBox!: HTMLDivElement;
@@ -200,12 +200,12 @@ export class QuatSphereElement extends QuatElement {
     if (!this.#webgl) return;
     const scene = this.#scene;
     if (!scene) {
-      loadViews().then(
+      withViews(
         (m) => {
           this.#scene = m;
           if (this.#active && !this.#view) this.createViews();
         },
-        (e: unknown) => this.store.reportError(`3-D view: could not load (${e instanceof Error ? e.message : String(e)})`),
+        (message) => this.store.reportError(message),
       );
       return;
     }

@@ -2,7 +2,7 @@
  * Loads the three.js views once for every widget on the page (a separate chunk in the build). The
  * first 3-D widget to come into view starts the download; the others wait for the same promise.
  */
-type Views = typeof import('../scene/views.ts');
+export type Views = typeof import('../scene/views.ts');
 
 let pending: Promise<Views> | undefined;
 
@@ -12,4 +12,9 @@ export function loadViews(): Promise<Views> {
     throw e;
   });
   return pending;
+}
+
+/** Loads the views and hands them to `use`; a failed download is reported through `report` in one wording. */
+export function withViews(use: (views: Views) => void, report: (message: string) => void): void {
+  loadViews().then(use, (e: unknown) => report(`3-D view: could not load (${e instanceof Error ? e.message : String(e)})`));
 }

@@ -4,6 +4,7 @@ import { parseKeyFrameText } from '../../lib/quat/keyframes.ts';
 import type { Quat, Vec3 } from '../../lib/quat/types.ts';
 import { circlePoints, type View3d } from '../../charts/svg3d.ts';
 import { decodeKeys, parseFrames, parsePresetName } from '../url-state.ts';
+import { COORDS, keptCoords } from '../../scene/convert.ts';
 
 export interface CurveInput {
   keys: Quat[];
@@ -36,8 +37,6 @@ export function readCurveAttributes(el: HTMLElement, input: CurveInput, errors: 
   if (input.frames < input.keys.length) errors.push(`attribute frames: ${input.frames} frames cannot hold ${input.keys.length} keys`);
 }
 
-const COORDS = ['w', 'x', 'y', 'z'] as const;
-
 /** The quaternion coordinate that varies least over the given frames: dropping it keeps the picture closest to the sphere. */
 export function quietestCoordinate(frameSets: readonly ArrayLike<number>[]): number {
   const range = [0, 0, 0, 0];
@@ -55,7 +54,7 @@ export function projectQuat(q: ArrayLike<number>, dropped: number, offset = 0): 
 }
 
 export function keptNames(dropped: number): string[] {
-  return COORDS.filter((_, i) => i !== dropped);
+  return keptCoords(COORDS[dropped]);
 }
 
 /** The unit sphere's outline and equators of the picture, with the kept coordinates' names. */

@@ -1,6 +1,6 @@
 /** Euler angles as a chain of three elementary rotations, outermost first (the nesting of a gimbal). */
 import { mul } from '../../lib/quat/algebra.ts';
-import { EULER_ORDERS, type EulerOrder } from '../../lib/quat/euler.ts';
+import { EULER_ORDERS, isEulerOrder, type EulerOrder } from '../../lib/quat/euler.ts';
 import { fromAxisAngle } from '../../lib/quat/rotation.ts';
 import type { Quat, Vec3 } from '../../lib/quat/types.ts';
 
@@ -37,6 +37,6 @@ export function stages(links: readonly Link[]): Quat[] {
 }
 
 export function parseOrder(text: string, what: string): EulerOrder {
-  if (!(EULER_ORDERS as readonly string[]).includes(text)) throw new Error(`${what}: "${text}" is not one of the 12 Euler orders (${EULER_ORDERS.join(', ')})`);
-  return text as EulerOrder;
+  if (!isEulerOrder(text)) throw new Error(`${what}: "${text}" is not one of the ${EULER_ORDERS.length} Euler order codes (${EULER_ORDERS.join(', ')})`);
+  return text;
 }
