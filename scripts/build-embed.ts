@@ -14,26 +14,22 @@ import { build, transformWithEsbuild, type Plugin } from 'vite';
 export const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 export const EMBED_FILE = 'quatlab-widgets.js';
 
-/** The site's worker constructor in src/worker/client.ts, which the embed build swaps for the inline worker. */
-const SITE_WORKER = "new Worker(new URL('./spring.worker.ts', import.meta.url), { type: 'module' })";
-const CLIENT = resolve(ROOT, 'src/worker/client.ts');
+const SPAWN = resolve(ROOT, 'src/worker/spawn.ts');
 const EMBED_WORKER = resolve(ROOT, 'src/embed/worker.ts');
 
 /**
- * Points the Spring client at `createEmbedWorker` (blob worker, main-thread fallback). Fails the build
- * if the site's constructor line changed, so the embed never silently ships a cross-origin worker URL.
+ * Resolves src/worker/spawn.ts (the site's same-origin module worker) to src/embed/worker.ts, which
+ * exports `spawnSpringWorker` too: a blob worker inlined in the one file, with a main-thread fallback.
+ * The site's worker module is then never part of the embed, so no worker URL next to the script ships.
  */
 function inlineSpringWorker(): Plugin {
   return {
     name: 'quatlab-embed-inline-worker',
     enforce: 'pre',
-    transform(code, id) {
-      if (id.split('?')[0] !== CLIENT) return null;
-      if (!code.includes(SITE_WORKER)) {
-        this.error(`build-embed: src/worker/client.ts no longer contains ${SITE_WORKER}; update scripts/build-embed.ts`);
-      }
-      const out = `import { createEmbedWorker as __quatlabEmbedWorker } from ${JSON.stringify(EMBED_WORKER)};\n${code.replace(SITE_WORKER, '__quatlabEmbedWorker()')}`;
-      return { code: out, map: null };
+    async resolveId(source, importer, options) {
+      if (!importer || !source.includes('spawn')) return null;
+      const r = await this.resolve(source, importer, { ...options, skipSelf: true });
+      return r && r.id.split('?')[0] === SPAWN ? EMBED_WORKER : null;
     },
   };
 }

@@ -8,32 +8,16 @@
  * before it ever answers: then the same handler runs on the main thread, in chunks, and the request
  * that was waiting is sent again. The widgets never see the difference.
  *
- * scripts/build-embed.ts points `src/worker/client.ts` at `createEmbedWorker` for this build only; the
- * site keeps its same-origin module worker file.
+ * scripts/build-embed.ts resolves `src/worker/spawn.ts` to this module for that build only; the site
+ * keeps its same-origin module worker file.
  */
 import SpringWorker from '../worker/spring.worker.ts?worker&inline';
-import { createSpringHandler } from '../worker/handler.ts';
+import { mainThreadWorker } from '../worker/main-thread.ts';
 import type { WorkerLike } from '../worker/client.ts';
 import type { WorkerRequest, WorkerResponse } from '../worker/protocol.ts';
 
 /** Where the solver of a worker made by `createEmbedWorker` runs now: for tests and the Embedding page. */
 export type EmbedWorkerMode = 'blob-worker' | 'main-thread';
-
-/** Runs the handler on this thread; `emit` receives its responses. */
-function mainThread(emit: (msg: WorkerResponse) => void): WorkerLike {
-  let alive = true;
-  const handle = createSpringHandler((msg) => {
-    if (alive) emit(msg);
-  });
-  return {
-    onmessage: null,
-    onerror: null,
-    postMessage: (msg) => handle(msg),
-    terminate: () => {
-      alive = false;
-    },
-  };
-}
 
 /** A WorkerLike over the inline (blob) worker that falls back to the main thread if the worker cannot load. */
 export function createEmbedWorker(): WorkerLike & { readonly mode: EmbedWorkerMode } {
@@ -55,10 +39,15 @@ export function createEmbedWorker(): WorkerLike & { readonly mode: EmbedWorkerMo
     },
   };
   const deliver = (msg: WorkerResponse) => outer.onmessage?.({ data: msg });
+  const mainThread = () => {
+    const w = mainThreadWorker();
+    w.onmessage = (e) => deliver(e.data);
+    return w;
+  };
   const toMainThread = () => {
     mode = 'main-thread';
     inner.terminate();
-    inner = mainThread(deliver);
+    inner = mainThread();
     if (lastSolve) inner.postMessage(lastSolve);
   };
 
@@ -81,7 +70,10 @@ export function createEmbedWorker(): WorkerLike & { readonly mode: EmbedWorkerMo
     inner = w;
   } catch {
     mode = 'main-thread';
-    inner = mainThread(deliver);
+    inner = mainThread();
   }
   return outer;
 }
+
+/** This module stands in for src/worker/spawn.ts in the embed build, under the same name. */
+export { createEmbedWorker as spawnSpringWorker };

@@ -6,8 +6,9 @@
 import type { Curve } from '../lib/interp/curve.ts';
 import type { Quat } from '../lib/quat/types.ts';
 import type { SolverStatus } from '../lib/spring/solver.ts';
-import { createSpringHandler } from './handler.ts';
+import { mainThreadWorker } from './main-thread.ts';
 import type { ProgressMessage, SolveOptions, WorkerRequest, WorkerResponse } from './protocol.ts';
+import { spawnSpringWorker } from './spawn.ts';
 
 /** A finished solve. `energy` is eq. 6.23 with l = 1, c_k = 1 on the (unit) frames. */
 export interface SpringResult {
@@ -43,30 +44,6 @@ export interface SpringClient {
   readonly inWorker: boolean;
 }
 
-/** Creates the real module worker (Vite bundles it from this URL), or null where Workers are unavailable. */
-function defaultWorker(): WorkerLike | null {
-  if (typeof Worker === 'undefined') return null;
-  try {
-    return new Worker(new URL('./spring.worker.ts', import.meta.url), { type: 'module' }) as unknown as WorkerLike;
-  } catch {
-    return null;
-  }
-}
-
-/** A WorkerLike that runs the handler on this thread (the fallback). */
-function mainThreadWorker(): WorkerLike {
-  const w: WorkerLike = {
-    onmessage: null,
-    onerror: null,
-    postMessage: (msg) => handle(msg),
-    terminate: () => {
-      w.onmessage = null;
-    },
-  };
-  const handle = createSpringHandler((msg) => w.onmessage?.({ data: msg }));
-  return w;
-}
-
 interface Pending {
   id: number;
   resolve: (r: SpringResult | null) => void;
@@ -78,7 +55,7 @@ interface Pending {
  * Creates a client. `makeWorker` defaults to the module worker of `spring.worker.ts`; pass a factory
  * returning null (or have no Worker global) to get the main-thread fallback.
  */
-export function createSpringClient(makeWorker: () => WorkerLike | null = defaultWorker): SpringClient {
+export function createSpringClient(makeWorker: () => WorkerLike | null = spawnSpringWorker): SpringClient {
   const real = makeWorker();
   const worker = real ?? mainThreadWorker();
   let nextId = 1;
