@@ -1,5 +1,6 @@
 /** The three.js views layer: what widgets import to draw the sphere, the ball and the letter R. */
-export { hasWebGL, isSoftwareWebGL, createRenderHost, type RenderHost, type RenderHostHooks, type RenderHostOptions } from './renderer.ts';
+export { createRenderHost, type RenderHost, type RenderHostHooks, type RenderHostOptions } from './renderer.ts';
+export { hasWebGL, isSoftwareWebGL } from './webgl.ts';
 export { toThree, fromThree, project, projectFrames, liftFromSphere, keptCoords, findHyperplane, COORDS, type Coord, type Hyperplane } from './convert.ts';
 export { createSphereView, type SphereData, type SphereView } from './sphere.ts';
 export { createBallView, type BallData, type BallView } from './ball.ts';

@@ -10,9 +10,7 @@
 import { WebGLRenderer } from 'three';
 
 import { createReadback, type Readback } from './readback.ts';
-import { hasWebGL, isSoftwareWebGL } from './webgl.ts';
-
-export { hasWebGL, isSoftwareWebGL };
+import { isSoftwareWebGL } from './webgl.ts';
 
 /** Options shared by every view's renderer. */
 export interface RenderHostOptions {

@@ -33,6 +33,44 @@ export function button(label: string, title: string, onClick: () => void): HTMLB
   return b;
 }
 
+/** The error box every widget and figure shows its rejected input in (hidden while empty). */
+export function createErrorBox(): HTMLDivElement {
+  const box = h('div', 'errors');
+  box.hidden = true;
+  box.setAttribute('role', 'alert');
+  return box;
+}
+
+/** Lists `errors` in `box` as text (never as HTML); with `onDismiss`, a × button that calls it. */
+export function showErrorList(box: HTMLElement, errors: readonly string[], onDismiss?: () => void): void {
+  box.replaceChildren();
+  box.hidden = errors.length === 0;
+  if (errors.length === 0) return;
+  box.append(h('p', 'title', errors.length === 1 ? 'Something in the input was not accepted:' : 'Some of the input was not accepted:'));
+  const ul = h('ul');
+  for (const e of errors) ul.append(h('li', undefined, e));
+  box.append(ul);
+  if (onDismiss) {
+    const close = button('×', 'Dismiss these messages', onDismiss);
+    close.className = 'close';
+    box.append(close);
+  }
+}
+
+/**
+ * Calls `onChange` as `el` comes within `margin` of the viewport and leaves it (at once with true where
+ * there is no IntersectionObserver); the returned function stops watching.
+ */
+export function watchVisibility(el: Element, margin: string, onChange: (visible: boolean) => void): () => void {
+  if (typeof IntersectionObserver !== 'function') {
+    onChange(true);
+    return () => {};
+  }
+  const io = new IntersectionObserver((entries) => onChange(entries[entries.length - 1].isIntersecting), { rootMargin: margin });
+  io.observe(el);
+  return () => io.disconnect();
+}
+
 /** Checks an array of `[w, x, y, z]` (the `keys` property) and returns unit quaternions. */
 export function parseKeyArray(value: unknown, where = 'keys'): Quat[] {
   if (!Array.isArray(value)) throw new InputError(`${where}: expected an array of [w, x, y, z]`);
@@ -59,7 +97,7 @@ export abstract class QuatElement extends HTMLElement {
   #built = false;
   #running = false;
   #visible = false;
-  #io: IntersectionObserver | undefined;
+  #unwatch: (() => void) | undefined;
   #unsubscribe: (() => void)[] = [];
 
   constructor() {
@@ -68,9 +106,7 @@ export abstract class QuatElement extends HTMLElement {
     const style = document.createElement('style');
     style.textContent = css;
     this.frame = h('div', 'frame');
-    this.errorBox = h('div', 'errors');
-    this.errorBox.hidden = true;
-    this.errorBox.setAttribute('role', 'alert');
+    this.errorBox = createErrorBox();
     this.shadow.append(style, this.frame);
   }
 
@@ -139,19 +175,14 @@ export abstract class QuatElement extends HTMLElement {
     this.listen(store, 'error', () => this.renderErrors());
     this.renderErrors();
     this.subscribe(store);
-    if (typeof IntersectionObserver === 'function') {
-      this.#io = new IntersectionObserver((entries) => this.setVisible(entries[entries.length - 1].isIntersecting), { rootMargin: '300px' });
-      this.#io.observe(this);
-    } else {
-      this.setVisible(true);
-    }
+    this.#unwatch = watchVisibility(this, '300px', (v) => this.setVisible(v));
     store.flush();
     this.onCurves();
   }
 
   disconnectedCallback(): void {
-    this.#io?.disconnect();
-    this.#io = undefined;
+    this.#unwatch?.();
+    this.#unwatch = undefined;
     for (const u of this.#unsubscribe) u();
     this.#unsubscribe = [];
     if (this.#running) {
@@ -217,16 +248,7 @@ export abstract class QuatElement extends HTMLElement {
 
   private renderErrors(): void {
     if (this.#embedded) return;
-    const errors = this.#store?.errors ?? [];
-    this.errorBox.replaceChildren();
-    this.errorBox.hidden = errors.length === 0;
-    if (errors.length === 0) return;
-    this.errorBox.append(h('p', 'title', errors.length === 1 ? 'Something in the input was not accepted:' : 'Some of the input was not accepted:'));
-    const ul = h('ul');
-    for (const e of errors) ul.append(h('li', undefined, e));
-    const close = button('×', 'Dismiss these messages', () => this.#store?.clearErrors());
-    close.className = 'close';
-    this.errorBox.append(ul, close);
+    showErrorList(this.errorBox, this.#store?.errors ?? [], () => this.#store?.clearErrors());
   }
 
   /** Creates the element's DOM once (no WebGL yet). */

@@ -13,7 +13,7 @@ import type { View3d } from '../../charts/svg3d.ts';
 import { letterROutline } from '../../scene/letter-r.ts';
 import css from '../widgets.css?inline';
 import figureCss from './figures.css?inline';
-import { h } from '../base.ts';
+import { createErrorBox, h, showErrorList, watchVisibility } from '../base.ts';
 import { createEmbedCodePanel } from '../embed-code.ts';
 
 export { h };
@@ -202,7 +202,7 @@ export abstract class FigureElement extends HTMLElement {
   protected readonly frame: HTMLDivElement;
   protected readonly errorBox: HTMLDivElement;
   #built = false;
-  #io: IntersectionObserver | undefined;
+  #unwatch: (() => void) | undefined;
   #visible = false;
 
   constructor() {
@@ -211,9 +211,7 @@ export abstract class FigureElement extends HTMLElement {
     const style = document.createElement('style');
     style.textContent = css + '\n' + figureCss;
     this.frame = h('div', 'frame figure-frame');
-    this.errorBox = h('div', 'errors');
-    this.errorBox.hidden = true;
-    this.errorBox.setAttribute('role', 'alert');
+    this.errorBox = createErrorBox();
     this.shadow.append(style, this.frame);
   }
 
@@ -230,15 +228,12 @@ export abstract class FigureElement extends HTMLElement {
       this.showErrors(errors);
       this.render();
     }
-    if (typeof IntersectionObserver === 'function') {
-      this.#io = new IntersectionObserver((es) => this.setVisible(es[es.length - 1].isIntersecting), { rootMargin: '200px' });
-      this.#io.observe(this);
-    } else this.setVisible(true);
+    this.#unwatch = watchVisibility(this, '200px', (v) => this.setVisible(v));
   }
 
   disconnectedCallback(): void {
-    this.#io?.disconnect();
-    this.#io = undefined;
+    this.#unwatch?.();
+    this.#unwatch = undefined;
     this.setVisible(false);
   }
 
@@ -283,13 +278,7 @@ export abstract class FigureElement extends HTMLElement {
   }
 
   protected showErrors(errors: readonly string[]): void {
-    this.errorBox.replaceChildren();
-    this.errorBox.hidden = errors.length === 0;
-    if (!errors.length) return;
-    this.errorBox.append(h('p', 'title', errors.length === 1 ? 'Something in the input was not accepted:' : 'Some of the input was not accepted:'));
-    const ul = h('ul');
-    for (const e of errors) ul.append(h('li', undefined, e));
-    this.errorBox.append(ul);
+    showErrorList(this.errorBox, errors);
   }
 
   /** Reads the attributes into the figure's state; returns the problems found. */
