@@ -145,14 +145,17 @@ function start(): void {
  * after the equation instead, and the two scroll together. Checked once the fonts are in and on resize.
  */
 function fitEquationNumbers(): void {
-  for (const d of document.querySelectorAll<HTMLElement>('.math-display')) {
+  const displays = [...document.querySelectorAll<HTMLElement>('.math-display')];
+  // Write, then read every display, then write: one layout for the page instead of one per equation.
+  for (const d of displays) d.classList.remove('tag-after');
+  const tooWide = displays.filter((d) => {
     const tag = d.querySelector<HTMLElement>('.katex-html > .katex-tag, .katex-html > .tag');
-    if (!tag) continue;
-    d.classList.remove('tag-after');
+    if (!tag) return false;
     let right = -Infinity;
     for (const b of d.querySelectorAll<HTMLElement>('.katex-html > .katex-base, .katex-html > .base')) right = Math.max(right, b.getBoundingClientRect().right);
-    if (right + 8 > tag.getBoundingClientRect().left) d.classList.add('tag-after');
-  }
+    return right + 8 > tag.getBoundingClientRect().left;
+  });
+  for (const d of tooWide) d.classList.add('tag-after');
 }
 
 function startEquations(): void {
