@@ -517,7 +517,10 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
       return nearestScreenPoint(pts, clientX, clientY, radiusPx);
     },
     setSelected(i) {
-      selected = Number.isInteger(i) && i >= 0 && i < keys.length ? i : -1;
+      const sel = Number.isInteger(i) && i >= 0 && i < keys.length ? i : -1;
+      // Called on every step of a drag: an unchanged selection needs no frame.
+      if (sel === selected) return;
+      selected = sel;
       refreshKeys();
       host.invalidate();
     },

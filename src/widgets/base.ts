@@ -23,6 +23,21 @@ export function h<K extends keyof HTMLElementTagNameMap>(tag: K, className?: str
   return el;
 }
 
+/**
+ * Sets an element's text only when it differs. Assigning `textContent`, even the same text, replaces
+ * the text node, and the page is laid out and repainted again: readouts run on every step of a drag.
+ */
+export function setText(el: Element, text: string): void {
+  if (el.textContent !== text) el.textContent = text;
+}
+
+/** Sets a form control's value (or an attribute, when `attr` is given) only when it differs (see setText). */
+export function setValue(el: HTMLInputElement | HTMLSelectElement, value: string, attr?: string): void {
+  if (attr === undefined) {
+    if (el.value !== value) el.value = value;
+  } else if (el.getAttribute(attr) !== value) el.setAttribute(attr, value);
+}
+
 /** A labelled button. */
 export function button(label: string, title: string, onClick: () => void): HTMLButtonElement {
   const b = h('button', undefined, label);

@@ -8,24 +8,20 @@
 import { PRESETS, getPreset } from '../lib/presets/index.ts';
 import { formatNumber } from '../charts/format.ts';
 import { methodColor, methodLabel } from '../charts/palette.ts';
-import { QuatElement, button, h } from './base.ts';
+import { QuatElement, button, h, setText, setValue } from './base.ts';
 import { curvesToCsv, curvesToJson } from './export.ts';
 import { renderGif } from './gif.ts';
 import { QuatEnergyElement } from './energy.ts';
 import { QuatObjectElement } from './object.ts';
 import { QuatSphereElement } from './sphere.ts';
 import { QuatVelocityElement } from './velocity.ts';
+import { DrawGate, solving } from './draw-gate.ts';
 import { explorerFragment, explorerLink } from './embed-code.ts';
 import type { WidgetStore } from './store.ts';
 import { decodeState, parseCk, parseFrames, type Distribution, type SpringSolver } from './url-state.ts';
 
 /** Methods offered in the picker, in the report's order (the engine may know more). */
 const PICKER = ['lineuler', 'linmat', 'lerp', 'slerp', 'squad', 'bezier', 'spring'];
-
-/** Sets an element's text only when it changes (no relayout for an unchanged readout). */
-function setText(el: HTMLElement, text: string): void {
-  if (el.textContent !== text) el.textContent = text;
-}
 
 function download(name: string, type: string, data: BlobPart | Blob): void {
   const blob = data instanceof Blob ? data : new Blob([data], { type });
@@ -223,7 +219,9 @@ export class QuatExplorerElement extends QuatElement {
       this.syncControls();
       this.writeUrlSoon();
     });
-    this.listen(store, 'progress', () => this.showProgress());
+    // Spring's readout changes with the curves it describes (drawn through the same kind of gate), so
+    // a drag step shows "Done" once instead of "Solving…" in one frame and "Done" in the next.
+    this.listen(store, 'progress', () => this.#progressGate.request());
     this.syncControls();
   }
 
@@ -238,6 +236,7 @@ export class QuatExplorerElement extends QuatElement {
   override disconnectedCallback(): void {
     removeEventListener('hashchange', this.#onHash);
     clearTimeout(this.#urlTimer);
+    this.#progressGate.dispose();
     super.disconnectedCallback();
   }
 
@@ -279,9 +278,7 @@ export class QuatExplorerElement extends QuatElement {
   /** Brings the controls to the state, touching only what differs (it runs on every step of a drag). */
   private syncControls(): void {
     const s = this.store.state;
-    const set = <T extends { value: string }>(el: T, v: string) => {
-      if (el.value !== v) el.value = v;
-    };
+    const set = (el: HTMLInputElement | HTMLSelectElement, v: string) => setValue(el, v);
     set(this.#presetSelect, s.preset ?? '');
     const p = s.preset ? getPreset(s.preset) : undefined;
     setText(this.#presetNote, p ? p.description : `${s.keys.length} key frames, not from a preset. Pick a preset to load its keys.`);
@@ -295,6 +292,11 @@ export class QuatExplorerElement extends QuatElement {
     if (this.shadow.activeElement !== this.#ck) set(this.#ck, String(s.ck));
     this.showProgress();
   }
+
+  readonly #progressGate = new DrawGate(
+    () => this.showProgress(),
+    () => solving(this.store),
+  );
 
   private showProgress(): void {
     const t = this.store.traces.get('spring');

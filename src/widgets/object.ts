@@ -9,7 +9,7 @@ import type { ObjectView } from '../scene/object.ts';
 import { withViews } from './views.ts';
 import { DrawGate, solving } from './draw-gate.ts';
 import { methodLabel } from '../charts/palette.ts';
-import { QuatElement, button, h } from './base.ts';
+import { QuatElement, button, h, setText, setValue } from './base.ts';
 import type { WidgetStore } from './store.ts';
 
 /** Playback rate at speed 1: frames of the curve per second. */
@@ -265,14 +265,14 @@ export class QuatObjectElement extends QuatElement {
     const store = this.store;
     const f = store.cursor;
     const n = store.state.frames;
-    this.#scrub.max = String(n - 1);
-    this.#scrub.value = String(f);
-    this.#readout.textContent = `frame ${f} / ${n - 1}`;
+    setValue(this.#scrub, String(n - 1), 'max');
+    setValue(this.#scrub, String(f));
+    setText(this.#readout, `frame ${f} / ${n - 1}`);
     const q = this.rotationAt(f);
     if (q) {
       this.#view?.setRotation(q);
       const m = this.currentMethod();
-      this.#badge.textContent = `${m ? methodLabel(m) : ''} q = [${q.map((v) => v.toFixed(3)).join(', ')}]`;
+      setText(this.#badge, `${m ? methodLabel(m) : ''} q = [${q.map((v) => v.toFixed(3)).join(', ')}]`);
     }
   }
 

@@ -21,7 +21,7 @@ import { hasWebGL } from '../scene/webgl.ts';
 import type { BallView } from '../scene/ball.ts';
 import type { ObjectView } from '../scene/object.ts';
 import type { SphereView } from '../scene/sphere.ts';
-import { QuatElement, button, h } from './base.ts';
+import { QuatElement, button, h, setText } from './base.ts';
 import { withViews, type Views } from './views.ts';
 import { DrawGate, solving } from './draw-gate.ts';
 import type { WidgetStore } from './store.ts';
@@ -160,13 +160,22 @@ export class QuatSphereElement extends QuatElement {
   }
 
   private onSelection(): void {
+    // While a key is dragged, the readouts change with the picture, in the gated draw (pushData): a
+    // drag step then changes the page once, not once for the pointer and again for Spring's answer.
+    if (this.#drag && !this.#drag.arcball) return;
+    this.showSelection();
+  }
+
+  /** The selected key's readouts, its highlight and (ball mode) the R turned to it. */
+  private showSelection(): void {
     const s = this.store.state;
     const i = this.store.selected;
-    this.#selectLabel.textContent = `key ${i + 1} of ${s.keys.length}`;
+    setText(this.#selectLabel, `key ${i + 1} of ${s.keys.length}`);
     const q = s.keys[i];
-    this.#badge.textContent = q ? `key ${i + 1}: [${q.map((v) => v.toFixed(3)).join(', ')}]` : '';
+    setText(this.#badge, q ? `key ${i + 1}: [${q.map((v) => v.toFixed(3)).join(', ')}]` : '');
     this.updateHint();
-    this.#viewBox.setAttribute('aria-label', `Key frames, ${this.#mode} view. Key ${i + 1} of ${s.keys.length} selected. Use [ and ] to select, arrow keys to move, + to add, Delete to remove.`);
+    const label = `Key frames, ${this.#mode} view. Key ${i + 1} of ${s.keys.length} selected. Use [ and ] to select, arrow keys to move, + to add, Delete to remove.`;
+    if (this.#viewBox.getAttribute('aria-label') !== label) this.#viewBox.setAttribute('aria-label', label);
     this.#view?.setSelected(i);
     if (this.#object && q) {
       this.#object.setRotation(q);
@@ -274,7 +283,7 @@ export class QuatSphereElement extends QuatElement {
       this.#mode === 'sphere'
         ? `Axes ${a}, ${b}, ${c} (${s.dropped} left out). ${this.insideNote()}Drag a key; drag elsewhere to turn the view. Keys: [ ] select, arrows move.`
         : 'Rotation vectors (axis·angle) in the ball of radius π. Select a key and drag the R to turn it.';
-    if (this.#hint.textContent !== hint) this.#hint.textContent = hint;
+    setText(this.#hint, hint);
   }
 
   /**
@@ -307,7 +316,8 @@ export class QuatSphereElement extends QuatElement {
   curveDraws = 0;
 
   private pushData(): void {
-    this.updateHint();
+    if (this.#drag && !this.#drag.arcball) this.showSelection();
+    else this.updateHint();
     if (!this.#view) return;
     this.curveDraws++;
     const store = this.store;
