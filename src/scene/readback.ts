@@ -39,6 +39,36 @@ export interface Readback {
 }
 
 /**
+ * Converts `w` × `h` pixels read from a WebGL drawing buffer (rows bottom-up, colour premultiplied by
+ * alpha) into ImageData order (rows top-down, straight colour), as the compositor would show the
+ * canvas. Pixels that are opaque or fully transparent (nearly all of a view) are copied four bytes at
+ * a time; `src` and `out` need 4-byte aligned buffers.
+ */
+export function flipToStraight(src: Uint8Array, out: Uint8ClampedArray | Uint8Array, w: number, h: number): void {
+  const src32 = new Uint32Array(src.buffer, src.byteOffset, w * h);
+  const out32 = new Uint32Array(out.buffer, out.byteOffset, w * h);
+  for (let y = 0; y < h; y++) {
+    const s = (h - 1 - y) * w;
+    const d = y * w;
+    for (let x = 0; x < w; x++) {
+      const p = src32[s + x];
+      const a = p >>> 24;
+      if (a === 255 || a === 0) {
+        out32[d + x] = p;
+        continue;
+      }
+      const i = 4 * (s + x);
+      const o = 4 * (d + x);
+      const f = 255 / a;
+      out[o] = Math.min(255, Math.round(src[i] * f));
+      out[o + 1] = Math.min(255, Math.round(src[i + 1] * f));
+      out[o + 2] = Math.min(255, Math.round(src[i + 2] * f));
+      out[o + 3] = a;
+    }
+  }
+}
+
+/**
  * Starts copying the frames of `gl` into `target`'s 2-D context. `onIdle` is called when no read is
  * in flight any more (a draw held back for a free slot may go ahead).
  */
@@ -64,28 +94,7 @@ export function createReadback(gl: WebGL2RenderingContext, target: HTMLCanvasEle
     if (s.seq < shown) return; // an older frame finished after a newer one: keep the newer
     shown = s.seq;
     if (!image || image.width !== w || image.height !== h) image = new ImageData(w, h);
-    const out = image.data;
-    const row = 4 * w;
-    // GL rows run bottom-up, and the drawing buffer holds premultiplied colour; ImageData is top-down
-    // and straight (as the compositor would have shown the WebGL canvas).
-    for (let y = 0; y < h; y++) {
-      const src = (h - 1 - y) * row;
-      const dst = y * row;
-      for (let i = 0; i < row; i += 4) {
-        const a = raw[src + i + 3];
-        if (a === 255 || a === 0) {
-          out[dst + i] = raw[src + i];
-          out[dst + i + 1] = raw[src + i + 1];
-          out[dst + i + 2] = raw[src + i + 2];
-        } else {
-          const f = 255 / a;
-          out[dst + i] = raw[src + i] * f;
-          out[dst + i + 1] = raw[src + i + 1] * f;
-          out[dst + i + 2] = raw[src + i + 2] * f;
-        }
-        out[dst + i + 3] = a;
-      }
-    }
+    flipToStraight(raw, image.data, w, h);
     // Resized in the same task as the new picture is put, so the canvas is never shown blank.
     if (target.width !== w) target.width = w;
     if (target.height !== h) target.height = h;

@@ -113,15 +113,17 @@ async function measureDrag(page: Page, seconds: number): Promise<Result> {
   await page.waitForTimeout(500);
   const start = await page.evaluate(() => {
     const el = document.querySelector('quat-explorer') as unknown as {
-      store: { curves: Map<string, unknown>; state: { keys: unknown } ; on(t: string, f: () => void): () => void };
+      store: { curves: Map<string, { curve: { frames: unknown } }>; state: { keys: unknown }; on(t: string, f: () => void): () => void };
       screenPositionOfKey(i: number): { x: number; y: number };
       parts: { sphere: { curveDraws: number } };
     };
     const w = window as unknown as W;
     w.__springUpdates = [];
-    let last = el.store.curves.get('spring');
+    // A new curve is new frames: the store also re-emits the previous curve, marked pending, when a
+    // solve starts, and that is not an update.
+    let last = el.store.curves.get('spring')?.curve.frames;
     el.store.on('curves', () => {
-      const c = el.store.curves.get('spring');
+      const c = el.store.curves.get('spring')?.curve.frames;
       if (c !== last) {
         last = c;
         w.__springUpdates?.push(performance.now());
@@ -197,7 +199,7 @@ async function measurePlayback(page: Page, seconds: number): Promise<Result> {
  */
 async function measurePipeline(page: Page, seconds: number): Promise<Result> {
   const r = await page.evaluate(async (s) => {
-    type Store = { curves: Map<string, unknown>; state: { keys: number[][] }; setKey(i: number, q: number[]): void; on(t: string, f: () => void): () => void };
+    type Store = { curves: Map<string, { curve: { frames: unknown } }>; state: { keys: number[][] }; setKey(i: number, q: number[]): void; on(t: string, f: () => void): () => void };
     const el = document.querySelector('quat-explorer') as unknown as { store: Store; parts: { sphere: { pause(): void; start(): void }; object: { pause(): void; start(): void; pausePlayback(): void } } };
     el.parts.object.pausePlayback();
     el.parts.sphere.pause();
@@ -207,9 +209,9 @@ async function measurePipeline(page: Page, seconds: number): Promise<Result> {
     const store = el.store;
     const k0 = store.state.keys[2];
     let updates = 0;
-    let last = store.curves.get('spring');
+    let last = store.curves.get('spring')?.curve.frames;
     const off = store.on('curves', () => {
-      const c = store.curves.get('spring');
+      const c = store.curves.get('spring')?.curve.frames;
       if (c !== last) {
         last = c;
         updates++;
