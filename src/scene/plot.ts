@@ -113,6 +113,8 @@ export interface PlotView {
   resume(): void;
   /** The current picture (for tests and exports); null without a live context. */
   capture(): ImageData | null;
+  /** Pictures that have reached the page so far (renderer.ts `framesShown`; the browser benchmark reads it). */
+  framesShown(): number;
   /** Frees geometries, materials, textures, the renderer and the listeners. */
   dispose(): void;
 }
@@ -553,6 +555,7 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     suspend: () => host.suspend(),
     resume: () => host.resume(),
     capture: () => host.capture(),
+    framesShown: () => host.framesShown,
     dispose() {
       controls.removeEventListener('change', onChange);
       controls.removeEventListener('start', onOrbitStart);

@@ -27,6 +27,8 @@ interface Slot {
 }
 
 export interface Readback {
+  /** Pictures put on the visible canvas so far. */
+  readonly presented: number;
   /** Whether a newly drawn frame can be read now (false while every slot is in flight). */
   ready(): boolean;
   /**
@@ -78,6 +80,7 @@ export function createReadback(gl: WebGL2RenderingContext, target: HTMLCanvasEle
   const slots: Slot[] = Array.from({ length: SLOTS }, () => ({ buffer: null, bytes: 0, sync: null, width: 0, height: 0, seq: 0 }));
   let seq = 0;
   let shown = 0;
+  let presented = 0;
   let poll = 0;
   let image: ImageData | null = null;
   let raw = new Uint8Array(0);
@@ -99,6 +102,7 @@ export function createReadback(gl: WebGL2RenderingContext, target: HTMLCanvasEle
     if (target.width !== w) target.width = w;
     if (target.height !== h) target.height = h;
     (ctx as CanvasRenderingContext2D).putImageData(image, 0, 0);
+    presented++;
   }
 
   function check(): void {
@@ -126,6 +130,9 @@ export function createReadback(gl: WebGL2RenderingContext, target: HTMLCanvasEle
   }
 
   return {
+    get presented() {
+      return presented;
+    },
     ready() {
       return slots.some((s) => s.sync === null);
     },

@@ -82,6 +82,11 @@ export interface RenderHost {
   setMoving(moving: boolean): void;
   /** The current fraction of the full pixel ratio (1 unless animating on a slow renderer). */
   readonly resolutionScale: number;
+  /**
+   * Pictures that have reached the visible canvas: every render, or with the asynchronous read-back
+   * every copy put on the page (a render whose copy was overtaken by a newer one is not counted).
+   */
+  readonly framesShown: number;
   /** Frees the renderer, its context and its listeners. The host is unusable afterwards. */
   dispose(): void;
 }
@@ -120,6 +125,8 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
   /** The canvas three.js draws into: the given one, or one off the page copied into it. */
   const glCanvas = offPage ? document.createElement('canvas') : canvas;
   let readback: Readback | undefined;
+  /** Renders so far (what reaches the page without the read-back). */
+  let renders = 0;
   /** A frame was asked for while every readback slot was busy: draw it once one is free. */
   let held = false;
   /** suspend() asked for the context loss and the browser has not delivered it yet. */
@@ -255,6 +262,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
   /** Draws the view and, off the page, queues the copy to the visible canvas. */
   function render(): void {
     const again = draw(renderer as WebGLRenderer);
+    renders++;
     // No free slot (a draw outside tick()): draw again once a copy has arrived, or the frame is lost.
     if (readback && !readback.queue(glCanvas.width, glCanvas.height)) held = true;
     if (again) invalidate();
@@ -351,6 +359,9 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
     },
     get resolutionScale() {
       return scale;
+    },
+    get framesShown() {
+      return readback ? readback.presented : renders;
     },
     dispose() {
       if (disposed) return;

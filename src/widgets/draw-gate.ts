@@ -1,5 +1,5 @@
 /**
- * When a widget redraws after the curves change. Two rules, both for a key drag with Spring shown:
+ * When a widget redraws after the curves change. Rules for a key drag with Spring shown:
  *
  * - At most one draw per animation frame, however many `curves` events came in it.
  * - While Spring is solving, wait for its result (up to `maxWaitMs`) instead of drawing the new
@@ -8,12 +8,17 @@
  *   instead of two; a long solve is still shown live, every `maxWaitMs` at least.
  *
  * Under software WebGL every frame of a 3-D view is drawn by the CPU and read back on the main
- * thread when the page is composited, so a frame saved is tens of milliseconds saved.
+ * thread when the page is composited, so a frame saved is tens of milliseconds saved. There a third,
+ * optional rule (`minIntervalMs`, see {@link followerIntervalMs}) spaces the draws of the views that
+ * only follow a drag (charts, the R), so that the view being dragged gets the machine.
  */
+import { isSoftwareWebGL } from '../scene/webgl.ts';
+
 export class DrawGate {
   readonly #draw: () => void;
   readonly #waiting: () => boolean;
   readonly #maxWaitMs: number;
+  readonly #minInterval: number | (() => number);
   #frame = 0;
   #timer: ReturnType<typeof setTimeout> | undefined;
   /** When the first draw that was held back for the solver was asked for (performance.now()), or −1. */
@@ -21,16 +26,22 @@ export class DrawGate {
   #requested = false;
   /** The wait is over: the next frame draws whatever there is. */
   #overdue = false;
+  /** When the last draw ran (performance.now()). */
+  #lastRun = -Infinity;
 
   /**
-   * @param draw       the redraw
-   * @param waiting    true while a result is on its way that the next draw should include
-   * @param maxWaitMs  longest a draw is held back for it
+   * @param draw     the redraw
+   * @param waiting  true while a result is on its way that the next draw should include
+   * @param opts     `maxWaitMs`: longest a draw is held back for that result (default 40);
+   *                 `minIntervalMs`: least time between two draws (default 0). A draw asked for after
+   *                 a quiet spell runs at the next frame; a stream of them (a drag) is thinned out to
+   *                 one per interval, the last always drawn.
    */
-  constructor(draw: () => void, waiting: () => boolean, maxWaitMs = 40) {
+  constructor(draw: () => void, waiting: () => boolean, opts: { maxWaitMs?: number; minIntervalMs?: number | (() => number) } = {}) {
     this.#draw = draw;
     this.#waiting = waiting;
-    this.#maxWaitMs = maxWaitMs;
+    this.#maxWaitMs = opts.maxWaitMs ?? 40;
+    this.#minInterval = opts.minIntervalMs ?? 0;
   }
 
   /** Asks for a draw at the next animation frame (held back while `waiting()`, up to maxWaitMs). */
@@ -61,23 +72,29 @@ export class DrawGate {
   #tryDraw(): void {
     if (!this.#requested) return;
     const now = performance.now();
+    let hold = 0;
     if (!this.#overdue && this.#waiting()) {
       if (this.#heldSince < 0) this.#heldSince = now;
-      const left = this.#maxWaitMs - (now - this.#heldSince);
-      if (left > 0) {
-        // The solver's answer will ask again; if it is slow, draw what there is when the wait is over.
-        if (this.#timer === undefined) {
-          this.#timer = setTimeout(() => {
-            this.#timer = undefined;
-            if (this.#requested && !this.#frame) this.#frame = requestAnimationFrame(() => {
-              this.#frame = 0;
-              this.#overdue = true;
-              this.#tryDraw();
-            });
-          }, left);
+      hold = this.#maxWaitMs - (now - this.#heldSince);
+    }
+    const interval = typeof this.#minInterval === 'function' ? this.#minInterval() : this.#minInterval;
+    const left = hold > 0 ? hold : interval - (now - this.#lastRun);
+    if (left > 0) {
+      // Held for the solver (its answer asks again; if it is slow, draw what there is when the wait
+      // is over), or too soon after the last draw: try again at the first frame after `left` ms.
+      const overdueThen = hold > 0;
+      if (this.#timer !== undefined) clearTimeout(this.#timer);
+      this.#timer = setTimeout(() => {
+        this.#timer = undefined;
+        if (this.#requested && !this.#frame) {
+          this.#frame = requestAnimationFrame(() => {
+            this.#frame = 0;
+            if (overdueThen) this.#overdue = true;
+            this.#tryDraw();
+          });
         }
-        return;
-      }
+      }, left);
+      return;
     }
     this.#cancel();
     this.#run();
@@ -87,6 +104,7 @@ export class DrawGate {
     this.#requested = false;
     this.#heldSince = -1;
     this.#overdue = false;
+    this.#lastRun = performance.now();
     this.#draw();
   }
 
@@ -96,6 +114,16 @@ export class DrawGate {
     if (this.#timer !== undefined) clearTimeout(this.#timer);
     this.#timer = undefined;
   }
+}
+
+/**
+ * Least time between two draws of a view that only follows an edit made elsewhere (the charts, the R,
+ * Spring's readout while a key is dragged on the sphere): under software WebGL 50 ms, at most 20
+ * draws a second, so that the sphere under the pointer keeps its frame rate on a machine where every
+ * picture is drawn by the CPU; with a GPU 0, every frame. The last state is always drawn.
+ */
+export function followerIntervalMs(): number {
+  return isSoftwareWebGL() ? 50 : 0;
 }
 
 /** True while an iterative method (Spring) of the store is solving: its curve is about to change. */

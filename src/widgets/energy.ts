@@ -3,7 +3,7 @@ import { createEnergyChart, type EnergyChart } from '../charts/energy.ts';
 import { formatNumber } from '../charts/format.ts';
 import { methodColor, methodLabel } from '../charts/palette.ts';
 import { QuatElement, h } from './base.ts';
-import { DrawGate, StatsLine, solving } from './draw-gate.ts';
+import { DrawGate, StatsLine, followerIntervalMs, solving } from './draw-gate.ts';
 import type { WidgetStore } from './store.ts';
 
 export class QuatEnergyElement extends QuatElement {
@@ -14,6 +14,7 @@ export class QuatEnergyElement extends QuatElement {
   readonly #gate = new DrawGate(
     () => this.draw(),
     () => solving(this.store),
+    { minIntervalMs: followerIntervalMs },
   );
 
   protected build(): void {

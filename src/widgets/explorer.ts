@@ -15,7 +15,7 @@ import { QuatEnergyElement } from './energy.ts';
 import { QuatObjectElement } from './object.ts';
 import { QuatSphereElement } from './sphere.ts';
 import { QuatVelocityElement } from './velocity.ts';
-import { DrawGate, solving } from './draw-gate.ts';
+import { DrawGate, followerIntervalMs, solving } from './draw-gate.ts';
 import { explorerFragment, explorerLink } from './embed-code.ts';
 import type { WidgetStore } from './store.ts';
 import { decodeState, parseCk, parseFrames, type Distribution, type SpringSolver } from './url-state.ts';
@@ -296,6 +296,7 @@ export class QuatExplorerElement extends QuatElement {
   readonly #progressGate = new DrawGate(
     () => this.showProgress(),
     () => solving(this.store),
+    { minIntervalMs: followerIntervalMs },
   );
 
   private showProgress(): void {

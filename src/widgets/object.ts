@@ -7,7 +7,7 @@ import type { Quat } from '../lib/quat/types.ts';
 import { hasWebGL } from '../scene/webgl.ts';
 import type { ObjectView } from '../scene/object.ts';
 import { withViews } from './views.ts';
-import { DrawGate, solving } from './draw-gate.ts';
+import { DrawGate, followerIntervalMs, solving } from './draw-gate.ts';
 import { methodLabel } from '../charts/palette.ts';
 import { QuatElement, button, h, setText, setValue } from './base.ts';
 import type { WidgetStore } from './store.ts';
@@ -290,6 +290,7 @@ export class QuatObjectElement extends QuatElement {
   readonly #gate = new DrawGate(
     () => this.showFrame(),
     () => solving(this.store),
+    { minIntervalMs: followerIntervalMs },
   );
 
   protected onCurves(): void {

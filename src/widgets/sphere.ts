@@ -315,6 +315,11 @@ export class QuatSphereElement extends QuatElement {
   /** How many times new curves or keys went to the 3-D view (the browser benchmark reads it). */
   curveDraws = 0;
 
+  /** Pictures of the key view that have reached the page (the browser benchmark reads it; 0 without one). */
+  get framesShown(): number {
+    return this.#view?.framesShown() ?? 0;
+  }
+
   private pushData(): void {
     if (this.#drag && !this.#drag.arcball) this.showSelection();
     else this.updateHint();

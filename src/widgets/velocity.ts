@@ -2,7 +2,7 @@
 import { createVelocityChart, type VelocityChart } from '../charts/velocity.ts';
 import { formatNumber } from '../charts/format.ts';
 import { QuatElement, h } from './base.ts';
-import { DrawGate, StatsLine, solving } from './draw-gate.ts';
+import { DrawGate, StatsLine, followerIntervalMs, solving } from './draw-gate.ts';
 import type { WidgetStore } from './store.ts';
 
 export class QuatVelocityElement extends QuatElement {
@@ -37,6 +37,7 @@ export class QuatVelocityElement extends QuatElement {
   readonly #gate = new DrawGate(
     () => this.draw(),
     () => solving(this.store),
+    { minIntervalMs: followerIntervalMs },
   );
 
   private draw(): void {

@@ -115,7 +115,7 @@ async function measureDrag(page: Page, seconds: number): Promise<Result> {
     const el = document.querySelector('quat-explorer') as unknown as {
       store: { curves: Map<string, { curve: { frames: unknown } }>; state: { keys: unknown }; on(t: string, f: () => void): () => void };
       screenPositionOfKey(i: number): { x: number; y: number };
-      parts: { sphere: { curveDraws: number } };
+      parts: { sphere: { curveDraws: number; framesShown: number } };
     };
     const w = window as unknown as W;
     w.__springUpdates = [];
@@ -130,7 +130,7 @@ async function measureDrag(page: Page, seconds: number): Promise<Result> {
       }
     });
     w.__longtasks.length = 0;
-    return { p: el.screenPositionOfKey(2), t: performance.now(), draws: el.parts.sphere.curveDraws };
+    return { p: el.screenPositionOfKey(2), t: performance.now(), draws: el.parts.sphere.curveDraws, shown: el.parts.sphere.framesShown };
   });
   const { x, y } = start.p;
   const cpu0 = browserCpuMs(browserPid);
@@ -144,23 +144,30 @@ async function measureDrag(page: Page, seconds: number): Promise<Result> {
     moves++;
   }
   await page.mouse.up();
+  const dragMs = Date.now() - t0;
   const cpu = browserCpuMs(browserPid) - cpu0;
-  const r = await page.evaluate(([t, draws0]) => {
+  // The last pictures of the drag reach the page a frame or two after the last pointer step.
+  await page.waitForTimeout(150);
+  const r = await page.evaluate(([t, draws0, shown0]) => {
     const w = window as unknown as W;
     const ups = (w.__springUpdates ?? []).filter((u) => u >= t);
-    const span = (performance.now() - t) / 1000;
     const lt = w.__longtasks.filter((e) => e.start >= t);
-    const draws = (document.querySelector('quat-explorer') as unknown as { parts: { sphere: { curveDraws: number } } }).parts.sphere.curveDraws - draws0;
-    // (NaN on builds without the counter)
-    return { updates: ups.length, span, draws, longtasks: lt.length, maxLongtask: lt.reduce((m, e) => Math.max(m, e.ms), 0) };
-  }, [start.t, start.draws] as const);
+    const sphere = (document.querySelector('quat-explorer') as unknown as { parts: { sphere: { curveDraws: number; framesShown: number } } }).parts.sphere;
+    return { updates: ups.length, draws: sphere.curveDraws - draws0, shown: sphere.framesShown - shown0, longtasks: lt.length, maxLongtask: lt.reduce((m, e) => Math.max(m, e.ms), 0) };
+  }, [start.t, start.draws, start.shown] as const);
+  // Rates over the drag itself (the pointer steps), not the wait after it.
+  const dragS = Math.max(0.001, dragMs / 1000);
+  const rate = (n: number) => Math.round((n / dragS) * 10) / 10;
   return {
     name: 'explorer.drag.spring.550',
-    ms: Math.round(r.span * 1000),
-    spring_updates_per_s: Math.round((r.updates / r.span) * 10) / 10,
-    // New curves handed to the sphere view (one WebGL frame each): what the reader sees change.
-    sphere_curve_draws_per_s: Math.round((r.draws / r.span) * 10) / 10,
-    pointer_moves_per_s: Math.round((moves / r.span) * 10) / 10,
+    ms: dragMs,
+    // New Spring curves from the worker.
+    spring_updates_per_s: rate(r.updates),
+    // New curves handed to the sphere view (one WebGL frame each).
+    sphere_curve_draws_per_s: rate(r.draws),
+    // Pictures of the sphere that reached the page: what the reader sees change.
+    sphere_pictures_per_s: rate(r.shown),
+    pointer_moves_per_s: rate(moves),
     // Chromium's CPU time (all its processes) per pointer step of the drag.
     browser_cpu_ms_per_step: Math.round(cpu / Math.max(1, moves)),
     longtasks: r.longtasks,
