@@ -3,11 +3,10 @@
  * angle (length ≤ π), so the whole rotation group fills a ball of radius π whose antipodal surface
  * points are the same half-turn. Curves crossing a half-turn jump across the ball; the line is broken there.
  */
-import { BufferGeometry, Float32BufferAttribute, LineBasicMaterial, LineSegments, Matrix4, Mesh, MeshPhongMaterial, SphereGeometry } from 'three';
+import { BufferGeometry, Float32BufferAttribute, LineBasicMaterial, LineSegments, Matrix4 } from 'three';
 import { toRotationVector } from '../lib/quat/rotation.ts';
 import type { Quat } from '../lib/quat/types.ts';
-import { makeGraticule, makeLabel } from './parts.ts';
-import { isSoftwareWebGL } from './webgl.ts';
+import { makeBackdropBall, makeGraticule, makeLabel } from './parts.ts';
 import { createPlot, type CurveData, type PlotView, type PlotViewOptions } from './plot.ts';
 
 /** What the ball view draws. */
@@ -50,11 +49,7 @@ export function createBallView(canvas: HTMLCanvasElement, opts: PlotViewOptions 
     opts,
   );
 
-  // Coarser under software WebGL, where the shell's triangles dominate a frame's cost (see sphere.ts).
-  const shell = new Mesh(
-    isSoftwareWebGL() ? new SphereGeometry(R, 40, 28) : new SphereGeometry(R, 72, 48),
-    new MeshPhongMaterial({ color: '#dfe6ef', transparent: true, opacity: 0.18, depthWrite: false }),
-  );
+  const shell = makeBackdropBall(R, { color: '#dfe6ef', opacity: 0.18 });
   shell.renderOrder = 6;
   const graticule = makeGraticule({ radius: R, color: '#6c7a8f', opacity: 0.28 });
   graticule.renderOrder = 5;

@@ -11,8 +11,11 @@ import {
   LineSegments,
   Material,
   Mesh,
+  MeshPhongMaterial,
+  PlaneGeometry,
   Object3D,
   SRGBColorSpace,
+  ShaderChunk,
   Sprite,
   SpriteMaterial,
   Texture,
@@ -189,4 +192,72 @@ export function parseColor(css: string, where: string): Color {
   if (s.startsWith('#') || /^(rgb|hsl)/i.test(s)) c.setStyle(s);
   else c.setColorName(s.toLowerCase());
   return c;
+}
+
+/** Options of {@link makeBackdropBall}. */
+export interface BackdropBallOptions {
+  readonly color: string;
+  readonly opacity: number;
+  readonly specular?: string;
+  readonly shininess?: number;
+}
+
+/**
+ * The translucent ball behind a view's curves, as three.js Phong shades it, but drawn as one square
+ * facing the camera whose fragments find the sphere themselves (ray and sphere meet in closed form):
+ * the normal, the lighting and the depth of each pixel are those of the true sphere, so dots behind
+ * the ball are tinted by it and dots in front are not, exactly as with a tessellated sphere. Two
+ * triangles instead of thousands, and a silhouette that is round at any zoom. The triangles mattered:
+ * under software WebGL the 48 × 32 sphere was the largest single cost of a frame of the sphere view.
+ * The ball is centred on its object's origin; its radius is in the object's units (scale 1).
+ */
+export function makeBackdropBall(radius: number, opts: BackdropBallOptions): Mesh {
+  const material = new MeshPhongMaterial({
+    color: opts.color,
+    specular: opts.specular ?? '#111111',
+    shininess: opts.shininess ?? 30,
+    transparent: true,
+    opacity: opts.opacity,
+    depthWrite: false,
+  });
+  material.onBeforeCompile = (shader) => {
+    shader.uniforms.ballRadius = { value: radius };
+    shader.vertexShader = shader.vertexShader
+      .replace('void main() {', 'uniform float ballRadius;\nvarying vec3 vBallCenter;\nvoid main() {')
+      .replace(
+        '#include <project_vertex>',
+        `#include <project_vertex>
+        {
+          // A square about the centre, across the line of sight, just wider than the silhouette.
+          vec3 c = (modelViewMatrix * vec4(0.0, 0.0, 0.0, 1.0)).xyz;
+          float d = length(c);
+          float s = 1.2 * ballRadius * d / sqrt(max(d * d - ballRadius * ballRadius, 1e-6));
+          mvPosition = vec4(c + vec3(position.xy * s, 0.0), 1.0);
+          gl_Position = projectionMatrix * mvPosition;
+          vBallCenter = c;
+        }`,
+      );
+    shader.fragmentShader = shader.fragmentShader
+      .replace('void main() {', 'uniform float ballRadius;\nuniform mat4 projectionMatrix;\nvarying vec3 vBallCenter;\nvoid main() {')
+      .replace(
+        '#include <normal_fragment_begin>',
+        `// The nearer point where the ray from the eye (the origin of view space) meets the sphere.
+        vec3 rayDir = normalize(-vViewPosition);
+        float rb = dot(rayDir, vBallCenter);
+        float rdisc = rb * rb - dot(vBallCenter, vBallCenter) + ballRadius * ballRadius;
+        if (rdisc < 0.0) discard;
+        vec3 ballPos = rayDir * (rb - sqrt(rdisc));
+        vec4 ballClip = projectionMatrix * vec4(ballPos, 1.0);
+        gl_FragDepth = 0.5 * (ballClip.z / ballClip.w) + 0.5;
+        float faceDirection = 1.0;
+        vec3 normal = normalize(ballPos - vBallCenter);
+        vec3 nonPerturbedNormal = normal;`,
+      )
+      .replace('#include <lights_fragment_begin>', ShaderChunk.lights_fragment_begin.replaceAll('vViewPosition', '(-ballPos)'));
+  };
+  material.customProgramCacheKey = () => 'quatlab-backdrop-ball';
+  const mesh = new Mesh(new PlaneGeometry(2, 2), material);
+  // The square is placed by the vertex shader, not by its geometry's bounds.
+  mesh.frustumCulled = false;
+  return mesh;
 }

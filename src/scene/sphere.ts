@@ -10,16 +10,12 @@ import {
   LineBasicMaterial,
   LineSegments,
   Matrix4,
-  Mesh,
-  MeshPhongMaterial,
-  SphereGeometry,
   Sprite,
   Vector3,
 } from 'three';
 import type { Quat, Vec3 } from '../lib/quat/types.ts';
 import { keptCoords, type Coord } from './convert.ts';
-import { isSoftwareWebGL } from './webgl.ts';
-import { disposeObject, makeGraticule, makeLabel } from './parts.ts';
+import { disposeObject, makeBackdropBall, makeGraticule, makeLabel } from './parts.ts';
 import { createPlot, type CurveData, type PlotView, type PlotViewOptions } from './plot.ts';
 
 /** What the sphere view draws. */
@@ -85,21 +81,7 @@ export function createSphereView(canvas: HTMLCanvasElement, opts: PlotViewOption
     opts,
   );
 
-  // The translucent backdrop is most of a frame's cost under software WebGL (its triangles, not its
-  // pixels: a frame of the 96 × 64 sphere costs about twice the CPU time of a 48 × 32 one in
-  // SwiftShader), so there it is coarser; lit and translucent, its outline still reads as round.
-  const segments = isSoftwareWebGL() ? [48, 32] : [96, 64];
-  const ball = new Mesh(
-    new SphereGeometry(1, segments[0], segments[1]),
-    new MeshPhongMaterial({
-      color: '#d5dfeb',
-      specular: '#ffffff',
-      shininess: 25,
-      transparent: true,
-      opacity: 0.5,
-      depthWrite: false,
-    }),
-  );
+  const ball = makeBackdropBall(1, { color: '#d5dfeb', specular: '#ffffff', shininess: 25, opacity: 0.5 });
   ball.renderOrder = 6;
   // Poles on the third kept coordinate (local z, world up): turn the graticule's y axis onto z.
   const graticule = makeGraticule({ radius: 1.001, color: '#6c7a8f', opacity: 0.3 });
