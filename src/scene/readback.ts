@@ -12,8 +12,12 @@
  * proceeds in the GPU process on another core meanwhile; the picture is one or two frames late.
  */
 
-/** Frames in flight at most; a frame drawn while all slots are busy waits (back-pressure). */
-const SLOTS = 2;
+/**
+ * Frames in flight at most; a frame drawn while all slots are busy waits (back-pressure). A copy is
+ * read two or three animation frames after its draw (see `check`), so with two slots a drag drawing
+ * every other frame lost about one picture in ten to the wait; three keep up with it.
+ */
+const SLOTS = 3;
 
 interface Slot {
   buffer: WebGLBuffer | null;
