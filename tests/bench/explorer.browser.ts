@@ -349,7 +349,11 @@ async function main(): Promise<void> {
     await page.waitForTimeout(1000);
     results.push(await measurePipeline(page, 4));
     await page.waitForTimeout(500);
-    results.push(await measureDrag(page, 4));
+    const drag = await measureDrag(page, 4);
+    // The same figure against this run's baseline: the pointer moves a second of an empty page.
+    const blank = results.find((r) => r.name === 'calibration')?.blank_page_moves_per_s as number;
+    drag.pictures_per_blank_page_move = Math.round(((drag.sphere_pictures_per_s as number) / blank) * 100) / 100;
+    results.push(drag);
     await page.waitForTimeout(500);
     results.push(await measurePlayback(page, 3));
     await page.close();
