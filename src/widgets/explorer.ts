@@ -278,19 +278,18 @@ export class QuatExplorerElement extends QuatElement {
   /** Brings the controls to the state, touching only what differs (it runs on every step of a drag). */
   private syncControls(): void {
     const s = this.store.state;
-    const set = (el: HTMLInputElement | HTMLSelectElement, v: string) => setValue(el, v);
-    set(this.#presetSelect, s.preset ?? '');
+    setValue(this.#presetSelect, s.preset ?? '');
     const p = s.preset ? getPreset(s.preset) : undefined;
     setText(this.#presetNote, p ? p.description : `${s.keys.length} key frames, not from a preset. Pick a preset to load its keys.`);
     for (const [m, box] of this.#methodBoxes) {
       const on = s.methods.includes(m);
       if (box.checked !== on) box.checked = on;
     }
-    if (this.shadow.activeElement !== this.#frames) set(this.#frames, String(s.frames));
-    set(this.#distribution, s.distribution);
-    set(this.#solver, s.solver);
-    if (this.shadow.activeElement !== this.#ck) set(this.#ck, String(s.ck));
-    this.showProgress();
+    if (this.shadow.activeElement !== this.#frames) setValue(this.#frames, String(s.frames));
+    setValue(this.#distribution, s.distribution);
+    setValue(this.#solver, s.solver);
+    if (this.shadow.activeElement !== this.#ck) setValue(this.#ck, String(s.ck));
+    this.#progressGate.request();
   }
 
   readonly #progressGate = new DrawGate(
