@@ -334,7 +334,9 @@ export class QuatSphereElement extends QuatElement {
   }
 
   override screenPositionOfKey(i: number): { x: number; y: number } | null {
-    // Where the key is now, even if its new position has not been drawn yet.
+    // Where the key is now, even if its new position has not been computed or drawn yet (a key moved
+    // by the keyboard or a script waits for the next frame otherwise).
+    this.store.flush();
     this.#gate.flush();
     return this.#view?.screenPositionOfKey(i) ?? null;
   }
