@@ -214,17 +214,22 @@ export abstract class QuatElement extends HTMLElement {
     }
   }
 
-  attributeChangedCallback(_name: string, old: string | null, value: string | null): void {
-    if (old === value || !this.#store || !this.#ownsStore) return;
-    this.applyAttributes();
+  /**
+   * A changed attribute applies on its own: keys set through the `keys` property stay when a script
+   * later sets `methods`, say. A new `preset` brings its keys, and its frame count and c_k unless the
+   * element has `frames` or `ck` attributes. Removing an attribute leaves the state as it is.
+   */
+  attributeChangedCallback(name: string, old: string | null, value: string | null): void {
+    if (old === value || value === null || !this.#store || !this.#ownsStore) return;
+    this.applyAttributes(name === 'preset' ? ['preset', 'frames', 'ck'] : [name]);
   }
 
-  /** Reads every common attribute onto the current state; rejected values are reported, the rest apply. */
-  protected applyAttributes(): void {
+  /** Reads the given common attributes (default: all) onto the current state; rejected values are reported, the rest apply. */
+  protected applyAttributes(names: readonly string[] = COMMON_ATTRIBUTES): void {
     const store = this.#store;
     if (!store) return;
     const params = new URLSearchParams();
-    for (const a of COMMON_ATTRIBUTES) {
+    for (const a of names) {
       const v = this.getAttribute(a);
       if (v !== null) params.set(a, v);
     }

@@ -84,6 +84,69 @@ describe.skipIf(!hasChromium)('the widgets on their own', () => {
     expect(r.mid[2]).toBeCloseTo(Math.sin((Math.PI / 2) * h), 9);
   });
 
+  it('a changed attribute applies alone: keys set by property stay; a new preset keeps the frames attribute', async () => {
+    const r = await page.evaluate(async () => {
+      // An element of its own, removed afterwards: the page's layout stays as the other tests left it.
+      const host = document.createElement('div');
+      host.innerHTML = '<quat-velocity id="attr" preset="cusp" methods="squad,slerp"></quat-velocity>';
+      document.body.append(host);
+      const el = document.getElementById('attr') as El;
+      const frame = () => new Promise((res) => requestAnimationFrame(() => res(null)));
+      await frame();
+      el.keys = [
+        [1, 0, 0, 0],
+        [0.8, 0.6, 0, 0],
+        [0.6, 0, 0.8, 0],
+      ];
+      el.setAttribute('methods', 'slerp');
+      el.setAttribute('frames', '90');
+      el.setAttribute('frames', 'ninety'); // rejected: reported, the last good value stays
+      el.removeAttribute('methods'); // leaves the state as it is
+      await frame();
+      const errors = [...(el.shadowRoot?.querySelectorAll('.errors li') ?? [])].map((li) => li.textContent);
+      const first = { keys: el.keys, methods: Object.keys(el.curves), n: el.curves.slerp.frames.length, errors };
+      el.setAttribute('frames', '90');
+      el.setAttribute('preset', 'table51');
+      await frame();
+      const second = { keys: el.keys.length, n: el.curves.slerp.frames.length };
+      host.remove();
+      return { first, second };
+    });
+    expect(r.first.keys).toEqual([
+      [1, 0, 0, 0],
+      [0.8, 0.6, 0, 0],
+      [0.6, 0, 0.8, 0],
+    ]);
+    expect(r.first.methods).toEqual(['slerp']);
+    expect(r.first.n).toBe(90);
+    expect(r.first.errors.join(' ')).toMatch(/frames/);
+    // Table 5.1's six keys, and the element's frames attribute rather than the preset's 550.
+    expect(r.second).toEqual({ keys: 6, n: 90 });
+  });
+
+  it('screenPositionOfKey tells where a key is at once, in the same task as the change that moved it', async () => {
+    await expect.poll(() => page.evaluate(() => (document.getElementById('s') as El).screenPositionOfKey(0) !== null)).toBe(true);
+    const r = await page.evaluate(() => {
+      const el = document.getElementById('s') as El;
+      el.keys = [
+        [1, 0, 0, 0],
+        [0.3, 0.9, 0.3, 0],
+        [0.2, 0.5, -0.8, 0],
+      ];
+      const a = el.screenPositionOfKey(1);
+      el.keys = [
+        [1, 0, 0, 0],
+        [0.3, 0.9, -0.3, 0],
+        [0.2, 0.5, -0.8, 0],
+      ];
+      const b = el.screenPositionOfKey(1);
+      return { a, b };
+    });
+    // y (the third kept coordinate's neighbour) runs to the right: −0.3 instead of 0.3 is far to the left.
+    expect(r.a && r.b).toBeTruthy();
+    expect(Math.hypot((r.b?.x ?? 0) - (r.a?.x ?? 0), (r.b?.y ?? 0) - (r.a?.y ?? 0))).toBeGreaterThan(30);
+  });
+
   it('the sphere is driven by the keyboard alone: ] selects, arrows move, + adds, Delete removes', async () => {
     // Keys facing the default camera (x towards the viewer, w up, y to the right).
     await page.evaluate(() => {
