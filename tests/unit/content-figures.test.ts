@@ -7,7 +7,7 @@ import { eulerToQuat, EULER_ORDERS } from '../../src/lib/quat/euler.ts';
 import { sameRotation } from '../../src/lib/quat/algebra.ts';
 import type { Vec3 } from '../../src/lib/quat/types.ts';
 import { chain, stages } from '../../src/widgets/figures/euler-chain.ts';
-import { bending, bez, catmullRom, curvatureAt, naturalSpline, wattBezier, type P } from '../../src/widgets/figures/plane-math.ts';
+import { bending, bez, catmullRom, curvatureAt, naturalSpline, wattBezier, type P } from '../../src/lib/analysis/plane.ts';
 
 const TOL = 1e-12;
 

@@ -5,7 +5,12 @@
  */
 import { svgEl } from '../../charts/svg3d.ts';
 import { FigureElement, fixed, h, parseChoice } from './base.ts';
-import { add, bending, catmullRom, curvatureAt, mul, naturalSpline, pathOf, sub, wattBezier, type Cubic, type P } from './plane-math.ts';
+import { add, bending, catmullRom, curvatureAt, mul, naturalSpline, sub, wattBezier, type Cubic, type P } from '../../lib/analysis/plane.ts';
+
+/** SVG path data of cubic Bézier pieces (one M, then a C per piece). */
+function pathOf(cubics: readonly Cubic[]): string {
+  return cubics.map((c, i) => `${i ? '' : `M${c[0][0].toFixed(1)} ${c[0][1].toFixed(1)}`}C${c[1].map((v) => v.toFixed(1)).join(' ')} ${c[2].map((v) => v.toFixed(1)).join(' ')} ${c[3].map((v) => v.toFixed(1)).join(' ')}`).join('');
+}
 
 type Kind = 'polyline' | 'bezier' | 'continuity' | 'spline';
 const KINDS: readonly Kind[] = ['polyline', 'bezier', 'continuity', 'spline'];

@@ -1,4 +1,11 @@
-/** Planar curve math for the figures of report 6.2 (no DOM): cubic Bézier pieces, curvature, Catmull–Rom, the natural spline, bending energy. */
+/**
+ * Curves in the plane, for report section 6.2's discussion of splines before it moves to the sphere
+ * (figures 6.9–6.13): cubic Bézier pieces, their curvature, Catmull–Rom and the natural cubic spline
+ * through points, and the bending energy Σ∫κ² ds that Spring's energy (eq. 6.23) carries over to S³.
+ *
+ * Not re-exported by the analysis index: its `add`, `sub` and `mul` of plane points would clash with
+ * the quaternion ones in the library's export. Import it by path.
+ */
 export type P = [number, number];
 export type Cubic = [P, P, P, P];
 
@@ -6,6 +13,7 @@ export const add = (a: P, b: P): P => [a[0] + b[0], a[1] + b[1]];
 export const sub = (a: P, b: P): P => [a[0] - b[0], a[1] - b[1]];
 export const mul = (a: P, s: number): P => [a[0] * s, a[1] * s];
 
+/** The point at t ∈ [0, 1] of a cubic Bézier piece (Bernstein form). */
 export function bez(c: Cubic, t: number): P {
   const u = 1 - t;
   const a = u * u * u;
@@ -15,7 +23,7 @@ export function bez(c: Cubic, t: number): P {
   return [a * c[0][0] + b * c[1][0] + d * c[2][0] + e * c[3][0], a * c[0][1] + b * c[1][1] + d * c[2][1] + e * c[3][1]];
 }
 
-/** Signed curvature of a cubic Bézier at t: (x′y″ − y′x″)/|γ′|³ (y flipped: screen y grows downwards). */
+/** Signed curvature of a cubic Bézier at t: (x′y″ − y′x″)/|γ′|³, sign for y growing downwards (SVG and screen coordinates). */
 export function curvatureAt(c: Cubic, t: number): number {
   const u = 1 - t;
   const d1 = add(add(mul(sub(c[1], c[0]), 3 * u * u), mul(sub(c[2], c[1]), 6 * u * t)), mul(sub(c[3], c[2]), 3 * t * t));
@@ -72,10 +80,6 @@ export function naturalSpline(pts: readonly P[]): Cubic[] {
     out.push([pts[i], add(pts[i], mul(d0, 1 / 3)), sub(pts[i + 1], mul(d1, 1 / 3)), pts[i + 1]]);
   }
   return out;
-}
-
-export function pathOf(cubics: readonly Cubic[]): string {
-  return cubics.map((c, i) => `${i ? '' : `M${c[0][0].toFixed(1)} ${c[0][1].toFixed(1)}`}C${c[1].map((v) => v.toFixed(1)).join(' ')} ${c[2].map((v) => v.toFixed(1)).join(' ')} ${c[3].map((v) => v.toFixed(1)).join(' ')}`).join('');
 }
 
 /** The bending energy Σ∫κ² ds of the pieces, by the midpoint rule. */
