@@ -23,6 +23,21 @@ const TITLES: Readonly<Record<string, string>> = {
   'quat-energy': 'Spring energy',
 };
 
+/**
+ * Copies text to the clipboard. Resolves false where the browser has no clipboard API or refuses it
+ * (no permission, not a secure context, a sandboxed frame): the caller then shows the text to copy
+ * by hand.
+ */
+export async function copyText(text: string): Promise<boolean> {
+  if (typeof navigator === 'undefined' || !navigator.clipboard?.writeText) return false;
+  try {
+    await navigator.clipboard.writeText(text);
+    return true;
+  } catch {
+    return false;
+  }
+}
+
 /** Escapes text for a double-quoted HTML attribute or for element content. */
 export function escapeHtml(s: string): string {
   return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;').replace(/'/g, '&#39;');
@@ -195,8 +210,7 @@ export function createEmbedCodePanel(source: EmbedSource, root: string = siteRoo
         areas[kind].select();
         status.textContent = 'Selected: press Ctrl+C (⌘C) to copy.';
       };
-      if (navigator.clipboard?.writeText) navigator.clipboard.writeText(text).then(done, fallback);
-      else fallback();
+      void copyText(text).then((ok) => (ok ? done() : fallback()));
     });
     head.append(l, copy);
     const area = areas[kind];

@@ -16,7 +16,7 @@ import { QuatObjectElement } from './object.ts';
 import { QuatSphereElement } from './sphere.ts';
 import { QuatVelocityElement } from './velocity.ts';
 import { DrawGate, followerIntervalMs, solving } from './draw-gate.ts';
-import { explorerFragment, explorerLink } from './embed-code.ts';
+import { copyText, explorerFragment, explorerLink } from './embed-code.ts';
 import type { WidgetStore } from './store.ts';
 import { decodeState, parseCk, parseFrames, type Distribution, type SpringSolver } from './url-state.ts';
 
@@ -374,12 +374,8 @@ export class QuatExplorerElement extends QuatElement {
     // From the site root, not this page: inside embed.html, a chapter page or a host page the
     // current address would not open the explorer on this view.
     const url = explorerLink(this.store.state);
-    try {
-      await navigator.clipboard.writeText(url);
-      this.#status.textContent = 'Link copied.';
-    } catch {
-      this.#status.textContent = url;
-    }
+    // Refused: the link itself, to be copied by hand.
+    this.#status.textContent = (await copyText(url)) ? 'Link copied.' : url;
   }
 
   override screenPositionOfKey(i: number): { x: number; y: number } | null {
