@@ -48,7 +48,8 @@ export interface Readback {
  * Converts `w` × `h` pixels read from a WebGL drawing buffer (rows bottom-up, colour premultiplied by
  * alpha) into ImageData order (rows top-down, straight colour), as the compositor would show the
  * canvas. Pixels that are opaque or fully transparent (nearly all of a view) are copied four bytes at
- * a time; `src` and `out` need 4-byte aligned buffers.
+ * a time; `src` and `out` need 4-byte aligned buffers, and alpha is read as the high byte of a 32-bit
+ * word (little-endian, as on every platform browsers run on).
  */
 export function flipToStraight(src: Uint8Array, out: Uint8ClampedArray | Uint8Array, w: number, h: number): void {
   const src32 = new Uint32Array(src.buffer, src.byteOffset, w * h);
