@@ -130,6 +130,8 @@ export abstract class QuatElement extends HTMLElement {
     if (!this.#store) {
       this.#store = new WidgetStore(createEngine(), defaultState());
       this.#ownsStore = true;
+      // Spring waits until the widget is first near the viewport, or a script reads `curves`.
+      if (!this.#visible) this.#store.holdSolves(true);
       this.applyAttributes();
     }
     return this.#store;
@@ -164,6 +166,8 @@ export abstract class QuatElement extends HTMLElement {
 
   /** Method → `{ frames, keyIndices, energy }` for the curves shown now (read-only copies). */
   get curves(): Record<string, { frames: number[][]; keyIndices: number[]; energy: number }> {
+    // A script asking for the curves wants Spring's too, seen or not (it arrives with a `change` event).
+    if (this.#ownsStore) this.store.holdSolves(false);
     return this.store.curvesSnapshot();
   }
 
@@ -252,6 +256,7 @@ export abstract class QuatElement extends HTMLElement {
   private setVisible(v: boolean): void {
     if (v === this.#visible) return;
     this.#visible = v;
+    if (v && this.#ownsStore) this.#store?.holdSolves(false);
     if (v && !this.#running) {
       this.#running = true;
       this.start();

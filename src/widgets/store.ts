@@ -59,6 +59,9 @@ export class WidgetStore extends EventTarget {
   #dirty = true;
   #scheduled = false;
   #generation = 0;
+  /** Iterative methods wait (see `holdSolves`); `#heldSolve` records that one was skipped meanwhile. */
+  #holdSolves = false;
+  #heldSolve = false;
   /** Counts curve updates (closed-form and solver progress): the benchmark reads it. */
   updates = 0;
 
@@ -169,6 +172,22 @@ export class WidgetStore extends EventTarget {
     this.emit('error');
   }
 
+  /**
+   * Holds back the iterative methods (Spring) while `hold` is true: the closed-form curves are computed
+   * as always, Spring only once released. A widget holds its solves until it first comes near the
+   * viewport, so a chapter page with a dozen Spring widgets solves the one being read, not all twelve
+   * at once when it loads. Releasing starts what was held.
+   */
+  holdSolves(hold: boolean): void {
+    if (this.#holdSolves === hold) return;
+    this.#holdSolves = hold;
+    if (!hold && this.#heldSolve) {
+      this.#heldSolve = false;
+      this.#dirty = true;
+      this.schedule();
+    }
+  }
+
   /** Computes now if anything changed since the last computation (readers call this before reading). */
   flush(): void {
     if (this.#dirty) this.compute();
@@ -194,7 +213,8 @@ export class WidgetStore extends EventTarget {
       if (this.engine.iterative.includes(m)) {
         const old = this.curves.get(m);
         if (old && old.curve.frames.length === 4 * s.frames) fresh.set(m, { ...old, pending: true });
-        this.startSolve(m, gen);
+        if (this.#holdSolves) this.#heldSolve = true;
+        else this.startSolve(m, gen);
         continue;
       }
       try {

@@ -147,6 +147,31 @@ describe.skipIf(!hasChromium)('the widgets on their own', () => {
     expect(Math.hypot((r.b?.x ?? 0) - (r.a?.x ?? 0), (r.b?.y ?? 0) - (r.a?.y ?? 0))).toBeGreaterThan(30);
   });
 
+  it('a widget far below the viewport holds Spring until it comes near, or until a script reads curves', async () => {
+    type Held = HTMLElement & { store: { traces: Map<string, { running: boolean }> } };
+    const r = await page.evaluate(async () => {
+      const host = document.createElement('div');
+      host.innerHTML = '<div style="height:4000px"></div><quat-energy id="far" preset="cusp" methods="squad,spring" frames="80"></quat-energy><div style="height:4000px"></div><quat-energy id="read" preset="cusp" methods="squad,spring" frames="80"></quat-energy>';
+      document.body.append(host);
+      const far = document.getElementById('far') as Held;
+      const read = document.getElementById('read') as Held;
+      await new Promise((res) => setTimeout(res, 400));
+      const before = { far: far.store.traces.has('spring'), read: read.store.traces.has('spring') };
+      // Reading curves asks for Spring at once; scrolling brings the other one near.
+      void (read as unknown as El).curves;
+      const afterRead = read.store.traces.has('spring');
+      far.scrollIntoView();
+      await new Promise((res) => setTimeout(res, 400));
+      const afterScroll = far.store.traces.has('spring');
+      host.remove();
+      window.scrollTo(0, 0);
+      return { before, afterRead, afterScroll };
+    });
+    expect(r.before).toEqual({ far: false, read: false });
+    expect(r.afterRead).toBe(true);
+    expect(r.afterScroll).toBe(true);
+  });
+
   it('the sphere is driven by the keyboard alone: ] selects, arrows move, + adds, Delete removes', async () => {
     // Keys facing the default camera (x towards the viewer, w up, y to the right).
     await page.evaluate(() => {

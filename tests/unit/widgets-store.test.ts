@@ -115,3 +115,38 @@ describe('the Spring trace is the solver’s own energy F throughout', () => {
     expect(rel(trace.energies[n - 1], final.energy)).toBeLessThan(1e-12);
   });
 });
+
+describe('WidgetStore.holdSolves', () => {
+  it('computes the closed-form curves while Spring is held, and starts Spring when released', async () => {
+    const p = getPreset('cusp');
+    const store = new WidgetStore(createEngine(), { ...defaultState(), keys: p.keys.slice(), preset: 'cusp', frames: 60, methods: ['squad', 'spring'] });
+    store.holdSolves(true);
+    store.flush();
+    expect([...store.curves.keys()]).toEqual(['squad']);
+    expect(store.traces.size).toBe(0);
+    const done = new Promise<void>((resolve) => {
+      store.on('progress', () => {
+        const t = store.traces.get('spring');
+        if (t && !t.running) resolve();
+      });
+    });
+    store.holdSolves(false);
+    store.flush();
+    expect(store.traces.get('spring')?.running).toBe(true);
+    await done;
+    expect(store.curves.get('spring')?.pending).toBe(false);
+    expect(store.curves.get('spring')?.curve.frames.length).toBe(4 * 60);
+    store.dispose();
+  });
+
+  it('releasing without a held solve changes nothing', () => {
+    const store = new WidgetStore(createEngine(), { ...defaultState(), methods: ['slerp'] });
+    store.holdSolves(true);
+    store.flush();
+    const n = store.updates;
+    store.holdSolves(false);
+    store.flush();
+    expect(store.updates).toBe(n);
+    store.dispose();
+  });
+});
