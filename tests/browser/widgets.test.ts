@@ -172,6 +172,32 @@ describe.skipIf(!hasChromium)('the widgets on their own', () => {
     expect(r.afterScroll).toBe(true);
   });
 
+  it('quat-comparison-table fills its rows, Spring solved by the worker, and states the verdict', async () => {
+    const r = await page.evaluate(async () => {
+      const host = document.createElement('div');
+      host.innerHTML = '<quat-comparison-table presets="cusp,pendulum" methods="squad,spring"></quat-comparison-table>';
+      document.body.prepend(host);
+      const el = host.firstElementChild as HTMLElement;
+      const t0 = performance.now();
+      while (!/of 2 examples/.test(el.shadowRoot?.querySelector('.readout')?.textContent ?? '') && performance.now() - t0 < 20000) await new Promise((res) => setTimeout(res, 50));
+      const rows = [...(el.shadowRoot?.querySelectorAll('tbody tr') ?? [])].map((tr) => [...tr.children].map((c) => c.textContent ?? ''));
+      const verdict = el.shadowRoot?.querySelector('.readout')?.textContent ?? '';
+      host.remove();
+      return { rows, verdict };
+    });
+    expect(r.verdict).toMatch(/^Spring has the lower energy on 2 of 2 examples/);
+    expect(r.rows).toHaveLength(2);
+    for (const row of r.rows) {
+      // name, Squad E, Spring E, ratio, min V Squad, min V Spring, Spring iterations
+      expect(row).toHaveLength(7);
+      const [squadE, springE, ratio] = [Number(row[1]), Number(row[2]), Number(row[3])];
+      expect(springE).toBeGreaterThan(0);
+      expect(springE).toBeLessThan(squadE);
+      expect(ratio).toBeCloseTo(springE / squadE, 2);
+      expect(Number(row[6])).toBeGreaterThan(0);
+    }
+  });
+
   it('the sphere is driven by the keyboard alone: ] selects, arrows move, + adds, Delete removes', async () => {
     // Keys facing the default camera (x towards the viewer, w up, y to the right).
     await page.evaluate(() => {

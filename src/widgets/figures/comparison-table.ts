@@ -1,7 +1,8 @@
 /**
  * `<quat-comparison-table>`: the numbers behind report chapter 7's conclusion, computed live: for each
  * preset, the energy (6.23) of each method's curve at the preset's frames, the ratio to the first method,
- * the smallest angular velocity (5.1; zero marks a stop) and Spring's iterations. One row per idle slice.
+ * the smallest angular velocity (5.1; zero marks a stop) and Spring's iterations. One row at a time:
+ * the closed-form curves in a task of their own, Spring in the Spring worker, like every widget's.
  */
 import { computeCurve, type Method } from '../../lib/methods.ts';
 import { velocity } from '../../lib/analysis/velocity.ts';
@@ -11,6 +12,7 @@ import { formatNumber } from '../../charts/format.ts';
 import { METHODS } from '../../lib/methods.ts';
 import { FigureElement, fixed, h } from './base.ts';
 import { parseMethods, parsePresetName } from '../url-state.ts';
+import { createSpringClient, type SpringClient } from '../../worker/client.ts';
 
 interface Cell {
   energy: number;
@@ -31,6 +33,9 @@ export class QuatComparisonTableElement extends FigureElement {
   #head!: HTMLTableSectionElement;
   #out!: HTMLDivElement;
   #timer = 0;
+  #client: SpringClient | undefined;
+  /** Bumped by every restart, so a row finishing for an older table is dropped. */
+  #generation = 0;
 
   protected readAttributes(): string[] {
     const e: string[] = [];
@@ -61,28 +66,51 @@ export class QuatComparisonTableElement extends FigureElement {
 
   private restart(): void {
     clearTimeout(this.#timer);
+    this.#client?.cancel();
+    this.#generation++;
     this.#rows.clear();
     this.render();
     this.next();
   }
 
-  /** Computes the next missing row in its own task, so the page stays responsive. */
+  /** Computes the next missing row (closed forms in their own task, Spring in the worker), then the next. */
   private next(): void {
     const todo = this.#presets.find((p) => !this.#rows.has(p));
     if (!todo) return;
+    const gen = this.#generation;
     this.#timer = window.setTimeout(() => {
       const p = getPreset(todo);
       const row = new Map<Method, Cell>();
-      for (const m of this.#methods) {
-        const r = computeCurve(m, p.keys, p.frames, m === 'spring' ? { ck: p.ck } : {});
-        const v = velocity(r.curve.frames);
+      const cell = (frames: Float64Array, energy: number | null, iterations: number, ms: number): Cell => {
         let minV = Infinity;
-        for (const x of v) minV = Math.min(minV, x);
-        row.set(m, { energy: r.energy ?? NaN, minV, iterations: r.iterations, ms: r.ms });
+        for (const x of velocity(frames)) minV = Math.min(minV, x);
+        return { energy: energy ?? NaN, minV, iterations, ms };
+      };
+      for (const m of this.#methods) {
+        if (m === 'spring') continue;
+        const r = computeCurve(m, p.keys, p.frames);
+        row.set(m, cell(r.curve.frames, r.energy, r.iterations, r.ms));
       }
-      this.#rows.set(todo, row);
-      this.render();
-      this.next();
+      const finish = () => {
+        if (gen !== this.#generation) return;
+        this.#rows.set(todo, row);
+        this.render();
+        this.next();
+      };
+      if (!this.#methods.includes('spring')) return finish();
+      // The worker's energy is eq. 6.23 with l = 1 and c_k = 1 on the unit frames, as computeCurve's.
+      this.#client ??= createSpringClient();
+      this.#client.solve(p.keys, p.frames, { ck: p.ck }).then(
+        (r) => {
+          if (!r) return; // superseded by a restart
+          row.set('spring', cell(r.curve.frames, r.energy, r.iterations, r.ms));
+          finish();
+        },
+        (e: unknown) => {
+          if (gen !== this.#generation) return;
+          this.#out.textContent = `Spring failed on ${todo}: ${e instanceof Error ? e.message : String(e)}`;
+        },
+      );
     }, 0);
   }
 
@@ -133,8 +161,18 @@ export class QuatComparisonTableElement extends FigureElement {
     } else this.#out.textContent = `Computing ${done + 1} of ${this.#presets.length}…`;
   }
 
+  override connectedCallback(): void {
+    // Moved in the page (disconnected and connected again): go on with the rows still missing.
+    const again = this.#body !== undefined;
+    super.connectedCallback();
+    if (again) this.next();
+  }
+
   override disconnectedCallback(): void {
     clearTimeout(this.#timer);
+    this.#generation++;
+    this.#client?.dispose();
+    this.#client = undefined;
     super.disconnectedCallback();
   }
 }
