@@ -7,6 +7,7 @@ import { InputError } from '../lib/quat/errors.ts';
 import { normalize } from '../lib/quat/algebra.ts';
 import type { Quat } from '../lib/quat/types.ts';
 import css from './widgets.css?inline';
+import { h } from './dom.ts';
 import { createEmbedCodePanel } from './embed-code.ts';
 import { createEngine } from './engine.ts';
 import { WidgetStore, type StoreEvent } from './store.ts';
@@ -15,13 +16,7 @@ import { decodeState, defaultState, type WidgetState } from './url-state.ts';
 /** Attributes every widget reads; their values are untrusted text. */
 export const COMMON_ATTRIBUTES = ['keys', 'preset', 'methods', 'frames', 'distribute', 'dropped', 'solver', 'ck'] as const;
 
-/** Creates an element with a class and optional text (always `textContent`, never HTML). */
-export function h<K extends keyof HTMLElementTagNameMap>(tag: K, className?: string, text?: string): HTMLElementTagNameMap[K] {
-  const el = document.createElement(tag);
-  if (className) el.className = className;
-  if (text !== undefined) el.textContent = text;
-  return el;
-}
+export { h } from './dom.ts';
 
 /**
  * Sets an element's text only when it differs. Assigning `textContent`, even the same text, replaces

@@ -5,6 +5,7 @@
  * that is not part of another one, and by `FigureElement` to each chapter figure). Attribute values are escaped for HTML; the state comes from
  * `encodeState`, so a pasted snippet reproduces what the reader sees.
  */
+import { h } from './dom.ts';
 import { defaultState, encodeState, type WidgetState } from './url-state.ts';
 
 /** Attributes an element observes that are not the embedder's to set (see src/embed/params.ts). */
@@ -167,38 +168,29 @@ export interface EmbedSource {
  * the widget's state at that moment. Text only, built with textContent and value, never as HTML.
  */
 export function createEmbedCodePanel(source: EmbedSource, root: string = siteRoot()): HTMLDetailsElement {
-  const details = document.createElement('details');
-  details.className = 'embed-code';
-  const style = document.createElement('style');
-  style.textContent = PANEL_CSS;
-  const summary = document.createElement('summary');
-  summary.textContent = 'Embed code';
+  const details = h('details', 'embed-code');
+  const style = h('style', undefined, PANEL_CSS);
+  const summary = h('summary', undefined, 'Embed code');
   summary.title = 'Copy code that puts this widget, as it is now, into another page';
-  const body = document.createElement('div');
-  body.className = 'body';
-  const status = document.createElement('p');
-  status.className = 'status';
+  const body = h('div', 'body');
+  const status = h('p', 'status');
   status.setAttribute('aria-live', 'polite');
 
   const el = source.element;
   const tag = el.tagName.toLowerCase();
   const snippets = () => embedSnippets(tag, embedParams(el.constructor as CustomElementConstructor, source.state(), source.stateAttributes, (n) => (source.current ? source.current(n) : el.getAttribute(n))), root);
-  const areas: Record<'script' | 'iframe', HTMLTextAreaElement> = { script: document.createElement('textarea'), iframe: document.createElement('textarea') };
+  const areas: Record<'script' | 'iframe', HTMLTextAreaElement> = { script: h('textarea'), iframe: h('textarea') };
   const refresh = () => {
     const s = snippets();
     areas.script.value = s.script;
     areas.iframe.value = s.iframe;
   };
   const form = (kind: 'script' | 'iframe', label: string, note: string) => {
-    const wrap = document.createElement('div');
-    wrap.className = 'form';
-    const head = document.createElement('div');
-    head.className = 'head';
-    const l = document.createElement('span');
-    l.textContent = label;
-    const copy = document.createElement('button');
+    const wrap = h('div', 'form');
+    const head = h('div', 'head');
+    const l = h('span', undefined, label);
+    const copy = h('button', undefined, 'Copy');
     copy.type = 'button';
-    copy.textContent = 'Copy';
     copy.title = `Copy the ${label.toLowerCase()} code`;
     copy.dataset.copy = kind;
     copy.addEventListener('click', () => {
@@ -218,9 +210,7 @@ export function createEmbedCodePanel(source: EmbedSource, root: string = siteRoo
     area.spellcheck = false;
     area.dataset.form = kind;
     area.setAttribute('aria-label', `${label} code`);
-    const p = document.createElement('p');
-    p.className = 'note';
-    p.textContent = note;
+    const p = h('p', 'note', note);
     wrap.append(head, area, p);
     return wrap;
   };

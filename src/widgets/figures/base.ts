@@ -9,7 +9,7 @@ import { InputError } from '../../lib/quat/errors.ts';
 import { normalize } from '../../lib/quat/algebra.ts';
 import type { Quat, Vec3 } from '../../lib/quat/types.ts';
 import { rotate } from '../../lib/quat/rotation.ts';
-import type { View3d } from '../../charts/svg3d.ts';
+import { createView3d, type View3d, type View3dOptions } from '../../charts/svg3d.ts';
 import { letterROutline } from '../../scene/letter-r.ts';
 import css from '../widgets.css?inline';
 import figureCss from './figures.css?inline';
@@ -284,6 +284,18 @@ export abstract class FigureElement extends HTMLElement {
   /** Reads the attributes into the figure's state; returns the problems found. */
   protected abstract readAttributes(): string[];
   /** Creates the DOM once. */
+  /**
+   * The figure's one 3-D view: a `fig-views` row holding a single cell with an SVG view that redraws
+   * the figure when the reader orbits it. Returns the row (for the frame), the cell (for anything drawn
+   * under the view) and the view.
+   */
+  protected singleView(opts: Omit<View3dOptions, 'onOrbit'>): { views: HTMLDivElement; cell: HTMLDivElement; view: View3d } {
+    const views = h('div', 'fig-views');
+    const cell = h('div', 'fig-view');
+    views.append(cell);
+    return { views, cell, view: createView3d(cell, { ...opts, onOrbit: () => this.render() }) };
+  }
+
   protected abstract build(): void;
   /** Redraws from the current state. */
   protected abstract render(): void;

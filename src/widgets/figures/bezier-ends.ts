@@ -9,7 +9,7 @@ import { conj, mul } from '../../lib/quat/algebra.ts';
 import { log } from '../../lib/quat/explog.ts';
 import { fromAxisAngle, toAxisAngle } from '../../lib/quat/rotation.ts';
 import type { Quat, Vec3 } from '../../lib/quat/types.ts';
-import { createView3d, type View3d } from '../../charts/svg3d.ts';
+import type { View3d } from '../../charts/svg3d.ts';
 import { deg, FigureElement, h, parseKeyCount, slider } from './base.ts';
 import { drawSphere, projectQuat, quietestCoordinate } from './curves.ts';
 
@@ -47,10 +47,8 @@ export class QuatBezierEndsElement extends FigureElement {
   }
 
   protected build(): void {
-    const views = h('div', 'fig-views');
-    const cell = h('div', 'fig-view');
-    views.append(cell);
-    this.#view = createView3d(cell, { title: 'A cubic Bézier curve on the quaternion sphere with its end velocities', extent: 1.2, onOrbit: () => this.render() });
+    const { views, view } = this.singleView({ title: 'A cubic Bézier curve on the quaternion sphere with its end velocities', extent: 1.2 });
+    this.#view = view;
     const panel = h('div', 'fig-panel');
     this.#sliders = [0, 1, 2, 3].map((i) => slider({ label: `q${'₁₂₃₄'[i]}: angle`, min: 0, max: 2 * Math.PI, step: 0.01, value: this.#angles[i], format: deg, onInput: (v) => ((this.#angles[i] = v), this.render()) }));
     const tSlider = slider({ label: 'de Casteljau at t', min: 0, max: 1, step: 0.005, value: this.#t, onInput: (v) => ((this.#t = v), this.render()) });

@@ -9,7 +9,7 @@ import { computeCurve, type Method } from '../../lib/methods.ts';
 import { getPreset } from '../../lib/presets/index.ts';
 import { METHODS } from '../../lib/methods.ts';
 import type { Vec3 } from '../../lib/quat/types.ts';
-import { createView3d, svgEl, type View3d } from '../../charts/svg3d.ts';
+import { svgEl, type View3d } from '../../charts/svg3d.ts';
 import { methodColor, methodLabel } from '../../charts/palette.ts';
 import { FigureElement, fixed, h, slider } from './base.ts';
 import { drawSphere, projectQuat, quietestCoordinate, readCurveAttributes, type CurveInput } from './curves.ts';
@@ -38,10 +38,8 @@ export class QuatCurvatureElement extends FigureElement {
   }
 
   protected build(): void {
-    const views = h('div', 'fig-views');
-    const cell = h('div', 'fig-view');
-    views.append(cell);
-    this.#view = createView3d(cell, { title: 'A curve on the sphere with its second derivative split in two', extent: 1.2, onOrbit: () => this.render() });
+    const { views, cell, view } = this.singleView({ title: 'A curve on the sphere with its second derivative split in two', extent: 1.2 });
+    this.#view = view;
     this.#plot = svgEl('svg', { viewBox: '0 0 560 110', class: 'plane', role: 'img', 'aria-label': 'Tangential curvature along the curve' });
     cell.append(this.#plot);
     const panel = h('div', 'fig-panel');

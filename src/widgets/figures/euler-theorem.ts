@@ -3,7 +3,7 @@ import { conj, mul, sameRotation } from '../../lib/quat/algebra.ts';
 import { eulerToQuat, quatToEuler } from '../../lib/quat/euler.ts';
 import { fromAxisAngle, toAxisAngle } from '../../lib/quat/rotation.ts';
 import type { Quat } from '../../lib/quat/types.ts';
-import { createView3d, drawAxes, type View3d } from '../../charts/svg3d.ts';
+import { drawAxes, type View3d } from '../../charts/svg3d.ts';
 import { deg, drawLetter, FigureElement, h, parseKeyCount, quatText, slider, vecText } from './base.ts';
 
 export class QuatEulerTheoremElement extends FigureElement {
@@ -32,10 +32,8 @@ export class QuatEulerTheoremElement extends FigureElement {
   }
 
   protected build(): void {
-    const views = h('div', 'fig-views');
-    const cell = h('div', 'fig-view');
-    views.append(cell);
-    this.#view = createView3d(cell, { title: 'Orientation O (ghost), O′ (outlined) and the single turn between them', extent: 1.3, onOrbit: () => this.render() });
+    const { views, view } = this.singleView({ title: 'Orientation O (ghost), O′ (outlined) and the single turn between them', extent: 1.3 });
+    this.#view = view;
     const panel = h('div', 'fig-panel');
     const row = h('div', 'fig-row');
     this.#play = h('button', undefined, 'Play the turn');

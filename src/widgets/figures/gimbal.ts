@@ -3,7 +3,7 @@ import { rotate } from '../../lib/quat/rotation.ts';
 import { eulerToQuat } from '../../lib/quat/euler.ts';
 import { sameRotation } from '../../lib/quat/algebra.ts';
 import type { Vec3 } from '../../lib/quat/types.ts';
-import { circlePoints, createView3d, type View3d } from '../../charts/svg3d.ts';
+import { circlePoints, type View3d } from '../../charts/svg3d.ts';
 import { FigureElement, deg, drawLetter, fixed, h, parseVec3 } from './base.ts';
 import { slider } from './base.ts';
 import { AXES, chain, EULER_ORDERS, parseOrder, stages, type EulerOrder } from './euler-chain.ts';
@@ -31,10 +31,8 @@ export class QuatGimbalElement extends FigureElement {
   }
 
   protected build(): void {
-    const views = h('div', 'fig-views');
-    const cell = h('div', 'fig-view');
-    views.append(cell);
-    this.#view = createView3d(cell, { title: 'Three nested gimbal rings and the object they carry', extent: 1.25, yaw: 0.7, pitch: 0.3, onOrbit: () => this.render() });
+    const { views, view } = this.singleView({ title: 'Three nested gimbal rings and the object they carry', extent: 1.25, yaw: 0.7, pitch: 0.3 });
+    this.#view = view;
     const panel = h('div', 'fig-panel');
     const row = h('div', 'fig-row');
     const label = h('label', undefined, 'order ');

@@ -6,7 +6,7 @@
 import { hermiteLog, hermitePoints, hermiteTangents, type HermiteVariant } from '../../lib/interp/hermite.ts';
 import { angularVelocity, quatDerivative } from '../../lib/quat/calculus.ts';
 import type { Quat, Vec3 } from '../../lib/quat/types.ts';
-import { createView3d, type View3d } from '../../charts/svg3d.ts';
+import type { View3d } from '../../charts/svg3d.ts';
 import { FigureElement, fixed, h, parseKeyCount, parseVec3, slider, vecText } from './base.ts';
 import { drawSphere, projectQuat, quietestCoordinate } from './curves.ts';
 import { fromAxisAngle } from '../../lib/quat/rotation.ts';
@@ -39,10 +39,8 @@ export class QuatHermiteElement extends FigureElement {
   }
 
   protected build(): void {
-    const views = h('div', 'fig-views');
-    const cell = h('div', 'fig-view');
-    views.append(cell);
-    this.#view = createView3d(cell, { title: 'A Hermite curve on the quaternion sphere with set end angular velocities', extent: 1.2, onOrbit: () => this.render() });
+    const { views, view } = this.singleView({ title: 'A Hermite curve on the quaternion sphere with set end angular velocities', extent: 1.2 });
+    this.#view = view;
     const panel = h('div', 'fig-panel');
     const seg = h('div', 'seg');
     seg.setAttribute('role', 'group');

@@ -3,7 +3,7 @@ import { conj, mul } from '../../lib/quat/algebra.ts';
 import { matVec, quatToMatrix } from '../../lib/quat/matrix.ts';
 import { fromAxisAngle } from '../../lib/quat/rotation.ts';
 import type { Quat, Vec3 } from '../../lib/quat/types.ts';
-import { createView3d, drawAxes, type View3d } from '../../charts/svg3d.ts';
+import { drawAxes, type View3d } from '../../charts/svg3d.ts';
 import { deg, FigureElement, fixed, h, numberRow, parseAxis, parseNumber, parseVec3, quatText, slider, vecText } from './base.ts';
 
 const dotv = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -34,10 +34,8 @@ export class QuatRotateVectorElement extends FigureElement {
   }
 
   protected build(): void {
-    const views = h('div', 'fig-views');
-    const cell = h('div', 'fig-view');
-    views.append(cell);
-    this.#view = createView3d(cell, { title: 'A vector r rotated about the axis n', extent: 1.45, onOrbit: () => this.render() });
+    const { views, view } = this.singleView({ title: 'A vector r rotated about the axis n', extent: 1.45 });
+    this.#view = view;
     const panel = h('div', 'fig-panel');
     this.#angleSlider = slider({ label: 'angle θ', min: -2 * Math.PI, max: 2 * Math.PI, step: 0.01, value: this.#angle, format: deg, onInput: (v) => ((this.#angle = v), this.render()) });
     this.#axisRow = numberRow('axis n', ['x', 'y', 'z'], this.#axis, (v) => {
