@@ -7,6 +7,8 @@
  */
 import katex from 'katex';
 import type { MarkdownIt, StateBlock, StateInline } from 'markdown-it';
+import { escapeHtml } from './escape.ts';
+import { annotateSymbols, symbolProblem } from './glossary.ts';
 
 /** Shorthands used across the chapters; one place so every page spells H_1, H̊ etc. alike. */
 export const MACROS: Record<string, string> = {
@@ -22,21 +24,30 @@ export const MACROS: Record<string, string> = {
   '\\LinMat': '\\operatorname{LinMat}',
   '\\Bezier': '\\operatorname{Bezier}',
   '\\dexp': '\\operatorname{dexp}',
+  /** `\sym{id}{θ}`: a symbol of the glossary (src/content/glossary.ts), shown with its meaning on hover. */
+  '\\sym': '\\htmlData{glossary=#1}{#2}',
 };
+
+/** KaTeX may emit HTML attributes for one thing only: the glossary mark of `\sym` (data-glossary). */
+const trustGlossary = (ctx: { command: string; attributes?: Record<string, string> }): boolean =>
+  ctx.command === '\\htmlData' && Object.keys(ctx.attributes ?? {}).every((k) => k === 'data-glossary');
 
 export class MathError extends Error {}
 
 /** Typeset one formula; throws MathError naming the formula when KaTeX rejects it. */
 export function typeset(tex: string, display: boolean): string {
+  const symbols = symbolProblem(tex);
+  if (symbols) throw new MathError(`${display ? '$$' : '$'}${tex}${display ? '$$' : '$'}: ${symbols}`);
   try {
-    return katex.renderToString(tex, {
+    return annotateSymbols(katex.renderToString(tex, {
       displayMode: display,
       output: 'htmlAndMathml',
       throwOnError: true,
-      strict: 'error',
+      // Strict, except for the \htmlData that \sym expands to (checked by symbolProblem and trustGlossary).
+      strict: (code: string) => (code === 'htmlExtension' ? 'ignore' : 'error'),
       macros: { ...MACROS },
-      trust: false,
-    });
+      trust: trustGlossary,
+    }), escapeHtml);
   } catch (e) {
     throw new MathError(`KaTeX cannot typeset ${display ? '$$' : '$'}${tex}${display ? '$$' : '$'}: ${(e as Error).message}`);
   }

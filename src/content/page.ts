@@ -7,6 +7,8 @@
  * its element in a `<template>` (rendered by src/content/directive.ts); mounting clones it. The page's
  * CSS arrives by a `<link>` in the template, not through this script, so it applies before any script.
  */
+import { startGlossary, startPredicts } from './interactive.ts';
+
 /** Start a figure this far before it scrolls into view (Distill's habit). */
 const ROOT_MARGIN = '600px 0px';
 /**
@@ -171,6 +173,8 @@ function startEquations(): void {
 function boot(): void {
   start();
   startEquations();
+  startPredicts();
+  startGlossary();
 }
 
 if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', boot);

@@ -3,6 +3,8 @@
  * widget figures, a per-page table of contents, previous/next links, all inside the site template.
  */
 import MarkdownIt, { type MarkdownIt as Markdown, type Token } from 'markdown-it';
+import { blocksPlugin, glossaryTable, type PageTitles } from './blocks.ts';
+import { computedPlugin } from './computed.ts';
 import { directivePlugin, type WidgetUse } from './directive.ts';
 import { headingsPlugin, type Heading } from './headings.ts';
 import { mathPlugin } from './math.ts';
@@ -32,6 +34,8 @@ export interface SiteContext {
   readonly next?: NavLink;
   /** HTML that replaces a `::: contents` directive (the contents page's chapter list). */
   readonly contentsHtml?: string;
+  /** Slug → display title of every page (the glossary table links the page that introduces a symbol). */
+  readonly pageTitles?: PageTitles;
 }
 
 export interface RenderedBody {
@@ -45,7 +49,7 @@ export function createMarkdown(): Markdown {
   const md = new MarkdownIt({ html: false, linkify: false, typographer: true });
   // Curly quotes yes, but not the replacements rule: it turns the report's list labels "(c)" into "©".
   md.disable('replacements');
-  md.use(mathPlugin).use(directivePlugin).use(headingsPlugin);
+  md.use(mathPlugin).use(directivePlugin).use(blocksPlugin).use(computedPlugin).use(headingsPlugin);
   md.core.ruler.push('lead_in', leadIn);
   return md;
 }
@@ -84,6 +88,7 @@ const md = createMarkdown();
 export function renderBody(markdown: string, site: SiteContext = {}): RenderedBody {
   const env: { headings?: Heading[]; widgets?: WidgetUse[] } = {};
   md.renderer.rules.contents_directive = () => site.contentsHtml ?? '';
+  md.renderer.rules.glossary_directive = () => glossaryTable(site.pageTitles);
   const html = md.render(markdown, env);
   return { html, headings: env.headings ?? [], widgets: env.widgets ?? [] };
 }
@@ -115,6 +120,7 @@ export function pageFromBody(body: RenderedBody, meta: PageMeta, site: SiteConte
     prev: site.prev,
     next: site.next,
     isContents: meta.slug === 'index',
+    isGlossary: meta.slug === 'glossary',
   });
 }
 

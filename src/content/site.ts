@@ -109,9 +109,10 @@ export interface BuiltPage {
 export function buildSite(dir: string): Map<string, BuiltPage> {
   const pages = loadPages(dir);
   const bodies = new Map<string, RenderedBody>();
+  const pageTitles = new Map(pages.map((p) => [p.meta.slug, displayTitle(p.meta)]));
   for (const p of pages) {
     try {
-      bodies.set(p.meta.slug, renderBody(p.markdown));
+      bodies.set(p.meta.slug, renderBody(p.markdown, { pageTitles }));
     } catch (e) {
       throw withLine(p, e);
     }
@@ -124,7 +125,7 @@ export function buildSite(dir: string): Map<string, BuiltPage> {
     const link = (q: SourcePage | undefined) => (q ? { href: `${q.meta.slug}.html`, label: displayTitle(q.meta) } : undefined);
     const prev = p.meta.slug === 'index' ? undefined : i === 0 ? { href: 'index.html', label: 'Contents' } : link(chapters[i - 1]);
     const next = p.meta.slug === 'index' ? link(chapters[0]) : link(chapters[i + 1]);
-    const site = { prev, next, contentsHtml };
+    const site = { prev, next, contentsHtml, pageTitles };
     let body = bodies.get(p.meta.slug)!;
     // Only a page with a `::: contents` directive needs a second pass, now that the list exists.
     if (/^:::\s*contents\b/m.test(p.markdown)) {

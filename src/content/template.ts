@@ -20,6 +20,8 @@ export interface ShellParts {
   readonly prev?: NavLink;
   readonly next?: NavLink;
   readonly isContents: boolean;
+  /** The glossary of symbols, linked from every page's header. */
+  readonly isGlossary?: boolean;
 }
 
 function navLink(link: NavLink | undefined, rel: 'prev' | 'next'): string {
@@ -42,6 +44,7 @@ export function pageShell(p: ShellParts): string {
 <link rel="icon" href="data:," />
 <link rel="stylesheet" href="/src/content/prose.css" />
 <script type="module" src="/src/content/page.ts"></script>
+<noscript><style>.predict-answer[hidden] { display: block; } .predict-button { display: none; }</style></noscript>
 </head>
 <body class="chapter-page">
 <a class="skip" href="#content">Skip to the text</a>
@@ -50,6 +53,7 @@ export function pageShell(p: ShellParts): string {
 <nav class="site-links" aria-label="Site">
 <a href="../index.html">Explorer</a>
 <a href="index.html"${p.isContents ? ' aria-current="page"' : ''}>Contents</a>
+<a href="glossary.html"${p.isGlossary ? ' aria-current="page"' : ''}>Symbols</a>
 </nav>
 </header>
 <main id="content" class="layout${p.toc ? '' : ' no-toc'}">

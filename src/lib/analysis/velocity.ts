@@ -25,3 +25,20 @@ export function velocity(frames: Float64Array): Float64Array {
   }
   return out;
 }
+
+/**
+ * The per-frame steps that report eq. 5.1 averages: entry i is the chord ‖q_{i+1} − q_i‖ in R⁴ between
+ * frames i and i + 1, i = 0 … N − 2 (as drawn, not sign-insensitive). V(q_i) of {@link velocity} is the
+ * mean of steps i − 1 and i; the steps themselves show on which side of a key frame the speed changes.
+ */
+export function frameSteps(frames: Float64Array): Float64Array {
+  const n = checkFrames(frames, 2, 'frameSteps');
+  const out = new Float64Array(n - 1);
+  for (let i = 0; i + 1 < n; i++) {
+    const o = 4 * i;
+    const a = frames[o + 4]! - frames[o]!, b = frames[o + 5]! - frames[o + 1]!;
+    const c = frames[o + 6]! - frames[o + 2]!, d = frames[o + 7]! - frames[o + 3]!;
+    out[i] = Math.sqrt(a * a + b * b + c * c + d * d);
+  }
+  return out;
+}
