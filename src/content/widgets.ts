@@ -7,6 +7,7 @@
  * the pending ones so the gap stays visible.
  */
 import { METHODS } from '../lib/methods.ts';
+import { InputError } from '../lib/quat/errors.ts';
 import { parseKeyFrameText } from '../lib/quat/keyframes.ts';
 import {
   decodeKeys,
@@ -63,6 +64,13 @@ export interface WidgetSpec {
 /** Key-frame JSON (DESIGN.md) as the library reads it, or the widgets' compact `w,x,y,z;…` form. */
 function parseKeysAttr(text: string): unknown {
   return /^\s*[[{]/.test(text) ? parseKeyFrameText(text, 'keys') : decodeKeys(text);
+}
+
+/** Exactly four keys (the worked example follows keys 1 and 2 and needs their neighbours for Squad). */
+function parseFourKeys(text: string): unknown {
+  const k = parseKeyFrameText(text, 'keys');
+  if (k.length !== 4) throw new InputError(`keys: give exactly 4 key frames, got ${k.length}`);
+  return k;
 }
 
 const parsed = (parse: (text: string) => unknown): AttrKind => ({ kind: 'parse', parse });
@@ -215,6 +223,40 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
       keys,
       w0: { type: { kind: 'vec3' }, doc: 'angular velocity at the first key' },
       w1: { type: { kind: 'vec3' }, doc: 'angular velocity at the last key' },
+    },
+  },
+  'quat-complex-plane': {
+    implemented: false,
+    doc: 'a unit complex number z = e^{iφ} turning a small figure of points of the plane: each p goes to z·p',
+    attrs: {
+      angle: { type: { kind: 'number', min: -10, max: 10 }, doc: 'the angle φ of z = e^{iφ}, radians' },
+      second: { type: { kind: 'number', min: -10, max: 10 }, doc: 'the angle ψ of a second number w = e^{iψ}: shows that w·(z·p) = (wz)·p turns by φ + ψ' },
+    },
+  },
+  'quat-sandwich': {
+    implemented: false,
+    doc: 'the plain product q p (a scalar part appears) against the sandwich q p q* (a vector, turned by twice the angle of q)',
+    attrs: {
+      axis,
+      theta: { type: { kind: 'number', min: -3.2, max: 3.2 }, doc: 'the angle θ of q = [cos θ, sin θ n], radians; the sandwich turns by 2θ' },
+      vector: { type: { kind: 'vec3' }, doc: 'the vector p' },
+    },
+  },
+  'quat-long-way': {
+    implemented: false,
+    doc: 'three keys a small angle apart; flip the middle key q → −q and Slerp and Squad turn the long way round',
+    attrs: {
+      angle: { type: { kind: 'number', min: 0.05, max: 1.5 }, doc: 'the rotation angle between consecutive keys, radians (default 20°)' },
+      flip: { type: { kind: 'enum', values: ['on', 'off'] }, doc: 'start with the middle key negated (q → −q)' },
+      align: { type: { kind: 'enum', values: ['on', 'off'] }, doc: 'the library’s alignment of the keys into one hemisphere (default off)' },
+    },
+  },
+  'quat-worked-example': {
+    implemented: false,
+    doc: 'four keys followed with real numbers: log/exp, Slerp both ways, Squad’s control points in the tangent space, Spring step by step',
+    attrs: {
+      keys: { type: parsed(parseFourKeys), doc: 'exactly four key frames (key-frame JSON); the pair followed is keys 1 and 2' },
+      h: { type: { kind: 'number', min: 0, max: 1 }, doc: 'the interpolation parameter h between keys 1 and 2' },
     },
   },
 };
