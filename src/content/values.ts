@@ -15,6 +15,7 @@ import { computeCurve, type Method, type MethodOptions } from '../lib/methods.ts
 import { getPreset } from '../lib/presets/index.ts';
 import { frameSteps } from '../lib/analysis/velocity.ts';
 import type { Curve } from '../lib/interp/curve.ts';
+import { longWayNumbers } from '../widgets/figures/numbers.ts';
 
 export interface ComputedValue {
   /** One line on what the number is and how it is computed (shown as the span's tooltip). */
@@ -105,5 +106,18 @@ export const VALUES: Readonly<Record<string, ComputedValue>> = {
   'cusp-slerp-energy': {
     what: 'cusp preset (200 frames): the energy of eq. 6.23 of the Slerp curve',
     compute: energyOf('cusp', 'slerp'),
+  },
+  // The long-way-round figure (<quat-long-way>, its default keys 20° apart), in degrees.
+  'long-way-slerp-turn': {
+    what: 'quat-long-way, middle key negated, alignment off: degrees the R turns under Slerp from q₀ to −q₁',
+    compute: () => (longWayNumbers((20 * Math.PI) / 180, true, false).curves.slerp.turnedFirst * 180) / Math.PI,
+  },
+  'long-way-squad-turn': {
+    what: 'quat-long-way, middle key negated, alignment off: degrees the R turns under Squad from q₀ to −q₁',
+    compute: () => (longWayNumbers((20 * Math.PI) / 180, true, false).curves.squad.turnedFirst * 180) / Math.PI,
+  },
+  'long-way-slerp-turn-aligned': {
+    what: 'quat-long-way, middle key negated, alignment on: degrees the R turns under Slerp from q₀ to q₁',
+    compute: () => (longWayNumbers((20 * Math.PI) / 180, true, true).curves.slerp.turnedFirst * 180) / Math.PI,
   },
 };

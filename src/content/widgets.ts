@@ -226,7 +226,7 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
     },
   },
   'quat-complex-plane': {
-    implemented: false,
+    implemented: true,
     doc: 'a unit complex number z = e^{iφ} turning a small figure of points of the plane: each p goes to z·p',
     attrs: {
       angle: { type: { kind: 'number', min: -10, max: 10 }, doc: 'the angle φ of z = e^{iφ}, radians' },
@@ -234,7 +234,7 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
     },
   },
   'quat-sandwich': {
-    implemented: false,
+    implemented: true,
     doc: 'the plain product q p (a scalar part appears) against the sandwich q p q* (a vector, turned by twice the angle of q)',
     attrs: {
       axis,
@@ -243,7 +243,7 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
     },
   },
   'quat-long-way': {
-    implemented: false,
+    implemented: true,
     doc: 'three keys a small angle apart; flip the middle key q → −q and Slerp and Squad turn the long way round',
     attrs: {
       angle: { type: { kind: 'number', min: 0.05, max: 1.5 }, doc: 'the rotation angle between consecutive keys, radians (default 20°)' },
@@ -252,7 +252,7 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
     },
   },
   'quat-worked-example': {
-    implemented: false,
+    implemented: true,
     doc: 'four keys followed with real numbers: log/exp, Slerp both ways, Squad’s control points in the tangent space, Spring step by step',
     attrs: {
       keys: { type: parsed(parseFourKeys), doc: 'exactly four key frames (key-frame JSON); the pair followed is keys 1 and 2' },

@@ -16,6 +16,10 @@ import { QuatPlaneCurvesElement } from './plane-curves.ts';
 import { QuatDoubleCoverElement } from './double-cover.ts';
 import { QuatPowerElement } from './power.ts';
 import { QuatRotateVectorElement } from './rotate-vector.ts';
+import { QuatComplexPlaneElement } from './complex-plane.ts';
+import { QuatSandwichElement } from './sandwich.ts';
+import { QuatLongWayElement } from './long-way.ts';
+import { QuatWorkedExampleElement } from './worked-example.ts';
 
 export const FIGURE_ELEMENTS: Readonly<Record<string, CustomElementConstructor>> = {
   'quat-calculator': QuatCalculatorElement,
@@ -35,4 +39,8 @@ export const FIGURE_ELEMENTS: Readonly<Record<string, CustomElementConstructor>>
   'quat-dexp': QuatDexpElement,
   'quat-bezier-ends': QuatBezierEndsElement,
   'quat-hermite': QuatHermiteElement,
+  'quat-complex-plane': QuatComplexPlaneElement,
+  'quat-sandwich': QuatSandwichElement,
+  'quat-long-way': QuatLongWayElement,
+  'quat-worked-example': QuatWorkedExampleElement,
 };
