@@ -7,17 +7,13 @@
  * solver's step function) run one iteration at a time, its energy F and largest gradient component
  * printed at every step. All numbers come from src/lib (see ./numbers.ts).
  */
-import { createPaperSolver, type PaperState } from '../../lib/spring/paper.ts';
+import type { PaperState } from '../../lib/spring/paper.ts';
 import { squad } from '../../lib/interp/squad.ts';
 import type { Quat, Vec3 } from '../../lib/quat/types.ts';
 import { createView3d, drawAxes, type View3d } from '../../charts/svg3d.ts';
 import { deg, FigureElement, fixed, h, parseKeyCount, parseNumber, quatText, slider, vecText } from './base.ts';
-import { addv, scalev, workedNumbers, WORKED_KEYS } from './numbers.ts';
+import { addv, scalev, WORKED_FRAMES, workedNumbers, WORKED_KEYS, workedSpringSolver } from './numbers.ts';
 
-/** Frames of the Spring run (keys included): small, so each iteration is visible in the numbers. */
-export const WORKED_FRAMES = 31;
-/** Iteration cap of the Spring run: one stage of the paper solver (no multi-step schedule). */
-const MAX_ITERATIONS = 5000;
 const parseKeys = parseKeyCount(4, 'key frames');
 
 interface StepRow {
@@ -42,7 +38,7 @@ export class QuatWorkedExampleElement extends FigureElement {
   #springOut!: HTMLDivElement;
   #springTable!: HTMLTableSectionElement;
   #hSlider!: ReturnType<typeof slider>;
-  #solver: ReturnType<typeof createPaperSolver> | undefined;
+  #solver: ReturnType<typeof workedSpringSolver> | undefined;
   #rows: StepRow[] = [];
   #stepButtons: HTMLButtonElement[] = [];
 
@@ -139,9 +135,9 @@ export class QuatWorkedExampleElement extends FigureElement {
     this.#rows = [];
   }
 
-  #ensureSolver(): ReturnType<typeof createPaperSolver> {
+  #ensureSolver(): ReturnType<typeof workedSpringSolver> {
     if (!this.#solver) {
-      this.#solver = createPaperSolver(this.#keys, WORKED_FRAMES, { schedule: [{ frames: WORKED_FRAMES, iterations: MAX_ITERATIONS }] });
+      this.#solver = workedSpringSolver(this.#keys);
       this.#rows = [this.#row(this.#solver.state)];
     }
     return this.#solver;
