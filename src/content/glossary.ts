@@ -31,18 +31,18 @@ export const GLOSSARY: Readonly<Record<string, GlossaryEntry>> = {
   n: { tex: '\\v{n}', meaning: 'a unit vector of R³: the axis of a rotation', page: 'rotational-modalities' },
   theta: {
     tex: '\\theta',
-    meaning: 'the HALF angle of a unit quaternion q = [cos θ, sin θ n]: it rotates by the full angle 2θ about n',
+    meaning: 'half the rotation angle: the unit quaternion q = [cos θ, sin θ n] rotates by the full angle 2θ about n',
     page: 'rotational-modalities',
   },
   logq: { tex: '\\log q', meaning: 'the logarithm of a unit quaternion [cos θ, sin θ n]: the pure quaternion [0, θ n]', page: 'rotational-modalities' },
   h: { tex: 'h', meaning: 'the interpolation parameter between two key frames, running from 0 at the first key to 1 at the next', page: 'interpolation' },
-  qi: { tex: 'q_i', meaning: 'the i-th key frame (a unit quaternion) of a series of keys q_0, q_1, …', page: 'interpolation' },
-  si: { tex: 's_i', meaning: 'Squad’s inner control point at key q_i (report eq. 6.15), computed from q_{i−1}, q_i and q_{i+1}', page: 'interpolation' },
+  qi: { tex: 'q_i', meaning: 'the i-th key frame (a unit quaternion) of a series of keys q₀, q₁, q₂, …', page: 'interpolation' },
+  si: { tex: 's_i', meaning: 'Squad’s inner control point at key qᵢ (report eq. 6.15), computed from qᵢ₋₁, qᵢ and qᵢ₊₁', page: 'interpolation' },
   gamma: { tex: '\\gamma', meaning: 'an interpolation curve on the unit sphere: γ(t) is a unit quaternion for each parameter value t', page: 'interpolation' },
   N: { tex: 'N', meaning: 'the number of frames of a discretized curve, the key frames included', page: 'interpolation' },
   ck: { tex: 'c_k', meaning: 'Spring’s weight on the curvature at the key frames (report 6.3.7); 1 means no extra weight', page: 'interpolation' },
   E: { tex: 'E', meaning: 'the energy of a curve: the summed squared tangential curvature (report eq. 6.23), lower is smoother', page: 'interpolation' },
-  V: { tex: 'V(q_i)', meaning: 'the velocity approximation of report eq. 5.1: the mean distance in R⁴ from frame q_i to its two neighbours', page: 'visualizing-curves' },
+  V: { tex: 'V(q_i)', meaning: 'the velocity approximation of report eq. 5.1: the mean distance in R⁴ from frame qᵢ to its two neighbours', page: 'visualizing-curves' },
   omega: { tex: '\\omega', meaning: 'an angular velocity: a vector of R³ along the instantaneous axis, its length the turning rate in radians per unit time', page: 'derivative' },
 };
 

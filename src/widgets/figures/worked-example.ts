@@ -50,7 +50,7 @@ export class QuatWorkedExampleElement extends FigureElement {
   }
 
   protected build(): void {
-    const views = h('div', 'fig-views compact');
+    const views = h('div', 'fig-views');
     const cells = [1, 2].map((i) => {
       const c = h('div', 'fig-view');
       c.append(h('p', 'fig-view-title', `Tangent space at q${i === 1 ? '₁' : '₂'}: how s${i === 1 ? '₁' : '₂'} is built`));
@@ -100,7 +100,7 @@ export class QuatWorkedExampleElement extends FigureElement {
     const table = h('table', 'fig-table');
     const head = h('thead');
     const tr = h('tr');
-    for (const t of ['iteration', 'energy F', 'largest |∇F| component', 'step length e']) tr.append(h('th', undefined, t));
+    for (const t of ['iteration', 'energy F', 'largest |∇F|', 'step length e']) tr.append(h('th', undefined, t));
     head.append(tr);
     this.#springTable = h('tbody');
     table.append(head, this.#springTable);
