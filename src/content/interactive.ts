@@ -67,8 +67,10 @@ export function startGlossary(): HTMLElement | null {
   tip.id = 'glossary-tip';
   tip.setAttribute('role', 'tooltip');
   tip.hidden = true;
-  document.body.append(tip);
+  // Inside the main landmark, so all of the page's content is in a landmark (axe's `region` rule).
+  (document.querySelector('main') ?? document.body).append(tip);
   let owner: HTMLElement | null = null;
+  let shown: readonly HTMLElement[] = [];
 
   const formulas = new Set(marks.map((m) => m.closest<HTMLElement>('.katex')).filter((f): f is HTMLElement => !!f));
   for (const f of formulas) {
@@ -91,6 +93,7 @@ export function startGlossary(): HTMLElement | null {
     }
     owner?.removeAttribute('aria-describedby');
     owner = anchor;
+    shown = symbols;
     anchor.setAttribute('aria-describedby', tip.id);
     tip.hidden = false;
     const r = anchor.getBoundingClientRect();
@@ -98,8 +101,8 @@ export function startGlossary(): HTMLElement | null {
     const h = tip.offsetHeight;
     const left = Math.max(8, Math.min(r.left, document.documentElement.clientWidth - w - 8));
     const below = r.bottom + 6 + h < innerHeight;
-    tip.style.left = `${left + scrollX}px`;
-    tip.style.top = `${(below ? r.bottom + 6 : r.top - 6 - h) + scrollY}px`;
+    tip.style.left = `${left}px`;
+    tip.style.top = `${below ? r.bottom + 6 : r.top - 6 - h}px`;
   };
   const hide = () => {
     tip.hidden = true;
@@ -131,5 +134,15 @@ export function startGlossary(): HTMLElement | null {
   document.addEventListener('keydown', (e) => {
     if (e.key === 'Escape' && !tip.hidden) hide();
   });
+  // The tooltip is fixed to the viewport: on a scroll it follows a focused formula, and leaves a hovered one.
+  addEventListener(
+    'scroll',
+    () => {
+      if (tip.hidden || !owner) return;
+      if (document.activeElement === owner) show(owner, shown);
+      else hide();
+    },
+    { passive: true },
+  );
   return tip;
 }
