@@ -80,6 +80,20 @@ export function parseChoice<T extends string>(text: string, values: readonly T[]
   return text as T;
 }
 
+/** A row of colour swatches, each with what its colour stands for. */
+export function legendRow(items: readonly (readonly [color: string, text: string])[]): HTMLDivElement {
+  const legend = h('div', 'legend-row');
+  for (const [c, t] of items) {
+    const s = h('span');
+    const sw = h('span', 'swatch');
+    sw.style.background = c;
+    sw.style.display = 'inline-block';
+    s.append(sw, t);
+    legend.append(s);
+  }
+  return legend;
+}
+
 export interface SliderOptions {
   readonly label: string;
   readonly min: number;

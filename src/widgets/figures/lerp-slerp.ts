@@ -4,7 +4,7 @@
  * reaching the point at angle h·t as sin((1−h)t)/sin t · p0 + sin(ht)/sin t · p1.
  */
 import { svgEl } from '../../charts/svg3d.ts';
-import { FigureElement, deg, fixed, h, parseNumber, slider } from './base.ts';
+import { FigureElement, deg, fixed, h, parseNumber, slider, legendRow } from './base.ts';
 
 export class QuatLerpSlerpElement extends FigureElement {
   static get observedAttributes(): string[] {
@@ -41,19 +41,11 @@ export class QuatLerpSlerpElement extends FigureElement {
     cell.append(this.#svg);
     views.append(cell);
     const panel = h('div', 'fig-panel');
-    const legend = h('div', 'legend-row');
-    for (const [c, t] of [
+    const legend = legendRow([
       ['#56B4E9', 'Lerp: equal pieces of the chord, pushed out to the circle'],
       ['#0072B2', 'Slerp: equal pieces of the angle'],
       ['#D55E00', 'the Slerp point at h and its two weights (6.13)'],
-    ]) {
-      const s = h('span');
-      const sw = h('span', 'swatch');
-      sw.style.background = c;
-      sw.style.display = 'inline-block';
-      s.append(sw, t);
-      legend.append(s);
-    }
+    ] as const);
     this.#sliders = [
       slider({ label: 'angle t', min: 0.05, max: 3.14, step: 0.01, value: this.#angle, format: deg, onInput: (v) => ((this.#angle = v), this.render()) }),
       slider({ label: 'steps', min: 2, max: 32, step: 1, value: this.#steps, format: (v) => String(v), onInput: (v) => ((this.#steps = v), this.render()) }),

@@ -8,7 +8,7 @@
  */
 import type { Vec3 } from '../../lib/quat/types.ts';
 import { drawAxes, type View3d } from '../../charts/svg3d.ts';
-import { deg, FigureElement, fixed, h, numberRow, parseAxis, parseNumber, parseVec3, quatText, slider } from './base.ts';
+import { deg, FigureElement, fixed, h, numberRow, parseAxis, parseNumber, parseVec3, quatText, slider, legendRow } from './base.ts';
 import { addv, crossv, dotv, lenv, sandwichNumbers, scalev, vec } from './numbers.ts';
 
 
@@ -38,19 +38,11 @@ export class QuatSandwichElement extends FigureElement {
     const { views, view } = this.singleView({ title: 'A vector p, the vector part of q p, and q p q*', extent: 1.3, yaw: -1.0, pitch: 0.45 });
     this.#view = view;
     const panel = h('div', 'fig-panel');
-    const legend = h('div', 'legend-row');
-    for (const [c, t] of [
+    const legend = legendRow([
       ['#0072B2', 'p'],
       ['#56B4E9', 'vector part of q p (dashed): shorter, turned by θ'],
       ['#D55E00', 'q p q*: same length, turned by 2θ'],
-    ]) {
-      const s = h('span');
-      const sw = h('span', 'swatch');
-      sw.style.background = c;
-      sw.style.display = 'inline-block';
-      s.append(sw, t);
-      legend.append(s);
-    }
+    ] as const);
     this.#thetaSlider = slider({ label: 'angle θ of q', min: -Math.PI, max: Math.PI, step: 0.01, value: this.#theta, format: deg, onInput: (v) => ((this.#theta = v), this.render()) });
     this.#axisRow = numberRow('axis n', ['x', 'y', 'z'], this.#axis, (v) => {
       if (Math.hypot(v[0], v[1], v[2]) === 0) return this.showErrors(['axis n: the zero vector is no axis']);

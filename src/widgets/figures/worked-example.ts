@@ -11,7 +11,7 @@ import type { PaperState } from '../../lib/spring/paper.ts';
 import { squad } from '../../lib/interp/squad.ts';
 import type { Quat, Vec3 } from '../../lib/quat/types.ts';
 import { createView3d, drawAxes, type View3d } from '../../charts/svg3d.ts';
-import { deg, FigureElement, fixed, h, parseKeyCount, parseNumber, quatText, slider, vecText } from './base.ts';
+import { deg, FigureElement, fixed, h, parseKeyCount, parseNumber, quatText, slider, vecText, legendRow } from './base.ts';
 import { addv, scalev, WORKED_FRAMES, workedNumbers, WORKED_KEYS, workedSpringSolver } from './numbers.ts';
 
 const parseKeys = parseKeyCount(4, 'key frames');
@@ -60,20 +60,12 @@ export class QuatWorkedExampleElement extends FigureElement {
     this.#views = cells.map((c, k) => createView3d(c, { title: `The tangent space at key ${k + 1}: log of the way to each neighbour and to Squad's control point`, width: 320, height: 280, extent: 0.6, onOrbit: () => this.render() }));
 
     const panel = h('div', 'fig-panel');
-    const legend = h('div', 'legend-row');
-    for (const [c, t] of [
+    const legend = legendRow([
       ['#0072B2', 'log(qᵢ⁻¹qᵢ₊₁): towards the next key'],
       ['#56B4E9', 'log(qᵢ⁻¹qᵢ₋₁): towards the previous key'],
       ['#9aa3ae', 'their sum (dashed)'],
       ['#D55E00', 'log(qᵢ⁻¹sᵢ) = −¼ of the sum'],
-    ]) {
-      const s = h('span');
-      const sw = h('span', 'swatch');
-      sw.style.background = c;
-      sw.style.display = 'inline-block';
-      s.append(sw, t);
-      legend.append(s);
-    }
+    ] as const);
     const section = (title: string) => h('p', 'fig-view-title', title);
     this.#keysOut = h('div', 'readout mono');
     this.#logOut = h('div', 'readout mono');
