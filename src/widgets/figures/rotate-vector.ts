@@ -6,10 +6,7 @@ import type { Quat, Vec3 } from '../../lib/quat/types.ts';
 import { drawAxes, type View3d } from '../../charts/svg3d.ts';
 import { deg, FigureElement, fixed, h, numberRow, parseAxis, parseNumber, parseVec3, quatText, slider, vecText } from './base.ts';
 
-const dotv = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const crossv = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-const scalev = (a: Vec3, s: number): Vec3 => [a[0] * s, a[1] * s, a[2] * s];
-const addv = (a: Vec3, b: Vec3): Vec3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+import { addv, crossv, dotv, scalev } from './numbers.ts';
 
 export class QuatRotateVectorElement extends FigureElement {
   static get observedAttributes(): string[] {
