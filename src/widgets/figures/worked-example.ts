@@ -92,7 +92,7 @@ export class QuatWorkedExampleElement extends FigureElement {
     const table = h('table', 'fig-table');
     const head = h('thead');
     const tr = h('tr');
-    for (const t of ['iteration', 'energy F', 'largest |∇F|', 'step length e']) tr.append(h('th', undefined, t));
+    for (const t of ['iteration', 'energy F', 'largest |∇F|', 'step e']) tr.append(h('th', undefined, t));
     head.append(tr);
     this.#springTable = h('tbody');
     table.append(head, this.#springTable);
