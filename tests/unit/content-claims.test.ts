@@ -1,0 +1,300 @@
+/**
+ * Every qualitative claim the chapter pages make about a curve, computed with the same keys and options
+ * as the widget beside it (presetResult: the preset's keys and frames, frames spread by angle, the preset's
+ * c_k, the fast Spring solver — what `<quat-explorer preset=…>` computes). Each test name quotes the page
+ * and the claim, so a change in the library that makes a sentence false fails here.
+ */
+import { describe, expect, it } from 'vitest';
+import {
+  angularSpeed,
+  computeCurve,
+  conj,
+  createPaperSolver,
+  curvature,
+  eulerToMatrix,
+  fromAxisAngle,
+  getPreset,
+  keysToEuler,
+  log,
+  mul,
+  negate,
+  normalize,
+  PRESETS,
+  pow,
+  reportSchedule,
+  rotate,
+  sameRotation,
+  slerp,
+  velocity,
+  type Quat,
+  type Vec3,
+} from '../../src/lib/index.ts';
+import { frameSteps } from '../../src/lib/analysis/velocity.ts';
+import { wattBezier, bez, type P } from '../../src/lib/analysis/plane.ts';
+import { presetResult } from '../../src/content/values.ts';
+
+const mean = (a: ArrayLike<number>): number => Array.prototype.reduce.call(a, (s: number, x: number) => s + x, 0) as number / a.length;
+const minOver = (a: ArrayLike<number>): number => Math.min(...Array.from(a));
+const maxOver = (a: ArrayLike<number>): number => Math.max(...Array.from(a));
+/** Slowest frame's V (5.1) over the mean V: "moves at … of its mean speed". */
+const minSpeedRatio = (frames: Float64Array): number => minOver(velocity(frames)) / mean(velocity(frames));
+/** Relative jump of the per-frame step ‖q_{i+1} − q_i‖ across each inner key. */
+function keyJumps(frames: Float64Array, keyIndices: Int32Array): number[] {
+  const s = frameSteps(frames);
+  const out: number[] = [];
+  for (let k = 1; k + 1 < keyIndices.length; k++) {
+    const i = keyIndices[k]!;
+    out.push(Math.abs(s[i]! - s[i - 1]!) / Math.max(s[i]!, s[i - 1]!));
+  }
+  return out;
+}
+const energy = (preset: string, method: 'squad' | 'spring' | 'slerp'): number => presetResult(preset, method).energy!;
+const ratio = (preset: string): number => energy(preset, 'spring') / energy(preset, 'squad');
+const frames = (preset: string, method: 'squad' | 'spring' | 'slerp') => presetResult(preset, method).curve;
+
+/** The two keys of figures 6.1–6.6 (the first two rows of Table 5.1), 302 frames. */
+const TWO_KEYS: Quat[] = [fromAxisAngle([1, 3, 0], 1), fromAxisAngle([-1, 0, 0], 1.9)];
+
+describe('rotational-modalities.md: the four experiments', () => {
+  const n: Vec3 = [1 / Math.sqrt(3), 1 / Math.sqrt(3), 1 / Math.sqrt(3)];
+  const theta = 0.4;
+  const q: Quat = [Math.cos(theta), ...n.map((c) => Math.sin(theta) * c)] as Quat;
+  const r: Vec3 = [0.3, -1.2, 0.8];
+  const p: Quat = [0, ...r];
+  it('"qp … a real part −sin θ (n·r) appears": the plain product leaves the vectors', () => {
+    const qp = mul(q, p);
+    const nr = n[0] * r[0] + n[1] * r[1] + n[2] * r[2];
+    expect(qp[0]).toBeCloseTo(-Math.sin(theta) * nr, 14);
+    expect(Math.abs(qp[0])).toBeGreaterThan(0.01);
+  });
+  it('"qpq* … the real part cancels": the sandwich is a vector of the same length, r turned through 2θ (not θ)', () => {
+    const s = mul(mul(q, p), conj(q));
+    expect(Math.abs(s[0])).toBeLessThan(1e-15);
+    expect(Math.hypot(s[1], s[2], s[3])).toBeCloseTo(Math.hypot(...r), 14);
+    const viaAxisAngle = rotate(fromAxisAngle(n, 2 * theta), r);
+    for (let c = 0; c < 3; c++) expect(s[c + 1]).toBeCloseTo(viaAxisAngle[c]!, 14);
+    const half = rotate(fromAxisAngle(n, theta), r);
+    expect(Math.abs(s[1] - half[0]!) + Math.abs(s[2] - half[1]!) + Math.abs(s[3] - half[2]!)).toBeGreaterThan(0.05);
+  });
+  it('"−q rotates exactly like q": the two signs cancel in the sandwich', () => {
+    const a = mul(mul(q, p), conj(q));
+    const b = mul(mul(negate(q), p), conj(negate(q)));
+    for (let c = 0; c < 4; c++) expect(b[c]).toBeCloseTo(a[c]!, 15);
+  });
+  it('"q = [cos 45°, sin 45° (0, 0, 1)] turns the x axis into the y axis"', () => {
+    const v = rotate([Math.SQRT1_2, 0, 0, Math.SQRT1_2], [1, 0, 0]);
+    expect(v[0]).toBeCloseTo(0, 15);
+    expect(v[1]).toBeCloseTo(1, 15);
+  });
+  it('"angular velocity … q′ = ½[0, ω]q … for p^t, ω = 2 log p": finite difference of p^t', () => {
+    const pq = normalize([0.6, 0.3, -0.5, 0.2]);
+    const t = 0.37, d = 1e-6;
+    const qd = pow(pq, t + d).map((c, i) => (c - pow(pq, t - d)[i]!) / (2 * d)) as unknown as Quat;
+    const w = mul(qd, conj(pow(pq, t))); // ½[0, ω]
+    const l = log(pq);
+    expect(Math.abs(w[0])).toBeLessThan(1e-8);
+    for (let c = 1; c < 4; c++) expect(2 * w[c]!).toBeCloseTo(2 * l[c]!, 8);
+  });
+});
+
+describe('interpolation.md', () => {
+  it('"LinEuler … ‖ω‖² = α̇² + β̇² + γ̇² − 2α̇γ̇ sin β … drifts": the per-frame angle of figure 6.1 follows the formula', () => {
+    const c = computeCurve('lineuler', TWO_KEYS, 302).curve;
+    const [e0, e1] = keysToEuler(TWO_KEYS, 'xyz');
+    const steps = angularSpeed(c.frames);
+    const nSteps = steps.length;
+    const rate = e1!.map((x, i) => (x - e0![i]!) / nSteps); // radians per frame of each Euler angle
+    for (const i of [0, 75, 150, 225, nSteps - 1]) {
+      const beta = e0![1]! + (i + 0.5) * rate[1]!;
+      const w = Math.sqrt(rate[0]! ** 2 + rate[1]! ** 2 + rate[2]! ** 2 - 2 * rate[0]! * rate[2]! * Math.sin(beta));
+      expect(steps[i]!).toBeCloseTo(w, 7);
+    }
+    expect(Math.abs(steps[nSteps - 1]! / steps[0]! - 1)).toBeGreaterThan(0.02);
+  });
+
+  it('"Boehm\'s quadrangle … velocity (P2 − P1) + 2(B1 − P1) at P1 … not the classical Bézier tangent 3(B1 − P1)"', () => {
+    const P1: P = [0, 0], P2: P = [3, 1], B1: P = [0.5, 1.2], A2: P = [2.2, 1.8];
+    const lin = (a: P, b: P, h: number): P => [a[0] * (1 - h) + b[0] * h, a[1] * (1 - h) + b[1] * h];
+    const quad = (h: number): P => lin(lin(P1, P2, h), lin(B1, A2, h), 2 * h * (1 - h));
+    const d = 1e-6;
+    const v0 = [(quad(d)[0] - quad(-d)[0]) / (2 * d), (quad(d)[1] - quad(-d)[1]) / (2 * d)];
+    expect(v0[0]).toBeCloseTo(P2[0] - P1[0] + 2 * (B1[0] - P1[0]), 6);
+    expect(v0[1]).toBeCloseTo(P2[1] - P1[1] + 2 * (B1[1] - P1[1]), 6);
+    expect(Math.hypot(v0[0] - 3 * B1[0], v0[1] - 3 * B1[1])).toBeGreaterThan(0.5);
+    // The figure's dashed curve (wattBezier) is this formula, exactly.
+    const cubic = wattBezier(P1, P2, B1, A2);
+    for (const h of [0.2, 0.5, 0.9]) {
+      expect(bez(cubic, h)[0]).toBeCloseTo(quad(h)[0], 12);
+      expect(bez(cubic, h)[1]).toBeCloseTo(quad(h)[1], 12);
+    }
+  });
+
+  it('"Slerp … the long way round": a 20° turn becomes 340° when the later key is flipped and alignment is off', () => {
+    const p = fromAxisAngle([0, 0, 1], 0.3);
+    const q = mul(fromAxisAngle([0, 0, 1], (20 * Math.PI) / 180), p);
+    const total = (keys: Quat[], align: boolean) => angularSpeed(computeCurve('slerp', keys, 200, { align }).curve.frames).reduce((s, x) => s + x, 0) * (180 / Math.PI);
+    expect(total([p, q], true)).toBeCloseTo(20, 6);
+    expect(total([p, negate(q)], false)).toBeCloseTo(340, 6);
+    expect(total([p, negate(q)], true)).toBeCloseTo(20, 6);
+  });
+
+  it('"for q = −p … one full turn about its own x axis … with alignment on, Slerp stands still"', () => {
+    const p = normalize([0.8, 0.1, 0.4, -0.2]);
+    const mid = slerp(p, negate(p), 0.5);
+    // Half-way: p times a half turn (rotation angle π) about the body x axis.
+    expect(sameRotation(mid, mul(p, [0, 1, 0, 0]), 1e-12)).toBe(true);
+    const c = computeCurve('slerp', [p, negate(p)], 50).curve;
+    expect(maxOver(angularSpeed(c.frames))).toBeLessThan(1e-12);
+  });
+
+  it('"Squad … aligns its keys before it computes its control points": flipping a key\'s sign does not change the motion', () => {
+    const keys = getPreset('table51').keys.slice();
+    const flipped = keys.map((k, i) => (i === 2 ? negate(k) : k));
+    const a = computeCurve('squad', keys, 550).curve.frames;
+    const b = computeCurve('squad', flipped, 550).curve.frames;
+    for (let i = 0; i < a.length; i += 4) {
+      expect(sameRotation([a[i]!, a[i + 1]!, a[i + 2]!, a[i + 3]!], [b[i]!, b[i + 1]!, b[i + 2]!, b[i + 3]!], 1e-12)).toBe(true);
+    }
+  });
+
+  it('"frames distributed by angle … Slerp … nearly flat" (figure 6.8) and "staircase" with the uniform distribution (figure 6.7)', () => {
+    const angle = frames('table51', 'slerp');
+    expect(maxOver(keyJumps(angle.frames, angle.keyIndices))).toBeLessThan(0.01);
+    const uniform = presetResult('table51', 'slerp', { distribute: 'uniform' }).curve;
+    expect(maxOver(keyJumps(uniform.frames, uniform.keyIndices))).toBeGreaterThan(0.15);
+  });
+
+  it('"Squad … spread by angle, its per-frame speed jumps at the keys" (figure 6.11) and is continuous with the uniform distribution', () => {
+    const angle = frames('table51', 'squad');
+    expect(keyJumps(angle.frames, angle.keyIndices)[3]).toBeGreaterThan(0.15); // the fifth key
+    const uniform = presetResult('table51', 'squad', { distribute: 'uniform' }).curve;
+    expect(maxOver(keyJumps(uniform.frames, uniform.keyIndices))).toBeLessThan(0.02);
+  });
+
+  it('"Proposition 31 (corrected)": a great circle at constant speed fails the report\'s condition 3 but satisfies the tangential one', () => {
+    const p = normalize([0.9, 0.2, -0.3, 0.1]);
+    const q = normalize([0.1, 0.8, 0.4, -0.3]);
+    const g = (t: number) => slerp(p, q, t);
+    const h = 1e-2, t = 0.5;
+    const d = (k: number) => (k === 1
+      ? g(t + h).map((c, i) => (c - g(t - h)[i]!) / (2 * h))
+      : k === 2
+        ? g(t + h).map((c, i) => (c - 2 * g(t)[i]! + g(t - h)[i]!) / (h * h))
+        : g(t + 2 * h).map((c, i) => (c - 4 * g(t + h)[i]! + 6 * g(t)[i]! - 4 * g(t - h)[i]! + g(t - 2 * h)[i]!) / h ** 4));
+    const g0 = g(t), g1 = d(1), g2 = d(2), g4 = d(4);
+    const sigma = g1.reduce((s, c) => s + c * c, 0); // σ = γ′·γ′, constant on Slerp, so σ′ = σ″ = 0
+    const report = g4.map((c, i) => c + 2 * sigma * g2[i]!); // γ'''' + (σ″)γ + 2σ′γ′ + 2σγ″
+    const omega4 = sigma * sigma;
+    expect(Math.hypot(...report) / omega4).toBeCloseTo(1, 3); // ‖−ω⁴γ‖ = ω⁴: the report's condition fails
+    const along = report.reduce((s, c, i) => s + c * g0[i]!, 0);
+    const tangential = report.map((c, i) => c - along * g0[i]!);
+    expect(Math.hypot(...tangential) / omega4).toBeLessThan(1e-3);
+  });
+
+  it('"Multi-step … ends … times lower than one step", both below the Slerp start, with 450 iterations against 500 (figures 6.15–6.17)', () => {
+    const keys = getPreset('table51').keys;
+    const run = (schedule: { frames: number; iterations: number }[]) => {
+      const s = createPaperSolver(keys, 550, { schedule });
+      const st = s.step();
+      return { energy: st.energy, iterations: st.iteration };
+    };
+    const one = run([{ frames: 550, iterations: 500 }]);
+    const multi = run(reportSchedule(550, keys.length));
+    expect(multi.iterations).toBe(450);
+    expect(one.iterations).toBe(500);
+    expect(one.energy).toBeLessThan(energy('table51', 'slerp'));
+    expect(multi.energy * 4).toBeLessThan(one.energy);
+  }, 30000);
+});
+
+describe('visualizing-curves.md', () => {
+  it('"LinEuler dips beneath the surface — its frames leave the drawn slice"; Slerp and Squad stay in it', () => {
+    const keys = getPreset('table51').keys;
+    const maxZ = (m: 'lineuler' | 'slerp' | 'squad') => {
+      const f = computeCurve(m, keys, 550).curve.frames;
+      let z = 0;
+      for (let i = 3; i < f.length; i += 4) z = Math.max(z, Math.abs(f[i]!));
+      return z;
+    };
+    expect(maxZ('lineuler')).toBeGreaterThan(0.05);
+    expect(maxZ('slerp')).toBeLessThan(1e-12);
+    expect(maxZ('squad')).toBeLessThan(1e-12);
+  });
+});
+
+describe('squad-and-spring.md', () => {
+  it('"Spring\'s energy is the lower one on every example"', () => {
+    for (const p of PRESETS) if (p.name !== 'table51') expect(ratio(p.name), p.name).toBeLessThan(1);
+  });
+  it('7.1 semicircle: "neither slows down much at the keys" (slowest frame above half the mean speed)', () => {
+    expect(minSpeedRatio(frames('semicircle', 'squad').frames)).toBeGreaterThan(0.5);
+    expect(minSpeedRatio(frames('semicircle', 'spring').frames)).toBeGreaterThan(0.5);
+  });
+  it('7.2 soft curve: "Spring\'s turns are rounder … its velocity graph is flatter … a clear difference"', () => {
+    const kSquad = maxOver(curvature(frames('softcurve', 'squad').frames));
+    const kSpring = maxOver(curvature(frames('softcurve', 'spring').frames));
+    expect(kSpring).toBeLessThan(kSquad / 5);
+    expect(minSpeedRatio(frames('softcurve', 'spring').frames)).toBeGreaterThan(minSpeedRatio(frames('softcurve', 'squad').frames));
+    expect(ratio('softcurve')).toBeLessThan(0.25);
+  });
+  it('7.3 cusp: "both methods slow down at that key, to a similar fraction of their mean speed … neither curve stops"', () => {
+    for (const m of ['squad', 'spring'] as const) {
+      const c = frames('cusp', m);
+      const v = velocity(c.frames);
+      const slowest = v.indexOf(minOver(v)) + 1;
+      expect(Math.abs(slowest - c.keyIndices[2]!), m).toBeLessThanOrEqual(3);
+      expect(minSpeedRatio(c.frames), m).toBeGreaterThan(0.1);
+    }
+    expect(Math.abs(minSpeedRatio(frames('cusp', 'squad').frames) - minSpeedRatio(frames('cusp', 'spring').frames))).toBeLessThan(0.1);
+  });
+  it('7.4 pendulum: "it swings back along the arc, exactly as Squad does, and stops at the turning key"', () => {
+    for (const m of ['squad', 'spring'] as const) {
+      const c = frames('pendulum', m);
+      expect(minSpeedRatio(c.frames), m).toBeLessThan(0.05);
+      let off = 0; // the arc is y = 0 in the preset's chart
+      for (let i = 2; i < c.frames.length; i += 4) off = Math.max(off, Math.abs(c.frames[i]!));
+      expect(off, m).toBeLessThan(1e-9);
+    }
+  });
+  it('7.5 perturbed pendulum: "the same to within the change the nudge itself makes … breaking the symmetry … ends at the same energy"', () => {
+    const pend = energy('pendulum', 'spring');
+    const pert = energy('perturbed-pendulum', 'spring');
+    const squadChange = Math.abs(energy('perturbed-pendulum', 'squad') / energy('pendulum', 'squad') - 1);
+    expect(Math.abs(pert / pend - 1)).toBeLessThan(Math.max(2 * squadChange, 2e-3));
+    const p = getPreset('pendulum');
+    const broken = computeCurve('spring', p.keys, p.frames, { ck: p.ck, solver: 'fast', breakSymmetry: 0.01 }).energy!;
+    expect(Math.abs(broken / pend - 1)).toBeLessThan(1e-3);
+    expect(minSpeedRatio(frames('perturbed-pendulum', 'spring').frames)).toBeLessThan(0.1);
+  });
+  it('7.6 global: "the widest gap of the six examples … Squad\'s curvature is concentrated in a few frames near the keys"', () => {
+    const others = PRESETS.filter((p) => p.name !== 'table51' && p.name !== 'global').map((p) => ratio(p.name));
+    expect(ratio('global')).toBeLessThan(Math.min(...others));
+    const k = curvature(frames('global', 'squad').frames);
+    const kSpring = curvature(frames('global', 'spring').frames);
+    expect(maxOver(k)).toBeGreaterThan(10 * maxOver(kSpring));
+    const keys = frames('global', 'squad').keyIndices;
+    const at = k.indexOf(maxOver(k)) + 1;
+    expect(Math.min(...Array.from(keys).map((x) => Math.abs(x - at)))).toBeLessThanOrEqual(2);
+  });
+  it('"Spring uses quatlab\'s fast solver, which converges in a few iterations"', () => {
+    for (const p of PRESETS) expect(presetResult(p.name, 'spring').iterations, p.name).toBeLessThanOrEqual(10);
+  });
+});
+
+describe('comparison.md', () => {
+  it('"gimbal lock … only the difference α − γ is left … increasing α does what decreasing γ does"', () => {
+    const a = eulerToMatrix([0.7, Math.PI / 2, 0.2], 'xyz');
+    const b = eulerToMatrix([0.9, Math.PI / 2, 0.4], 'xyz');
+    for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) expect(b[i]![j]).toBeCloseTo(a[i]![j]!, 14);
+  });
+  it('"a quarter turn about y takes the x axis to −z"', () => {
+    const m = eulerToMatrix([0, Math.PI / 2, 0], 'xyz');
+    expect([m[0]![0], m[1]![0], m[2]![0]].map((x) => Math.round(x * 1e12) / 1e12)).toEqual([0, 0, -1]);
+  });
+  it('"several triples of angles give the same matrix (always two, with β and π − β)"', () => {
+    const [al, be, ga] = [0.3, 0.5, -0.8];
+    const a = eulerToMatrix([al, be, ga], 'xyz');
+    const b = eulerToMatrix([al + Math.PI, Math.PI - be, ga + Math.PI], 'xyz');
+    for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) expect(b[i]![j]).toBeCloseTo(a[i]![j]!, 14);
+  });
+});
