@@ -44,6 +44,9 @@ export const GLOSSARY: Readonly<Record<string, GlossaryEntry>> = {
   E: { tex: 'E', meaning: 'the energy of a curve: the summed squared tangential curvature (report eq. 6.23), lower is smoother', page: 'interpolation' },
   V: { tex: 'V(q_i)', meaning: 'the velocity approximation of report eq. 5.1: the mean distance in R⁴ from frame q_i to its two neighbours', page: 'visualizing-curves' },
   omega: { tex: '\\omega', meaning: 'an angular velocity: a vector of R³ along the instantaneous axis, its length the turning rate in radians per unit time', page: 'derivative' },
+  phi: { tex: '\\phi', meaning: 'a rotation angle: the angle an object turns through; its quaternion carries the half angle θ = φ/2', page: 'geometric-transformations' },
+  m: { tex: 'm', meaning: 'the number of key frames (chapter 6); k appears only in c_k, the key weight', page: 'interpolation' },
+  t: { tex: 't', meaning: 'the global parameter (time) of an interpolation curve γ(t); within one interval the pages use h instead', page: 'interpolation' },
 };
 
 /** Ids of `\sym{id}{…}` in a formula. */

@@ -15,6 +15,13 @@ import { computeCurve, type Method, type MethodOptions } from '../lib/methods.ts
 import { getPreset } from '../lib/presets/index.ts';
 import { frameSteps } from '../lib/analysis/velocity.ts';
 import type { Curve } from '../lib/interp/curve.ts';
+import { velocity } from '../lib/analysis/velocity.ts';
+import { angularSpeed } from '../lib/analysis/speed.ts';
+import { curvature } from '../lib/analysis/curvature.ts';
+import { sampleLinMat } from '../lib/interp/sample.ts';
+import { fromAxisAngle } from '../lib/quat/rotation.ts';
+import { createPaperSolver, reportSchedule, type ScheduleStage } from '../lib/spring/paper.ts';
+import type { Quat } from '../lib/quat/types.ts';
 
 export interface ComputedValue {
   /** One line on what the number is and how it is computed (shown as the span's tooltip). */
@@ -54,6 +61,54 @@ const energyOf = (preset: string, method: Method) => () => {
   if (e === null) throw new Error(`${method} on ${preset} has a zero frame and no energy`);
   return e;
 };
+
+/** The slowest frame's V (eq. 5.1) over the mean V of the curve: "moves at … of its mean speed". */
+export function minSpeedRatio(frames: Float64Array): number {
+  const v = velocity(frames);
+  let min = Infinity, sum = 0;
+  for (const x of v) { min = Math.min(min, x); sum += x; }
+  return min / (sum / v.length);
+}
+
+/** The largest local curvature ‖κ̃‖ (eq. 6.25, l = 1) of a curve's frames. */
+export function maxCurvature(frames: Float64Array): number {
+  let m = 0;
+  for (const x of curvature(frames, 'one')) m = Math.max(m, x);
+  return m;
+}
+
+/** The two keys of figures 6.1–6.6 (the first two rows of Table 5.1), as the chapter-6 widgets give them. */
+export const TWO_KEYS: readonly Quat[] = [fromAxisAngle([1, 3, 0], 1), fromAxisAngle([-1, 0, 0], 1.9)];
+
+const stepRuns = new Map<string, { energy: number; iterations: number }>();
+/**
+ * The report's `paper` solver on the Table 5.1 keys at 550 frames with a schedule, run to its end exactly
+ * as `<quat-spring-steps>` runs it (one step: 550 frames × 500 iterations; multi-step: reportSchedule).
+ */
+export function stepsRun(which: 'one' | 'multi'): { energy: number; iterations: number } {
+  let r = stepRuns.get(which);
+  if (!r) {
+    const keys = getPreset('table51').keys;
+    const schedule: ScheduleStage[] = which === 'one' ? [{ frames: 550, iterations: 500 }] : reportSchedule(550, keys.length);
+    const s = createPaperSolver(keys, 550, { schedule }).step();
+    r = { energy: s.energy, iterations: s.iteration };
+    stepRuns.set(which, r);
+  }
+  return r;
+}
+
+/** Largest rotation angle (degrees) between corresponding frames of two curves, as <quat-key-weight> reads it out. */
+export function maxApartDegrees(a: Float64Array, b: Float64Array): number {
+  let apart = 0;
+  for (let i = 0; i < a.length; i += 4) {
+    const d = Math.abs(a[i]! * b[i]! + a[i + 1]! * b[i + 1]! + a[i + 2]! * b[i + 2]! + a[i + 3]! * b[i + 3]!);
+    apart = Math.max(apart, 2 * Math.acos(Math.min(1, d)));
+  }
+  return (apart * 180) / Math.PI;
+}
+
+/** The chapter-7 presets whose keys leave Spring little freedom (the conclusion's "modest gain" group). */
+export const TIGHT_PRESETS = ['semicircle', 'cusp', 'pendulum', 'perturbed-pendulum'] as const;
 
 export const VALUES: Readonly<Record<string, ComputedValue>> = {
   // Table 5.1, 550 frames: Squad's speed jumps at key 4 when frames are spread by angle (the widgets'
@@ -105,5 +160,94 @@ export const VALUES: Readonly<Record<string, ComputedValue>> = {
   'cusp-slerp-energy': {
     what: 'cusp preset (200 frames): the energy of eq. 6.23 of the Slerp curve',
     compute: energyOf('cusp', 'slerp'),
+  },
+
+  // --- issue 11, the prose (i11-prose): chapters 5, 6 and 7 ---
+  'lineuler-speed-change-pct': {
+    what: 'figure 6.1 (the two keys, 302 frames): LinEuler\u2019s rotation per frame at the end of the interval over that at its start, minus 1, in per cent',
+    compute: () => {
+      const s = angularSpeed(computeCurve('lineuler', TWO_KEYS, 302).curve.frames);
+      return (100 * (s[s.length - 1]! / s[0]! - 1));
+    },
+    digits: 2,
+  },
+  'linmat-min-det': {
+    what: 'figure 6.2 (the two keys, 302 frames): the smallest determinant of the raw blended LinMat matrix (eq. 6.2) over the interval',
+    compute: () => Math.min(...sampleLinMat(TWO_KEYS, 302).determinant),
+    digits: 2,
+  },
+  'steps-slerp-energy': {
+    what: 'figure 6.15: the energy (6.23, l = 1) of the Slerp curve through the Table 5.1 keys at 550 frames, the start of both runs',
+    compute: energyOf('table51', 'slerp'),
+  },
+  'steps-one-energy': {
+    what: 'figure 6.15: energy (6.28 with l = 1, c = 1; projected at the end) of the paper solver after one step of 500 iterations on 550 frames',
+    compute: () => stepsRun('one').energy,
+  },
+  'steps-multi-energy': {
+    what: 'figures 6.16\u20136.17: energy of the paper solver after the report\u2019s multi-step schedule (22, 110, 550 frames; 200, 150, 100 iterations)',
+    compute: () => stepsRun('multi').energy,
+  },
+  'steps-ratio': {
+    what: 'figures 6.15\u20136.17: the one-step run\u2019s final energy divided by the multi-step run\u2019s',
+    compute: () => stepsRun('one').energy / stepsRun('multi').energy,
+    digits: 2,
+  },
+  'cusp-ck12-apart-deg': {
+    what: 'figures 6.18\u20136.19: the largest rotation angle, in degrees, between Spring\u2019s curves with c_k = 1 and c_k = 1.2 on the cusp keys, 200 frames',
+    compute: () => maxApartDegrees(presetResult('cusp', 'spring', { ck: 1 }).curve.frames, presetResult('cusp', 'spring', { ck: 1.2 }).curve.frames),
+    digits: 2,
+  },
+  'c7-semicircle-slerp-over-squad': {
+    what: 'semicircle preset: the Slerp curve\u2019s energy divided by Squad\u2019s',
+    compute: () => energyOf('semicircle', 'slerp')() / energyOf('semicircle', 'squad')(),
+  },
+  ...Object.fromEntries(
+    (['semicircle', 'softcurve', 'cusp', 'pendulum'] as const).flatMap((preset) =>
+      (['squad', 'spring'] as const).map((m) => [
+        `c7-${preset}-${m}-minv`,
+        {
+          what: `${preset} preset, ${m}: the slowest frame\u2019s V (eq. 5.1) over the curve\u2019s mean V`,
+          compute: () => minSpeedRatio(presetResult(preset, m).curve.frames),
+          digits: 2,
+        },
+      ]),
+    ),
+  ),
+  ...Object.fromEntries(
+    (['semicircle', 'softcurve', 'global'] as const).map((preset) => [
+      `c7-${preset}-ratio`,
+      { what: `${preset} preset: Spring\u2019s energy (6.23) divided by Squad\u2019s`, compute: () => energyOf(preset, 'spring')() / energyOf(preset, 'squad')(), digits: 2 },
+    ]),
+  ),
+  'c7-softcurve-kappa-ratio': {
+    what: 'soft-curve preset: Spring\u2019s largest local curvature (6.25, l = 1) divided by Squad\u2019s',
+    compute: () => maxCurvature(presetResult('softcurve', 'spring').curve.frames) / maxCurvature(presetResult('softcurve', 'squad').curve.frames),
+    digits: 2,
+  },
+  'c7-global-kappa-over': {
+    what: 'global preset: Squad\u2019s largest local curvature (6.25, l = 1) divided by Spring\u2019s',
+    compute: () => maxCurvature(presetResult('global', 'squad').curve.frames) / maxCurvature(presetResult('global', 'spring').curve.frames),
+    digits: 2,
+  },
+  'c7-pendulum-spring-energy': {
+    what: 'pendulum preset (200 frames, c_k = 1.5): the energy (6.23) of Spring\u2019s curve',
+    compute: energyOf('pendulum', 'spring'),
+    digits: 4,
+  },
+  'c7-perturbed-spring-energy': {
+    what: 'perturbed-pendulum preset (200 frames, c_k = 1.5): the energy (6.23) of Spring\u2019s curve',
+    compute: energyOf('perturbed-pendulum', 'spring'),
+    digits: 4,
+  },
+  'c7-tight-ratio-lo': {
+    what: 'semicircle, cusp, pendulum and perturbed pendulum: the smallest Spring/Squad energy ratio',
+    compute: () => Math.min(...TIGHT_PRESETS.map((p) => energyOf(p, 'spring')() / energyOf(p, 'squad')())),
+    digits: 2,
+  },
+  'c7-tight-ratio-hi': {
+    what: 'semicircle, cusp, pendulum and perturbed pendulum: the largest Spring/Squad energy ratio',
+    compute: () => Math.max(...TIGHT_PRESETS.map((p) => energyOf(p, 'spring')() / energyOf(p, 'squad')())),
+    digits: 2,
   },
 };

@@ -9,7 +9,6 @@ import {
   angularSpeed,
   computeCurve,
   conj,
-  createPaperSolver,
   curvature,
   eulerToMatrix,
   fromAxisAngle,
@@ -21,7 +20,6 @@ import {
   normalize,
   PRESETS,
   pow,
-  reportSchedule,
   rotate,
   sameRotation,
   slerp,
@@ -31,13 +29,10 @@ import {
 } from '../../src/lib/index.ts';
 import { frameSteps } from '../../src/lib/analysis/velocity.ts';
 import { wattBezier, bez, type P } from '../../src/lib/analysis/plane.ts';
-import { presetResult } from '../../src/content/values.ts';
+import { maxCurvature, minSpeedRatio, presetResult, stepsRun, TWO_KEYS } from '../../src/content/values.ts';
 
-const mean = (a: ArrayLike<number>): number => Array.prototype.reduce.call(a, (s: number, x: number) => s + x, 0) as number / a.length;
 const minOver = (a: ArrayLike<number>): number => Math.min(...Array.from(a));
 const maxOver = (a: ArrayLike<number>): number => Math.max(...Array.from(a));
-/** Slowest frame's V (5.1) over the mean V: "moves at … of its mean speed". */
-const minSpeedRatio = (frames: Float64Array): number => minOver(velocity(frames)) / mean(velocity(frames));
 /** Relative jump of the per-frame step ‖q_{i+1} − q_i‖ across each inner key. */
 function keyJumps(frames: Float64Array, keyIndices: Int32Array): number[] {
   const s = frameSteps(frames);
@@ -48,17 +43,28 @@ function keyJumps(frames: Float64Array, keyIndices: Int32Array): number[] {
   }
   return out;
 }
+/**
+ * Jump of the per-frame step across each inner key over the largest change between neighbouring frames on
+ * either side: ≤ 1 means the graph is as continuous at the key as it is between frames; ≫ 1 is a jump.
+ */
+function keyJumpOverLocal(frames: Float64Array, keyIndices: Int32Array): number[] {
+  const s = frameSteps(frames);
+  const out: number[] = [];
+  for (let k = 1; k + 1 < keyIndices.length; k++) {
+    const i = keyIndices[k]!;
+    const local = Math.max(Math.abs(s[i - 1]! - s[i - 2]!), Math.abs(s[i + 1]! - s[i]!));
+    out.push(Math.abs(s[i]! - s[i - 1]!) / local);
+  }
+  return out;
+}
 const energy = (preset: string, method: 'squad' | 'spring' | 'slerp'): number => presetResult(preset, method).energy!;
 const ratio = (preset: string): number => energy(preset, 'spring') / energy(preset, 'squad');
 const frames = (preset: string, method: 'squad' | 'spring' | 'slerp') => presetResult(preset, method).curve;
 
-/** The two keys of figures 6.1–6.6 (the first two rows of Table 5.1), 302 frames. */
-const TWO_KEYS: Quat[] = [fromAxisAngle([1, 3, 0], 1), fromAxisAngle([-1, 0, 0], 1.9)];
-
 describe('rotational-modalities.md: the four experiments', () => {
   const n: Vec3 = [1 / Math.sqrt(3), 1 / Math.sqrt(3), 1 / Math.sqrt(3)];
   const theta = 0.4;
-  const q: Quat = [Math.cos(theta), ...n.map((c) => Math.sin(theta) * c)] as Quat;
+  const q: Quat = [Math.cos(theta), Math.sin(theta) * n[0], Math.sin(theta) * n[1], Math.sin(theta) * n[2]];
   const r: Vec3 = [0.3, -1.2, 0.8];
   const p: Quat = [0, ...r];
   it('"qp … a real part −sin θ (n·r) appears": the plain product leaves the vectors', () => {
@@ -166,9 +172,11 @@ describe('interpolation.md', () => {
 
   it('"Squad … spread by angle, its per-frame speed jumps at the keys" (figure 6.11) and is continuous with the uniform distribution', () => {
     const angle = frames('table51', 'squad');
-    expect(keyJumps(angle.frames, angle.keyIndices)[3]).toBeGreaterThan(0.15); // the fifth key
+    expect(keyJumps(angle.frames, angle.keyIndices)[3]).toBeGreaterThan(0.15); // the fifth key: a 22% drop
+    expect(keyJumpOverLocal(angle.frames, angle.keyIndices)[3]).toBeGreaterThan(5);
     const uniform = presetResult('table51', 'squad', { distribute: 'uniform' }).curve;
-    expect(maxOver(keyJumps(uniform.frames, uniform.keyIndices))).toBeLessThan(0.02);
+    expect(maxOver(keyJumpOverLocal(uniform.frames, uniform.keyIndices))).toBeLessThan(1.2);
+    expect(keyJumps(uniform.frames, uniform.keyIndices)[3]).toBeLessThan(0.01);
   });
 
   it('"Proposition 31 (corrected)": a great circle at constant speed fails the report\'s condition 3 but satisfies the tangential one', () => {
@@ -192,14 +200,8 @@ describe('interpolation.md', () => {
   });
 
   it('"Multi-step … ends … times lower than one step", both below the Slerp start, with 450 iterations against 500 (figures 6.15–6.17)', () => {
-    const keys = getPreset('table51').keys;
-    const run = (schedule: { frames: number; iterations: number }[]) => {
-      const s = createPaperSolver(keys, 550, { schedule });
-      const st = s.step();
-      return { energy: st.energy, iterations: st.iteration };
-    };
-    const one = run([{ frames: 550, iterations: 500 }]);
-    const multi = run(reportSchedule(550, keys.length));
+    const one = stepsRun('one');
+    const multi = stepsRun('multi');
     expect(multi.iterations).toBe(450);
     expect(one.iterations).toBe(500);
     expect(one.energy).toBeLessThan(energy('table51', 'slerp'));
@@ -231,8 +233,8 @@ describe('squad-and-spring.md', () => {
     expect(minSpeedRatio(frames('semicircle', 'spring').frames)).toBeGreaterThan(0.5);
   });
   it('7.2 soft curve: "Spring\'s turns are rounder … its velocity graph is flatter … a clear difference"', () => {
-    const kSquad = maxOver(curvature(frames('softcurve', 'squad').frames));
-    const kSpring = maxOver(curvature(frames('softcurve', 'spring').frames));
+    const kSquad = maxCurvature(frames('softcurve', 'squad').frames);
+    const kSpring = maxCurvature(frames('softcurve', 'spring').frames);
     expect(kSpring).toBeLessThan(kSquad / 5);
     expect(minSpeedRatio(frames('softcurve', 'spring').frames)).toBeGreaterThan(minSpeedRatio(frames('softcurve', 'squad').frames));
     expect(ratio('softcurve')).toBeLessThan(0.25);
