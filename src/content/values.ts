@@ -22,6 +22,12 @@ import { sampleLinMat } from '../lib/interp/sample.ts';
 import { fromAxisAngle } from '../lib/quat/rotation.ts';
 import { createPaperSolver, reportSchedule, type ScheduleStage } from '../lib/spring/paper.ts';
 import type { Quat } from '../lib/quat/types.ts';
+import { conj, mul } from '../lib/quat/algebra.ts';
+import { log } from '../lib/quat/explog.ts';
+import { prepareKeys } from '../lib/interp/sample.ts';
+import { slerp } from '../lib/interp/slerp.ts';
+import { squadControlPoints } from '../lib/interp/squad.ts';
+import { TABLE51_ANGLE_AXIS } from '../lib/presets/index.ts';
 
 export interface ComputedValue {
   /** One line on what the number is and how it is computed (shown as the span's tooltip). */
@@ -105,6 +111,16 @@ export function maxApartDegrees(a: Float64Array, b: Float64Array): number {
     apart = Math.max(apart, 2 * Math.acos(Math.min(1, d)));
   }
   return (apart * 180) / Math.PI;
+}
+
+/** The four keys of chapter 6's worked example (the first four of Table 5.1), as its widget's `keys` attribute gives them. */
+export const WORKED_KEYS: readonly Quat[] = TABLE51_ANGLE_AXIS.slice(0, 4).map((k) => fromAxisAngle(k.axis, k.angle));
+/** The worked example's keys as the methods use them: validated, normalized, aligned (quatlab flips later keys). */
+const workedAligned = (): Quat[] => prepareKeys(WORKED_KEYS);
+/** A quaternion as the pages print it, [w, (x, y, z)], four decimals (−0 printed as 0). */
+export function formatQuat(q: Quat): string {
+  const f = (x: number) => (Math.abs(x) < 5e-5 ? 0 : x).toFixed(4).replace('-', '\u2212');
+  return `[${f(q[0])}, (${f(q[1])}, ${f(q[2])}, ${f(q[3])})]`;
 }
 
 /** The chapter-7 presets whose keys leave Spring little freedom (the conclusion's "modest gain" group). */
@@ -250,4 +266,15 @@ export const VALUES: Readonly<Record<string, ComputedValue>> = {
     compute: () => Math.max(...TIGHT_PRESETS.map((p) => energyOf(p, 'spring')() / energyOf(p, 'squad')())),
     digits: 2,
   },
+  'worked-q1': { what: 'worked example: key q_1 (Table 5.1, row 2: 1.9 rad about (−1, 0, 0)), aligned', compute: () => formatQuat(workedAligned()[1]!) },
+  'worked-q2': { what: 'worked example: key q_2 (Table 5.1, row 3: the identity), aligned', compute: () => formatQuat(workedAligned()[2]!) },
+  'worked-log12': { what: 'worked example: log(q_1* q_2), the direction and half angle from q_1 to q_2', compute: () => formatQuat(log(mul(conj(workedAligned()[1]!), workedAligned()[2]!))) },
+  'worked-theta12': {
+    what: 'worked example: the half angle θ between q_1 and q_2 (the length of log(q_1* q_2)), radians',
+    compute: () => { const l = log(mul(conj(workedAligned()[1]!), workedAligned()[2]!)); return Math.hypot(l[1], l[2], l[3]); },
+    digits: 4,
+  },
+  'worked-slerp-half': { what: 'worked example: Slerp(q_1, q_2, 1/2) = q_1 (q_1* q_2)^(1/2)', compute: () => formatQuat(slerp(workedAligned()[1]!, workedAligned()[2]!, 0.5)) },
+  'worked-s1': { what: 'worked example: Squad’s control point s_1 (eq. 6.15) from q_0, q_1, q_2', compute: () => formatQuat(squadControlPoints(workedAligned())[1]!) },
+  'worked-s2': { what: 'worked example: Squad’s control point s_2 (eq. 6.15) from q_1, q_2, q_3', compute: () => formatQuat(squadControlPoints(workedAligned())[2]!) },
 };

@@ -23,13 +23,14 @@ import {
   rotate,
   sameRotation,
   slerp,
+  squadControlPoints,
   velocity,
   type Quat,
   type Vec3,
 } from '../../src/lib/index.ts';
 import { frameSteps } from '../../src/lib/analysis/velocity.ts';
 import { wattBezier, bez, type P } from '../../src/lib/analysis/plane.ts';
-import { maxCurvature, minSpeedRatio, presetResult, stepsRun, TWO_KEYS } from '../../src/content/values.ts';
+import { maxCurvature, minSpeedRatio, presetResult, stepsRun, TWO_KEYS, WORKED_KEYS } from '../../src/content/values.ts';
 
 const minOver = (a: ArrayLike<number>): number => Math.min(...Array.from(a));
 const maxOver = (a: ArrayLike<number>): number => Math.max(...Array.from(a));
@@ -142,6 +143,32 @@ describe('interpolation.md', () => {
     expect(total([p, q], true)).toBeCloseTo(20, 6);
     expect(total([p, negate(q)], false)).toBeCloseTo(340, 6);
     expect(total([p, negate(q)], true)).toBeCloseTo(20, 6);
+  });
+
+  it('"Three keys, each a turn of 20° … flip the middle key … 340° … Squad … spins as well" (the long-way-round figure)', () => {
+    const step = (20 * Math.PI) / 180;
+    const keys = [0, 1, 2].map((i) => fromAxisAngle([0.3, 1, 0.2], i * step));
+    const flipped = keys.map((k, i) => (i === 1 ? negate(k) : k));
+    const turn = (m: 'slerp' | 'squad', ks: Quat[], align: boolean) => {
+      const c = computeCurve(m, ks, 201, { align }).curve;
+      const s = angularSpeed(c.frames);
+      const first = Array.from(s.subarray(0, c.keyIndices[1]!)).reduce((a, b) => a + b, 0);
+      return (first * 180) / Math.PI;
+    };
+    expect(turn('slerp', keys, false)).toBeCloseTo(20, 6);
+    expect(turn('slerp', flipped, false)).toBeCloseTo(340, 6);
+    expect(turn('squad', flipped, false)).toBeGreaterThan(300);
+    expect(turn('slerp', flipped, true)).toBeCloseTo(20, 6);
+    expect(turn('squad', flipped, true)).toBeLessThan(25);
+  });
+
+  it('"A worked example … s_1 and s_2 … leave the plane of the arc from q_1 to q_2"', () => {
+    const [q0, q1, q2, q3] = WORKED_KEYS.map((k) => k);
+    // q_1 and q_2 span the (w, x) plane of R⁴; s_1 and s_2 have a y component.
+    expect(Math.abs(q1![2]) + Math.abs(q1![3]) + Math.abs(q2![2]) + Math.abs(q2![3])).toBeLessThan(1e-15);
+    const s = squadControlPoints([q0!, q1!, q2!, q3!]);
+    expect(Math.abs(s[1]![2])).toBeGreaterThan(0.05);
+    expect(Math.abs(s[2]![2])).toBeGreaterThan(0.05);
   });
 
   it('"for q = −p … one full turn about its own x axis … with alignment on, Slerp stands still"', () => {
