@@ -236,6 +236,17 @@ describe('interpolation.md', () => {
   }, 30000);
 });
 
+describe('interpolation.md, figure 6.14', () => {
+  it('"[Squad\'s tangential curvature] is small between the keys and peaks at the keys" (soft-curve keys)', () => {
+    const c = frames('softcurve', 'squad');
+    const k = curvature(c.frames);
+    const at = k.indexOf(maxOver(k)) + 1;
+    expect(Math.min(...Array.from(c.keyIndices).map((x) => Math.abs(x - at)))).toBeLessThanOrEqual(2);
+    const sorted = Array.from(k).sort((a, b) => a - b);
+    expect(maxOver(k)).toBeGreaterThan(20 * sorted[sorted.length >> 1]!);
+  });
+});
+
 describe('visualizing-curves.md', () => {
   it('"LinEuler dips beneath the surface — its frames leave the drawn slice"; Slerp and Squad stay in it', () => {
     const keys = getPreset('table51').keys;
