@@ -28,6 +28,7 @@ import { prepareKeys } from '../lib/interp/sample.ts';
 import { slerp } from '../lib/interp/slerp.ts';
 import { squadControlPoints } from '../lib/interp/squad.ts';
 import { TABLE51_ANGLE_AXIS } from '../lib/presets/index.ts';
+import { longWayNumbers } from '../widgets/figures/numbers.ts';
 
 export interface ComputedValue {
   /** One line on what the number is and how it is computed (shown as the span's tooltip). */
@@ -277,4 +278,17 @@ export const VALUES: Readonly<Record<string, ComputedValue>> = {
   'worked-slerp-half': { what: 'worked example: Slerp(q_1, q_2, 1/2) = q_1 (q_1* q_2)^(1/2)', compute: () => formatQuat(slerp(workedAligned()[1]!, workedAligned()[2]!, 0.5)) },
   'worked-s1': { what: 'worked example: Squad’s control point s_1 (eq. 6.15) from q_0, q_1, q_2', compute: () => formatQuat(squadControlPoints(workedAligned())[1]!) },
   'worked-s2': { what: 'worked example: Squad’s control point s_2 (eq. 6.15) from q_1, q_2, q_3', compute: () => formatQuat(squadControlPoints(workedAligned())[2]!) },
+  // The long-way-round figure (<quat-long-way>, its default keys 20° apart), in degrees.
+  'long-way-slerp-turn': {
+    what: 'quat-long-way, middle key negated, alignment off: degrees the R turns under Slerp from q₀ to −q₁',
+    compute: () => (longWayNumbers((20 * Math.PI) / 180, true, false).curves.slerp.turnedFirst * 180) / Math.PI,
+  },
+  'long-way-squad-turn': {
+    what: 'quat-long-way, middle key negated, alignment off: degrees the R turns under Squad from q₀ to −q₁',
+    compute: () => (longWayNumbers((20 * Math.PI) / 180, true, false).curves.squad.turnedFirst * 180) / Math.PI,
+  },
+  'long-way-slerp-turn-aligned': {
+    what: 'quat-long-way, middle key negated, alignment on: degrees the R turns under Slerp from q₀ to q₁',
+    compute: () => (longWayNumbers((20 * Math.PI) / 180, true, true).curves.slerp.turnedFirst * 180) / Math.PI,
+  },
 };
