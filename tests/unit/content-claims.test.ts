@@ -4,7 +4,9 @@
  * c_k, the fast Spring solver — what `<quat-explorer preset=…>` computes). Each test name quotes the page
  * and the claim, so a change in the library that makes a sentence false fails here.
  */
+import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { buildSite } from '../../src/content/site.ts';
 import {
   angularSpeed,
   computeCurve,
@@ -336,5 +338,41 @@ describe('comparison.md', () => {
     const a = eulerToMatrix([al, be, ga], 'xyz');
     const b = eulerToMatrix([al + Math.PI, Math.PI - be, ga + Math.PI], 'xyz');
     for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) expect(b[i]![j]).toBeCloseTo(a[i]![j]!, 14);
+  });
+});
+
+describe('chapters 2–7 show, then tell', () => {
+  const site = buildSite(resolve(__dirname, '../../content'));
+  const SHOW_THEN_TELL = ['geometric-transformations', 'rotational-modalities', 'comparison', 'visualizing-curves', 'interpolation', 'squad-and-spring'];
+  /** The article body: from the h1 on, so the navigation and the page's head do not count. */
+  const article = (slug: string): string => {
+    const html = site.get(`chapters/${slug}.html`)!.html;
+    return html.slice(html.indexOf('<h1'));
+  };
+  it.each(SHOW_THEN_TELL)('%s opens with a widget before its first formula', (slug) => {
+    const html = article(slug);
+    const widget = html.search(/<figure class="widget[ "]/);
+    const math = html.indexOf('class="katex');
+    expect(widget).toBeGreaterThan(0);
+    expect(widget).toBeLessThan(math);
+  });
+  it.each(SHOW_THEN_TELL)('%s asks at least one predict question', (slug) => {
+    expect(article(slug)).toMatch(/data-predict="/);
+  });
+  it.each(SHOW_THEN_TELL)('%s puts every proof in a collapsed <details> whose summary starts with "Proof"', (slug) => {
+    const html = article(slug);
+    const visible = html.replace(/<details class="proof"[\s\S]*?<\/details>/g, '');
+    expect(visible).not.toMatch(/<em>Proof[.:,]/);
+    for (const m of html.matchAll(/<details class="proof"[^>]*>\s*<summary[^>]*>([^<]*)/g)) expect(m[1]).toMatch(/^Proof/);
+  });
+  it('chapter 3 explains what a quaternion rotation is within its first 800 words', () => {
+    const html = article('rotational-modalities');
+    const end = html.indexOf('That is the whole idea.');
+    const text = html.slice(0, end)
+      .replace(/<annotation[\s\S]*?<\/annotation>/g, '')
+      .replace(/<span class="katex-mathml">[\s\S]*?<\/math><\/span>/g, '')
+      .replace(/<[^>]+>/g, ' ');
+    expect(end).toBeGreaterThan(0);
+    expect(text.split(/\s+/).filter((w) => /[A-Za-z]/.test(w)).length).toBeLessThanOrEqual(800);
   });
 });
