@@ -107,7 +107,7 @@ describe('rotational-modalities.md: the four experiments', () => {
 });
 
 describe('interpolation.md', () => {
-  it('"LinEuler … ‖ω‖² = α̇² + β̇² + γ̇² − 2α̇γ̇ sin β … drifts": the per-frame angle of figure 6.1 follows the formula', () => {
+  it('"LinEuler … ‖ω‖² = ė_x² + ė_y² + ė_z² − 2 ė_x ė_z sin e_y … drifts": the per-frame angle of figure 6.1 follows the formula', () => {
     const c = computeCurve('lineuler', TWO_KEYS, 302).curve;
     const [e0, e1] = keysToEuler(TWO_KEYS, 'xyz');
     const steps = angularSpeed(c.frames);
