@@ -291,4 +291,9 @@ export const VALUES: Readonly<Record<string, ComputedValue>> = {
     what: 'quat-long-way, middle key negated, alignment on: degrees the R turns under Slerp from q₀ to q₁',
     compute: () => (longWayNumbers((20 * Math.PI) / 180, true, true).curves.slerp.turnedFirst * 180) / Math.PI,
   },
+  't51-ck13-apart-deg': {
+    what: 'figure 6.20: the largest rotation angle, in degrees, between Spring\u2019s curves with c_k = 1 and c_k = 1.3 on the Table 5.1 keys, 550 frames',
+    compute: () => maxApartDegrees(presetResult('table51', 'spring', { ck: 1 }).curve.frames, presetResult('table51', 'spring', { ck: 1.3 }).curve.frames),
+    digits: 2,
+  },
 };

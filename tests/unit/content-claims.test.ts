@@ -32,7 +32,7 @@ import {
 } from '../../src/lib/index.ts';
 import { frameSteps } from '../../src/lib/analysis/velocity.ts';
 import { wattBezier, bez, type P } from '../../src/lib/analysis/plane.ts';
-import { maxCurvature, minSpeedRatio, presetResult, stepsRun, TWO_KEYS, WORKED_KEYS } from '../../src/content/values.ts';
+import { maxApartDegrees, maxCurvature, minSpeedRatio, presetResult, stepsRun, TWO_KEYS, WORKED_KEYS } from '../../src/content/values.ts';
 
 const minOver = (a: ArrayLike<number>): number => Math.min(...Array.from(a));
 const maxOver = (a: ArrayLike<number>): number => Math.max(...Array.from(a));
@@ -238,7 +238,14 @@ describe('interpolation.md', () => {
   }, 30000);
 });
 
-describe('interpolation.md, figure 6.14', () => {
+describe('interpolation.md, figures 6.14 and 6.20', () => {
+  it('"As in the report, the key weight changes little on these keys" (Table 5.1, c_k = 1.3 against 1: under a degree, energy within 1%)', () => {
+    const a = presetResult('table51', 'spring', { ck: 1 });
+    const b = presetResult('table51', 'spring', { ck: 1.3 });
+    expect(maxApartDegrees(a.curve.frames, b.curve.frames)).toBeLessThan(1);
+    expect(Math.abs(b.energy! / a.energy! - 1)).toBeLessThan(0.01);
+  });
+
   it('"[Squad\'s tangential curvature] is small between the keys and peaks at the keys" (soft-curve keys)', () => {
     const c = frames('softcurve', 'squad');
     const k = curvature(c.frames);
