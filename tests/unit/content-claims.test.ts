@@ -257,6 +257,17 @@ describe('interpolation.md, figures 6.14 and 6.20', () => {
 });
 
 describe('visualizing-curves.md', () => {
+  it('"Squad … its velocity graph dips near each key" (Table 5.1): V near every inner key is below V in the middle of both intervals', () => {
+    const c = frames('table51', 'squad');
+    const v = velocity(c.frames); // entry j is frame j + 1
+    const k = Array.from(c.keyIndices);
+    for (let j = 1; j + 1 < k.length; j++) {
+      const near = minOver(v.subarray(k[j]! - 6, k[j]! + 5));
+      const mids = [Math.round((k[j - 1]! + k[j]!) / 2), Math.round((k[j]! + k[j + 1]!) / 2)].map((f) => v[f - 1]!);
+      expect(near, `key ${j}`).toBeLessThan(0.8 * Math.min(...mids));
+    }
+  });
+
   it('"LinEuler dips beneath the surface — its frames leave the drawn slice"; Slerp and Squad stay in it', () => {
     const keys = getPreset('table51').keys;
     const maxZ = (m: 'lineuler' | 'slerp' | 'squad') => {
