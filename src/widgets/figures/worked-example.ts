@@ -7,17 +7,13 @@
  * solver's step function) run one iteration at a time, its energy F and largest gradient component
  * printed at every step. All numbers come from src/lib (see ./numbers.ts).
  */
-import { createPaperSolver, type PaperState } from '../../lib/spring/paper.ts';
+import type { PaperState } from '../../lib/spring/paper.ts';
 import { squad } from '../../lib/interp/squad.ts';
 import type { Quat, Vec3 } from '../../lib/quat/types.ts';
 import { createView3d, drawAxes, type View3d } from '../../charts/svg3d.ts';
-import { deg, FigureElement, fixed, h, parseKeyCount, parseNumber, quatText, slider, vecText } from './base.ts';
-import { addv, scalev, workedNumbers, WORKED_KEYS } from './numbers.ts';
+import { deg, FigureElement, fixed, h, parseKeyCount, parseNumber, quatText, slider, vecText, legendRow } from './base.ts';
+import { addv, scalev, WORKED_FRAMES, workedNumbers, WORKED_KEYS, workedSpringSolver } from './numbers.ts';
 
-/** Frames of the Spring run (keys included): small, so each iteration is visible in the numbers. */
-export const WORKED_FRAMES = 31;
-/** Iteration cap of the Spring run: one stage of the paper solver (no multi-step schedule). */
-const MAX_ITERATIONS = 5000;
 const parseKeys = parseKeyCount(4, 'key frames');
 
 interface StepRow {
@@ -42,7 +38,7 @@ export class QuatWorkedExampleElement extends FigureElement {
   #springOut!: HTMLDivElement;
   #springTable!: HTMLTableSectionElement;
   #hSlider!: ReturnType<typeof slider>;
-  #solver: ReturnType<typeof createPaperSolver> | undefined;
+  #solver: ReturnType<typeof workedSpringSolver> | undefined;
   #rows: StepRow[] = [];
   #stepButtons: HTMLButtonElement[] = [];
 
@@ -54,7 +50,7 @@ export class QuatWorkedExampleElement extends FigureElement {
   }
 
   protected build(): void {
-    const views = h('div', 'fig-views compact');
+    const views = h('div', 'fig-views');
     const cells = [1, 2].map((i) => {
       const c = h('div', 'fig-view');
       c.append(h('p', 'fig-view-title', `Tangent space at q${i === 1 ? '₁' : '₂'}: how s${i === 1 ? '₁' : '₂'} is built`));
@@ -64,20 +60,12 @@ export class QuatWorkedExampleElement extends FigureElement {
     this.#views = cells.map((c, k) => createView3d(c, { title: `The tangent space at key ${k + 1}: log of the way to each neighbour and to Squad's control point`, width: 320, height: 280, extent: 0.6, onOrbit: () => this.render() }));
 
     const panel = h('div', 'fig-panel');
-    const legend = h('div', 'legend-row');
-    for (const [c, t] of [
+    const legend = legendRow([
       ['#0072B2', 'log(qᵢ⁻¹qᵢ₊₁): towards the next key'],
       ['#56B4E9', 'log(qᵢ⁻¹qᵢ₋₁): towards the previous key'],
       ['#9aa3ae', 'their sum (dashed)'],
       ['#D55E00', 'log(qᵢ⁻¹sᵢ) = −¼ of the sum'],
-    ]) {
-      const s = h('span');
-      const sw = h('span', 'swatch');
-      sw.style.background = c;
-      sw.style.display = 'inline-block';
-      s.append(sw, t);
-      legend.append(s);
-    }
+    ] as const);
     const section = (title: string) => h('p', 'fig-view-title', title);
     this.#keysOut = h('div', 'readout mono');
     this.#logOut = h('div', 'readout mono');
@@ -104,7 +92,7 @@ export class QuatWorkedExampleElement extends FigureElement {
     const table = h('table', 'fig-table');
     const head = h('thead');
     const tr = h('tr');
-    for (const t of ['iteration', 'energy F', 'largest |∇F| component', 'step length e']) tr.append(h('th', undefined, t));
+    for (const t of ['iteration', 'energy F', 'largest |∇F|', 'step length e']) tr.append(h('th', undefined, t));
     head.append(tr);
     this.#springTable = h('tbody');
     table.append(head, this.#springTable);
@@ -139,9 +127,9 @@ export class QuatWorkedExampleElement extends FigureElement {
     this.#rows = [];
   }
 
-  #ensureSolver(): ReturnType<typeof createPaperSolver> {
+  #ensureSolver(): ReturnType<typeof workedSpringSolver> {
     if (!this.#solver) {
-      this.#solver = createPaperSolver(this.#keys, WORKED_FRAMES, { schedule: [{ frames: WORKED_FRAMES, iterations: MAX_ITERATIONS }] });
+      this.#solver = workedSpringSolver(this.#keys);
       this.#rows = [this.#row(this.#solver.state)];
     }
     return this.#solver;
