@@ -72,7 +72,7 @@ const list: Preset[] = [
   {
     name: 'cusp',
     title: 'A curve with a cusp (report 7.3)',
-    description: 'The path turns sharply at the third key: Squad dips to a fifth of its mean speed there, and Spring rounds the turn.',
+    description: 'The path turns sharply at the third key: both Squad and Spring slow down there, and Spring\u2019s energy is the lower.',
     keys: [chart(-0.8, 0), chart(0, 0.05), chart(0.8, 0), chart(0, 0.3), chart(-0.8, 0.35)],
     frames: 200,
     ck: 1.3,
@@ -88,7 +88,7 @@ const list: Preset[] = [
   {
     name: 'perturbed-pendulum',
     title: 'A perturbed pendulum (report 7.5)',
-    description: 'The pendulum with its end keys nudged off the arc, which lets Spring round the turn.',
+    description: 'The pendulum with its end keys nudged off the arc, in opposite directions: does the nudge let Spring leave the arc?',
     keys: [chart(-0.6, 0.03), chart(0.6, 0), chart(-0.6, -0.03)],
     frames: 200,
     ck: 1.5,
