@@ -15,7 +15,7 @@ import {
   type EulerOrder,
   type Mat3,
   type Quat,
-} from '../lib/index.ts';
+} from '../lib/internals.ts';
 import { formatJson, parseOptions, readInputText, requireOption, type CliIO, type Command } from './args.ts';
 
 /** A representation named by `--from` / `--to`. */

@@ -20,7 +20,7 @@ import {
   type SampleOptions,
   type SquadEnds,
   type Vec3,
-} from '../lib/index.ts';
+} from '../lib/internals.ts';
 import { formatJson, parseOptions, readInputText, requireOption, type CliIO, type Command, type Options, type OptionSpec } from './args.ts';
 import { springInterpolator } from './spring-method.ts';
 

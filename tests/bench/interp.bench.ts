@@ -3,7 +3,7 @@
  * inputs in the same run (`ratio_vs_three` = three.js ms / ours ms; above 1 means ours is faster).
  */
 import { Quaternion } from 'three';
-import { alignHemispheres, sampleCurve, slerpFlat, squadControlPoints, squadFlat, type Quat } from '../../src/lib/index.ts';
+import { alignHemispheres, sampleCurve, slerpFlat, squadControlPoints, squadFlat, type Quat } from '../../src/lib/internals.ts';
 import { rng, timeInterleaved, type BenchResult } from './harness.ts';
 
 /** Aligned random unit keys, consecutive ones 0.1…1.5 rad apart on S³ (seeded). */

@@ -27,7 +27,7 @@ import {
   spring,
   springEnergy,
   type SpringOptions,
-} from '../../src/lib/index.ts';
+} from '../../src/lib/internals.ts';
 import { cpuClock, timeInterleaved, timeMedian, type BenchResult } from './harness.ts';
 
 const PAPER_CAP = 100_000;

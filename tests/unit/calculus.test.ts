@@ -15,7 +15,7 @@ import {
   tangentToAngularVelocity,
   type Quat,
   type Vec3,
-} from '../../src/lib/index.ts';
+} from '../../src/lib/internals.ts';
 import { direction, fcOptions, magnitude, maxDiff, unitFromHalfAngle, unitQuat, vec3 } from './quat-arbitraries.ts';
 
 /** exp of the pure quaternion [0, v] as a plain 4-vector. */
@@ -144,7 +144,7 @@ describe('dexp, the Jacobian of exp at a pure quaternion (seed Theorems 2 and 3)
   });
 
   it('dexp rejects a non-finite v with an error naming it', () => {
-    expect(() => dexp([0, Number.NaN, 0])).toThrow(/dexp: v .* must be finite/);
+    expect(() => dexp([0, Number.NaN, 0])).toThrow(/dexp: v\[1\] is NaN, not a finite number/);
   });
 });
 

@@ -27,7 +27,7 @@ import {
   type Mat3,
   type Quat,
   type Vec3,
-} from '../../src/lib/index.ts';
+} from '../../src/lib/internals.ts';
 import { direction, fcOptions, unitQuat } from './quat-arbitraries.ts';
 
 const TOL = 1e-12;
@@ -141,7 +141,8 @@ describe('Euler order names', () => {
     expect(() => elementaryRotation('y', Number.NaN)).toThrow(RangeError);
   });
   it('an unknown order is an InputError listing the valid ones', () => {
-    expect(() => eulerToMatrix([0, 0, 0], 'xxy' as EulerOrder)).toThrow(/unknown Euler order "xxy".*zyz/);
+    expect(() => eulerToMatrix([0, 0, 0], 'xyq' as EulerOrder)).toThrow(/"xyq" is not 1 to 3 axes.*zyz/);
+    expect(() => eulerToMatrix([0, 0, 0], 'xxy' as EulerOrder)).toThrow(/"xxy" turns twice in a row about x/);
   });
 });
 
@@ -364,7 +365,7 @@ describe('non-rotations and orthonormalization', () => {
 
   it('a non-finite entry is rejected, naming the entry', () => {
     const bad = R.map((r, i) => r.map((x, j) => (i === 2 && j === 0 ? Number.NaN : x))) as unknown as Mat3;
-    expect(() => matrixToQuat(bad)).toThrow(/entry \[2\]\[0\] is NaN/);
+    expect(() => matrixToQuat(bad)).toThrow(/m\[2\]\[0\] is NaN/);
     expect(() => matrixToQuat(bad, { orthonormalize: true })).toThrow(InputError);
   });
 

@@ -1,7 +1,7 @@
 /** Property tests of exp, log and pow (report section 3.3.5, defs. 14–16, props. 15–17) on 1000 seeded cases each. */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { conj, exp, log, mul, norm, pow, sinc, vectorLength, type Quat, type Vec3 } from '../../src/lib/index.ts';
+import { conj, exp, log, mul, norm, pow, sinc, vectorLength, type Quat, type Vec3 } from '../../src/lib/internals.ts';
 import { anyQuat, direction, fcOptions, maxDiff, unitFromHalfAngle, unitQuat, vec3 } from './quat-arbitraries.ts';
 
 const pure = (u: Vec3): Quat => [0, u[0], u[1], u[2]];
@@ -70,7 +70,7 @@ describe('exp (def. 15)', () => {
   });
 
   it('exp rejects NaN and ∞ and an overflowing e^s, naming the input', () => {
-    expect(() => exp([0, Number.NaN, 0, 0])).toThrow(/exp: \[0, NaN, 0, 0\] has a non-finite component/);
+    expect(() => exp([0, Number.NaN, 0, 0])).toThrow(/exp: q\[1\] is NaN, not a finite number/);
     expect(() => exp([Number.POSITIVE_INFINITY, 0, 0, 0])).toThrow(/non-finite/);
     expect(() => exp([0, 0, Number.NEGATIVE_INFINITY, 0])).toThrow(/non-finite/);
     expect(() => exp([1000, 0, 0, 0])).toThrow(/overflows/);
@@ -149,7 +149,7 @@ describe('log (def. 14)', () => {
 
   it('log rejects the zero quaternion and non-finite input, naming the problem', () => {
     expect(() => log([0, 0, 0, 0])).toThrow(/log: the zero quaternion has no logarithm/);
-    expect(() => log([Number.NaN, 0, 0, 0])).toThrow(/log: \[NaN, 0, 0, 0\] has a non-finite component/);
+    expect(() => log([Number.NaN, 0, 0, 0])).toThrow(/log: q\[0\] is NaN, not a finite number/);
     expect(() => log([1, Number.POSITIVE_INFINITY, 0, 0])).toThrow(/non-finite/);
   });
 });

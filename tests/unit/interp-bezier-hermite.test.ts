@@ -17,7 +17,7 @@ import {
   slerp,
   type Quat,
   type Vec3,
-} from '../../src/lib/index.ts';
+} from '../../src/lib/internals.ts';
 import { centralDiff, curveRuns, diff, keySequence, pointRuns, unit } from './interp-helpers.ts';
 
 const L = (x: Quat, y: Quat) => log(mul(x, conj(y)));

@@ -1,7 +1,7 @@
 /** Frame distribution of report 6.2 and hemisphere alignment (footnote 7). */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { InputError, alignHemispheres, apportion, distributeFrames, getPreset, intervalAngle, type Quat } from '../../src/lib/index.ts';
+import { InputError, alignHemispheres, apportion, distributeFrames, getPreset, intervalAngle, type Quat } from '../../src/lib/internals.ts';
 import { curveRuns, keySequence, pointRuns, unit } from './interp-helpers.ts';
 
 const steps = (ki: Int32Array) => Array.from(ki.subarray(1), (v, i) => v - ki[i]!);

@@ -20,7 +20,7 @@ import {
   sampleLinMat,
   unitNormDeviation,
   type Quat,
-} from '../../src/lib/index.ts';
+} from '../../src/lib/internals.ts';
 import { diff, pointRuns, rotDiff, unit } from './interp-helpers.ts';
 
 describe('LinEuler (eq. 6.1)', () => {

@@ -13,7 +13,7 @@ import {
   slerpArcAt,
   slerpFlat,
   type Quat,
-} from '../../src/lib/index.ts';
+} from '../../src/lib/internals.ts';
 import { curveRuns, diff, keySequence, onCircle, pointRuns, unit } from './interp-helpers.ts';
 
 const norm4 = (q: ArrayLike<number>) => Math.hypot(q[0]!, q[1]!, q[2]!, q[3]!);

@@ -16,7 +16,7 @@ import {
   twoOverNormSq,
   type Quat,
   type Vec3,
-} from '../../src/lib/index.ts';
+} from '../../src/lib/internals.ts';
 import { anyQuat, direction, fcOptions, maxDiff, point, unitQuat } from './quat-arbitraries.ts';
 
 const dot3 = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -104,8 +104,8 @@ describe('rotate (prop. 21)', () => {
   });
 
   it('rotate rejects the zero quaternion and a non-finite one, naming it', () => {
-    expect(() => rotate([0, 0, 0, 0], [1, 0, 0])).toThrow(/rotate: quaternion \[0, 0, 0, 0\] is not a rotation/);
-    expect(() => rotate([Number.NaN, 0, 0, 1], [1, 0, 0])).toThrow(/is not a rotation/);
+    expect(() => rotate([0, 0, 0, 0], [1, 0, 0])).toThrow(/rotate: q is the zero quaternion, which is no rotation/);
+    expect(() => rotate([Number.NaN, 0, 0, 1], [1, 0, 0])).toThrow(/rotate: q\[0\] is NaN/);
   });
 });
 
@@ -175,8 +175,8 @@ describe('axis–angle (cor. 4) and rotation vectors', () => {
     expect(toAxisAngle([1, 0, 0, 0])).toEqual({ axis: [1, 0, 0], angle: 0 });
     expect(fromAxisAngle([0, 0, 0], 0)).toEqual([1, 0, 0, 0]);
     expect(() => fromAxisAngle([0, 0, 0], 0.5)).toThrow(/zero axis with non-zero angle 0.5/);
-    expect(() => fromAxisAngle([1, 0, 0], Number.NaN)).toThrow(/must be finite/);
-    expect(() => toAxisAngle([0, 0, 0, 0])).toThrow(/toAxisAngle: quaternion \[0, 0, 0, 0\] is not a rotation/);
+    expect(() => fromAxisAngle([1, 0, 0], Number.NaN)).toThrow(/fromAxisAngle: angle is NaN, not a finite number/);
+    expect(() => toAxisAngle([0, 0, 0, 0])).toThrow(/toAxisAngle: q is the zero quaternion/);
   });
 
   it('toRotationVector and fromRotationVector are inverse for |r| < π and |toRotationVector(q)| ≤ π, to 1e-14', () => {

@@ -1,4 +1,5 @@
 /** True angular speed between frames and the curve's arc length on S³. */
+import { InputError } from '../quat/errors.ts';
 import { checkFrames } from './frames.ts';
 
 /**
@@ -36,7 +37,7 @@ export function arcLength(frames: Float64Array): number {
     const o = 4 * i;
     const na = Math.sqrt(frames[o]! ** 2 + frames[o + 1]! ** 2 + frames[o + 2]! ** 2 + frames[o + 3]! ** 2);
     const nb = Math.sqrt(frames[o + 4]! ** 2 + frames[o + 5]! ** 2 + frames[o + 6]! ** 2 + frames[o + 7]! ** 2);
-    if (!(na > 0) || !(nb > 0)) throw new RangeError(`arcLength: frame ${na > 0 ? i + 1 : i} is zero and has no direction`);
+    if (!(na > 0) || !(nb > 0)) throw new InputError(`arcLength: frame ${na > 0 ? i + 1 : i} is zero and has no direction`);
     let dm = 0;
     let dp = 0;
     for (let k = 0; k < 4; k++) {

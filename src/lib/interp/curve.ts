@@ -16,11 +16,11 @@ export function frameCount(c: Curve): number {
   return c.frames.length >> 2;
 }
 
-/** Frame i of a curve as a tuple; throws a RangeError naming i when it is not a frame index. */
+/** Frame i of a curve as a tuple; throws an InputError naming i when it is not a frame index. */
 export function frameAt(c: Curve, i: number): Quat {
   const n = frameCount(c);
   if (!Number.isInteger(i) || i < 0 || i >= n) {
-    throw new RangeError(`frameAt: index ${i} is not a frame of this curve (0 … ${n - 1})`);
+    throw new InputError(`frameAt: index ${i} is not a frame of this curve (0 … ${n - 1})`);
   }
   const f = c.frames;
   const o = 4 * i;

@@ -1,5 +1,6 @@
 /** Frame distribution of report section 6.2: how many of N frames each key interval gets. */
 import { InputError } from '../quat/errors.ts';
+import { halfAngleUnit } from '../quat/geometry.ts';
 import type { Quat } from '../quat/types.ts';
 
 /** `angle`: steps in proportion to each interval's angle (report 6.2); `uniform`: equal steps per interval. */
@@ -9,15 +10,12 @@ export type Distribution = 'angle' | 'uniform';
 export const DISTRIBUTIONS: readonly Distribution[] = ['angle', 'uniform'];
 
 /**
- * Angle θ ∈ [0, π/2] between the rotations of unit p and q, cos θ = |p·q| (report 6.2 with the sign
- * ignored, since p and −p rotate alike). Computed as 2·atan2(‖p − q‖, ‖p + q‖) with q's sign chosen,
- * which stays accurate near 0 where acos(|p·q|) loses half the digits.
+ * The half angle θ ∈ [0, π/2] between the rotations of unit p and q, cos θ = |p·q|: the angle of the arc
+ * on S³ that report 6.2 distributes frames by (the sign ignored, since p and −p rotate alike). The
+ * rotation from p to q turns by 2θ, the full angle of `angleBetween`. Accurate near 0 (see halfAngleUnit).
  */
 export function intervalAngle(p: Quat, q: Quat): number {
-  const s = p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3] < 0 ? -1 : 1;
-  const a = Math.hypot(p[0] - s * q[0], p[1] - s * q[1], p[2] - s * q[2], p[3] - s * q[3]);
-  const b = Math.hypot(p[0] + s * q[0], p[1] + s * q[1], p[2] + s * q[2], p[3] + s * q[3]);
-  return 2 * Math.atan2(a, b);
+  return halfAngleUnit(p, q);
 }
 
 /**

@@ -1,4 +1,5 @@
 /** Linear quaternion interpolation, report section 6.1.3 (eq. 6.3), raw and normalized. */
+import { InputError } from '../quat/errors.ts';
 import type { Quat } from '../quat/types.ts';
 
 /**
@@ -14,13 +15,13 @@ export function lerp(q0: Quat, q1: Quat, h: number): Quat {
 /**
  * Eq. 6.3 projected onto the unit sphere (report 6.1.3: every non-zero point of the line rotates alike,
  * prop. 18). Its angular speed peaks mid-interval (figure 6.3). Where the chord passes through the origin
- * (q_1 = −q_0 at h = ½) there is no rotation to give, and a RangeError says so.
+ * (q_1 = −q_0 at h = ½) there is no rotation to give, and an InputError says so.
  */
 export function nlerp(q0: Quat, q1: Quat, h: number): Quat {
   const l = lerp(q0, q1, h);
   const n = Math.sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2] + l[3] * l[3]);
   if (!(n > 0) || !Number.isFinite(n)) {
-    throw new RangeError(`nlerp: the chord passes through the origin at h = ${h} (antipodal keys); align hemispheres first`);
+    throw new InputError(`nlerp: the chord passes through the origin at h = ${h} (antipodal keys); align hemispheres first`);
   }
   if (h === 0) return q0;
   if (h === 1) return q1;

@@ -7,6 +7,7 @@
  * lines, so "three keys on an arc" is "three points on a line". Every key has z = 0, the explorer's
  * default hyperplane, as the report arranges its figures.
  */
+import { InputError } from '../quat/errors.ts';
 import { normalize } from '../quat/algebra.ts';
 import { fromAxisAngle } from '../quat/rotation.ts';
 import type { Quat, Vec3 } from '../quat/types.ts';
@@ -112,9 +113,9 @@ export const PRESET_NAMES: readonly string[] = PRESETS.map((p) => p.name);
 /** The chapter-7 presets (all but `table51`). */
 export const CHAPTER7_PRESETS: readonly string[] = PRESET_NAMES.filter((n) => n !== 'table51');
 
-/** Looks up a preset by name; throws a RangeError that lists the valid names if there is none. */
+/** Looks up a preset by name; throws an InputError that lists the valid names if there is none. */
 export function getPreset(name: string): Preset {
   const p = PRESETS.find((q) => q.name === name);
-  if (!p) throw new RangeError(`unknown preset "${name}" (expected one of: ${PRESET_NAMES.join(', ')})`);
+  if (!p) throw new InputError(`unknown preset "${name}" (expected one of: ${PRESET_NAMES.join(', ')})`);
   return p;
 }

@@ -1,8 +1,11 @@
 /** Quaternion algebra of report section 3.3.2–3.3.4: the operations of the division ring H. */
+import { InputError } from './errors.ts';
+import { checkNumber, checkQuat } from './check.ts';
 import { EPSILON, type Quat } from './types.ts';
 
 /** Builds a quaternion from its scalar and vector parts (report def. 2: q = [s, (x, y, z)]). */
 export function quat(w: number, x: number, y: number, z: number): Quat {
+  checkNumber(w, 'quat', 'w'); checkNumber(x, 'quat', 'x'); checkNumber(y, 'quat', 'y'); checkNumber(z, 'quat', 'z');
   return [w, x, y, z];
 }
 
@@ -16,16 +19,22 @@ export function identity(): Quat {
 
 /** Sum p + q (report def. 3, prop. 3). */
 export function add(p: Quat, q: Quat): Quat {
+  checkQuat(p, 'add', 'p');
+  checkQuat(q, 'add', 'q');
   return [p[0] + q[0], p[1] + q[1], p[2] + q[2], p[3] + q[3]];
 }
 
 /** Difference p − q (report def. 6, prop. 7). */
 export function sub(p: Quat, q: Quat): Quat {
+  checkQuat(p, 'sub', 'p');
+  checkQuat(q, 'sub', 'q');
   return [p[0] - q[0], p[1] - q[1], p[2] - q[2], p[3] - q[3]];
 }
 
 /** Scalar multiple s·q (report def. 5, prop. 6). */
 export function scale(q: Quat, s: number): Quat {
+  checkQuat(q, 'scale');
+  checkNumber(s, 'scale', 's');
   return [q[0] * s, q[1] * s, q[2] * s, q[3] * s];
 }
 
@@ -34,6 +43,8 @@ export function scale(q: Quat, s: number): Quat {
  * Not commutative (cor. 1): pq ≠ qp in general.
  */
 export function mul(p: Quat, q: Quat): Quat {
+  checkQuat(p, 'mul', 'p');
+  checkQuat(q, 'mul', 'q');
   const [a, b, c, d] = p;
   const [e, f, g, h] = q;
   return [
@@ -46,16 +57,20 @@ export function mul(p: Quat, q: Quat): Quat {
 
 /** Conjugate q* = [s, −v] (report def. 7); (pq)* = q* p* (prop. 8). */
 export function conj(q: Quat): Quat {
+  checkQuat(q, 'conj');
   return [q[0], -q[1], -q[2], -q[3]];
 }
 
 /** Dot product p·q = s s′ + v·v′ (report def. 9; cos of the angle between unit p and q, prop. 10). */
 export function dot(p: Quat, q: Quat): number {
+  checkQuat(p, 'dot', 'p');
+  checkQuat(q, 'dot', 'q');
   return p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3];
 }
 
 /** Squared norm ‖q‖² = q q* = s² + v·v (report def. 8, eq. 3.1 squared). */
 export function normSq(q: Quat): number {
+  checkQuat(q, 'normSq');
   return q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
 }
 
@@ -64,6 +79,7 @@ export function normSq(q: Quat): number {
  * Uses `Math.hypot` so that very large or very small components neither overflow nor underflow.
  */
 export function norm(q: Quat): number {
+  checkQuat(q, 'norm');
   return Math.hypot(q[0], q[1], q[2], q[3]);
 }
 
@@ -71,9 +87,10 @@ export function norm(q: Quat): number {
  * Inverse q⁻¹ = q* / ‖q‖² (report def. 10, lemma 2). Throws for the zero quaternion, which has none.
  */
 export function inverse(q: Quat): Quat {
+  checkQuat(q, 'inverse');
   const n2 = normSq(q);
   if (!(n2 > 0) || !Number.isFinite(n2)) {
-    throw new RangeError(`inverse: quaternion [${q.join(', ')}] has no inverse (norm² = ${n2})`);
+    throw new InputError(`inverse: quaternion [${q.join(', ')}] has no inverse (norm² = ${n2})`);
   }
   return [q[0] / n2, -q[1] / n2, -q[2] / n2, -q[3] / n2];
 }
@@ -85,18 +102,21 @@ export function inverse(q: Quat): Quat {
 export function normalize(q: Quat): Quat {
   const n = norm(q);
   if (!(n > 0) || !Number.isFinite(n)) {
-    throw new RangeError(`normalize: quaternion [${q.join(', ')}] cannot be normalized (norm = ${n})`);
+    throw new InputError(`normalize: quaternion [${q.join(', ')}] cannot be normalized (norm = ${n})`);
   }
   return [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
 }
 
 /** Negation −q: the same rotation as q (report prop. 18 with r = −1). */
 export function negate(q: Quat): Quat {
+  checkQuat(q, 'negate');
   return [-q[0], -q[1], -q[2], -q[3]];
 }
 
 /** Largest absolute component difference max |p_k − q_k|. */
 export function maxAbsDiff(p: Quat, q: Quat): number {
+  checkQuat(p, 'maxAbsDiff', 'p');
+  checkQuat(q, 'maxAbsDiff', 'q');
   return Math.max(Math.abs(p[0] - q[0]), Math.abs(p[1] - q[1]), Math.abs(p[2] - q[2]), Math.abs(p[3] - q[3]));
 }
 
@@ -105,6 +125,7 @@ export function maxAbsDiff(p: Quat, q: Quat): number {
  * For "the same rotation" use {@link sameRotation}, which ignores the sign.
  */
 export function approxEqual(p: Quat, q: Quat, tol = EPSILON): boolean {
+  checkNumber(tol, 'approxEqual', 'tol');
   return maxAbsDiff(p, q) <= tol;
 }
 
@@ -113,16 +134,21 @@ export function approxEqual(p: Quat, q: Quat, tol = EPSILON): boolean {
  * (report prop. 18).
  */
 export function rotationDistance(p: Quat, q: Quat): number {
+  checkQuat(p, 'rotationDistance', 'p');
+  checkQuat(q, 'rotationDistance', 'q');
   const plus = Math.max(Math.abs(p[0] + q[0]), Math.abs(p[1] + q[1]), Math.abs(p[2] + q[2]), Math.abs(p[3] + q[3]));
   return Math.min(maxAbsDiff(p, q), plus);
 }
 
 /** True when unit p and q describe the same rotation within `tol` (q ≡ −q, report prop. 18). */
 export function sameRotation(p: Quat, q: Quat, tol = EPSILON): boolean {
+  checkNumber(tol, 'sameRotation', 'tol');
   return rotationDistance(p, q) <= tol;
 }
 
-/** True when every component is a finite number. */
+/** True when q is an array of four finite numbers; false for anything else (it never throws). */
 export function isFiniteQuat(q: Quat): boolean {
+  const a = q as unknown;
+  if (!(Array.isArray(a) || ArrayBuffer.isView(a)) || (a as ArrayLike<unknown>).length !== 4) return false;
   return Number.isFinite(q[0]) && Number.isFinite(q[1]) && Number.isFinite(q[2]) && Number.isFinite(q[3]);
 }

@@ -7,21 +7,22 @@
  * array as an input: every item is read completely before it is written.
  *
  * Each function computes what its tuple counterpart computes, term for term, so results agree bit for bit.
- * Like the tuple API, rotate, log and exp throw a RangeError naming the item for input they cannot handle,
+ * Like the tuple API, rotate, log and exp throw an InputError naming the item for input they cannot handle,
  * and so does matrix → quaternion for a non-finite matrix; `out` then holds the items before it. mul, like
  * `mul`, checks nothing.
  */
+import { InputError } from './errors.ts';
 import { sinc, vectorLength } from './explog.ts';
 import { matrixToQuatFlat } from './matrix.ts';
 import { twoOverNormSq } from './rotation.ts';
 
 function checkCount(fn: string, count: number): void {
-  if (!Number.isInteger(count) || count < 0) throw new RangeError(`${fn}: count must be a non-negative integer, got ${count}`);
+  if (!Number.isInteger(count) || count < 0) throw new InputError(`${fn}: count must be a non-negative integer, got ${count}`);
 }
 
 function checkLength(fn: string, name: string, a: ArrayLike<number>, stride: number, count: number): void {
   if (a.length < stride * count) {
-    throw new RangeError(`${fn}: ${name} holds ${a.length} numbers, fewer than ${stride} × ${count} = ${stride * count}`);
+    throw new InputError(`${fn}: ${name} holds ${a.length} numbers, fewer than ${stride} × ${count} = ${stride * count}`);
   }
 }
 
@@ -44,7 +45,7 @@ export function mulBatch(out: Float64Array, a: Float64Array, b: Float64Array, co
 
 /**
  * out_i = v_i rotated by q_i, the vector part of q [0, v] q⁻¹ (report prop. 21), the same expression as
- * `rotate`, r + (2/‖q‖²)(w t + u × t) with t = u × r: exact for unit q, the rotation of q/‖q‖ otherwise. A zero or non-finite q_i is a RangeError.
+ * `rotate`, r + (2/‖q‖²)(w t + u × t) with t = u × r: exact for unit q, the rotation of q/‖q‖ otherwise. A zero or non-finite q_i is an InputError.
  * `out` holds 3 numbers per item.
  */
 export function rotateBatch(out: Float64Array, q: Float64Array, v: Float64Array, count: number): Float64Array {
@@ -56,7 +57,7 @@ export function rotateBatch(out: Float64Array, q: Float64Array, v: Float64Array,
     const w = q[qo], x = q[qo + 1], y = q[qo + 2], z = q[qo + 3];
     const a = v[vo], b = v[vo + 1], c = v[vo + 2];
     const n2 = w * w + x * x + y * y + z * z;
-    if (!(n2 > 0 && n2 < Infinity)) throw new RangeError(`rotateBatch: quaternion ${i} is not a rotation (norm² = ${n2})`);
+    if (!(n2 > 0 && n2 < Infinity)) throw new InputError(`rotateBatch: quaternion ${i} is not a rotation (norm² = ${n2})`);
     const s = twoOverNormSq(n2);
     const tx = y * c - z * b;
     const ty = z * a - x * c;
@@ -70,7 +71,7 @@ export function rotateBatch(out: Float64Array, q: Float64Array, v: Float64Array,
 
 /**
  * out_i = log q_i (report def. 14), as `log`: [ln‖q‖, θ n] with θ = atan2(|v|, w) ∈ [0, π], accurate near the
- * identity and near w = −1; log(−1) = [0, (π, 0, 0)] by convention. A zero or non-finite q_i is a RangeError.
+ * identity and near w = −1; log(−1) = [0, (π, 0, 0)] by convention. A zero or non-finite q_i is an InputError.
  */
 export function logBatch(out: Float64Array, q: Float64Array, count: number): Float64Array {
   checkCount('logBatch', count);
@@ -81,7 +82,7 @@ export function logBatch(out: Float64Array, q: Float64Array, count: number): Flo
     const s = vectorLength(x, y, z);
     const n = vectorLength(w, s, 0);
     if (!(n > 0 && n < Infinity && w === w && s === s)) {
-      throw new RangeError(n === 0 ? `logBatch: quaternion ${i} is zero and has no logarithm` : `logBatch: quaternion ${i} has a non-finite component`);
+      throw new InputError(n === 0 ? `logBatch: quaternion ${i} is zero and has no logarithm` : `logBatch: quaternion ${i} has a non-finite component`);
     }
     out[o] = Math.abs(n - 1) < 4e-16 ? 0 : Math.log(n);
     if (s === 0) {
@@ -103,7 +104,7 @@ export function logBatch(out: Float64Array, q: Float64Array, count: number): Flo
 
 /**
  * out_i = exp u_i (report def. 15), as `exp`: for u = [s, θ n], e^s [cos θ, sin θ n], smooth at θ = 0 and
- * correct for θ ≥ π. A non-finite u_i, or one whose e^s overflows, is a RangeError.
+ * correct for θ ≥ π. A non-finite u_i, or one whose e^s overflows, is an InputError.
  */
 export function expBatch(out: Float64Array, u: Float64Array, count: number): Float64Array {
   checkCount('expBatch', count);
@@ -114,7 +115,7 @@ export function expBatch(out: Float64Array, u: Float64Array, count: number): Flo
     const theta = vectorLength(x, y, z);
     const es = s === 0 ? 1 : Math.exp(s);
     if (!(theta < Infinity && es < Infinity && Math.abs(s) < Infinity)) {
-      throw new RangeError(`expBatch: item ${i} ${Math.abs(s) < Infinity && theta < Infinity ? 'overflows (e^s = ∞)' : 'has a non-finite component'}`);
+      throw new InputError(`expBatch: item ${i} ${Math.abs(s) < Infinity && theta < Infinity ? 'overflows (e^s = ∞)' : 'has a non-finite component'}`);
     }
     const k = sinc(theta);
     out[o] = es * Math.cos(theta);
@@ -129,7 +130,7 @@ export function expBatch(out: Float64Array, u: Float64Array, count: number): Flo
  * out_i = the unit quaternion (w ≥ 0) of the rotation matrix m_i, by `matrixToQuatFlat`, the largest-pivot
  * kernel that `matrixToQuat` uses (report B.4 made safe for 180° turns). Unlike `matrixToQuat` the matrices
  * are not checked for being rotations: check untrusted input with `checkRotation` first. A matrix with a
- * non-finite entry is a RangeError (it would otherwise come out as NaN).
+ * non-finite entry is an InputError (it would otherwise come out as NaN).
  */
 export function matrixToQuatBatch(out: Float64Array, m: Float64Array, count: number): Float64Array {
   checkCount('matrixToQuatBatch', count);
@@ -139,7 +140,7 @@ export function matrixToQuatBatch(out: Float64Array, m: Float64Array, count: num
     matrixToQuatFlat(m, mo, out, o);
     // Any ±∞ or NaN entry reaches at least one output component as NaN (∞ · 0 or ∞ − ∞), so one test suffices.
     const sum = out[o] + out[o + 1] + out[o + 2] + out[o + 3];
-    if (sum !== sum) throw new RangeError(`matrixToQuatBatch: matrix ${i} has a non-finite entry`);
+    if (sum !== sum) throw new InputError(`matrixToQuatBatch: matrix ${i} has a non-finite entry`);
   }
   return out;
 }

@@ -11,12 +11,18 @@
  * q̇ = ½ q [0, ω] when it is given in the rotating (body) frame. The seed's 4D "tangential velocity" w_i ∈ T_qS³
  * is our q̇; its canonical velocity v_i = w_i q_i⁻¹ (eq. 7) is ½ω_space.
  */
+import { checkQuat, checkVec3 } from './check.ts';
+import { InputError } from './errors.ts';
 import { conj, mul } from './algebra.ts';
 import { exp, log, sinc, vectorLength } from './explog.ts';
 import type { Quat, Vec3 } from './types.ts';
 
 /** In which frame an angular velocity vector is expressed. */
 export type AngularVelocityFrame = 'space' | 'body';
+
+function checkFrame(frame: unknown, fn: string): void {
+  if (frame !== 'space' && frame !== 'body') throw new InputError(`${fn}: frame is ${String(frame)}, not "space" or "body"`);
+}
 
 /**
  * (θ cos θ − sin θ)/θ³ = (cos θ − sinc θ)/θ², the coefficient of v vᵀ in dexp (seed Theorem 2, where it is
@@ -33,9 +39,7 @@ function dexpCoefficient(theta: number): number {
 }
 
 function assertFiniteVec(v: Vec3, fn: string, what: string): void {
-  if (!(Number.isFinite(v[0]) && Number.isFinite(v[1]) && Number.isFinite(v[2]))) {
-    throw new RangeError(`${fn}: ${what} [${v.join(', ')}] must be finite`);
-  }
+  checkVec3(v, fn, what);
 }
 
 /**
@@ -77,17 +81,17 @@ export function applyDexp(v: Vec3, dv: Vec3): Quat {
 /**
  * Left inverse (AᵀA)⁻¹Aᵀ of a 4×3 matrix of full column rank (seed section 3.5): for w in A's column space
  * it returns the unique x with A x = w, otherwise the least-squares solution. AᵀA is inverted by its
- * adjugate; it counts as singular, and a RangeError is thrown, when its determinant is not positive or its
+ * adjugate; it counts as singular, and an InputError is thrown, when its determinant is not positive or its
  * Frobenius condition number ‖G‖·‖G⁻¹‖ exceeds 1e14 (A's condition number above ≈ 1e7, where the answer
  * would keep fewer than half the digits).
  */
 export function leftInverse(A: readonly (readonly number[])[]): number[][] {
   if (A.length !== 4 || A.some((row) => row.length !== 3)) {
-    throw new RangeError(`leftInverse: expected a 4×3 matrix, got ${A.length} rows of lengths ${A.map((r) => r.length).join(', ')}`);
+    throw new InputError(`leftInverse: expected a 4×3 matrix, got ${A.length} rows of lengths ${A.map((r) => r.length).join(', ')}`);
   }
   for (let i = 0; i < 4; i++) {
     for (let j = 0; j < 3; j++) {
-      if (!Number.isFinite(A[i][j])) throw new RangeError(`leftInverse: entry A[${i}][${j}] = ${A[i][j]} is not finite`);
+      if (!Number.isFinite(A[i][j])) throw new InputError(`leftInverse: entry A[${i}][${j}] = ${A[i][j]} is not finite`);
     }
   }
   // G = AᵀA, symmetric 3×3.
@@ -105,7 +109,7 @@ export function leftInverse(A: readonly (readonly number[])[]): number[][] {
   const normG = Math.hypot(...G);
   const normAdj = Math.hypot(...adj);
   if (!(det > 0) || !Number.isFinite(det) || (normG * normAdj) / det > 1e14) {
-    throw new RangeError(
+    throw new InputError(
       `leftInverse: AᵀA is singular or nearly so (det = ${det}, condition ≈ ${det > 0 ? ((normG * normAdj) / det).toExponential(2) : 'infinite'}); A lacks full column rank`,
     );
   }
@@ -123,9 +127,10 @@ export function leftInverse(A: readonly (readonly number[])[]): number[][] {
 }
 
 function assertUnit(q: Quat, fn: string): void {
+  checkQuat(q, fn);
   const n = Math.hypot(q[0], q[1], q[2], q[3]);
   if (!(Math.abs(n - 1) <= 1e-9)) {
-    throw new RangeError(`${fn}: q = [${q.join(', ')}] must be a unit quaternion (norm ${n})`);
+    throw new InputError(`${fn}: q = [${q.join(', ')}] must be a unit quaternion (norm ${n})`);
   }
 }
 
@@ -137,6 +142,7 @@ function assertUnit(q: Quat, fn: string): void {
 export function quatDerivative(q: Quat, omega: Vec3, frame: AngularVelocityFrame = 'space'): Quat {
   assertUnit(q, 'quatDerivative');
   assertFiniteVec(omega, 'quatDerivative', 'omega');
+  checkFrame(frame, 'quatDerivative');
   const h: Quat = [0, omega[0] / 2, omega[1] / 2, omega[2] / 2];
   return frame === 'space' ? mul(h, q) : mul(q, h);
 }
@@ -148,6 +154,8 @@ export function quatDerivative(q: Quat, omega: Vec3, frame: AngularVelocityFrame
  */
 export function angularVelocity(q: Quat, qdot: Quat, frame: AngularVelocityFrame = 'space'): Vec3 {
   assertUnit(q, 'angularVelocity');
+  checkQuat(qdot, 'angularVelocity', 'qdot');
+  checkFrame(frame, 'angularVelocity');
   const w = frame === 'space' ? mul(qdot, conj(q)) : mul(conj(q), qdot);
   return [2 * w[1], 2 * w[2], 2 * w[3]];
 }
@@ -169,7 +177,7 @@ export interface LogTangent {
  * A = dexp_{log q}. Hanotaux and Peroche's guess v = q̇ q⁻¹ = ½ω_space, which the seed shows to be wrong,
  * agrees with it only when ω is parallel to the rotation axis of q, q = 1 included (seed Theorem 3).
  * A's singular values are 1, sinc|log q|, sinc|log q|, so the tangent grows like 1/sinc as q approaches −1;
- * a RangeError is thrown when |log q| is within ≈4e-7 of π (see {@link leftInverse}). Callers that may pick
+ * an InputError is thrown when |log q| is within ≈4e-7 of π (see {@link leftInverse}). Callers that may pick
  * the sign should use the representative with w ≥ 0 (report prop. 18: the same rotation), where
  * |log q| ≤ π/2 and A's condition number is at most π/2.
  */
@@ -181,7 +189,7 @@ export function angularVelocityToTangent(q: Quat, omega: Vec3, frame: AngularVel
   try {
     L = leftInverse(dexp(point));
   } catch (err) {
-    throw new RangeError(
+    throw new InputError(
       `angularVelocityToTangent: q = [${q.join(', ')}] is too close to −1 (|log q| = ${Math.hypot(...point)}), where dexp is singular; use −q, the same rotation (${(err as Error).message})`,
     );
   }
@@ -198,6 +206,8 @@ export function angularVelocityToTangent(q: Quat, omega: Vec3, frame: AngularVel
  * q̇ = dexp_point(tangent) (seed Theorem 5), in the requested frame. Inverse of {@link angularVelocityToTangent}.
  */
 export function tangentToAngularVelocity(point: Vec3, tangent: Vec3, frame: AngularVelocityFrame = 'space'): Vec3 {
+  assertFiniteVec(point, 'tangentToAngularVelocity', 'point');
+  assertFiniteVec(tangent, 'tangentToAngularVelocity', 'tangent');
   const q = exp([0, point[0], point[1], point[2]]);
   return angularVelocity(q, applyDexp(point, tangent), frame);
 }

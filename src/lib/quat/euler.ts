@@ -1,5 +1,6 @@
 /** Euler angles in all 12 axis orders, extrinsic and intrinsic, to and from matrices and quaternions (report B.1, B.2, B.5). */
 import { mul } from './algebra.ts';
+import { checkMat3, checkNumber, checkRotationQuat, describeValue } from './check.ts';
 import { InputError } from './errors.ts';
 import { elementaryRotation, matMul, quatToMatrix } from './matrix.ts';
 import type { Mat3, Quat, Vec3 } from './types.ts';
@@ -21,6 +22,17 @@ export const EULER_ORDERS: readonly EulerOrder[] = Object.freeze([
   ...LOWER,
   ...LOWER.map((o) => o.toUpperCase() as Uppercase<Lower>),
 ]);
+
+type Axis = 'x' | 'y' | 'z';
+type Pair = 'xy' | 'xz' | 'yx' | 'yz' | 'zx' | 'zy';
+
+/**
+ * A sequence of one, two or three axes for building a rotation from angles, as scipy's `from_euler`
+ * accepts them: `'z'` with one angle is Rz(a1), `'zx'` with two angles is Rx(a2) Rz(a1) (extrinsic; the
+ * intrinsic `'ZX'` is Rz(a1) Rx(a2)). Consecutive axes differ. Reading angles back (`matrixToEuler`,
+ * `quatToEuler`) needs a full {@link EulerOrder}: a general rotation has three degrees of freedom.
+ */
+export type EulerSequence = EulerOrder | Axis | Uppercase<Axis> | Pair | Uppercase<Pair>;
 
 /** True when s is one of the 24 order names (case matters: it tells extrinsic from intrinsic). */
 export function isEulerOrder(s: string): s is EulerOrder {
@@ -47,12 +59,40 @@ interface Parsed {
   readonly extrinsic: boolean;
 }
 
-function assertFiniteAngles(angles: Vec3, fn: string): void {
-  if (!angles.every(Number.isFinite)) throw new RangeError(`${fn}: angles [${angles.join(', ')}] must be finite`);
+function checkAngles(angles: readonly number[], count: number, seq: string, fn: string): void {
+  if (!(Array.isArray(angles) || ArrayBuffer.isView(angles)) || angles.length !== count) {
+    throw new InputError(`${fn}: the sequence "${seq}" needs ${count} angle${count === 1 ? '' : 's'}, got ${describeValue(angles)}`);
+  }
+  for (let i = 0; i < count; i++) checkNumber(angles[i], fn, `angles[${i}]`);
 }
 
-function parseOrder(order: EulerOrder): Parsed {
-  if (!isEulerOrder(order)) throw new InputError(`unknown Euler order "${String(order)}" (one of ${EULER_ORDERS.join(', ')})`);
+/**
+ * Axis indices of a 1–3 axis sequence, in the order the angles are given, and whether it is extrinsic.
+ * InputError for anything else, with the rule broken.
+ */
+function parseSequence(seq: unknown, fn: string): { letters: number[]; extrinsic: boolean } {
+  if (typeof seq !== 'string' || !/^([xyz]{1,3}|[XYZ]{1,3})$/.test(seq)) {
+    throw new InputError(
+      `${fn}: the Euler sequence ${describeValue(seq)} is not 1 to 3 axes, all lower case (extrinsic: ${EULER_ORDERS.slice(0, 12).join(', ')}, or shorter, e.g. "z", "zx") or all upper case (intrinsic)`,
+    );
+  }
+  const lower = seq.toLowerCase();
+  const letters = [...lower].map((c) => AXIS_INDEX[c as Axis]);
+  for (let i = 1; i < letters.length; i++) {
+    if (letters[i] === letters[i - 1]) throw new InputError(`${fn}: the Euler sequence "${seq}" turns twice in a row about ${lower[i]}; consecutive axes must differ`);
+  }
+  return { letters, extrinsic: seq === lower };
+}
+
+function parseOrder(order: EulerOrder, fn = 'Euler angles'): Parsed {
+  const o: unknown = order;
+  if (typeof o === 'string' && /^([xyz]{1,2}|[XYZ]{1,2})$/.test(o)) {
+    const full = o.length === 1 ? `${o}${o === o.toLowerCase() ? (o === 'x' ? 'yx' : 'xz') : o === 'X' ? 'YX' : 'XZ'}` : `${o}${o[0]}`;
+    throw new InputError(
+      `${fn}: reading angles needs three axes, and "${o}" has ${o.length}; use a three-axis order that starts with it, e.g. "${full}" (its extra angles come out 0 for rotations that "${o}" can build)`,
+    );
+  }
+  if (!isEulerOrder(order)) throw new InputError(`${fn}: unknown Euler order ${describeValue(order)} (one of ${EULER_ORDERS.join(', ')})`);
   const lower = order.toLowerCase();
   const a = [...lower].map((c) => AXIS_INDEX[c as 'x' | 'y' | 'z']) as [number, number, number];
   const extrinsic = order === lower;
@@ -64,16 +104,16 @@ function parseOrder(order: EulerOrder): Parsed {
 /**
  * Report B.1 for any order: the product of the elementary rotations, R = R_c(a3) R_b(a2) R_a(a1) for the
  * extrinsic order `abc` (for `xyz` exactly the report's R(α, β, γ) = Rz(γ) Ry(β) Rx(α)) and
- * R = R_A(a1) R_B(a2) R_C(a3) for the intrinsic order `ABC`. Angles in radians; non-finite ones are a RangeError.
+ * R = R_A(a1) R_B(a2) R_C(a3) for the intrinsic order `ABC`. Angles in radians, one per axis of the
+ * sequence: a one- or two-axis {@link EulerSequence} takes one or two angles, as scipy's `from_euler`.
  */
-export function eulerToMatrix(angles: Vec3, order: EulerOrder = 'xyz'): Mat3 {
-  const { axes, extrinsic } = parseOrder(order);
-  assertFiniteAngles(angles, 'eulerToMatrix');
-  const t = extrinsic ? [angles[2], angles[1], angles[0]] : angles;
-  return matMul(
-    matMul(elementaryRotation(AXIS_NAME[axes[0]], t[0]), elementaryRotation(AXIS_NAME[axes[1]], t[1])),
-    elementaryRotation(AXIS_NAME[axes[2]], t[2]),
-  );
+export function eulerToMatrix(angles: readonly number[], order: EulerSequence = 'xyz'): Mat3 {
+  const { letters, extrinsic } = parseSequence(order, 'eulerToMatrix');
+  checkAngles(angles, letters.length, order, 'eulerToMatrix');
+  // The factors left to right: an extrinsic sequence's last axis is the leftmost factor.
+  const f = letters.map((a, i) => elementaryRotation(AXIS_NAME[a]!, angles[i]!));
+  if (extrinsic) f.reverse();
+  return f.reduce((m, e) => matMul(m, e));
 }
 
 /** atan2 mapped into ]−π, π] and with −0 turned into 0. */
@@ -123,7 +163,7 @@ function decompose(m: Mat3, axes: readonly [number, number, number], zeroFirst: 
 /**
  * Report B.2 generalized to every order: Euler angles [a1, a2, a3] of the rotation matrix m, so that
  * `eulerToMatrix(matrixToEuler(m, order), order)` is m. m is assumed to be a rotation (check it with
- * `checkRotation`); a non-finite entry is a RangeError. Ranges, as in the report: a1, a3 ∈ ]−π, π];
+ * `checkRotation`); a non-finite entry is an InputError. Ranges, as in the report: a1, a3 ∈ ]−π, π];
  * a2 ∈ [−π/2, π/2] for Tait–Bryan orders (the report's choice cos β ≥ 0) and a2 ∈ [0, π] for proper
  * Euler orders. Every angle is found with atan2 of a sine and a cosine, never with asin or acos alone,
  * so it is accurate across its range (the report's β = arcsin(−R31) loses digits near ±π/2).
@@ -133,8 +173,8 @@ function decompose(m: Mat3, axes: readonly [number, number, number], zeroFirst: 
  * a1 carries the whole remaining turn.
  */
 export function matrixToEuler(m: Mat3, order: EulerOrder = 'xyz'): Vec3 {
-  const { axes, extrinsic } = parseOrder(order);
-  if (!m.every((row) => row.every(Number.isFinite))) throw new RangeError('matrixToEuler: the matrix has a non-finite entry');
+  const { axes, extrinsic } = parseOrder(order, 'matrixToEuler');
+  checkMat3(m, 'matrixToEuler');
   // For an extrinsic order a3 is the leftmost factor θ1 of the intrinsic product, for an intrinsic one θ3.
   const [t1, t2, t3] = decompose(m, axes, extrinsic);
   return extrinsic ? [t3, t2, t1] : [t1, t2, t3];
@@ -149,14 +189,16 @@ function elementaryQuat(axis: number, a: number): Quat {
 /**
  * Report B.5, done directly: the product of the elementary unit quaternions [cos(a/2), sin(a/2) e_axis]
  * (report cor. 4) in the order of {@link eulerToMatrix}, q = q_c(a3) q_b(a2) q_a(a1) for extrinsic `abc`
- * and q_A(a1) q_B(a2) q_C(a3) for intrinsic `ABC` (prop. 22: the product composes the rotations).
- * The sign is left as the product gives it (not made w ≥ 0), so the result is continuous in the angles.
+ * and q_A(a1) q_B(a2) q_C(a3) for intrinsic `ABC` (prop. 22: the product composes the rotations); a one-
+ * or two-axis sequence takes one or two angles. The sign is left as the product gives it (not made
+ * w ≥ 0), so the result is continuous in the angles.
  */
-export function eulerToQuat(angles: Vec3, order: EulerOrder = 'xyz'): Quat {
-  const { axes, extrinsic } = parseOrder(order);
-  assertFiniteAngles(angles, 'eulerToQuat');
-  const t = extrinsic ? [angles[2], angles[1], angles[0]] : angles;
-  return mul(mul(elementaryQuat(axes[0], t[0]), elementaryQuat(axes[1], t[1])), elementaryQuat(axes[2], t[2]));
+export function eulerToQuat(angles: readonly number[], order: EulerSequence = 'xyz'): Quat {
+  const { letters, extrinsic } = parseSequence(order, 'eulerToQuat');
+  checkAngles(angles, letters.length, order, 'eulerToQuat');
+  const f = letters.map((a, i) => elementaryQuat(a, angles[i]!));
+  if (extrinsic) f.reverse();
+  return f.reduce((q, e) => mul(q, e));
 }
 
 /**
@@ -164,5 +206,6 @@ export function eulerToQuat(angles: Vec3, order: EulerOrder = 'xyz'): Quat {
  * as the report does; the ranges and the gimbal-lock rule of {@link matrixToEuler} apply.
  */
 export function quatToEuler(q: Quat, order: EulerOrder = 'xyz'): Vec3 {
-  return matrixToEuler(quatToMatrix(q), order);
+  parseOrder(order, 'quatToEuler');
+  return matrixToEuler(quatToMatrix(checkRotationQuat(q, 'quatToEuler')), order);
 }

@@ -173,7 +173,7 @@ export function parseKeyFrameText(text: string, source = 'input'): Quat[] {
 /** The key-frame file for `keys`: `{ "keys": [{ "w", "x", "y", "z" }, …] }`, one key per line, full precision. */
 export function keyFramesToJson(keys: readonly Quat[]): string {
   const lines = keys.map((q, i) => {
-    if (!q.every(Number.isFinite)) throw new RangeError(`keyFramesToJson: key ${i} has a non-finite component`);
+    if (!q.every(Number.isFinite)) throw new InputError(`keyFramesToJson: key ${i} has a non-finite component`);
     // JSON.stringify prints the shortest string that reads back as the same double, and −0 as 0.
     return `  { "w": ${JSON.stringify(q[0])}, "x": ${JSON.stringify(q[1])}, "y": ${JSON.stringify(q[2])}, "z": ${JSON.stringify(q[3])} }`;
   });

@@ -1,9 +1,13 @@
 /** 3×3 rotation matrices and their conversions to and from quaternions (report appendix B.1, B.3, B.4). */
+import { canonicalSign } from './canonical.ts';
+import { checkMat3, checkNumber, checkRotationQuat, checkVec3 } from './check.ts';
 import { InputError } from './errors.ts';
 import type { Mat3, Quat, Vec3 } from './types.ts';
 
 /** Matrix product a·b. */
 export function matMul(a: Mat3, b: Mat3): Mat3 {
+  checkMat3(a, 'matMul', 'a');
+  checkMat3(b, 'matMul', 'b');
   const row = (r: Vec3): Vec3 => [
     r[0] * b[0][0] + r[1] * b[1][0] + r[2] * b[2][0],
     r[0] * b[0][1] + r[1] * b[1][1] + r[2] * b[2][1],
@@ -14,6 +18,7 @@ export function matMul(a: Mat3, b: Mat3): Mat3 {
 
 /** Transpose mᵀ (the inverse of a rotation). */
 export function transpose(m: Mat3): Mat3 {
+  checkMat3(m, 'transpose');
   return [
     [m[0][0], m[1][0], m[2][0]],
     [m[0][1], m[1][1], m[2][1]],
@@ -23,12 +28,15 @@ export function transpose(m: Mat3): Mat3 {
 
 /** Determinant det m, expanded along the first row. */
 export function determinant(m: Mat3): number {
+  checkMat3(m, 'determinant');
   const [[a, b, c], [d, e, f], [g, h, i]] = m;
   return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
 }
 
 /** Matrix–vector product m·v (v a column). */
 export function matVec(m: Mat3, v: Vec3): Vec3 {
+  checkMat3(m, 'matVec');
+  checkVec3(v, 'matVec');
   return [
     m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
     m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
@@ -41,7 +49,8 @@ export function matVec(m: Mat3, v: Vec3): Vec3 {
  * homogeneous matrices): a right-handed rotation by θ radians about a coordinate axis.
  */
 export function elementaryRotation(axis: 'x' | 'y' | 'z', angle: number): Mat3 {
-  if (!Number.isFinite(angle)) throw new RangeError(`elementaryRotation: angle ${angle} is not finite`);
+  checkNumber(angle, 'elementaryRotation', 'angle');
+  if (axis !== 'x' && axis !== 'y' && axis !== 'z') throw new InputError(`elementaryRotation: axis is ${String(axis)}, not "x", "y" or "z"`);
   const c = Math.cos(angle);
   const s = Math.sin(angle);
   switch (axis) {
@@ -71,14 +80,11 @@ export function elementaryRotation(axis: 'x' | 'y' | 'z', angle: number): Mat3 {
  * M = [[1 − 2(y² + z²), 2xy − 2wz, 2wy + 2xz], [2xy + 2wz, 1 − 2(x² + z²), 2yz − 2wx], [2xz − 2wy, 2wx + 2yz, 1 − 2(x² + y²)]].
  * The report assumes unit q; here the factor 2 is 2/‖q‖², which is the same for unit q and gives the
  * rotation of q/‖q‖ for any other non-zero q (prop. 18: scaling q does not change the rotation).
- * q and −q give the same matrix. Throws a RangeError for the zero quaternion or a non-finite one.
+ * q and −q give the same matrix. Throws an InputError for the zero quaternion or a non-finite one.
  */
 export function quatToMatrix(q: Quat): Mat3 {
-  const [w, x, y, z] = q;
+  const [w, x, y, z] = checkRotationQuat(q, 'quatToMatrix');
   const n2 = w * w + x * x + y * y + z * z;
-  if (!(n2 > 0) || !Number.isFinite(n2)) {
-    throw new RangeError(`quatToMatrix: quaternion [${q.join(', ')}] is not a rotation (norm² = ${n2})`);
-  }
   const s = 2 / n2;
   const xx = s * x * x, yy = s * y * y, zz = s * z * z;
   const xy = s * x * y, xz = s * x * z, yz = s * y * z;
@@ -103,8 +109,9 @@ export function quatToMatrix(q: Quat): Mat3 {
  * ever divided by a small number. The vector "4 × pivot × q" is then scaled by its own norm, which makes
  * the output unit length even when M is slightly off a rotation.
  *
- * Sign: the report picks the positive root for w; here w ≥ 0 always (the canonical one of ±q, report
- * prop. 18). For an exact 180° turn w = 0 and the pivot component is the positive one.
+ * Sign: the report picks the positive root for w; here the result is the canonical one of ±q
+ * ({@link canonical}: w ≥ 0, and for an exact 180° turn, w = 0, the first non-zero of x, y, z positive),
+ * the same rule as `toAxisAngle`.
  */
 export function matrixToQuatFlat(m: ArrayLike<number>, mo: number, out: Float64Array, oo: number): void {
   const m00 = m[mo], m01 = m[mo + 1], m02 = m[mo + 2];
@@ -133,7 +140,7 @@ export function matrixToQuatFlat(m: ArrayLike<number>, mo: number, out: Float64A
     y = m12 + m21;
     z = 1 - m00 - m11 + m22;
   }
-  const f = (w < 0 ? -1 : 1) / Math.sqrt(w * w + x * x + y * y + z * z);
+  const f = canonicalSign(w, x, y, z) / Math.sqrt(w * w + x * x + y * y + z * z);
   out[oo] = w * f;
   out[oo + 1] = x * f;
   out[oo + 2] = y * f;
@@ -142,6 +149,7 @@ export function matrixToQuatFlat(m: ArrayLike<number>, mo: number, out: Float64A
 
 /** How far m is from a rotation: the largest entry of |mᵀm − I| and the determinant (1 for a rotation). */
 export function rotationError(m: Mat3): { orthonormality: number; determinant: number } {
+  checkMat3(m, 'rotationError');
   let worst = 0;
   for (let i = 0; i < 3; i++) {
     for (let j = 0; j < 3; j++) {
@@ -169,7 +177,8 @@ function assertFinite(m: Mat3, what: string): void {
  * (mᵀm ≈ s²I, det ≈ s³) or plain non-orthonormality, with the measured numbers.
  */
 export function checkRotation(m: Mat3, tol = 1e-6): void {
-  assertFinite(m, 'not a rotation matrix');
+  checkMat3(m, 'checkRotation');
+  checkNumber(tol, 'checkRotation', 'tol');
   const { orthonormality, determinant: det } = rotationError(m);
   if (orthonormality <= tol && Math.abs(det - 1) <= tol) return;
   let kind: string;
@@ -203,8 +212,9 @@ function isScaled(m: Mat3, tol: number): boolean {
 /**
  * Unit eigenvector of the largest eigenvalue of the symmetric 4×4 matrix k (row-major, 16 numbers),
  * by cyclic Jacobi rotations: unconditionally convergent and accurate to rounding for symmetric matrices.
+ * Overwrites k; the eigenvector is returned in the canonical sign (see `canonical`).
  */
-function topEigenvector(k: Float64Array): Quat {
+export function topEigenvector(k: Float64Array): Quat {
   const a = k;
   const v = new Float64Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
   for (let sweep = 0; sweep < 50; sweep++) {
@@ -246,7 +256,7 @@ function topEigenvector(k: Float64Array): Quat {
   for (let i = 1; i < 4; i++) if (a[5 * i] > a[5 * best]) best = i;
   const q: [number, number, number, number] = [v[best], v[4 + best], v[8 + best], v[12 + best]];
   const n = Math.hypot(q[0], q[1], q[2], q[3]);
-  const f = (q[0] < 0 ? -1 : 1) / n;
+  const f = canonicalSign(q[0], q[1], q[2], q[3]) / n;
   return [q[0] * f, q[1] * f, q[2] * f, q[3] * f];
 }
 
@@ -258,7 +268,7 @@ function topEigenvector(k: Float64Array): Quat {
  * restricted to det R = +1; for det m > 0 it is the orthogonal factor of m's polar decomposition
  * (Shoemake & Duff 1994, cited by the report for LinMat).
  */
-function nearestRotationQuat(m: Mat3): Quat {
+export function nearestRotationQuat(m: Mat3): Quat {
   const [[m00, m01, m02], [m10, m11, m12], [m20, m21, m22]] = m;
   const k = new Float64Array([
     m00 + m11 + m22, m21 - m12, m02 - m20, m10 - m01,
@@ -276,7 +286,7 @@ function nearestRotationQuat(m: Mat3): Quat {
  * reflection); one of the nearest is returned. Throws an InputError for non-finite entries.
  */
 export function nearestRotation(m: Mat3): Mat3 {
-  assertFinite(m, 'nearestRotation');
+  checkMat3(m, 'nearestRotation');
   return quatToMatrix(nearestRotationQuat(m));
 }
 
@@ -290,6 +300,7 @@ export function nearestRotation(m: Mat3): Mat3 {
  * has no meaningful nearest rotation and is still an InputError.
  */
 export function matrixToQuat(m: Mat3, opts: { orthonormalize?: boolean; tol?: number } = {}): Quat {
+  checkMat3(m, 'matrixToQuat');
   if (opts.orthonormalize) {
     assertFinite(m, 'not a rotation matrix');
     const det = determinant(m);

@@ -1,5 +1,8 @@
 /** Quaternions as rotations of R³: report section 3.3.6 (props. 18–22, cor. 4). */
+import { InputError } from './errors.ts';
 import { mul } from './algebra.ts';
+import { canonicalSign } from './canonical.ts';
+import { checkNumber, checkRotationQuat, checkVec3 } from './check.ts';
 import { log, exp } from './explog.ts';
 import type { Quat, Vec3 } from './types.ts';
 
@@ -19,13 +22,13 @@ export function twoOverNormSq(n2: number): number {
  * w² = ‖q‖² − u·u and u × (u × r) = (u·r) u − (u·u) r this is
  * r′ = r + (2/‖q‖²) (w t + u × t),  t = u × r,
  * the same vector in about half the multiplications. The division by ‖q‖² makes any non-zero multiple of a
- * unit q give the same rotation (prop. 18). Throws a RangeError for the zero quaternion or a non-finite one.
+ * unit q give the same rotation (prop. 18). Throws an InputError for the zero quaternion or a non-finite one.
  */
 export function rotate(q: Quat, r: Vec3): Vec3 {
-  const [w, x, y, z] = q;
+  const [w, x, y, z] = checkRotationQuat(q, 'rotate');
+  checkVec3(r, 'rotate', 'r');
   const [a, b, c] = r;
   const n2 = w * w + x * x + y * y + z * z;
-  if (!(n2 > 0 && n2 < Infinity)) throw new RangeError(`rotate: quaternion [${q.join(', ')}] is not a rotation (norm² = ${n2})`);
   const s = twoOverNormSq(n2);
   const tx = y * c - z * b;
   const ty = z * a - x * c;
@@ -43,13 +46,13 @@ export function rotate(q: Quat, r: Vec3): Vec3 {
  * with a non-zero angle it is an error, since no rotation is described.
  */
 export function fromAxisAngle(axis: Vec3, angle: number): Quat {
+  checkVec3(axis, 'fromAxisAngle', 'axis');
+  checkNumber(angle, 'fromAxisAngle', 'angle');
   const n = Math.hypot(axis[0], axis[1], axis[2]);
-  if (!Number.isFinite(n) || !Number.isFinite(angle)) {
-    throw new RangeError(`fromAxisAngle: axis [${axis.join(', ')}] and angle ${angle} must be finite`);
-  }
+  if (!Number.isFinite(n)) throw new InputError(`fromAxisAngle: axis [${axis.join(', ')}] is too long (length ${n})`);
   if (n === 0) {
     if (angle === 0) return [1, 0, 0, 0];
-    throw new RangeError(`fromAxisAngle: zero axis with non-zero angle ${angle}`);
+    throw new InputError(`fromAxisAngle: zero axis with non-zero angle ${angle}`);
   }
   const h = angle / 2;
   const s = Math.sin(h) / n;
@@ -64,22 +67,18 @@ export interface AxisAngle {
 
 /**
  * Axis and angle of the rotation of unit q (report cor. 4 read backwards): angle ∈ [0, π], unit axis.
- * q and −q give the same answer (prop. 18), half turns included. For the identity the axis is undefined and (1, 0, 0) is
+ * q and −q give the same answer (prop. 18), half turns included: the axis is that of {@link canonical}(q),
+ * so a half turn gives the axis of `matrixToQuat`'s quaternion of its matrix. For the identity the axis is undefined and (1, 0, 0) is
  * returned with angle 0. The angle is 2·atan2(|v|, |w|), accurate for tiny and near-π angles alike.
- * A non-unit q gives the axis and angle of q/‖q‖; the zero quaternion or a non-finite one is a RangeError.
+ * A non-unit q gives the axis and angle of q/‖q‖; the zero quaternion or a non-finite one is an InputError.
  */
 export function toAxisAngle(q: Quat): AxisAngle {
-  const [w, x, y, z] = q;
+  const [w, x, y, z] = checkRotationQuat(q, 'toAxisAngle');
   const s = Math.hypot(x, y, z);
-  const n = Math.hypot(w, s);
-  if (!(n > 0 && n < Infinity && w === w && s === s)) {
-    throw new RangeError(`toAxisAngle: quaternion [${q.join(', ')}] is not a rotation`);
-  }
   if (s === 0) return { axis: [1, 0, 0], angle: 0 };
-  // q and −q must agree: the sign of w decides, and for a half turn (w = 0), where n and −n describe the
-  // same rotation, the first non-zero axis component is made positive.
-  const lead = x !== 0 ? x : y !== 0 ? y : z;
-  const sign = w < 0 || (w === 0 && lead < 0) ? -1 : 1;
+  // q and −q must agree: the axis is that of the canonical representative (w ≥ 0; for a half turn, w = 0,
+  // the first non-zero axis component positive), the rule matrixToQuat uses too.
+  const sign = canonicalSign(w, x, y, z);
   // A vector part shorter than 2^-600 is scaled by 2^600 (exact) so that its subnormal length keeps the
   // direction's digits and the axis comes out unit.
   const up = s < 2 ** -600 ? 2 ** 600 : 1;
@@ -89,10 +88,19 @@ export function toAxisAngle(q: Quat): AxisAngle {
 }
 
 /**
- * Rotation by `first` followed by rotation by `second` is rotation by second · first (report prop. 22).
+ * Rotation by `first` followed by rotation by `second` is rotation by second · first (report prop. 22),
+ * returned at unit length: the product of two unit quaternions is unit only up to rounding, and long
+ * chains of products drift off the sphere (scipy's multiplication-stability test: |‖q‖ − 1| reaches 0.35
+ * after 50 steps of r ← r·s·r without it). Non-unit inputs give the unit quaternion of the composed
+ * rotation (prop. 18). {@link mul} is the exact Hamilton product, unnormalized.
  */
 export function compose(first: Quat, second: Quat): Quat {
-  return mul(second, first);
+  checkRotationQuat(first, 'compose', 'first');
+  checkRotationQuat(second, 'compose', 'second');
+  const p = mul(second, first);
+  const n = Math.hypot(p[0], p[1], p[2], p[3]);
+  if (!(n > 0 && n < Infinity)) throw new InputError(`compose: the product [${p.join(', ')}] cannot be normalized (norm ${n})`);
+  return [p[0] / n, p[1] / n, p[2] / n, p[3] / n];
 }
 
 /**
@@ -100,6 +108,7 @@ export function compose(first: Quat, second: Quat): Quat {
  * This is the coordinate of the rotation-vector ball (radius π) used by the explorer's second view.
  */
 export function toRotationVector(q: Quat): Vec3 {
+  checkRotationQuat(q, 'toRotationVector');
   const c: Quat = q[0] < 0 ? [-q[0], -q[1], -q[2], -q[3]] : q;
   const l = log(c);
   return [2 * l[1], 2 * l[2], 2 * l[3]];
@@ -107,5 +116,6 @@ export function toRotationVector(q: Quat): Vec3 {
 
 /** Unit quaternion exp([0, r/2]) of the rotation vector r (inverse of {@link toRotationVector}). */
 export function fromRotationVector(r: Vec3): Quat {
+  checkVec3(r, 'fromRotationVector', 'r');
   return exp([0, r[0] / 2, r[1] / 2, r[2] / 2]);
 }

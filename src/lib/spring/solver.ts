@@ -2,6 +2,7 @@
  * What the two Spring solvers share: their options, their step-function interface, the initial guess
  * (Slerp or Squad through the aligned keys) and the optional deterministic symmetry break.
  */
+import { mulberry32 } from '../quat/random.ts';
 import { InputError } from '../quat/errors.ts';
 import type { Quat } from '../quat/types.ts';
 import type { Curve } from '../interp/curve.ts';
@@ -96,17 +97,8 @@ export function initialCurve(keys: readonly Quat[], n: number, opts: SpringSolve
   return { keys: q, curve };
 }
 
-/** mulberry32: a small seeded generator, so the symmetry break is deterministic (no Math.random in lib). */
-export function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+/** mulberry32, the library's seeded generator (src/lib/quat/random.ts), so the symmetry break is deterministic. */
+export { mulberry32 };
 
 /**
  * The symmetry break: every free frame j of key interval k moves as q_j ← normalize(q_j·(1 + δ_j)) with
