@@ -1,5 +1,5 @@
 /**
- * quatlab's library: the public API, the npm package's root export (`import … from 'quatlab'`).
+ * quatlab's library: the public API, the npm package's root export (the package name itself).
  * Solver internals and unchecked kernels are in `./internals.ts` (`quatlab/internals`);
  * tests/unit/public-api.test.ts holds every export of a layer to one of the two lists.
  */

@@ -224,7 +224,7 @@ describe('inverse and unit quaternions (lemma 2, props. 12–14)', () => {
   it('inverse and normalize of the zero quaternion throw, naming it', () => {
     expect(() => inverse([0, 0, 0, 0])).toThrow(/inverse: quaternion \[0, 0, 0, 0\] has no inverse/);
     expect(() => normalize([0, 0, 0, 0])).toThrow(/normalize: quaternion \[0, 0, 0, 0\] cannot be normalized/);
-    expect(() => normalize([Number.NaN, 0, 0, 1])).toThrow(/q\[0\] is NaN, not a finite number/);
+    expect(() => normalize([Number.NaN, 0, 0, 1])).toThrow(/q\[0\] is NaN/);
   });
 });
 

@@ -144,7 +144,7 @@ describe('dexp, the Jacobian of exp at a pure quaternion (seed Theorems 2 and 3)
   });
 
   it('dexp rejects a non-finite v with an error naming it', () => {
-    expect(() => dexp([0, Number.NaN, 0])).toThrow(/dexp: v\[1\] is NaN, not a finite number/);
+    expect(() => dexp([0, Number.NaN, 0])).toThrow(/dexp: v has a non-finite component: v\[1\] is NaN/);
   });
 });
 

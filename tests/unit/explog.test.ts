@@ -70,7 +70,7 @@ describe('exp (def. 15)', () => {
   });
 
   it('exp rejects NaN and ∞ and an overflowing e^s, naming the input', () => {
-    expect(() => exp([0, Number.NaN, 0, 0])).toThrow(/exp: q\[1\] is NaN, not a finite number/);
+    expect(() => exp([0, Number.NaN, 0, 0])).toThrow(/exp: q has a non-finite component: q\[1\] is NaN/);
     expect(() => exp([Number.POSITIVE_INFINITY, 0, 0, 0])).toThrow(/non-finite/);
     expect(() => exp([0, 0, Number.NEGATIVE_INFINITY, 0])).toThrow(/non-finite/);
     expect(() => exp([1000, 0, 0, 0])).toThrow(/overflows/);
@@ -149,7 +149,7 @@ describe('log (def. 14)', () => {
 
   it('log rejects the zero quaternion and non-finite input, naming the problem', () => {
     expect(() => log([0, 0, 0, 0])).toThrow(/log: the zero quaternion has no logarithm/);
-    expect(() => log([Number.NaN, 0, 0, 0])).toThrow(/log: q\[0\] is NaN, not a finite number/);
+    expect(() => log([Number.NaN, 0, 0, 0])).toThrow(/log: q has a non-finite component: q\[0\] is NaN/);
     expect(() => log([1, Number.POSITIVE_INFINITY, 0, 0])).toThrow(/non-finite/);
   });
 });

@@ -105,7 +105,7 @@ describe('rotate (prop. 21)', () => {
 
   it('rotate rejects the zero quaternion and a non-finite one, naming it', () => {
     expect(() => rotate([0, 0, 0, 0], [1, 0, 0])).toThrow(/rotate: q is the zero quaternion, which is no rotation/);
-    expect(() => rotate([Number.NaN, 0, 0, 1], [1, 0, 0])).toThrow(/rotate: q\[0\] is NaN/);
+    expect(() => rotate([Number.NaN, 0, 0, 1], [1, 0, 0])).toThrow(/rotate: q has a non-finite component: q\[0\] is NaN/);
   });
 });
 
@@ -175,7 +175,7 @@ describe('axis–angle (cor. 4) and rotation vectors', () => {
     expect(toAxisAngle([1, 0, 0, 0])).toEqual({ axis: [1, 0, 0], angle: 0 });
     expect(fromAxisAngle([0, 0, 0], 0)).toEqual([1, 0, 0, 0]);
     expect(() => fromAxisAngle([0, 0, 0], 0.5)).toThrow(/zero axis with non-zero angle 0.5/);
-    expect(() => fromAxisAngle([1, 0, 0], Number.NaN)).toThrow(/fromAxisAngle: angle is NaN, not a finite number/);
+    expect(() => fromAxisAngle([1, 0, 0], Number.NaN)).toThrow(/fromAxisAngle: angle is NaN/);
     expect(() => toAxisAngle([0, 0, 0, 0])).toThrow(/toAxisAngle: q is the zero quaternion/);
   });
 

@@ -37,7 +37,7 @@ export function checkTuple(v: unknown, n: number, fn: string, name: string, shap
   for (let i = 0; i < n; i++) {
     const c = v[i];
     if (typeof c !== 'number' || !Number.isFinite(c)) {
-      throw new InputError(`${fn}: ${name}[${i}] is ${describeValue(c)}, not a finite number`);
+      throw new InputError(`${fn}: ${name} has a non-finite component: ${name}[${i}] is ${describeValue(c)}`);
     }
   }
 }

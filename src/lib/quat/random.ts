@@ -1,4 +1,4 @@
-/** Seeded random rotations, uniform over SO(3): the library never calls Math.random (DESIGN.md). */
+/** Seeded random rotations, uniform over SO(3): the library's randomness is always seeded (DESIGN.md). */
 import { checkNumber } from './check.ts';
 import { InputError } from './errors.ts';
 import type { Quat } from './types.ts';
