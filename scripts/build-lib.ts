@@ -1,23 +1,77 @@
 /**
- * Builds the npm package's library into dist/lib/: ESM JavaScript and .d.ts declarations of
- * src/lib/index.ts and everything it imports, then checks that the emitted import graph is closed
- * (every relative import names an emitted file) and has no bare import at all, so neither three.js,
- * d3 nor any other package is in it. Run by `npm run build:lib`; the package test calls buildLib.
+ * Builds the npm package into dist/lib/: ESM JavaScript and .d.ts declarations of src/lib/index.ts (the
+ * root export) and src/lib/internals.ts (`quatlab/internals`) and everything they import, then checks
+ * that the emitted import graph is closed (every relative import names an emitted file) and has no bare
+ * import at all, so neither three.js, d3 nor any other package is in it. dist/lib is the package itself:
+ * it gets its own package.json (no dependencies), the package README (src/lib/README.md, not the
+ * repository's), the LICENSE and require.cjs, which refuses `require('quatlab')` with a message.
+ * `npm run build:lib` builds it; `npm run pack:lib` (this script with --pack) also runs `npm pack` on it
+ * into dist/. The package test calls buildLib.
  */
-import { existsSync, readFileSync, rmSync } from 'node:fs';
-import { dirname, relative, resolve } from 'node:path';
+import { execFileSync } from 'node:child_process';
+import { copyFileSync, existsSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import ts from 'typescript';
 
 export const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 export const LIB_TSCONFIG = resolve(ROOT, 'tsconfig.lib.json');
+/** The package's own README, shipped as dist/lib/README.md. */
+export const PACKAGE_README = resolve(ROOT, 'src/lib/README.md');
+/** The Node versions the package supports (its package.json `engines`, the README's statement). */
+export const NODE_ENGINES = '>=20';
+
+/** The message `require('quatlab')` throws: the package is ESM only. */
+export const REQUIRE_MESSAGE =
+  "quatlab is an ES module and cannot be loaded with require(): use import { slerp } from 'quatlab' " +
+  "(in CommonJS: const { slerp } = await import('quatlab'))";
+
+/** The entry points: subpath → emitted module (without extension). */
+export const ENTRIES = { '.': 'index', './internals': 'internals' } as const;
+
+/** The package.json of dist/lib: the root package.json's identity, no dependencies, ESM exports. */
+export function packageJson(): Record<string, unknown> {
+  const root = JSON.parse(readFileSync(resolve(ROOT, 'package.json'), 'utf8')) as Record<string, unknown>;
+  const exportsField: Record<string, unknown> = {};
+  for (const [sub, base] of Object.entries(ENTRIES)) {
+    exportsField[sub] = { types: `./${base}.d.ts`, require: './require.cjs', import: `./${base}.js`, default: `./${base}.js` };
+  }
+  exportsField['./package.json'] = './package.json';
+  return {
+    name: root.name,
+    version: root.version,
+    description:
+      'Quaternion rotations and interpolation (Slerp, Squad, Spring and more) after Dam, Koch & Lillholm (1998): ' +
+      'scalar-first [w, x, y, z], checked input, conversions to three.js, gl-matrix and scipy layouts. No dependencies.',
+    keywords: ['quaternion', 'rotation', 'slerp', 'squad', 'interpolation', 'animation', 'euler', 'three.js', 'gl-matrix'],
+    license: root.license,
+    type: 'module',
+    engines: { node: NODE_ENGINES },
+    sideEffects: false,
+    main: './index.js',
+    types: './index.d.ts',
+    exports: exportsField,
+  };
+}
+
+/** Writes package.json, README.md, LICENSE and require.cjs into outDir, next to the emitted modules. */
+export function writePackageFiles(outDir: string): void {
+  writeFileSync(join(outDir, 'package.json'), `${JSON.stringify(packageJson(), null, 2)}\n`);
+  copyFileSync(PACKAGE_README, join(outDir, 'README.md'));
+  copyFileSync(resolve(ROOT, 'LICENSE'), join(outDir, 'LICENSE'));
+  writeFileSync(
+    join(outDir, 'require.cjs'),
+    `'use strict';\n// quatlab is published as ES modules only; this file answers require('quatlab').\n` +
+      `const e = new Error(${JSON.stringify(REQUIRE_MESSAGE)});\ne.code = 'ERR_REQUIRE_ESM';\nthrow e;\n`,
+  );
+}
 
 /** What buildLib emitted, after its checks passed. */
 export interface LibBuild {
   outDir: string;
-  /** Emitted .js modules reachable from index.js, relative to outDir. */
+  /** Emitted .js modules reachable from index.js or internals.js, relative to outDir. */
   modules: string[];
-  /** Emitted .d.ts files reachable from index.d.ts, relative to outDir. */
+  /** Emitted .d.ts files reachable from index.d.ts or internals.d.ts, relative to outDir. */
   declarations: string[];
 }
 
@@ -127,14 +181,19 @@ export function buildLib(outDir = resolve(ROOT, 'dist/lib')): LibBuild {
     throw new Error(`library build: emit failed\n${formatDiagnostics(emitted.diagnostics)}`);
   }
 
-  const js = emittedGraph(outDir, 'index.js');
-  const dts = emittedGraph(outDir, 'index.d.ts');
-  const problems = [
-    ...[...js.bare, ...dts.bare].map((b) => `${b.file}: imports the package "${b.specifier}" (the library must import nothing outside itself)`),
-    ...[...js.missing, ...dts.missing].map((m) => `${m.file}: imports "${m.specifier}", which was not emitted`),
-  ];
-  if (problems.length > 0) throw new Error(`library build: ${problems.join('; ')}`);
-  return { outDir, modules: js.files, declarations: dts.files };
+  const graphs = Object.values(ENTRIES).flatMap((base) => [emittedGraph(outDir, `${base}.js`), emittedGraph(outDir, `${base}.d.ts`)]);
+  const problems = graphs.flatMap((g) => [
+    ...g.bare.map((b) => `${b.file}: imports the package "${b.specifier}" (the library must import nothing outside itself)`),
+    ...g.missing.map((m) => `${m.file}: imports "${m.specifier}", which was not emitted`),
+  ]);
+  if (problems.length > 0) throw new Error(`library build: ${[...new Set(problems)].join('; ')}`);
+  writePackageFiles(outDir);
+  const union = (files: string[][]): string[] => [...new Set(files.flat())].sort();
+  return {
+    outDir,
+    modules: union(graphs.filter((_, i) => i % 2 === 0).map((g) => g.files)),
+    declarations: union(graphs.filter((_, i) => i % 2 === 1).map((g) => g.files)),
+  };
 }
 
 if (process.argv[1] && import.meta.url === pathToFileURL(resolve(process.argv[1])).href) {
@@ -144,4 +203,9 @@ if (process.argv[1] && import.meta.url === pathToFileURL(resolve(process.argv[1]
   console.log(
     `${relative(ROOT, out.outDir)}: ${out.modules.length} modules and ${out.declarations.length} declaration files, no package imports (${ms} ms)`,
   );
+  if (process.argv.includes('--pack')) {
+    const dest = resolve(ROOT, 'dist');
+    const packed = execFileSync('npm', ['pack', '--pack-destination', dest, out.outDir], { cwd: ROOT, encoding: 'utf8' }).trim().split('\n').pop();
+    console.log(`packed ${relative(ROOT, join(dest, packed ?? ''))}`);
+  }
 }

@@ -14,7 +14,7 @@ export {
 } from './interp/index.ts';
 export * from './analysis/index.ts';
 export {
-  createSpringSolver, reportSchedule, SPRING_SOLVER_NAMES, springEnergy,
+  createSpringSolver, reportSchedule, SPRING_SOLVER_NAMES,
   type FastOptions, type PaperOptions, type ScheduleStage, type SolverState, type SolverStatus, type SpringEnergyOptions, type SpringOptions,
   type SpringSolver, type SpringSolverName, type SpringSolverOptions,
 } from './spring/index.ts';

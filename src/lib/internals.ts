@@ -12,7 +12,7 @@ export { leftInverse } from './quat/calculus.ts';
 export { readFiniteNumber, readNumbers } from './quat/keyframes.ts';
 export { canonicalSign } from './quat/canonical.ts';
 export { halfAngleUnit } from './quat/geometry.ts';
-export { checkList, checkMat3, checkNumber, checkQuat, checkRotationQuat, checkTuple, checkVec3, describeValue } from './quat/check.ts';
+export { checkList, checkMat3, checkNumber, checkQuat, checkQuatList, checkRotationQuat, checkTuple, checkVec3, describeValue } from './quat/check.ts';
 export * from './presets/index.ts';
 export * from './interp/index.ts';
 export * from './analysis/index.ts';

@@ -87,6 +87,7 @@ export function computeCurve(method: Method, keys: readonly Quat[], n: number, o
 
 /** Parses a comma-separated method list ("slerp,squad,spring"); InputError naming an unknown or empty entry. */
 export function parseMethodList(s: string): Method[] {
+  if (typeof s !== 'string') throw new InputError(`methods: expected a comma-separated list of method names, got ${typeof s}`);
   const names = s.split(',').map((t) => t.trim());
   return names.map((name, i) => {
     if (name === '') throw new InputError(`methods: entry ${i} of "${s}" is empty`);

@@ -27,6 +27,9 @@ export interface KeyJump {
  * Frames are compared as stored, so the curve must not flip sign at a key (samplers keep aligned keys).
  */
 export function keyDerivativeJumps(curve: Curve): KeyJump[] {
+  if (typeof curve !== 'object' || curve === null || !(curve.keyIndices instanceof Int32Array)) {
+    throw new InputError('keyDerivativeJumps: expected a curve { frames: Float64Array, keyIndices: Int32Array }');
+  }
   const f = curve.frames;
   const n = checkFrames(f, 2, 'keyDerivativeJumps');
   const ki = curve.keyIndices;

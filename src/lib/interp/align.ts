@@ -1,4 +1,5 @@
 /** Hemisphere alignment of a key sequence (report footnote 7): q and −q are one rotation, so pick the nearer sign. */
+import { checkQuatList } from '../quat/check.ts';
 import type { Quat } from '../quat/types.ts';
 
 /**
@@ -8,6 +9,7 @@ import type { Quat } from '../quat/types.ts';
  * The first key is kept as given. Returns a new array; the input is not modified.
  */
 export function alignHemispheres(keys: readonly Quat[]): Quat[] {
+  checkQuatList(keys, 'alignHemispheres', 'keys');
   const out: Quat[] = [];
   for (let i = 0; i < keys.length; i++) {
     const q = keys[i]!;

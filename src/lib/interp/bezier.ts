@@ -1,4 +1,5 @@
 /** Bézier quaternion curves by de Casteljau's algorithm on S³ (Shoemake; second seed, section 3.2), with Catmull-Rom-style control points. */
+import { checkNumber, checkQuatList } from '../quat/check.ts';
 import { InputError } from '../quat/errors.ts';
 import { conj, mul } from '../quat/algebra.ts';
 import { exp, log } from '../quat/explog.ts';
@@ -29,6 +30,8 @@ export function deCasteljauFlat(
 
 /** Tuple version of {@link deCasteljauFlat} for any number n ≥ 1 of unit control points. */
 export function deCasteljau(points: readonly Quat[], t: number): Quat {
+  checkQuatList(points, 'deCasteljau', 'points', 1);
+  checkNumber(t, 'deCasteljau', 't');
   if (points.length < 1) throw new InputError('deCasteljau: need at least one control point');
   const flat = new Float64Array(4 * points.length);
   points.forEach((p, i) => flat.set(p, 4 * i));
@@ -50,6 +53,7 @@ function tangentTo(a: Quat, b: Quat): [number, number, number] {
  * with the same q_i T_i from the previous interval: C¹ at every key. Returns 4 quaternions per interval.
  */
 export function bezierControlPoints(keys: readonly Quat[]): Quat[] {
+  checkQuatList(keys, 'bezierControlPoints', 'keys');
   const n = keys.length - 1;
   if (n < 1) throw new InputError(`bezierControlPoints: need at least two keys, got ${keys.length}`);
   const T: [number, number, number][] = [];

@@ -1,4 +1,5 @@
 /** The flat curve type every sampler returns: frames as one Float64Array of w, x, y, z, and the key frames' indices. */
+import { checkQuatList, describeValue } from '../quat/check.ts';
 import { InputError } from '../quat/errors.ts';
 import type { Quat } from '../quat/types.ts';
 
@@ -11,13 +12,24 @@ export interface Curve {
   keyIndices: Int32Array;
 }
 
+/** Throws an InputError unless c is a curve: `frames` a Float64Array of 4N finite numbers, `keyIndices` an Int32Array. */
+function checkCurve(c: unknown, fn: string): asserts c is Curve {
+  const f = (c as Curve | null)?.frames;
+  if (typeof c !== 'object' || c === null || !(f instanceof Float64Array) || f.length % 4 !== 0 || !((c as Curve).keyIndices instanceof Int32Array)) {
+    throw new InputError(`${fn}: expected a curve { frames: Float64Array of 4N numbers, keyIndices: Int32Array }, got ${describeValue(c)}`);
+  }
+  for (let k = 0; k < f.length; k++) if (!Number.isFinite(f[k]!)) throw new InputError(`${fn}: frame ${k >> 2} has a non-finite component`);
+}
+
 /** Number of frames N of a curve (its `frames` hold 4N numbers). */
 export function frameCount(c: Curve): number {
+  checkCurve(c, 'frameCount');
   return c.frames.length >> 2;
 }
 
 /** Frame i of a curve as a tuple; throws an InputError naming i when it is not a frame index. */
 export function frameAt(c: Curve, i: number): Quat {
+  checkCurve(c, 'frameAt');
   const n = frameCount(c);
   if (!Number.isInteger(i) || i < 0 || i >= n) {
     throw new InputError(`frameAt: index ${i} is not a frame of this curve (0 … ${n - 1})`);
@@ -29,8 +41,10 @@ export function frameAt(c: Curve, i: number): Quat {
 
 /** Every frame of a curve as tuples (cold paths: tests, tables, the CLI). */
 export function curveToQuats(c: Curve): Quat[] {
+  checkCurve(c, 'curveToQuats');
+  const f = c.frames;
   const out: Quat[] = [];
-  for (let i = 0; i < frameCount(c); i++) out.push(frameAt(c, i));
+  for (let o = 0; o < f.length; o += 4) out.push([f[o]!, f[o + 1]!, f[o + 2]!, f[o + 3]!]);
   return out;
 }
 
@@ -39,6 +53,11 @@ export function curveToQuats(c: Curve): Quat[] {
  * since every sampler places key 0 first and the last key last; anything else is an InputError.
  */
 export function curveFromQuats(qs: readonly Quat[], keyIndices: ArrayLike<number>): Curve {
+  checkQuatList(qs, 'curveFromQuats', 'qs');
+  if (!(Array.isArray(keyIndices) || ArrayBuffer.isView(keyIndices))) throw new InputError(`curveFromQuats: keyIndices must be an array of frame indices, got ${describeValue(keyIndices)}`);
+  Array.from(keyIndices as ArrayLike<unknown>).forEach((k, i) => {
+    if (!Number.isInteger(k)) throw new InputError(`curveFromQuats: keyIndices[${i}] is ${describeValue(k)}, not a whole number`);
+  });
   const n = qs.length;
   const frames = new Float64Array(4 * n);
   qs.forEach((q, i) => frames.set(q, 4 * i));

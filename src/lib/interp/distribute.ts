@@ -1,4 +1,5 @@
 /** Frame distribution of report section 6.2: how many of N frames each key interval gets. */
+import { checkQuat, checkQuatList } from '../quat/check.ts';
 import { InputError } from '../quat/errors.ts';
 import { halfAngleUnit } from '../quat/geometry.ts';
 import type { Quat } from '../quat/types.ts';
@@ -15,6 +16,8 @@ export const DISTRIBUTIONS: readonly Distribution[] = ['angle', 'uniform'];
  * rotation from p to q turns by 2θ, the full angle of `angleBetween`. Accurate near 0 (see halfAngleUnit).
  */
 export function intervalAngle(p: Quat, q: Quat): number {
+  checkQuat(p, 'intervalAngle', 'p');
+  checkQuat(q, 'intervalAngle', 'q');
   return halfAngleUnit(p, q);
 }
 
@@ -65,6 +68,7 @@ export function apportion(weights: readonly number[], steps: number): Int32Array
  * Zero-angle intervals (repeated keys) still get one step. Needs n ≥ K ≥ 2.
  */
 export function distributeFrames(keys: readonly Quat[], n: number, mode: Distribution = 'angle'): Int32Array {
+  checkQuatList(keys, 'distributeFrames', 'keys');
   const k = keys.length;
   if (k < 2) throw new InputError(`distributeFrames: need at least two keys, got ${k}`);
   if (!Number.isInteger(n) || n < k) {

@@ -1,4 +1,5 @@
 /** Linear quaternion interpolation, report section 6.1.3 (eq. 6.3), raw and normalized. */
+import { checkNumber, checkQuat } from '../quat/check.ts';
 import { InputError } from '../quat/errors.ts';
 import type { Quat } from '../quat/types.ts';
 
@@ -8,6 +9,9 @@ import type { Quat } from '../quat/types.ts';
  * Exact at h = 0 and h = 1. Zero at h = ½ for q_1 = −q_0.
  */
 export function lerp(q0: Quat, q1: Quat, h: number): Quat {
+  checkQuat(q0, 'lerp', 'q0');
+  checkQuat(q1, 'lerp', 'q1');
+  checkNumber(h, 'lerp', 'h');
   const g = 1 - h;
   return [q0[0] * g + q1[0] * h, q0[1] * g + q1[1] * h, q0[2] * g + q1[2] * h, q0[3] * g + q1[3] * h];
 }

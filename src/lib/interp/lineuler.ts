@@ -1,9 +1,13 @@
 /** Linear interpolation of Euler angles, report section 6.1.1 (eq. 6.1). */
+import { checkNumber, checkVec3 } from '../quat/check.ts';
 import { eulerToQuat, quatToEuler, type EulerOrder } from '../quat/euler.ts';
 import type { Quat, Vec3 } from '../quat/types.ts';
 
 /** Report eq. 6.1: LinEuler(v_0, v_1, h) = v_0 (1 − h) + v_1 h on Euler-angle triples (radians). */
 export function linEuler(v0: Vec3, v1: Vec3, h: number): Vec3 {
+  checkVec3(v0, 'linEuler', 'v0');
+  checkVec3(v1, 'linEuler', 'v1');
+  checkNumber(h, 'linEuler', 'h');
   const g = 1 - h;
   return [v0[0] * g + v1[0] * h, v0[1] * g + v1[1] * h, v0[2] * g + v1[2] * h];
 }

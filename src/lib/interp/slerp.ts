@@ -1,4 +1,5 @@
 /** Spherical linear interpolation, report section 6.1.5: the four power forms of prop. 27 and the sine form (6.13). */
+import { checkNumber, checkQuat } from '../quat/check.ts';
 import { conj, mul } from '../quat/algebra.ts';
 import { pow } from '../quat/explog.ts';
 import type { Quat } from '../quat/types.ts';
@@ -106,6 +107,9 @@ const scratch = new Float64Array(12);
  * great circle for h outside [0, 1]. See {@link slerpFlat} for the form used and why.
  */
 export function slerp(p: Quat, q: Quat, h: number): Quat {
+  checkQuat(p, 'slerp', 'p');
+  checkQuat(q, 'slerp', 'q');
+  checkNumber(h, 'slerp', 'h');
   scratch.set(p, 4);
   scratch.set(q, 8);
   slerpFlat(scratch, 0, scratch, 4, scratch, 8, h);
@@ -114,21 +118,25 @@ export function slerp(p: Quat, q: Quat, h: number): Quat {
 
 /** Report eq. 6.4 (prop. 27 (1)): Slerp(p, q, h) = p (p* q)^h, for unit p and q. */
 export function slerpPow64(p: Quat, q: Quat, h: number): Quat {
+  checkNumber(h, 'slerpPow64', 'h');
   return mul(p, pow(mul(conj(p), q), h));
 }
 
 /** Report eq. 6.5 (prop. 27 (2)): Slerp(p, q, h) = (p q*)^(1−h) q, for unit p and q. */
 export function slerpPow65(p: Quat, q: Quat, h: number): Quat {
+  checkNumber(h, 'slerpPow65', 'h');
   return mul(pow(mul(p, conj(q)), 1 - h), q);
 }
 
 /** Report eq. 6.6 (prop. 27 (3)): Slerp(p, q, h) = (q p*)^h p, for unit p and q. */
 export function slerpPow66(p: Quat, q: Quat, h: number): Quat {
+  checkNumber(h, 'slerpPow66', 'h');
   return mul(pow(mul(q, conj(p)), h), p);
 }
 
 /** Report eq. 6.7 (prop. 27 (4)): Slerp(p, q, h) = q (q* p)^(1−h), for unit p and q. */
 export function slerpPow67(p: Quat, q: Quat, h: number): Quat {
+  checkNumber(h, 'slerpPow67', 'h');
   return mul(q, pow(mul(conj(q), p), 1 - h));
 }
 

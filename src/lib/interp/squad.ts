@@ -1,4 +1,5 @@
 /** Squad, Shoemake's spherical quadrangle (report section 6.2.1, def. 17, eqs. 6.14–6.16, prop. 30). */
+import { checkNumber, checkQuat, checkQuatList } from '../quat/check.ts';
 import { InputError } from '../quat/errors.ts';
 import { conj, mul } from '../quat/algebra.ts';
 import { exp, log } from '../quat/explog.ts';
@@ -27,6 +28,9 @@ function logRel(a: Quat, b: Quat): Quat {
  * the choice that makes the one-sided derivatives agree at q_i (prop. 30). Unit keys assumed (q⁻¹ = q*).
  */
 export function squadInnerPoint(prev: Quat, qi: Quat, next: Quat): Quat {
+  checkQuat(prev, 'squadInnerPoint', 'prev');
+  checkQuat(qi, 'squadInnerPoint', 'qi');
+  checkQuat(next, 'squadInnerPoint', 'next');
   const a = logRel(qi, next);
   const b = logRel(qi, prev);
   return mul(qi, exp([0, -(a[1] + b[1]) / 4, -(a[2] + b[2]) / 4, -(a[3] + b[3]) / 4]));
@@ -43,6 +47,7 @@ export function squadInnerPoint(prev: Quat, qi: Quat, next: Quat): Quat {
  *   (and symmetrically at q_n). With only two keys there is no q_2 and the reflection (= clamp) is used.
  */
 export function squadControlPoints(keys: readonly Quat[], ends: SquadEnds = 'clamp'): Quat[] {
+  checkQuatList(keys, 'squadControlPoints', 'keys');
   const n = keys.length - 1;
   if (n < 1) throw new InputError(`squadControlPoints: need at least two keys, got ${keys.length}`);
   if (ends !== 'clamp' && ends !== 'phantom') {
@@ -111,6 +116,11 @@ const result = new Float64Array(4);
  * segment (Slerp in place of linear interpolation). Unit inputs; C¹ across keys when s_i is eq. 6.15 (prop. 30).
  */
 export function squad(qi: Quat, qi1: Quat, si: Quat, si1: Quat, h: number): Quat {
+  checkQuat(qi, 'squad', 'qi');
+  checkQuat(qi1, 'squad', 'qi1');
+  checkQuat(si, 'squad', 'si');
+  checkQuat(si1, 'squad', 'si1');
+  checkNumber(h, 'squad', 'h');
   pair.set(qi, 0);
   pair.set(qi1, 4);
   pair.set(si, 8);

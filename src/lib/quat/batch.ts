@@ -7,10 +7,12 @@
  * array as an input: every item is read completely before it is written.
  *
  * Each function computes what its tuple counterpart computes, term for term, so results agree bit for bit.
- * Like the tuple API, rotate, log and exp throw an InputError naming the item for input they cannot handle,
- * and so does matrix → quaternion for a non-finite matrix; `out` then holds the items before it. mul, like
- * `mul`, checks nothing.
+ * Every function checks that its arrays are Float64Arrays long enough for `count` items. log, exp and
+ * matrix → quaternion throw an InputError naming the item for an item they cannot handle, and rotate for a
+ * zero or non-finite quaternion; `out` then holds the items before it. Unchecked, unlike the tuple API:
+ * mulBatch checks no item and rotateBatch no vector, so a NaN there comes out as NaN (the hot paths).
  */
+import { describeValue } from './check.ts';
 import { InputError } from './errors.ts';
 import { sinc, vectorLength } from './explog.ts';
 import { matrixToQuatFlat } from './matrix.ts';
@@ -21,6 +23,7 @@ function checkCount(fn: string, count: number): void {
 }
 
 function checkLength(fn: string, name: string, a: ArrayLike<number>, stride: number, count: number): void {
+  if (!(a instanceof Float64Array)) throw new InputError(`${fn}: ${name} must be a Float64Array, got ${describeValue(a)}`);
   if (a.length < stride * count) {
     throw new InputError(`${fn}: ${name} holds ${a.length} numbers, fewer than ${stride} × ${count} = ${stride * count}`);
   }

@@ -78,3 +78,9 @@ export function checkList(list: unknown, fn: string, name: string, min = 0): num
   if (list.length < min) throw new InputError(`${fn}: ${name} needs at least ${min} entries, got ${list.length}`);
   return list.length;
 }
+
+/** Throws an InputError unless `list` is an array of at least `min` quaternions [w, x, y, z] of finite numbers. */
+export function checkQuatList(list: unknown, fn: string, name: string, min = 0): asserts list is readonly Quat[] {
+  checkList(list, fn, name, min);
+  (list as unknown[]).forEach((q, i) => checkQuat(q, fn, `${name}[${i}]`));
+}

@@ -1,4 +1,5 @@
 /** The key-frame file of DESIGN.md: parsing untrusted JSON into unit quaternions, and writing it back. */
+import { checkQuatList } from './check.ts';
 import { fromAxisAngle } from './rotation.ts';
 import { eulerToQuat, isEulerOrder, EULER_ORDERS, type EulerOrder } from './euler.ts';
 import { InputError } from './errors.ts';
@@ -141,6 +142,7 @@ export function parseKeyFrames(data: unknown): Quat[] {
  * column of the error (when the engine reports a position).
  */
 export function parseJsonText(text: string, source = 'input'): unknown {
+  if (typeof text !== 'string') throw new InputError(`${String(source)}: expected JSON text, got ${describe(text)}`);
   try {
     return JSON.parse(text);
   } catch (err) {
@@ -172,6 +174,7 @@ export function parseKeyFrameText(text: string, source = 'input'): Quat[] {
 
 /** The key-frame file for `keys`: `{ "keys": [{ "w", "x", "y", "z" }, …] }`, one key per line, full precision. */
 export function keyFramesToJson(keys: readonly Quat[]): string {
+  checkQuatList(keys, 'keyFramesToJson', 'keys');
   const lines = keys.map((q, i) => {
     if (!q.every(Number.isFinite)) throw new InputError(`keyFramesToJson: key ${i} has a non-finite component`);
     // JSON.stringify prints the shortest string that reads back as the same double, and −0 as 0.

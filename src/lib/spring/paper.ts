@@ -61,6 +61,8 @@ export interface PaperOptions extends SpringSolverOptions {
 
 /** The report's schedule (figs. 6.16, 6.17) scaled from 550 frames to n. */
 export function reportSchedule(n: number, keyCount: number): ScheduleStage[] {
+  if (!Number.isInteger(n) || n < 2) throw new InputError(`reportSchedule: n is ${String(n)}, not a whole number ≥ 2`);
+  if (!Number.isInteger(keyCount) || keyCount < 2) throw new InputError(`reportSchedule: keyCount is ${String(keyCount)}, not a whole number ≥ 2`);
   const stages: ScheduleStage[] = [];
   for (const [frames, iterations] of [[Math.round(n / 25), 200], [Math.round(n / 5), 150], [n, 100]] as const) {
     if (frames < keyCount) continue;
