@@ -119,7 +119,30 @@ if (typeof document !== 'undefined') document.body.textContent = JSON.stringify(
 console.log(JSON.stringify(result));
 `;
 
-const STRICT = { strict: true, noEmit: true, target: 'ES2022', lib: ['ES2022', 'DOM'], skipLibCheck: false, noUncheckedIndexedAccess: true, types: [] as string[] };
+/**
+ * Strict TypeScript for the app and the README examples. skipLibCheck spares re-checking @types/three's
+ * own declarations (two minutes on this machine); quatlab's declarations are checked in full by the
+ * consumer compile below, which has no three.js.
+ */
+const STRICT = { strict: true, noEmit: true, target: 'ES2022', lib: ['ES2022', 'DOM'], skipLibCheck: true, noUncheckedIndexedAccess: true, types: [] as string[] };
+
+/** Compiled with skipLibCheck off under nodenext and bundler resolution; the @ts-expect-error lines fail if the types were missing or `any`. */
+const TS_CONSUMER = `
+import { slerp, spring, squad, squadControlPoints, alignVectors, InputError, type Curve, type MethodResult, type Quat } from '${PKG.name}';
+import { bandCholesky } from '${PKG.name}/internals';
+const q: Quat = slerp([1, 0, 0, 0], [0, 1, 0, 0], 0.5);
+const s: Quat[] = squadControlPoints([q, q, q]);
+const m: Quat = squad(q, q, s[0]!, s[1]!, 0.5);
+const r: MethodResult = spring([q, m], 5);
+const c: Curve = r.curve;
+const n: number = c.frames[0]! + (r.energy ?? 0) + alignVectors([[1, 0, 0]], [[0, 1, 0]]).rssd;
+const e: RangeError = new InputError('x');
+// @ts-expect-error the interpolation parameter h is a number
+slerp(q, q, 'half');
+// @ts-expect-error a quaternion has four components
+const bad: Quat = [1, 0, 0];
+export { n, bad, e, bandCholesky };
+`;
 
 interface NodeCheck {
   slerpHalf: Quat;
@@ -234,6 +257,18 @@ describe(`the npm package ${PKG.name}, packed and installed into a fresh project
     });
   });
 
+  it('its declarations type-check for a consumer under moduleResolution nodenext and bundler, skipLibCheck off', async () => {
+    writeFileSync(join(project, 'consumer.ts'), TS_CONSUMER);
+    const base = { strict: true, noEmit: true, types: [], lib: ['ES2022'], skipLibCheck: false, noUncheckedIndexedAccess: true };
+    const out = await Promise.all(
+      Object.entries({ nodenext: { module: 'nodenext', moduleResolution: 'nodenext' }, bundler: { module: 'esnext', moduleResolution: 'bundler' } }).map(async ([k, o]) => {
+        writeFileSync(join(project, `tsconfig.${k}.json`), JSON.stringify({ compilerOptions: { ...base, ...o }, files: ['consumer.ts'] }));
+        return [k, await tsc(project, `tsconfig.${k}.json`)];
+      }),
+    );
+    expect(Object.fromEntries(out)).toEqual({ nodenext: '', bundler: '' });
+  }, 300_000);
+
   it("CommonJS require('quatlab') (and quatlab/internals) is refused with a message that says to use import", () => {
     for (const spec of [PKG.name, `${PKG.name}/internals`]) {
       const r = spawnSync(process.execPath, ['-e', `require(${JSON.stringify(spec)})`], { cwd: project, env: childEnv(), encoding: 'utf8' });
@@ -254,7 +289,7 @@ describe(`the npm package ${PKG.name}, packed and installed into a fresh project
       output = run(process.execPath, [join(project, 'dist/assets', assets[0]!)], project);
     });
 
-    it('type-checks (strict, noUncheckedIndexedAccess, no skipLibCheck)', async () => {
+    it('type-checks (strict, noUncheckedIndexedAccess)', async () => {
       expect(await tsc(project, 'tsconfig.app.json')).toBe('');
     }, 300_000);
 
