@@ -49,7 +49,8 @@ describe('layouts: xyzw, flat curves, column-major matrices', () => {
     expect(Array.from(framesFromXYZW(exact))).toEqual(Array.from(curve.frames));
     // A QuaternionKeyframeTrack over these values plays the curve: at a key time it is that frame.
     const track = new THREE.QuaternionKeyframeTrack('.quaternion', Array.from({ length: 12 }, (_, i) => i), v);
-    const out = track.createInterpolant().evaluate(5);
+    // createInterpolant is public three.js API (KeyframeTrack) that @types/three leaves out.
+    const out = (track as unknown as { createInterpolant(): { evaluate(t: number): ArrayLike<number> } }).createInterpolant().evaluate(5);
     expect(maxDiff(fromXYZW(Array.from(out)), Array.from(curve.frames.subarray(20, 24)))).toBeLessThan(1e-7);
   });
 

@@ -118,7 +118,7 @@ describe('Euler angles (test_as_euler_asymmetric_axes, _symmetric_axes, _degener
   }
   it('intrinsic ZXY (3-1-2) matrices match scipy\'s within atol 1e-7; the reverse extrinsic order gives the same rotation', () => {
     (F.euler.intrinsic_312.angles_deg as Vec3[]).forEach((a, i) => {
-      const r = a.map((v) => v * DEG) as Vec3;
+      const r: Vec3 = [a[0] * DEG, a[1] * DEG, a[2] * DEG];
       close(flatMat(eulerToMatrix(r, 'ZXY')), flatMat(F.euler.intrinsic_312.matrices[i]), { atol: 1e-7 });
       expect(sameRotation(eulerToQuat(r, 'ZXY'), eulerToQuat([r[2], r[1], r[0]], 'yxz'), 1e-15)).toBe(true);
     });

@@ -2,7 +2,8 @@
 import { checkFrames } from './frames.ts';
 
 /**
- * Report eq. 5.1: V(q_i) = (‖q_i − q_{i−1}‖ + ‖q_i − q_{i+1}‖) / 2 for the interior frames.
+ * Report eq. 5.1: V(q_i) = (‖q_i − q_{i−1}‖ + ‖q_i − q_{i+1}‖) / 2 for the interior frames: the report's chord
+ * "velocity", a length in R⁴ per frame step, not an angular velocity (for that in radians see `angularSpeed`).
  * As in the report (5.2), the first and last frames are omitted: entry j of the result is V at frame j + 1,
  * j = 0 … N − 3. The distance is Euclidean in R⁴, so it is not sign-insensitive: it measures the curve
  * as drawn, which is what the report's graphs show (a chord, ≈ the angle for close unit frames).

@@ -135,7 +135,8 @@ function assertUnit(q: Quat, fn: string): void {
 }
 
 /**
- * Derivative q̇ of a unit quaternion curve at q that turns with angular velocity ω: q̇ = ½ [0, ω] q for ω in
+ * The rotation's derivative q̇ of a unit quaternion curve at q that turns with angular velocity ω (it takes ω
+ * and returns q̇): q̇ = ½ [0, ω] q for ω in
  * the space frame, q̇ = ½ q [0, ω] in the body frame (from r′ = q r q*, report prop. 21; the ½ because the
  * rotation angle is twice |log q|). q̇ is tangent to S³ at q: q · q̇ = 0. q must be unit.
  */
@@ -148,7 +149,8 @@ export function quatDerivative(q: Quat, omega: Vec3, frame: AngularVelocityFrame
 }
 
 /**
- * Angular velocity of a unit quaternion curve at q with derivative q̇ (inverse of {@link quatDerivative}):
+ * Angular velocity of a unit quaternion curve at q from the rotation's derivative q̇ (not from an angular
+ * velocity; inverse of {@link quatDerivative}):
  * the vector part of 2 q̇ q* (space frame) or of 2 q* q̇ (body frame). The scalar part, 2 q·q̇, is 0 for a
  * curve on S³ and is dropped. q must be unit.
  */
