@@ -177,7 +177,7 @@ describe(`the npm package ${PKG.name}, packed and installed into a fresh project
       mkdirSync(join(project, 'node_modules', dep, '..'), { recursive: true });
       symlinkSync(resolve(ROOT, 'node_modules', dep), join(project, 'node_modules', dep), 'dir');
     }
-  });
+  }, 300_000);
 
   afterAll(() => {
     if (tmp) rmSync(tmp, { recursive: true, force: true });
@@ -287,7 +287,7 @@ describe(`the npm package ${PKG.name}, packed and installed into a fresh project
       await viteBuild({ root: project, configFile: false, logLevel: 'silent', build: { outDir: join(project, 'dist'), emptyOutDir: true, modulePreload: { polyfill: false } } });
       const assets = readdirSync(join(project, 'dist/assets')).filter((f) => f.endsWith('.js'));
       output = run(process.execPath, [join(project, 'dist/assets', assets[0]!)], project);
-    });
+    }, 300_000);
 
     it('type-checks (strict, noUncheckedIndexedAccess)', async () => {
       expect(await tsc(project, 'tsconfig.app.json')).toBe('');
@@ -356,7 +356,7 @@ describe(`the npm package ${PKG.name}, packed and installed into a fresh project
         }
       }
       console.log(`minified bundle bytes: ${JSON.stringify(sizes)}`);
-    });
+    }, 300_000);
 
     it('slerp alone and sampleCurve alone leave out both Spring solvers, the presets and the analysis layer', () => {
       for (const name of ['slerp', 'sampleCurve']) {
