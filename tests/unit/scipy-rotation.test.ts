@@ -184,8 +184,11 @@ describe('mean (test_mean, test_weighted_mean, scipy\'s mean of random sets)', (
 
 describe('align_vectors (test_align_vectors_*)', () => {
   const A = F.align;
-  const check = (c: { a: Vec3[]; b: Vec3[]; weights: (number | 'inf')[] | null; quat: Quat; rssd: number }, atol: number): Quat => {
+  const check = (c: { a: Vec3[]; b: Vec3[]; weights: (number | 'inf')[] | null; quat: Quat; rssd: number; sensitivity: Mat3 | null }, atol: number): Quat => {
     const r = alignVectors(c.a, c.b, weightsOf(c.weights));
+    // scipy's return_sensitivity=True matrix (none for a primary vector or one pair), to rtol and atol 1e-6.
+    if (c.sensitivity === null) expect(r.sensitivity).toBeNull();
+    else close(flatMat(r.sensitivity!), flatMat(c.sensitivity), { rtol: 1e-6, atol: 1e-6 }, 'sensitivity');
     // The sign as scipy's (half turns have w = ±0 up to rounding, so canonical may pick either).
     close(sameSign(r.rotation, c.quat), c.quat, { atol }, 'rotation');
     // scipy's rssd is √(Σw(|a|² + |b|²) − 2Σs), which cancels to about 1e-8 near 0; quatlab sums ‖a − Rb‖² directly.
@@ -201,18 +204,24 @@ describe('align_vectors (test_align_vectors_*)', () => {
   it('noisy vectors (1° angular noise, 100 vectors) give scipy\'s estimate, within 1.5σ of the truth (noise)', () => {
     const q = check(A.noise, 1e-12);
     expect(angleBetween(q, A.noise.truth)).toBeLessThan(1.5 * DEG);
+    // The error bounds of the sensitivity (covariance per unit variance), scaled by σ = 1°, stay within 1.5σ.
+    const cov = alignVectors(A.noise.a, A.noise.b).sensitivity!;
+    for (let i = 0; i < 3; i++) expect(Math.abs(cov[i]![i]! * DEG)).toBeLessThan(1.5 * DEG);
   });
   it('the improper-rotation case (scipy issue #10444) is a proper rotation that maps b onto a within 1e-6', () => {
     const q = check(A.improper, 1e-12);
     A.improper.b.forEach((b: Vec3, i: number) => close(rotate(q, b), A.improper.a[i], { atol: 1e-6 }));
   });
-  it('rssd 0.141421356237308 (rssd_sensitivity), weighted sets match scipy (scaled_weights)', () => {
+  it('rssd 0.141421356237308 and the sensitivity matrix [[0.2, 0, 0], [0, 1.5, 1], [0, 1, 1]] (rssd_sensitivity), weighted sets match scipy (scaled_weights)', () => {
     check(A.rssd, 1e-12);
-    expect(Math.abs(alignVectors(A.rssd.a, A.rssd.b).rssd - 0.141421356237308)).toBeLessThan(1e-6);
+    const r = alignVectors(A.rssd.a, A.rssd.b);
+    expect(Math.abs(r.rssd - 0.141421356237308)).toBeLessThan(1e-6);
+    close(flatMat(r.sensitivity!), [0.2, 0, 0, 0, 1.5, 1, 0, 1, 1], { atol: 1e-6 });
     check(A.weighted, 1e-12);
     const w1 = alignVectors(A.weighted.a, A.weighted.b, A.weighted.a.map(() => 1));
     const w2 = alignVectors(A.weighted.a, A.weighted.b, A.weighted.a.map(() => 2));
     close(w2.rotation, w1.rotation, { atol: 1e-15 });
+    close(flatMat(w2.sensitivity!), flatMat(w1.sensitivity!), {}, 'scaled weights leave the sensitivity alone');
     expect(Math.abs(Math.SQRT2 * w1.rssd - w2.rssd)).toBeLessThan(1e-6);
   });
   it('an infinite weight aligns the primary vector exactly and turns about it for the others (align_constrain), atol 1e-12', () => {

@@ -192,6 +192,48 @@ export interface AlignResult {
   readonly rotation: Quat;
   /** √(Σ w_i ‖a_i − R b_i‖²), leaving out the pair of infinite weight (scipy's `rssd`). */
   readonly rssd: number;
+  /**
+   * scipy's sensitivity matrix (Markley & Crassidis, eq. 5.130 of their Fundamentals of Spacecraft Attitude
+   * Determination): mean(w)/ζ (κ I + B Bᵀ) with the signed singular values s_i of B, ζ = Π(s_i + s_j),
+   * κ = Σ s_i s_j; the covariance of the rotation-vector error per unit variance of the vectors' noise.
+   * null for one pair or a primary vector, where scipy refuses it.
+   */
+  readonly sensitivity: Mat3 | null;
+}
+
+/**
+ * Eigenvalues of the symmetric 3×3 matrix a (rows), largest first, in closed form (Smith 1961: the
+ * characteristic cubic solved by the trigonometric formula).
+ */
+function symmetricEigenvalues3(a: Mat3): [number, number, number] {
+  const p1 = a[0][1] ** 2 + a[0][2] ** 2 + a[1][2] ** 2;
+  const q = (a[0][0] + a[1][1] + a[2][2]) / 3;
+  const p2 = (a[0][0] - q) ** 2 + (a[1][1] - q) ** 2 + (a[2][2] - q) ** 2 + 2 * p1;
+  if (p2 === 0) return [q, q, q];
+  const p = Math.sqrt(p2 / 6);
+  const b = a.map((row, i) => row.map((v, j) => (v - (i === j ? q : 0)) / p));
+  const det = b[0]![0]! * (b[1]![1]! * b[2]![2]! - b[1]![2]! * b[2]![1]!) - b[0]![1]! * (b[1]![0]! * b[2]![2]! - b[1]![2]! * b[2]![0]!) + b[0]![2]! * (b[1]![0]! * b[2]![1]! - b[1]![1]! * b[2]![0]!);
+  const phi = Math.acos(Math.min(1, Math.max(-1, det / 2))) / 3;
+  const e1 = q + 2 * p * Math.cos(phi);
+  const e3 = q + 2 * p * Math.cos(phi + (2 * Math.PI) / 3);
+  return [e1, 3 * q - e1 - e3, e3];
+}
+
+/** scipy's sensitivity matrix of the Wahba solution for B = Σ w a bᵀ (see {@link AlignResult}). */
+function alignSensitivity(m: Mat3, meanWeight: number): Mat3 | null {
+  const bbt: Mat3 = [0, 1, 2].map((i) => [0, 1, 2].map((j) => m[i]![0]! * m[j]![0]! + m[i]![1]! * m[j]![1]! + m[i]![2]! * m[j]![2]!)) as unknown as Mat3;
+  // The two largest singular values from B Bᵀ's eigenvalues; the smallest, signed as scipy corrects it for
+  // det B < 0, as det B / (s0 s1): the square root of a tiny eigenvalue would keep only half its digits.
+  const [e0, e1] = symmetricEigenvalues3(bbt);
+  const s0 = Math.sqrt(Math.max(0, e0));
+  const s1 = Math.sqrt(Math.max(0, e1));
+  const det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  const s2 = det / (s0 * s1);
+  const zeta = (s0 + s1) * (s1 + s2) * (s2 + s0);
+  const kappa = s0 * s1 + s1 * s2 + s2 * s0;
+  const out = bbt.map((row, i) => row.map((v, j) => (meanWeight / zeta) * ((i === j ? kappa : 0) + v)));
+  // B of rank below 2 (all pairs parallel) leaves the rotation about them free: no finite sensitivity.
+  return out.every((row) => row.every(Number.isFinite)) ? (out as unknown as Mat3) : null;
 }
 
 /**
@@ -202,7 +244,8 @@ export interface AlignResult {
  * reflections excluded). One pair, or a pair of weight Infinity (the primary vector), is aligned exactly
  * as scipy does it: the shortest turn of b onto a ({@link fromUnitVectors}), then the turn about a that
  * best aligns the other (secondary) pairs. Weights default to 1, must be non-negative, at most one
- * Infinity; a primary vector must not be zero. The sensitivity matrix of scipy is not computed.
+ * Infinity; a primary vector must not be zero. Also returns scipy's sensitivity matrix (null where scipy
+ * has none, and where fewer than two independent pairs leave the rotation undetermined).
  */
 export function alignVectors(a: readonly Vec3[], b: readonly Vec3[], weights?: readonly number[]): AlignResult {
   const n = checkList(a, 'alignVectors', 'a', 1);
@@ -214,6 +257,7 @@ export function alignVectors(a: readonly Vec3[], b: readonly Vec3[], weights?: r
   if (inf.length > 1) throw new InputError(`alignVectors: only one weight may be Infinity (the primary vector), got ${inf.length}`);
   const primary = n === 1 ? 0 : inf[0];
   let rotation: Quat;
+  let sensitivity: Mat3 | null = null;
   if (primary !== undefined) {
     const ap = vecUnit(a[primary]!, 'alignVectors', `a[${primary}] (the primary vector)`);
     const qp = fromUnitVectors(b[primary]!, ap);
@@ -234,6 +278,7 @@ export function alignVectors(a: readonly Vec3[], b: readonly Vec3[], weights?: r
     for (let i = 0; i < n; i++) for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) m[r]![c]! += w[i]! * a[i]![r]! * b[i]![c]!;
     for (const row of m) for (const v of row) if (!Number.isFinite(v)) throw new InputError('alignVectors: the weighted sums overflow; scale the vectors or weights down');
     rotation = nearestRotationQuat(m as unknown as Mat3);
+    sensitivity = alignSensitivity(m as unknown as Mat3, w.reduce((x, y) => x + y, 0) / n);
   }
   rotation = canonical(rotation);
   let sum = 0;
@@ -242,5 +287,5 @@ export function alignVectors(a: readonly Vec3[], b: readonly Vec3[], weights?: r
     const r = rotate(rotation, b[i]!);
     sum += w[i]! * ((a[i]![0] - r[0]) ** 2 + (a[i]![1] - r[1]) ** 2 + (a[i]![2] - r[2]) ** 2);
   }
-  return { rotation, rssd: Math.sqrt(sum) };
+  return { rotation, rssd: Math.sqrt(sum), sensitivity };
 }
