@@ -89,7 +89,7 @@ function parseOrder(order: EulerOrder, fn = 'Euler angles'): Parsed {
   if (typeof o === 'string' && /^([xyz]{1,2}|[XYZ]{1,2})$/.test(o)) {
     const full = o.length === 1 ? `${o}${o === o.toLowerCase() ? (o === 'x' ? 'yx' : 'xz') : o === 'X' ? 'YX' : 'XZ'}` : `${o}${o[0]}`;
     throw new InputError(
-      `${fn}: reading angles needs three axes, and "${o}" has ${o.length}; use a three-axis order that starts with it, e.g. "${full}" (its extra angles come out 0 for rotations that "${o}" can build)`,
+      `${fn}: reading angles needs three axes, and "${o}" has ${o.length}; use a three-axis order that starts with it, e.g. "${full}"`,
     );
   }
   if (!isEulerOrder(order)) throw new InputError(`${fn}: unknown Euler order ${describeValue(order)} (one of ${EULER_ORDERS.join(', ')})`);

@@ -193,9 +193,9 @@ export interface AlignResult {
   /** √(Σ w_i ‖a_i − R b_i‖²), leaving out the pair of infinite weight (scipy's `rssd`). */
   readonly rssd: number;
   /**
-   * scipy's sensitivity matrix (Markley & Crassidis, eq. 5.130 of their Fundamentals of Spacecraft Attitude
-   * Determination): mean(w)/ζ (κ I + B Bᵀ) with the signed singular values s_i of B, ζ = Π(s_i + s_j),
-   * κ = Σ s_i s_j; the covariance of the rotation-vector error per unit variance of the vectors' noise.
+   * scipy's sensitivity matrix (`return_sensitivity=True`): mean(w)/ζ (κ I + B Bᵀ) with the signed singular
+   * values s_i of B, ζ = Π(s_i + s_j), κ = Σ s_i s_j; scaled by the noise variance of the vectors it is the
+   * covariance of the rotation-vector error.
    * null for one pair or a primary vector, where scipy refuses it.
    */
   readonly sensitivity: Mat3 | null;
