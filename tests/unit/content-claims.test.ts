@@ -15,7 +15,6 @@ import {
   eulerToMatrix,
   fromAxisAngle,
   getPreset,
-  keysToEuler,
   log,
   mul,
   negate,
@@ -30,6 +29,7 @@ import {
   type Quat,
   type Vec3,
 } from '../../src/lib/index.ts';
+import { keysToEuler } from '../../src/lib/internals.ts';
 import { frameSteps } from '../../src/lib/analysis/velocity.ts';
 import { wattBezier, bez, type P } from '../../src/lib/analysis/plane.ts';
 import { maxApartDegrees, maxCurvature, minSpeedRatio, presetResult, stepsRun, TWO_KEYS, WORKED_KEYS } from '../../src/content/values.ts';
