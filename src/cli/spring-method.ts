@@ -1,5 +1,5 @@
 /** The `spring` method of `quatlab interpolate`: its command-line options, parsed into the library's SpringOptions. */
-import { InputError, spring, SPRING_SOLVER_NAMES, type Quat, type SampleOptions, type ScheduleStage, type SpringOptions } from '../lib/index.ts';
+import { computeCurve, InputError, SPRING_SOLVER_NAMES, type Quat, type SampleOptions, type ScheduleStage, type SpringOptions } from '../lib/index.ts';
 import type { Options, OptionSpec } from './args.ts';
 import type { InterpolationResult, Interpolator } from './interpolate.ts';
 
@@ -107,7 +107,8 @@ export function springOptionsFrom(opts: Options, frames: number, common: SampleO
 export const springInterpolator: Interpolator = {
   options: SPRING_OPTIONS,
   run(keys: readonly Quat[], frames: number, common: SampleOptions, opts: Options): InterpolationResult {
-    const r = spring(keys, frames, springOptionsFrom(opts, frames, common));
-    return { curve: r.curve, energy: r.energy ?? undefined, iterations: r.iterations };
+    // Key times, per-key omega and --at (an error for Spring) come from the key file (issue 15).
+    const r = computeCurve('spring', keys, frames, { ...springOptionsFrom(opts, frames, common), times: common.times, omega: common.omega, at: common.at });
+    return { curve: r.curve, energy: r.energy ?? undefined, iterations: r.iterations, times: r.times };
   },
 };

@@ -5,10 +5,24 @@
  */
 import { energy } from './analysis/curvature.ts';
 import type { Curve } from './interp/curve.ts';
-import { INTERP_METHODS, isInterpMethod, sampleCurve, type InterpMethod, type SampleOptions } from './interp/sample.ts';
+import {
+  createInterpCurve,
+  INTERP_METHODS,
+  intervalOf,
+  isInterpMethod,
+  rotationSplineRates,
+  sampleCurve,
+  sampleCurveTimed,
+  timeTolerance,
+  type InterpMethod,
+  type SampleOptions,
+  type TimedCurve,
+} from './interp/sample.ts';
+import { slerpFlat } from './interp/slerp.ts';
 import { InputError } from './quat/errors.ts';
 import type { Quat } from './quat/types.ts';
 import { createSpringSolver, type SpringOptions } from './spring/create.ts';
+import { springFrameTimes } from './spring/solver.ts';
 import type { SolverStatus } from './spring/solver.ts';
 
 /** Every method: the closed-form ones of the interpolation layer, and Spring (report 6.3.7). */
@@ -23,7 +37,11 @@ export function isMethod(s: string): s is Method {
 }
 
 /** Options of every method; each reads the ones it needs. */
-export type MethodOptions = SampleOptions & SpringOptions;
+export type MethodOptions = SampleOptions &
+  SpringOptions & {
+    /** rotation-spline: also return `angularVelocity` and `angularAcceleration` (other methods ignore it). */
+    derivatives?: boolean;
+  };
 
 /** What {@link computeCurve} returns. */
 export interface MethodResult {
@@ -39,6 +57,15 @@ export interface MethodResult {
   ms: number;
   /** Why Spring stopped; absent for closed-form methods. */
   status?: SolverStatus;
+  /**
+   * With key times (`times`): the time of each frame (issue 15). keyIndices[k] is then the frame at key k's
+   * time, or −1 when no frame falls on it; Spring places each key at its nearest frame (see {@link computeCurve}).
+   */
+  times?: Float64Array;
+  /** rotation-spline with `derivatives`: the spatial angular velocity per frame (3 numbers), radians per unit time. */
+  angularVelocity?: Float64Array;
+  /** rotation-spline with `derivatives`: the spatial angular acceleration per frame (3 numbers), radians per unit time². */
+  angularAcceleration?: Float64Array;
 }
 
 /** Milliseconds from the host's monotonic clock (performance.now in browsers, workers and Node); Date.now otherwise. */
@@ -75,14 +102,82 @@ export function spring(keys: readonly Quat[], n: number, opts: SpringOptions = {
   return { curve, energy: comparisonEnergy(frames), iterations: state.iteration, ms, status: state.status };
 }
 
-/** Any method by name over n frames (key frames included). Throws InputError on an unknown name or bad input. */
+/**
+ * Any method by name over n frames (key frames included). Throws InputError on an unknown name or bad input.
+ * With key times (`opts.times`) the closed-form methods are sampled at n equally spaced times from the first
+ * to the last key time, or at `opts.at` (see {@link sampleCurveTimed}), and the result carries `times`;
+ * Spring is solved on n frames at equally spaced times with each key at its nearest frame
+ * ({@link springFrameTimes}; `at` does not apply to Spring: use {@link createCurve}). `derivatives` adds the
+ * rotation spline's angular velocity and acceleration.
+ */
 export function computeCurve(method: Method, keys: readonly Quat[], n: number, opts: MethodOptions = {}): MethodResult {
-  if (method === 'spring') return spring(keys, n, opts);
+  if (method === 'spring') {
+    if (opts.at !== undefined) throw new InputError('at: Spring is solved on equally spaced frames, not at given times (use frames, or createCurve to evaluate between them)');
+    if (opts.times === undefined) return spring(keys, n, opts);
+    const r = spring(keys, n, opts);
+    return { ...r, times: springFrameTimes(opts.times, n).times };
+  }
   if (!isInterpMethod(method)) throw new InputError(`method: unknown method "${String(method)}" (one of ${METHODS.join(', ')})`);
   const t0 = now();
-  const curve = sampleCurve(method, keys, n, opts);
-  const ms = now() - t0;
-  return { curve, energy: comparisonEnergy(curve.frames), iterations: 0, ms };
+  let result: MethodResult;
+  if (opts.times !== undefined || opts.at !== undefined) {
+    const s = sampleCurveTimed(method, keys, n, opts);
+    result = { curve: s.curve, energy: 0, iterations: 0, ms: 0, times: s.times };
+    if (method === 'rotation-spline' && opts.derivatives) Object.assign(result, rotationSplineRates(keys, opts, { keyIndices: s.curve.keyIndices, times: s.times, interval: s.interval }));
+  } else {
+    const curve = sampleCurve(method, keys, n, opts);
+    result = { curve, energy: 0, iterations: 0, ms: 0 };
+    if (method === 'rotation-spline' && opts.derivatives) Object.assign(result, rotationSplineRates(keys, opts, { keyIndices: curve.keyIndices }));
+  }
+  result.ms = now() - t0;
+  result.energy = comparisonEnergy(result.curve.frames);
+  return result;
+}
+
+/**
+ * Any method as a function of time (issue 15): `evaluate(t)` for t in [t0, t1] and `evaluateMany` for a batch.
+ * Closed-form methods are evaluated exactly at any t ({@link createInterpCurve}; without key times key k
+ * sits at t = k, or at the `alpha` knots for Catmull–Rom and Kochanek–Bartels). Spring is not closed-form:
+ * it is solved on `frames` frames ({@link computeCurve}; required) and evaluate(t) is the Slerp between the two
+ * frames around t, with frame j at time times[j] (with key times) or at t = j (one frame, one unit of time).
+ */
+export function createCurve(method: Method, keys: readonly Quat[], opts: MethodOptions & { frames?: number } = {}): TimedCurve {
+  if (method !== 'spring') {
+    if (!isInterpMethod(method)) throw new InputError(`method: unknown method "${String(method)}" (one of ${METHODS.join(', ')})`);
+    return createInterpCurve(method, keys, opts);
+  }
+  if (opts.frames === undefined) throw new InputError('frames: Spring is solved on frames; createCurve needs opts.frames');
+  const r = computeCurve('spring', keys, opts.frames, { ...opts, at: undefined });
+  const f = r.curve.frames;
+  const m = f.length >> 2;
+  const times = r.times ?? Float64Array.from({ length: m }, (_, j) => j);
+  const t0 = times[0]!, t1 = times[m - 1]!;
+  const knots = Float64Array.from(r.curve.keyIndices, (j) => times[j]!);
+  const tol = timeTolerance(t0, t1);
+  let hint = 0;
+  const into = (t: number, out: Float64Array, o: number): void => {
+    if (typeof t !== 'number' || !Number.isFinite(t)) throw new InputError(`t: ${String(t)} is not a finite time`);
+    if (t < t0 - tol || t > t1 + tol) throw new InputError(`t: ${t} is outside the key times [${t0}, ${t1}]`);
+    const c = Math.min(t1, Math.max(t0, t));
+    hint = intervalOf(times, c, hint);
+    slerpFlat(out, o, f, 4 * hint, f, 4 * hint + 4, Math.min(1, (c - times[hint]!) / (times[hint + 1]! - times[hint]!)));
+  };
+  const one = new Float64Array(4);
+  return {
+    t0,
+    t1,
+    knots,
+    evaluate(t) {
+      into(t, one, 0);
+      return [one[0]!, one[1]!, one[2]!, one[3]!];
+    },
+    evaluateMany(ts, out) {
+      const res = out ?? new Float64Array(4 * ts.length);
+      if (res.length < 4 * ts.length) throw new RangeError(`evaluateMany: out holds ${res.length >> 2} rotations, ${ts.length} needed`);
+      for (let j = 0; j < ts.length; j++) into(ts[j]!, res, 4 * j);
+      return res;
+    },
+  };
 }
 
 /** Parses a comma-separated method list ("slerp,squad,spring"); InputError naming an unknown or empty entry. */

@@ -11,3 +11,5 @@ export * from './sample.ts';
 export * from './lineuler.ts';
 export * from './linmat.ts';
 export * from './hermite.ts';
+export * from './kochanek-bartels.ts';
+export * from './rotation-spline.ts';

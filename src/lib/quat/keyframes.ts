@@ -2,7 +2,7 @@
 import { fromAxisAngle } from './rotation.ts';
 import { eulerToQuat, isEulerOrder, EULER_ORDERS, type EulerOrder } from './euler.ts';
 import { InputError } from './errors.ts';
-import type { Quat } from './types.ts';
+import type { Quat, Vec3 } from './types.ts';
 
 function describe(v: unknown): string {
   if (v === null) return 'null';
@@ -178,4 +178,79 @@ export function keyFramesToJson(keys: readonly Quat[]): string {
     return `  { "w": ${JSON.stringify(q[0])}, "x": ${JSON.stringify(q[1])}, "y": ${JSON.stringify(q[2])}, "z": ${JSON.stringify(q[3])} }`;
   });
   return `{ "keys": [\n${lines.join(',\n')}\n] }\n`;
+}
+
+/**
+ * A key-frame file with its per-key fields (issue 15): the unit quaternions of {@link parseKeyFrames} and,
+ * when the entries carry them, `"t"` (the key's time), `"omega"` (the spatial angular velocity the curve
+ * must have at the key, [x, y, z] in radians per unit time) and `"tcb"` (Kochanek–Bartels tension,
+ * continuity, bias). `times` is present only when every key has `"t"`; `omega` and `tcb` only when some
+ * key has them, with null for the keys that do not.
+ */
+export interface KeyFramesWithFields {
+  keys: Quat[];
+  times?: number[];
+  omega?: (Vec3 | null)[];
+  tcb?: ([number, number, number] | null)[];
+}
+
+/**
+ * Key times `t_0 < t_1 < … ` as given: every entry finite and strictly above the one before. Throws an
+ * InputError naming the key and the field (`what` prefixes it, e.g. "key 3.t").
+ */
+export function validateKeyTimes(times: readonly number[], keyCount: number): number[] {
+  if (!Array.isArray(times)) throw new InputError('times: expected an array of numbers, one per key');
+  if (times.length !== keyCount) throw new InputError(`times: ${times.length} times for ${keyCount} keys (one per key)`);
+  return times.map((t, i) => {
+    const v = readFiniteNumber(t, `key ${i}.t`);
+    if (i > 0 && !(v > (times[i - 1] as number))) {
+      throw new InputError(`key ${i}.t is ${v}, not above key ${i - 1}.t = ${times[i - 1]} (times must increase strictly)`);
+    }
+    return v;
+  });
+}
+
+/**
+ * {@link parseKeyFrames} with the per-key fields `"t"`, `"omega"` and `"tcb"` of {@link KeyFramesWithFields}.
+ * Bare `[w, x, y, z]` entries carry no fields. Errors are InputErrors naming the key index and the field:
+ * a time on some keys only, a time that is not finite or not above the previous one, an `omega` or `tcb`
+ * that is not three finite numbers.
+ */
+export function parseKeyFramesWithFields(data: unknown): KeyFramesWithFields {
+  const keys = parseKeyFrames(data);
+  const entries = (Array.isArray(data) ? data : (data as { keys: unknown[] }).keys) as unknown[];
+  const field = (e: unknown, name: string): unknown => (isRecord(e) && name in e ? e[name] : undefined);
+  const out: KeyFramesWithFields = { keys };
+  const withT = entries.map((e) => field(e, 't') !== undefined);
+  if (withT.some(Boolean)) {
+    const missing = withT.indexOf(false);
+    if (missing >= 0) throw new InputError(`key ${missing} lacks "t" (give a time on every key or on none)`);
+    out.times = validateKeyTimes(entries.map((e) => field(e, 't') as number), keys.length);
+  }
+  const omega = entries.map((e, i): Vec3 | null => {
+    const v = field(e, 'omega');
+    if (v === undefined) return null;
+    const c = readNumbers(v, 3, `key ${i}.omega`);
+    return [c[0], c[1], c[2]];
+  });
+  if (omega.some((v) => v !== null)) out.omega = omega;
+  const tcb = entries.map((e, i): [number, number, number] | null => {
+    const v = field(e, 'tcb');
+    if (v === undefined) return null;
+    const c = readNumbers(v, 3, `key ${i}.tcb`);
+    return [c[0], c[1], c[2]];
+  });
+  if (tcb.some((v) => v !== null)) out.tcb = tcb;
+  return out;
+}
+
+/** {@link parseKeyFramesWithFields} from the text of a key-frame file; errors are InputErrors prefixed with `source`. */
+export function parseKeyFrameTextWithFields(text: string, source = 'input'): KeyFramesWithFields {
+  const data = parseJsonText(text, source);
+  try {
+    return parseKeyFramesWithFields(data);
+  } catch (err) {
+    if (err instanceof InputError) throw new InputError(`${source}: ${err.message}`);
+    throw err;
+  }
 }

@@ -3,7 +3,7 @@ import { InputError } from '../quat/errors.ts';
 import type { Quat } from '../quat/types.ts';
 import { createFastSolver, type FastOptions } from './fast.ts';
 import { createPaperSolver, type PaperOptions } from './paper.ts';
-import type { SpringSolver } from './solver.ts';
+import { springFrameTimes, type SpringSolver } from './solver.ts';
 
 /** The two solvers: the report's gradient descent (`paper`) and quatlab's Newton solver (`fast`). */
 export type SpringSolverName = 'paper' | 'fast';
@@ -19,6 +19,10 @@ export interface SpringOptions extends FastOptions, PaperOptions {
 /** Creates the named Spring solver for the keys over n frames. Throws InputError for bad input. */
 export function createSpringSolver(keys: readonly Quat[], n: number, opts: SpringOptions = {}): SpringSolver {
   const solver = opts.solver ?? 'fast';
+  if (opts.times !== undefined) {
+    const ft = springFrameTimes(opts.times, n);
+    opts = { ...opts, times: undefined, keyIndices: ft.keyIndices, frameTime: ft.frameTime };
+  }
   if (solver === 'fast') return createFastSolver(keys, n, opts);
   if (solver === 'paper') return createPaperSolver(keys, n, opts);
   throw new InputError(`Spring solver must be one of ${SPRING_SOLVER_NAMES.join(', ')}, got ${String(solver)}`);

@@ -3,7 +3,7 @@ export { createSpringProblem, curvatureWeights, type SpringEnergyOptions, type S
 export { springEnergy, springGradient } from './energy.ts';
 export { bandCholesky, bandCholeskySolve, bandMultiply, createBandMatrix, type BandMatrix } from './banded.ts';
 export { retract, TANGENT_BANDWIDTH, tangentNewtonSystem } from './tangent.ts';
-export { breakSymmetry, type SolverState, type SolverStatus, type SpringSolver, type SpringSolverOptions } from './solver.ts';
+export { breakSymmetry, springFrameTimes, type SolverState, type SolverStatus, type SpringSolver, type SpringSolverOptions } from './solver.ts';
 export { resampleCurve } from './resample.ts';
 export { createPaperSolver, reportSchedule, type PaperOptions, type PaperState, type ScheduleStage } from './paper.ts';
 export { createFastSolver, solveFast, type FastOptions } from './fast.ts';

@@ -106,7 +106,17 @@ export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperO
 
   const init = initialCurve(keys, n, opts);
   const keyCount = init.keys.length;
-  let schedule = opts.schedule ? [...opts.schedule] : reportSchedule(n, keyCount);
+  /**
+   * The key indices of a stage of m frames: the frame distribution, or with given key indices (keys with
+   * times, issue 15) the same fractions of the curve rounded to m frames; null when two keys would share a frame.
+   */
+  const stageKeys = (m: number): Int32Array | null => {
+    if (!opts.keyIndices) return distributeFrames(init.keys, m, opts.distribute ?? 'angle');
+    if (m === n) return init.curve.keyIndices;
+    const ki = Int32Array.from(init.curve.keyIndices, (k) => Math.round((k * (m - 1)) / (n - 1)));
+    return ki.every((k, i) => i === 0 || k > ki[i - 1]) ? ki : null;
+  };
+  let schedule = opts.schedule ? [...opts.schedule] : reportSchedule(n, keyCount).filter((s) => stageKeys(s.frames) !== null);
   if (schedule.length === 0) throw new InputError('Spring schedule has no stages');
   schedule.forEach((s, k) => {
     if (!Number.isInteger(s.frames) || s.frames < keyCount) throw new InputError(`Spring schedule stage ${k}: ${s.frames} frames cannot hold ${keyCount} keys`);
@@ -146,7 +156,7 @@ export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperO
   }
 
   // Stage 0 starts from the initial guess at its own frame count.
-  const first = schedule[0].frames === n ? init.curve : initialCurve(keys, schedule[0].frames, opts).curve;
+  const first = schedule[0].frames === n ? init.curve : initialCurve(keys, schedule[0].frames, { ...opts, keyIndices: stageKeys(schedule[0].frames) ?? undefined }).curve;
   breakSymmetry(first.frames, first.keyIndices, opts.breakSymmetry ?? 0, opts.seed ?? 1);
   Object.assign(state, { iteration: 0, stages: schedule.length, done: false, status: 'running', stepLength: e });
   enterStage(first.frames, first.keyIndices);
@@ -206,7 +216,8 @@ export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperO
           }
           // Multi-step: this stage's result, resampled, is the next stage's initial guess.
           const nf = schedule[stage + 1].frames;
-          const fineKeys = distributeFrames(init.keys, nf, opts.distribute ?? 'angle');
+          const fineKeys = stageKeys(nf);
+          if (!fineKeys) throw new InputError(`Spring schedule stage ${stage + 1}: ${nf} frames cannot give every key its own frame at its time`);
           const fine = resampleCurve(cur, state.keyIndices, fineKeys, new Float64Array(4 * nf));
           stage++;
           enterStage(fine, fineKeys);

@@ -3,10 +3,11 @@
  * (Slerp or Squad through the aligned keys) and the optional deterministic symmetry break.
  */
 import { InputError } from '../quat/errors.ts';
-import type { Quat } from '../quat/types.ts';
+import type { Quat, Vec3 } from '../quat/types.ts';
 import type { Curve } from '../interp/curve.ts';
 import type { Distribution } from '../interp/distribute.ts';
-import { prepareKeys, sampleCurve, validateFrameCount } from '../interp/sample.ts';
+import { equallySpacedTimes, prepareKeys, sampleCurve, sampleCurveAtKeyIndices, validateFrameCount } from '../interp/sample.ts';
+import { validateKeyTimes } from '../quat/keyframes.ts';
 import type { SpringEnergyOptions } from './problem.ts';
 
 /** Options of both solvers. Those a solver does not use are ignored. */
@@ -40,6 +41,23 @@ export interface SpringSolverOptions extends SpringEnergyOptions {
   readonly breakSymmetry?: number;
   /** Seed of the symmetry break's directions (mulberry32); default 1. */
   readonly seed?: number;
+  /**
+   * The frame of each key instead of a frame distribution (issue 15: keys with times sit at their nearest
+   * frame): starts at 0, ends at n − 1, increases strictly. `distribute` is then not read.
+   */
+  readonly keyIndices?: ArrayLike<number>;
+  /**
+   * Per key: the spatial angular velocity [x, y, z] the curve must have there (radians per unit time), or
+   * null. Honoured exactly in its discrete form (see `springConstraints`).
+   */
+  readonly omega?: readonly (Vec3 | null)[];
+  /** The time of one frame, Δt, for `omega` (default 1: one frame is one unit of time). */
+  readonly frameTime?: number;
+  /**
+   * Key times (issue 15): the n frames are equally spaced in time from the first to the last key time,
+   * each key at its nearest frame ({@link springFrameTimes}); sets `keyIndices` and `frameTime`.
+   */
+  readonly times?: readonly number[];
 }
 
 /** Why a solver stopped (or `running`). */
@@ -84,7 +102,9 @@ export function initialCurve(keys: readonly Quat[], n: number, opts: SpringSolve
     throw new InputError(`Spring option initial must be 'slerp' or 'squad', got ${String(initial)}`);
   }
   const q = springKeys(keys, n, opts);
-  const curve = sampleCurve(initial, q, n, { distribute: opts.distribute, align: false });
+  const curve = opts.keyIndices
+    ? sampleCurveAtKeyIndices(initial, q, validKeyIndices(opts.keyIndices, q.length, n), { align: false })
+    : sampleCurve(initial, q, n, { distribute: opts.distribute, align: false });
   // The sampler normalizes its keys again, which can move a key that is unit only to rounding by an
   // ulp; the solvers hold the keys of `prepareKeys(keys)` fixed bit for bit, so write those.
   q.forEach((key, k) => curve.frames.set(key, 4 * curve.keyIndices[k]));
@@ -94,6 +114,37 @@ export function initialCurve(keys: readonly Quat[], n: number, opts: SpringSolve
     if (!Number.isFinite(curve.frames[i])) throw new InputError(`Spring: the ${initial} initial guess is not finite at frame ${i >> 2}`);
   }
   return { keys: q, curve };
+}
+
+/**
+ * Spring through keys with times (issue 15): n frames at equally spaced times from t_0 to t_last, one frame
+ * lasting Δt = (t_last − t_0)/(n − 1), key k at the frame nearest its time, round((t_k − t_0)/Δt). Two keys
+ * on one frame is an InputError asking for more frames.
+ */
+export function springFrameTimes(times: readonly number[], n: number): { times: Float64Array; keyIndices: Int32Array; frameTime: number } {
+  const t = validateKeyTimes(times as number[], times.length);
+  if (!Number.isInteger(n) || n < t.length) throw new InputError(`frames: ${n} frames cannot hold the ${t.length} key frames`);
+  const t0 = t[0]!, t1 = t[t.length - 1]!;
+  const dt = (t1 - t0) / (n - 1);
+  const keyIndices = Int32Array.from(t, (tk, k) => (k === t.length - 1 ? n - 1 : Math.round((tk - t0) / dt)));
+  for (let k = 1; k < t.length; k++) {
+    if (!(keyIndices[k]! > keyIndices[k - 1]!)) {
+      throw new InputError(`frames: with ${n} frames, key ${k - 1}.t = ${t[k - 1]} and key ${k}.t = ${t[k]} fall on one frame (give more frames)`);
+    }
+  }
+  return { times: equallySpacedTimes(t0, t1, n), keyIndices, frameTime: dt };
+}
+
+/** Checks given key indices: one per key, 0 first, n − 1 last, strictly increasing; InputError naming the key. */
+export function validKeyIndices(ki: ArrayLike<number>, keyCount: number, n: number): Int32Array {
+  if (ki.length !== keyCount) throw new InputError(`Spring keyIndices: ${ki.length} indices for ${keyCount} keys`);
+  const out = Int32Array.from(ki);
+  for (let k = 0; k < keyCount; k++) {
+    if (out[k] !== ki[k] || (k === 0 ? out[k] !== 0 : !(out[k]! > out[k - 1]!)) || out[k]! > n - 1 || (k === keyCount - 1 && out[k] !== n - 1)) {
+      throw new InputError(`Spring keyIndices: key ${k} at frame ${ki[k]} (indices must start at 0, end at ${n - 1} and increase strictly)`);
+    }
+  }
+  return out;
 }
 
 /** mulberry32: a small seeded generator, so the symmetry break is deterministic (no Math.random in lib). */
