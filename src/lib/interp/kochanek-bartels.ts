@@ -10,7 +10,6 @@ import { conj, mul } from '../quat/algebra.ts';
 import { InputError } from '../quat/errors.ts';
 import { exp, log, pow } from '../quat/explog.ts';
 import type { Quat } from '../quat/types.ts';
-import { intervalAngle } from './distribute.ts';
 
 /** Tension, continuity and bias of one key. */
 export type Tcb = readonly [number, number, number];
@@ -24,7 +23,10 @@ export function alphaGrid(keys: readonly Quat[], alpha: number): Float64Array {
   if (typeof alpha !== 'number' || !Number.isFinite(alpha)) throw new InputError(`alpha: ${String(alpha)} is not a finite number`);
   const g = new Float64Array(keys.length);
   for (let i = 0; i + 1 < keys.length; i++) {
-    const delta = Math.pow(2 * intervalAngle(keys[i]!, keys[i + 1]!), alpha);
+    // The package's (2·acos(q_i·q_{i+1}))^α on canonicalized keys, i.e. with |q_i·q_{i+1}|, acos as it computes it.
+    const a = keys[i]!, b = keys[i + 1]!;
+    const d = Math.min(1, Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]));
+    const delta = Math.pow(2 * Math.acos(d), alpha);
     if (!(delta > 0) || !Number.isFinite(delta)) {
       throw new InputError(`alpha: keys ${i} and ${i + 1} are the same rotation, which alpha ${alpha} cannot parameterize (use alpha 0 or key times)`);
     }
@@ -66,7 +68,7 @@ export function kbControlQuaternions(q_1: Quat, q0: Quat, q1: Quat, t_1: number,
   return [mul(expMap(wb[0]!, wb[1]!, wb[2]!), q0), mul(expMap(wa[0]!, wa[1]!, wa[2]!), q0)];
 }
 
-/** `_natural_control_quaternion`: (third first⁻¹)^½ first, the natural end condition of a cubic segment. */
+/** `_natural_control_quaternion(first, third)`: (third first⁻¹)^½ first. */
 function naturalControl(first: Quat, third: Quat): Quat {
   return mul(pow(mul(third, conj(first)), 0.5), first);
 }
@@ -74,7 +76,7 @@ function naturalControl(first: Quat, third: Quat): Quat {
 /**
  * The control quaternions of `splines.quaternion.KochanekBartels(keys, grid, tcb=…, endconditions='natural')`:
  * 4 per segment, 16 numbers per segment in the returned array ([q_i, after_i, before_{i+1}, q_{i+1}]), with
- * natural end controls on the first and last segment and, for two keys, the Slerp-like cubic
+ * the package's natural end controls on the first and last segment (see below) and, for two keys, the Slerp-like cubic
  * [q0, r q0, r⁻¹ q1, q1], r = (q1 q0⁻¹)^⅓. Keys must be unit and hemisphere-aligned (the package's
  * `canonicalized`); `tcb[i]` is read for interior keys only (the ends have natural conditions).
  */
@@ -97,8 +99,11 @@ export function kbControlPoints(keys: readonly Quat[], grid: ArrayLike<number>, 
   }
   for (let s = 0; s < K - 1; s++) {
     put(s, 0, keys[s]!);
-    put(s, 1, s === 0 ? naturalControl(keys[0]!, before[1]!) : after[s]!);
-    put(s, 2, s === K - 2 ? naturalControl(keys[K - 1]!, after[K - 2]!) : before[s + 1]!);
+    // The package's `_end_control_quaternion(start, [q_0, control_points[0], control_points[1]])` unpacks
+    // `first, _, third` and so passes q_0 and q_1 (not the inner control): its natural end control is the
+    // Slerp midpoint (q_1 q_0⁻¹)^½ q_0 of the segment's keys, and likewise (q_{n−1} q_n⁻¹)^½ q_n at the end.
+    put(s, 1, s === 0 ? naturalControl(keys[0]!, keys[1]!) : after[s]!);
+    put(s, 2, s === K - 2 ? naturalControl(keys[K - 1]!, keys[K - 2]!) : before[s + 1]!);
     put(s, 3, keys[s + 1]!);
   }
   for (let i = 0; i < out.length; i++) {

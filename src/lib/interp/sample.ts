@@ -443,15 +443,19 @@ export function createInterpCurve(method: InterpMethod, keys: readonly Quat[], o
   const K = q.length;
   const t0 = grid[0]!, t1 = grid[K - 1]!;
   let hint = 0;
+  const tol = timeTolerance(t0, t1);
+  /** t within [t0, t1] (a time within the tolerance outside is taken as the end), its interval in `hint`. */
   const check = (t: number): number => {
     if (typeof t !== 'number' || !Number.isFinite(t)) throw new InputError(`t: ${String(t)} is not a finite time`);
-    if (t < t0 || t > t1) throw new InputError(`t: ${t} is outside the key times [${t0}, ${t1}]`);
-    hint = intervalOf(grid, t, hint);
-    return hint;
+    if (t < t0 - tol || t > t1 + tol) throw new InputError(`t: ${t} is outside the key times [${t0}, ${t1}]`);
+    const c = t < t0 ? t0 : t > t1 ? t1 : t;
+    hint = intervalOf(grid, c, hint);
+    return c;
   };
   const one = new Float64Array(4);
-  const into = (t: number, out: Float64Array, o: number): void => {
-    const i = check(t);
+  const into = (time: number, out: Float64Array, o: number): void => {
+    const t = check(time);
+    const i = hint;
     if (t === grid[i]) out.set(q[i]!, o);
     else if (t === t1) out.set(q[K - 1]!, o);
     else seg(out, o, i, (t - grid[i]!) / (grid[i + 1]! - grid[i]!));
@@ -475,9 +479,9 @@ export function createInterpCurve(method: InterpMethod, keys: readonly Quat[], o
   if (method === 'rotation-spline') {
     const s = fitRotationSpline(q, grid);
     const w = new Float64Array(3), a = new Float64Array(3);
-    const at = (t: number): void => {
-      const i = check(t);
-      rotationSplineDerivatives(s, i, t - grid[i]!, w, a, 0);
+    const at = (time: number): void => {
+      const t = check(time);
+      rotationSplineDerivatives(s, hint, t - grid[hint]!, w, a, 0);
     };
     curve.angularVelocity = (t) => (at(t), [w[0]!, w[1]!, w[2]!]);
     curve.angularAcceleration = (t) => (at(t), [a[0]!, a[1]!, a[2]!]);
