@@ -9,6 +9,7 @@
  * The gradient below is the report's chain (6.29) with the sub-derivatives 6.30–6.39 collected through
  * u = ∂K/∂d = 2(d − (d·q/q·q) q), which is 2l²κ̃: the same numbers, fewer operations.
  */
+import { gatherGradient } from './constraints.ts';
 import type { SpringProblem } from './problem.ts';
 
 /** Parameter widths below this are clamped (eq. 6.24 can vanish between coincident frames). */
@@ -128,6 +129,8 @@ function springEnergyGradient(problem: SpringProblem, f: Float64Array, out: Floa
   }
 
   if (out) {
+    // Angular-velocity constraints (issue 15): a frame q_j = T_j q_r passes its gradient on to q_r.
+    if (problem.constraints) gatherGradient(problem.constraints, out);
     // The report's algorithm: "We set the gradient to zero in all key frames."
     for (let i = 0; i < n; i++) {
       if (isKey[i]) {

@@ -22,6 +22,7 @@ import type { Curve } from '../interp/curve.ts';
 import { bandCholesky, bandCholeskySolve, createBandMatrix } from './banded.ts';
 import { springEnergy, springGradient } from './energy.ts';
 import { createSpringProblem } from './problem.ts';
+import { enforceConstraints, springConstraints } from './constraints.ts';
 import {
   breakSymmetry,
   initialCurve,
@@ -101,7 +102,8 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   const tolerance = positiveNumber('tolerance', opts.tolerance, 1e-10);
   let frames: Float64Array;
   let keyIndices: Int32Array;
-  const warm = opts.warm ? warmFrames(opts.warm, springKeys(keys, n, opts), n) : null;
+  const q = springKeys(keys, n, opts);
+  const warm = opts.warm ? warmFrames(opts.warm, q, n) : null;
   if (opts.warm && warm) {
     frames = warm;
     keyIndices = Int32Array.from(opts.warm.keyIndices);
@@ -111,12 +113,16 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
     keyIndices = init.curve.keyIndices;
   }
   // The penalty c_g vanishes on the sphere, where this solver stays.
-  const problem = createSpringProblem(n, keyIndices, { l: opts.l, ck: opts.ck, cw: opts.cw });
+  // Angular velocity at keys (issue 15): frames pinned or following another, exactly, from the start on.
+  const constraints = springConstraints(q, keyIndices, n, opts.omega, opts.frameTime ?? 1);
+  const problem = createSpringProblem(n, keyIndices, { l: opts.l, ck: opts.ck, cw: opts.cw }, constraints);
   breakSymmetry(frames, keyIndices, opts.breakSymmetry ?? 0, opts.seed ?? 1);
+  if (constraints) enforceConstraints(constraints, frames);
+  const bandwidth = constraints ? constraints.bandwidth : TANGENT_BANDWIDTH;
 
   const m = 3 * n;
-  const hess = createBandMatrix(m, TANGENT_BANDWIDTH);
-  const work = createBandMatrix(m, TANGENT_BANDWIDTH);
+  const hess = createBandMatrix(m, bandwidth);
+  const work = createBandMatrix(m, bandwidth);
   const grad = new Float64Array(m);
   const rhs = new Float64Array(m);
   const delta = new Float64Array(m);
@@ -217,7 +223,7 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
       throw new Error('Spring fast solver: the energy or its gradient became non-finite (this is a bug: frames are unit)');
     }
     let scale = 0;
-    for (let r = 0; r < m; r++) scale = Math.max(scale, Math.abs(hess.data[r * (TANGENT_BANDWIDTH + 1)]));
+    for (let r = 0; r < m; r++) scale = Math.max(scale, Math.abs(hess.data[r * (bandwidth + 1)]));
     const muMin = 1e-12 * (scale || 1);
     for (let tries = 0; tries < MAX_TRIES; tries++) {
       work.data.set(hess.data);

@@ -16,6 +16,7 @@ import type { Quat } from '../quat/types.ts';
 import { distributeFrames } from '../interp/distribute.ts';
 import { springGradient } from './energy.ts';
 import { createSpringProblem, type SpringProblem } from './problem.ts';
+import { enforceConstraints, springConstraints, type SpringConstraints } from './constraints.ts';
 import { resampleCurve } from './resample.ts';
 import {
   breakSymmetry,
@@ -83,6 +84,7 @@ function projectAll(f: Float64Array, problem: SpringProblem): void {
     const r = Math.hypot(f[o], f[o + 1], f[o + 2], f[o + 3]);
     if (r > 0) { f[o] /= r; f[o + 1] /= r; f[o + 2] /= r; f[o + 3] /= r; }
   }
+  if (problem.constraints) enforceConstraints(problem.constraints, f);
 }
 
 /**
@@ -136,9 +138,27 @@ export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperO
   let stageIter = 0;
   const state = {} as PaperState;
 
+  /**
+   * The angular-velocity constraints of a stage of m frames: one frame lasts frameTime·(n − 1)/(m − 1) there.
+   * A coarse stage where they cannot hold (a frame would turn by π, or neighbours are keys) goes without
+   * them; the last stage, n frames, always has them (or the InputError).
+   */
+  function stageConstraints(m: number, keyIndices: Int32Array): SpringConstraints | null {
+    const dt = ((opts.frameTime ?? 1) * (n - 1)) / (m - 1);
+    if (m === n) return springConstraints(init.keys, keyIndices, m, opts.omega, dt);
+    try {
+      return springConstraints(init.keys, keyIndices, m, opts.omega, dt);
+    } catch (err) {
+      if (err instanceof InputError) return null;
+      throw err;
+    }
+  }
+
   function enterStage(frames: Float64Array, keyIndices: Int32Array): void {
     const m = frames.length >> 2;
-    problem = createSpringProblem(m, keyIndices, energyOpts);
+    const constraints = stageConstraints(m, keyIndices);
+    problem = createSpringProblem(m, keyIndices, energyOpts, constraints);
+    if (constraints) enforceConstraints(constraints, frames);
     cur = frames;
     next = new Float64Array(4 * m);
     grad = new Float64Array(4 * m);
@@ -183,6 +203,7 @@ export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperO
     for (let tries = 0; tries < 60; tries++) {
       for (let i = 0; i < cur.length; i++) next[i] = cur[i] - gscale * grad[i];
       if (project === 'each') projectAll(next, problem);
+      if (problem.constraints) enforceConstraints(problem.constraints, next);
       const En = springGradient(problem, next, gradNext);
       if (Number.isFinite(En) && En <= E) {
         [cur, next] = [next, cur];

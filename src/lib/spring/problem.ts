@@ -3,6 +3,7 @@
  * and turned into the flat per-frame arrays the hot loops read.
  */
 import { InputError } from '../quat/errors.ts';
+import type { SpringConstraints } from './constraints.ts';
 
 /** Options of the Spring energy F (report eqs. 6.23–6.28, 6.40–6.43). */
 export interface SpringEnergyOptions {
@@ -28,8 +29,13 @@ export interface SpringProblem {
   readonly n: number;
   /** Frame index of each key, strictly increasing, first 0 and last N − 1. */
   readonly keyIndices: Int32Array;
-  /** 1 at key frames (held fixed, gradient zero there), 0 elsewhere. */
+  /**
+   * 1 at frames that are not variables of their own: key frames (held fixed, gradient zero there) and, with
+   * angular-velocity constraints, the frames they pin or make follow another (`constraints`); 0 elsewhere.
+   */
   readonly isKey: Uint8Array;
+  /** Angular-velocity constraints at keys (issue 15), or null. */
+  readonly constraints: SpringConstraints | null;
   /** Weight of frame i's curvature term: c_k at interior key frames, 1 elsewhere. */
   readonly weight: Float64Array;
   /** True for l of eq. 6.24, false for l = 1 (eq. 6.43). */
@@ -66,6 +72,7 @@ export function createSpringProblem(
   n: number,
   keyIndices: ArrayLike<number>,
   opts: SpringEnergyOptions = {},
+  constraints: SpringConstraints | null = null,
 ): SpringProblem {
   if (!Number.isInteger(n) || n < 2) throw new InputError(`Spring needs at least 2 frames, got ${String(n)}`);
   const m = keyIndices.length;
@@ -85,7 +92,12 @@ export function createSpringProblem(
   const ck = nonNegative('ck', opts.ck, 1);
   const isKey = new Uint8Array(n);
   for (let k = 0; k < m; k++) isKey[ki[k]] = 1;
+  if (constraints) {
+    if (constraints.vars.length !== n) throw new InputError(`Spring constraints are for ${constraints.vars.length} frames, not ${n}`);
+    for (let j = 0; j < n; j++) if (constraints.vars[j] !== j) isKey[j] = 1;
+  }
   return {
+    constraints,
     n,
     keyIndices: ki,
     isKey,

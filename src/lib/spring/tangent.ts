@@ -13,6 +13,7 @@
  * 3×3 blocks, half-bandwidth 8 in the 3N tangent coordinates.
  */
 import type { BandMatrix } from './banded.ts';
+import { enforceConstraints } from './constraints.ts';
 import { MIN_WIDTH } from './energy.ts';
 import type { SpringProblem } from './problem.ts';
 
@@ -110,6 +111,7 @@ export function tangentNewtonSystem(
   ambient: Float64Array,
 ): number {
   const { n, weight, averageWidth, cw, isKey } = problem;
+  const vars = problem.constraints ? problem.constraints.vars : null;
   const needChords = averageWidth || cw > 0;
   const band = hess.data;
   const bw = hess.b + 1;
@@ -174,7 +176,7 @@ export function tangentNewtonSystem(
     for (let t = 0; t < 12; t++) ambient[a0 + t] += amb[t];
 
     // Skip the Hessian of terms that touch no free frame.
-    if (isKey[i - 1] && isKey[i] && isKey[i + 1]) continue;
+    if (vars ? vars[i - 1]! < 0 && vars[i]! < 0 && vars[i + 1]! < 0 : isKey[i - 1] && isKey[i] && isKey[i + 1]) continue;
 
     // Projected vectors.
     project(f, a0, qw, qx, qy, qz, gh, 0);
@@ -224,6 +226,10 @@ export function tangentNewtonSystem(
       }
     }
 
+    if (vars) {
+      scatterMapped(vars, i, band, bw);
+      continue;
+    }
     // Scatter the lower half of the local block into the band, skipping key frames.
     for (let bj = 0; bj < 3; bj++) {
       const fj = i - 1 + bj;
@@ -258,7 +264,43 @@ export function tangentNewtonSystem(
     const qg = f[o] * ambient[o] + f[o + 1] * ambient[o + 1] + f[o + 2] * ambient[o + 2] + f[o + 3] * ambient[o + 3];
     for (let r = 0; r < 3; r++) band[(r0 + r) * bw] -= qg;
   }
+  if (problem.constraints) {
+    // A dependent frame q_j = T_j q_r moves with q_r's δ: its gradient and curvature correction go to q_r.
+    for (const j of problem.constraints.dependent) {
+      const o = 4 * j, r0 = 3 * vars![j]!;
+      project(f, o, ambient[o], ambient[o + 1], ambient[o + 2], ambient[o + 3], gTmp, 0);
+      grad[r0] += gTmp[0]; grad[r0 + 1] += gTmp[1]; grad[r0 + 2] += gTmp[2];
+      const qg = f[o] * ambient[o] + f[o + 1] * ambient[o + 1] + f[o + 2] * ambient[o + 2] + f[o + 3] * ambient[o + 3];
+      for (let r = 0; r < 3; r++) band[(r0 + r) * bw] -= qg;
+    }
+  }
   return energy;
+}
+
+/**
+ * Scatters the local 9×9 block of the term at frame i (lower triangle in H) into the band in the variables'
+ * coordinates: frame f moves with the δ of frame vars[f] (−1: fixed), so the band gets PᵀHP with P the
+ * 0/1 map from variables to frames; only entries on or below the diagonal are stored.
+ */
+function scatterMapped(vars: Int32Array, i: number, band: Float64Array, bw: number): void {
+  for (let bj = 0; bj < 3; bj++) {
+    const vj = vars[i - 1 + bj]!;
+    if (vj < 0) continue;
+    for (let bk = 0; bk < 3; bk++) {
+      const vk = vars[i - 1 + bk]!;
+      if (vk < 0 || vk > vj) continue;
+      for (let r = 0; r < 3; r++) {
+        const R = 3 * vj + r;
+        const x = bj * 3 + r;
+        for (let c = 0; c < 3; c++) {
+          const C = 3 * vk + c;
+          if (C > R) continue;
+          const y = bk * 3 + c;
+          band[R * bw + (R - C)] += x >= y ? H[x * 9 + y] : H[y * 9 + x];
+        }
+      }
+    }
+  }
 }
 
 /**
@@ -306,4 +348,5 @@ export function retract(
     const inv = 1 / Math.sqrt(nw * nw + nx * nx + ny * ny + nz * nz);
     out[o] = nw * inv; out[o + 1] = nx * inv; out[o + 2] = ny * inv; out[o + 3] = nz * inv;
   }
+  if (problem.constraints) enforceConstraints(problem.constraints, out);
 }
