@@ -37,6 +37,7 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
   const dst = outThree as unknown as number[];
   const src = xyzw as unknown as number[];
 
+  const tcbs = k.map((_, i) => [0.3 * Math.sin(i), 0.2 * Math.cos(i), -0.1] as const);
   const fns = {
     three: () => {
       let o = 0;
@@ -60,6 +61,10 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
       return out[o - 1];
     },
     sampleSlerp: () => sampleCurve('slerp', k, samples, { distribute: 'uniform' }).frames[7],
+    // Issue 15's methods, sampling the same 1e6 frames over the same keys.
+    'catmull-rom': () => sampleCurve('catmull-rom', k, samples, { distribute: 'uniform' }).frames[7],
+    'kochanek-bartels': () => sampleCurve('kochanek-bartels', k, samples, { distribute: 'uniform', tcb: tcbs }).frames[7],
+    'rotation-spline': () => sampleCurve('rotation-spline', k, samples, { distribute: 'uniform' }).frames[7],
     sampleSquad: () => sampleCurve('squad', k, samples, { distribute: 'uniform' }).frames[7],
   };
   const t = timeInterleaved(fns, quick ? 3 : 7);
@@ -78,5 +83,15 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
     { name: 'interp: squadFlat kernel', ms: t.squad!, samples, msamples_per_s: msps(t.squad!), ratio_vs_three: t.three! / t.squad! },
     { name: "interp: sampleCurve('slerp')", ms: t.sampleSlerp!, samples, msamples_per_s: msps(t.sampleSlerp!), ratio_vs_three: t.three! / t.sampleSlerp! },
     { name: "interp: sampleCurve('squad')", ms: t.sampleSquad!, samples, msamples_per_s: msps(t.sampleSquad!), ratio_vs_three: t.three! / t.sampleSquad! },
+    // Issue 15 goal: each new method samples 1e6 frames at ≥ 0.5× the throughput of the Slerp kernel.
+    ...(['catmull-rom', 'kochanek-bartels', 'rotation-spline'] as const).map((m) => ({
+      name: `interp.${m}`,
+      ms: t[m]!,
+      samples,
+      msamples_per_s: msps(t[m]!),
+      ratio_vs_slerp: t.slerp! / t[m]!,
+      goal_ratio_vs_slerp: 0.5,
+      goal_met: t.slerp! / t[m]! >= 0.5,
+    })),
   ];
 }

@@ -20,6 +20,7 @@ import {
   createSpringProblem,
   fromAxisAngle,
   getPreset,
+  log,
   mul,
   normalize,
   prepareKeys,
@@ -188,6 +189,43 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
     paper_energy_over_min: paperE / minimum,
     min: minimum,
   });
+
+  // Issue 15: Spring with angular-velocity constraints (ω = 0 at the first and last key, at rest, and at key 2
+  // one and a half times the rate of the unconstrained solution there), cold from Slerp, table51 at 550 frames.
+  {
+    const free = solveFast(t51.keys, 550, {});
+    const k2 = free.keyIndices[2];
+    const f = free.frames;
+    const rel = mul([f[4 * k2 + 4], f[4 * k2 + 5], f[4 * k2 + 6], f[4 * k2 + 7]], [f[4 * k2 - 4], -f[4 * k2 - 3], -f[4 * k2 - 2], -f[4 * k2 - 1]]);
+    const l = log(rel);
+    const omega = t51.keys.map((_, k) => (k === 0 || k === t51.keys.length - 1 ? [0, 0, 0] : k === 2 ? [1.5 * l[1], 1.5 * l[2], 1.5 * l[3]] : null)) as SpringOptions['omega'];
+    const opts: SpringOptions = { omega };
+    for (let i = 0; i < 5; i++) solveFast(t51.keys, 550, opts);
+    // Interleaved with the unconstrained cold solve, on wall and CPU time (the goal reads the wall time).
+    const both = { constrained: () => solveFast(t51.keys, 550, opts), free: () => solveFast(t51.keys, 550, {}) };
+    const wallT = timeInterleaved(both, quick ? 3 : 15);
+    const cpuT = timeInterleaved(both, quick ? 3 : 15, cpuClock);
+    const ms = wallT.constrained;
+    const r = solveFast(t51.keys, 550, opts);
+    const g = r.frames, n = 550;
+    const q = (j: number) => [g[4 * j], g[4 * j + 1], g[4 * j + 2], g[4 * j + 3]] as const;
+    const inv = (a: readonly number[]) => [a[0], -a[1], -a[2], -a[3]] as const;
+    const lf = log(mul(q(1), inv(q(0)))), ll = log(mul(q(n - 1), inv(q(n - 2)))), lk = log(mul(q(k2 + 1), inv(q(k2 - 1))));
+    const constraintErr = Math.max(...[1, 2, 3].map((c) => Math.max(Math.abs(2 * lf[c]), Math.abs(2 * ll[c]), Math.abs(lk[c] - omega![2]![c - 1]))));
+    out.push({
+      name: 'spring.fast.omega.table51.550',
+      ms,
+      iterations: r.iteration,
+      status: r.status,
+      energy: r.energy,
+      energy_unconstrained: free.energy,
+      cpu_ms: cpuT.constrained,
+      unconstrained_ms: wallT.free,
+      unconstrained_cpu_ms: cpuT.free,
+      constraint_err: constraintErr,
+      goal_under_10ms: ms < 10,
+    });
+  }
 
   // The goals of issue 4, each read off the entries above (true = met in this run).
   const fast = out.filter((r) => /^spring\.fast\.[^.]+\.(200|550)$/.test(r.name) && !r.name.startsWith('spring.fast.warm'));
