@@ -67,6 +67,18 @@ describe('catmull-rom and kochanek-bartels match splines.quaternion to 1e-9', ()
     }
   });
 
+  it('dense sampling (the batch kernel, h stepped from the first sample of each interval) is the De Casteljau curve of evaluate to 1e-12', () => {
+    for (const c of fixture.splines) {
+      for (const m of ['catmull-rom', 'kochanek-bartels'] as const) {
+        const r = computeCurve(m, c.keys, 3001, { times: c.times, tcb: c.tcb });
+        const e = createCurve(m, c.keys, { times: c.times, tcb: c.tcb }).evaluateMany(r.times!);
+        let worst = 0;
+        for (let i = 0; i < e.length; i++) worst = Math.max(worst, Math.abs(e[i]! - r.curve.frames[i]!));
+        expect(worst).toBeLessThan(1e-12);
+      }
+    }
+  });
+
   it('kochanek-bartels with TCB 0,0,0 on every key is catmull-rom bit for bit', () => {
     const c = fixture.splines[4]!;
     const a = computeCurve('catmull-rom', c.keys, 300).curve.frames;

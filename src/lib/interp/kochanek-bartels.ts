@@ -10,6 +10,8 @@ import { conj, mul } from '../quat/algebra.ts';
 import { InputError } from '../quat/errors.ts';
 import { exp, log, pow } from '../quat/explog.ts';
 import type { Quat } from '../quat/types.ts';
+import { deCasteljauFlat } from './bezier.ts';
+import { slerpArc } from './slerp.ts';
 
 /** Tension, continuity and bias of one key. */
 export type Tcb = readonly [number, number, number];
@@ -123,4 +125,202 @@ export function validateTcb(tcb: readonly (Tcb | null | undefined)[] | undefined
     }
     return [t[0], t[1], t[2]];
   });
+}
+
+/** Samples between exact re-evaluations of the recurrences in {@link cubicSlerpRange}. */
+const RESYNC = 128;
+/** Largest angle difference taken by the series of {@link cubicSlerpRange} (error below δ⁸/8! ≈ 2.5e-21). */
+const SMALL = 0.01;
+
+/** Scratch size of {@link cubicSlerpRange}. */
+export const CUBIC_RANGE_WORK = 43;
+
+/**
+ * The frames of the cubic De Casteljau Slerp curve of control points b[bo..bo+15] (a segment of
+ * {@link kbControlPoints}) at h = h0 + j·dh, j = 0 … count − 1, into out from offset o: the curve of
+ * `deCasteljauFlat` (report 6.2.1's construction) to about 1e-15, for dense sampling. The first level's
+ * three points move on fixed great circles (slerpArc), so their cos/sin(hΩ) follow the angle-addition
+ * recurrence. On the two upper levels, Slerp(A, B, h) = cos(hφ) A + sin(hφ) r/‖r‖ with r = B − (A·B)A and
+ * φ = atan2(‖r‖, A·B); between dense samples φ changes by δφ = asin(‖r‖d′ − (A·B)s′)
+ * (d′, s′ of the previous sample), whose sine is the numerator (both points are unit), and hφ by a small δθ,
+ * so asin, cos and sin are needed only of those tiny differences, by their series to δ⁷ (below 2.5e-21
+ * for |δ| < 0.01). Every 128th sample, and whenever a
+ * difference is not small, everything is computed exactly instead, so rounding cannot accumulate; (nearly)
+ * antipodal points fall back to `deCasteljauFlat`.
+ */
+export function cubicSlerpRange(out: Float64Array, o: number, b: Float64Array, bo: number, h0: number, dh: number, count: number, work: Float64Array): void {
+  for (let k = 0; k < 3; k++) slerpArc(work, 9 * k, b, bo + 4 * k, b, bo + 4 * k + 4);
+  const a0w = work[0]!, a0x = work[1]!, a0y = work[2]!, a0z = work[3]!, u0w = work[4]!, u0x = work[5]!, u0y = work[6]!, u0z = work[7]!, w0 = work[8]!;
+  const a1w = work[9]!, a1x = work[10]!, a1y = work[11]!, a1z = work[12]!, u1w = work[13]!, u1x = work[14]!, u1y = work[15]!, u1z = work[16]!, w1 = work[17]!;
+  const a2w = work[18]!, a2x = work[19]!, a2y = work[20]!, a2z = work[21]!, u2w = work[22]!, u2x = work[23]!, u2y = work[24]!, u2z = work[25]!, w2 = work[26]!;
+  const cd0 = Math.cos(dh * w0), sd0 = Math.sin(dh * w0);
+  const cd1 = Math.cos(dh * w1), sd1 = Math.sin(dh * w1);
+  const cd2 = Math.cos(dh * w2), sd2 = Math.sin(dh * w2);
+  let C0 = 1, S0 = 0, C1 = 1, S1 = 0, C2 = 1, S2 = 0;
+  let d2 = 0, s2 = 0, phi2 = 0, th2 = 0, c2 = 1, sn2 = 0;
+  let d3 = 0, s3 = 0, phi3 = 0, th3 = 0, c3 = 1, sn3 = 0;
+  let d4 = 0, s4 = 0, phi4 = 0, th4 = 0, c4 = 1, sn4 = 0;
+  let q0w = 0, q0x = 0, q0y = 0, q0z = 0, q1w = 0, q1x = 0, q1y = 0, q1z = 0;
+  const scratch = work.subarray(27, 43);
+  for (let j = 0; j < count; j++) {
+    const h = h0 + j * dh;
+    const exact = j % RESYNC === 0;
+    if (exact) {
+      C0 = Math.cos(h * w0); S0 = Math.sin(h * w0);
+      C1 = Math.cos(h * w1); S1 = Math.sin(h * w1);
+      C2 = Math.cos(h * w2); S2 = Math.sin(h * w2);
+    } else {
+      let t = C0 * cd0 - S0 * sd0; S0 = S0 * cd0 + C0 * sd0; C0 = t;
+      t = C1 * cd1 - S1 * sd1; S1 = S1 * cd1 + C1 * sd1; C1 = t;
+      t = C2 * cd2 - S2 * sd2; S2 = S2 * cd2 + C2 * sd2; C2 = t;
+    }
+    // Level 1: the three points on the control polygon's great circles.
+    const p0w = C0 * a0w + S0 * u0w, p0x = C0 * a0x + S0 * u0x, p0y = C0 * a0y + S0 * u0y, p0z = C0 * a0z + S0 * u0z;
+    const p1w = C1 * a1w + S1 * u1w, p1x = C1 * a1x + S1 * u1x, p1y = C1 * a1y + S1 * u1y, p1z = C1 * a1z + S1 * u1z;
+    const p2w = C2 * a2w + S2 * u2w, p2x = C2 * a2x + S2 * u2x, p2y = C2 * a2y + S2 * u2y, p2z = C2 * a2z + S2 * u2z;
+    let antipodal = false;
+    const oo = o + 4 * j;
+      {
+        // Level 2: Slerp(p0, p1, h), its angle carried from the previous sample.
+        const d = p0w * p1w + p0x * p1x + p0y * p1y + p0z * p1z;
+        let rw = p1w - d * p0w, rx = p1x - d * p0x, ry = p1y - d * p0y, rz = p1z - d * p0z;
+        let r2 = rw * rw + rx * rx + ry * ry + rz * rz;
+        if (r2 < 1e-8) {
+          // Second Gram–Schmidt pass, as slerpFlat does, where the first leaves a part along A comparable to r.
+          const e = p0w * rw + p0x * rx + p0y * ry + p0z * rz;
+          rw -= e * p0w; rx -= e * p0x; ry -= e * p0y; rz -= e * p0z;
+          r2 = rw * rw + rx * rx + ry * ry + rz * rz;
+          if (d < 0 && r2 <= 1e-31) antipodal = true;
+        }
+        const sq = Math.sqrt(r2);
+        // sin δφ = ‖r‖d′ − (A·B)s′ to rounding, since (A·B)² + ‖r‖² = 1 for unit A and B.
+        const den = d * d2 + sq * s2;
+        const x = sq * d2 - d * s2;
+        let c: number, sn: number;
+        if (!exact && den > 0 && x < SMALL && x > -SMALL) {
+          const x2 = x * x;
+          phi2 += x * (1 + x2 * (1 / 6 + x2 * (3 / 40 + x2 * (5 / 112))));
+          const theta = h * phi2;
+          const dt = theta - th2;
+          th2 = theta;
+          if (dt < SMALL && dt > -SMALL) {
+            const t2 = dt * dt;
+            const cd = 1 - t2 * (1 / 2 - t2 * (1 / 24 - t2 / 720));
+            const sd = dt * (1 - t2 * (1 / 6 - t2 * (1 / 120 - t2 / 5040)));
+            c = c2 * cd - sn2 * sd;
+            sn = sn2 * cd + c2 * sd;
+          } else {
+            c = Math.cos(theta);
+            sn = Math.sin(theta);
+          }
+        } else {
+          phi2 = Math.atan2(sq, d);
+          th2 = h * phi2;
+          c = Math.cos(th2);
+          sn = Math.sin(th2);
+        }
+        d2 = d; s2 = sq; c2 = c; sn2 = sn;
+        const k = sq > 0 ? sn / sq : 0;
+        q0w = c * p0w + k * rw;
+        q0x = c * p0x + k * rx;
+        q0y = c * p0y + k * ry;
+        q0z = c * p0z + k * rz;
+      }
+      {
+        // Level 2: Slerp(p1, p2, h), its angle carried from the previous sample.
+        const d = p1w * p2w + p1x * p2x + p1y * p2y + p1z * p2z;
+        let rw = p2w - d * p1w, rx = p2x - d * p1x, ry = p2y - d * p1y, rz = p2z - d * p1z;
+        let r2 = rw * rw + rx * rx + ry * ry + rz * rz;
+        if (r2 < 1e-8) {
+          // Second Gram–Schmidt pass, as slerpFlat does, where the first leaves a part along A comparable to r.
+          const e = p1w * rw + p1x * rx + p1y * ry + p1z * rz;
+          rw -= e * p1w; rx -= e * p1x; ry -= e * p1y; rz -= e * p1z;
+          r2 = rw * rw + rx * rx + ry * ry + rz * rz;
+          if (d < 0 && r2 <= 1e-31) antipodal = true;
+        }
+        const sq = Math.sqrt(r2);
+        // sin δφ = ‖r‖d′ − (A·B)s′ to rounding, since (A·B)² + ‖r‖² = 1 for unit A and B.
+        const den = d * d3 + sq * s3;
+        const x = sq * d3 - d * s3;
+        let c: number, sn: number;
+        if (!exact && den > 0 && x < SMALL && x > -SMALL) {
+          const x2 = x * x;
+          phi3 += x * (1 + x2 * (1 / 6 + x2 * (3 / 40 + x2 * (5 / 112))));
+          const theta = h * phi3;
+          const dt = theta - th3;
+          th3 = theta;
+          if (dt < SMALL && dt > -SMALL) {
+            const t2 = dt * dt;
+            const cd = 1 - t2 * (1 / 2 - t2 * (1 / 24 - t2 / 720));
+            const sd = dt * (1 - t2 * (1 / 6 - t2 * (1 / 120 - t2 / 5040)));
+            c = c3 * cd - sn3 * sd;
+            sn = sn3 * cd + c3 * sd;
+          } else {
+            c = Math.cos(theta);
+            sn = Math.sin(theta);
+          }
+        } else {
+          phi3 = Math.atan2(sq, d);
+          th3 = h * phi3;
+          c = Math.cos(th3);
+          sn = Math.sin(th3);
+        }
+        d3 = d; s3 = sq; c3 = c; sn3 = sn;
+        const k = sq > 0 ? sn / sq : 0;
+        q1w = c * p1w + k * rw;
+        q1x = c * p1x + k * rx;
+        q1y = c * p1y + k * ry;
+        q1z = c * p1z + k * rz;
+      }
+      {
+        // Level 3: Slerp(q0, q1, h), the curve's frame, its angle carried from the previous sample.
+        const d = q0w * q1w + q0x * q1x + q0y * q1y + q0z * q1z;
+        let rw = q1w - d * q0w, rx = q1x - d * q0x, ry = q1y - d * q0y, rz = q1z - d * q0z;
+        let r2 = rw * rw + rx * rx + ry * ry + rz * rz;
+        if (r2 < 1e-8) {
+          // Second Gram–Schmidt pass, as slerpFlat does, where the first leaves a part along A comparable to r.
+          const e = q0w * rw + q0x * rx + q0y * ry + q0z * rz;
+          rw -= e * q0w; rx -= e * q0x; ry -= e * q0y; rz -= e * q0z;
+          r2 = rw * rw + rx * rx + ry * ry + rz * rz;
+          if (d < 0 && r2 <= 1e-31) antipodal = true;
+        }
+        const sq = Math.sqrt(r2);
+        // sin δφ = ‖r‖d′ − (A·B)s′ to rounding, since (A·B)² + ‖r‖² = 1 for unit A and B.
+        const den = d * d4 + sq * s4;
+        const x = sq * d4 - d * s4;
+        let c: number, sn: number;
+        if (!exact && den > 0 && x < SMALL && x > -SMALL) {
+          const x2 = x * x;
+          phi4 += x * (1 + x2 * (1 / 6 + x2 * (3 / 40 + x2 * (5 / 112))));
+          const theta = h * phi4;
+          const dt = theta - th4;
+          th4 = theta;
+          if (dt < SMALL && dt > -SMALL) {
+            const t2 = dt * dt;
+            const cd = 1 - t2 * (1 / 2 - t2 * (1 / 24 - t2 / 720));
+            const sd = dt * (1 - t2 * (1 / 6 - t2 * (1 / 120 - t2 / 5040)));
+            c = c4 * cd - sn4 * sd;
+            sn = sn4 * cd + c4 * sd;
+          } else {
+            c = Math.cos(theta);
+            sn = Math.sin(theta);
+          }
+        } else {
+          phi4 = Math.atan2(sq, d);
+          th4 = h * phi4;
+          c = Math.cos(th4);
+          sn = Math.sin(th4);
+        }
+        d4 = d; s4 = sq; c4 = c; sn4 = sn;
+        const k = sq > 0 ? sn / sq : 0;
+        out[oo] = c * q0w + k * rw;
+        out[oo + 1] = c * q0x + k * rx;
+        out[oo + 2] = c * q0y + k * ry;
+        out[oo + 3] = c * q0z + k * rz;
+      }
+    if (antipodal) {
+      deCasteljauFlat(out, oo, b, bo, 4, h, scratch);
+      d2 = d3 = d4 = 0; s2 = s3 = s4 = 0;
+    }
+  }
 }

@@ -14,7 +14,7 @@ import { keysToEuler, linEulerQuat } from './lineuler.ts';
 import { linMatDefect, linMatQuat, linMatRaw } from './linmat.ts';
 import { slerpArc, slerpArcAt } from './slerp.ts';
 import { squadArcs, squadArcsAt, squadControlPoints, type SquadEnds } from './squad.ts';
-import { alphaGrid, kbControlPoints, validateTcb, type Tcb } from './kochanek-bartels.ts';
+import { alphaGrid, CUBIC_RANGE_WORK, cubicSlerpRange, kbControlPoints, validateTcb, type Tcb } from './kochanek-bartels.ts';
 import { fitRotationSpline, rotationSplineAt, rotationSplineDerivatives } from './rotation-spline.ts';
 import { validateKeyTimes } from '../quat/keyframes.ts';
 
@@ -82,8 +82,14 @@ export interface SampleOptions {
   alpha?: number;
 }
 
-/** Writes the frame of interval i at parameter h ∈ [0, 1) to out[o..o+3]. */
-export type SegmentFn = (out: Float64Array, o: number, i: number, h: number) => void;
+/**
+ * Writes the frame of interval i at parameter h ∈ [0, 1) to out[o..o+3]. A method may add `range`, which
+ * writes `count` frames of interval i at h = h0 + j·dh (j = 0 … count − 1) from out[o] on: the same curve,
+ * faster for dense sampling.
+ */
+export type SegmentFn = ((out: Float64Array, o: number, i: number, h: number) => void) & {
+  range?: (out: Float64Array, o: number, i: number, h0: number, dh: number, count: number) => void;
+};
 
 /**
  * Builds a method's segment function once per curve from the validated (and possibly aligned) keys and the
@@ -158,7 +164,10 @@ const PREPARE: Record<InterpMethod, PrepareFn> = {
 /** The segment function of cubic Bézier segments on S³, 16 numbers (4 control quaternions) per interval. */
 function deCasteljauSegments(b: Float64Array): SegmentFn {
   const work = new Float64Array(16);
-  return (out, o, i, h) => deCasteljauFlat(out, o, b, 16 * i, 4, h, work);
+  const seg: SegmentFn = (out, o, i, h) => deCasteljauFlat(out, o, b, 16 * i, 4, h, work);
+  const rangeWork = new Float64Array(CUBIC_RANGE_WORK);
+  seg.range = (out, o, i, h0, dh, count) => cubicSlerpRange(out, o, b, 16 * i, h0, dh, count, rangeWork);
+  return seg;
 }
 
 /**
@@ -275,7 +284,8 @@ function sampleAtKeyIndices(seg: SegmentFn, q: readonly Quat[], keyIndices: Int3
   for (let i = 0; i + 1 < q.length; i++) {
     const start = keyIndices[i]!;
     const steps = keyIndices[i + 1]! - start;
-    for (let j = 0; j < steps; j++) seg(frames, 4 * (start + j), i, j / steps);
+    if (seg.range) seg.range(frames, 4 * start, i, 0, 1 / steps, steps);
+    else for (let j = 0; j < steps; j++) seg(frames, 4 * (start + j), i, j / steps);
   }
   q.forEach((key, k) => frames.set(key, 4 * keyIndices[k]!));
   return { frames, keyIndices };
@@ -405,7 +415,19 @@ export function sampleCurveTimed(method: InterpMethod, keys: readonly Quat[], n:
     const t = times[j]!;
     i = intervalOf(grid, t, i);
     interval[j] = i;
-    seg(frames, 4 * j, i, (t - grid[i]!) / (grid[i + 1]! - grid[i]!));
+  }
+  for (let j = 0; j < m; ) {
+    const i = interval[j]!;
+    const span = grid[i + 1]! - grid[i]!;
+    let e = j + 1;
+    while (e < m && interval[e] === i) e++;
+    if (seg.range && opts.at === undefined && e - j > 1) {
+      // Equally spaced times: one run per interval.
+      seg.range(frames, 4 * j, i, (times[j]! - grid[i]!) / span, (times[j + 1]! - times[j]!) / span, e - j);
+    } else {
+      for (let s = j; s < e; s++) seg(frames, 4 * s, i, (times[s]! - grid[i]!) / span);
+    }
+    j = e;
   }
   q.forEach((key, k) => {
     if (keyIndices[k]! >= 0) frames.set(key, 4 * keyIndices[k]!);
