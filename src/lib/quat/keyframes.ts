@@ -195,8 +195,8 @@ export interface KeyFramesWithFields {
 }
 
 /**
- * Key times `t_0 < t_1 < … ` as given: every entry finite and strictly above the one before. Throws an
- * InputError naming the key and the field (`what` prefixes it, e.g. "key 3.t").
+ * Key times t_0 < t_1 < … as given (issue 15): one per key, every entry finite and strictly above the one
+ * before. Throws an InputError naming the key and the field, e.g. "key 3.t is 0.5, not above key 2.t = 0.5".
  */
 export function validateKeyTimes(times: readonly number[], keyCount: number): number[] {
   if (!Array.isArray(times)) throw new InputError('times: expected an array of numbers, one per key');
