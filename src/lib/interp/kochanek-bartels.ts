@@ -9,6 +9,7 @@
 import { conj, mul } from '../quat/algebra.ts';
 import { InputError } from '../quat/errors.ts';
 import { exp, log, pow } from '../quat/explog.ts';
+import { validatePerKeyTriples } from '../quat/keyframes.ts';
 import type { Quat } from '../quat/types.ts';
 import { deCasteljauFlat } from './bezier.ts';
 import { slerpArc } from './slerp.ts';
@@ -116,15 +117,7 @@ export function kbControlPoints(keys: readonly Quat[], grid: ArrayLike<number>, 
 
 /** Checks per-key TCB triples: null or three finite numbers; InputError naming the key and field. */
 export function validateTcb(tcb: readonly (Tcb | null | undefined)[] | undefined, keyCount: number): (Tcb | null)[] {
-  if (tcb === undefined) return [];
-  if (!Array.isArray(tcb) || tcb.length !== keyCount) throw new InputError(`tcb: expected one entry (or null) per key, ${keyCount} in all`);
-  return tcb.map((t, i) => {
-    if (t === null || t === undefined) return null;
-    if (!Array.isArray(t) || t.length !== 3 || !t.every((v) => typeof v === 'number' && Number.isFinite(v))) {
-      throw new InputError(`key ${i}.tcb must be three finite numbers [T, C, B]`);
-    }
-    return [t[0], t[1], t[2]];
-  });
+  return tcb === undefined ? [] : validatePerKeyTriples(tcb, keyCount, 'tcb', '[T, C, B]');
 }
 
 /** Samples between exact re-evaluations of the recurrences in {@link cubicSlerpRange}. */
@@ -146,7 +139,10 @@ export const CUBIC_RANGE_WORK = 43;
  * so asin, cos and sin are needed only of those tiny differences, by their series to δ⁷ (below 2.5e-21
  * for |δ| < 0.01). Every 128th sample, and whenever a
  * difference is not small, everything is computed exactly instead, so rounding cannot accumulate; (nearly)
- * antipodal points fall back to `deCasteljauFlat`.
+ * antipodal points fall back to `deCasteljauFlat`. The three upper Slerps are written out in full, one
+ * block each with its own state variables, rather than as a helper: as a small class with fields the kernel
+ * ran at about two thirds of this speed (the issue-15 goal is half the Slerp kernel's throughput), and a
+ * unit test holds the blocks to the exact De Casteljau curve.
  */
 export function cubicSlerpRange(out: Float64Array, o: number, b: Float64Array, bo: number, h0: number, dh: number, count: number, work: Float64Array): void {
   for (let k = 0; k < 3; k++) slerpArc(work, 9 * k, b, bo + 4 * k, b, bo + 4 * k + 4);

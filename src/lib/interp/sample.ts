@@ -16,7 +16,7 @@ import { slerpArc, slerpArcAt } from './slerp.ts';
 import { squadArcs, squadArcsAt, squadControlPoints, type SquadEnds } from './squad.ts';
 import { alphaGrid, CUBIC_RANGE_WORK, cubicSlerpRange, kbControlPoints, validateTcb, type Tcb } from './kochanek-bartels.ts';
 import { fitRotationSpline, rotationSplineAt, rotationSplineDerivatives } from './rotation-spline.ts';
-import { validateKeyTimes } from '../quat/keyframes.ts';
+import { validateKeyTimes, validatePerKeyTriples } from '../quat/keyframes.ts';
 
 /** The interpolation methods of report chapter 6 and the second seed that {@link sampleCurve} knows. */
 export type InterpMethod =
@@ -217,14 +217,7 @@ export function hermiteKeyTangents(keys: readonly Quat[], grid: Float64Array, op
 
 /** Checks per-key angular velocities: null or three finite numbers; InputError naming the key and field. */
 export function validateOmega(omega: readonly (Vec3 | null | undefined)[], keyCount: number): (Vec3 | null)[] {
-  if (!Array.isArray(omega) || omega.length !== keyCount) throw new InputError(`omega: expected one entry (or null) per key, ${keyCount} in all`);
-  return omega.map((w, i) => {
-    if (w === null || w === undefined) return null;
-    if (!Array.isArray(w) || w.length !== 3 || !w.every((c) => typeof c === 'number' && Number.isFinite(c))) {
-      throw new InputError(`key ${i}.omega must be three finite numbers [x, y, z]`);
-    }
-    return [w[0], w[1], w[2]];
-  });
+  return validatePerKeyTriples(omega, keyCount, 'omega', '[x, y, z]');
 }
 
 /**

@@ -244,6 +244,26 @@ export function parseKeyFramesWithFields(data: unknown): KeyFramesWithFields {
   return out;
 }
 
+/**
+ * A per-key list of optional triples (issue 15's `omega` and `tcb` options): one entry per key, each null,
+ * undefined or three finite numbers. InputError naming the key and field (`key 2.omega must be …`).
+ */
+export function validatePerKeyTriples(
+  list: readonly (readonly number[] | null | undefined)[],
+  keyCount: number,
+  field: string,
+  shape: string,
+): ([number, number, number] | null)[] {
+  if (!Array.isArray(list) || list.length !== keyCount) throw new InputError(`${field}: expected one entry (or null) per key, ${keyCount} in all`);
+  return list.map((v, i) => {
+    if (v === null || v === undefined) return null;
+    if (!Array.isArray(v) || v.length !== 3 || !v.every((c) => typeof c === 'number' && Number.isFinite(c))) {
+      throw new InputError(`key ${i}.${field} must be three finite numbers ${shape}`);
+    }
+    return [v[0]!, v[1]!, v[2]!];
+  });
+}
+
 /** {@link parseKeyFramesWithFields} from the text of a key-frame file; errors are InputErrors prefixed with `source`. */
 export function parseKeyFrameTextWithFields(text: string, source = 'input'): KeyFramesWithFields {
   const data = parseJsonText(text, source);

@@ -17,6 +17,7 @@ import { conj, mul } from '../quat/algebra.ts';
 import { InputError } from '../quat/errors.ts';
 import { exp } from '../quat/explog.ts';
 import type { Quat, Vec3 } from '../quat/types.ts';
+import { validateOmega } from '../interp/sample.ts';
 
 /** The constraint structure of a Spring problem (see the module comment). */
 export interface SpringConstraints {
@@ -37,13 +38,9 @@ const MAX_TURN = Math.PI;
 
 /** Checks per-key omega entries (null or three finite numbers) and Δt; InputError naming the key and field. */
 function checkOmega(omega: readonly (Vec3 | null | undefined)[], keyCount: number, dt: number): (Vec3 | null)[] {
-  if (!Array.isArray(omega) || omega.length !== keyCount) throw new InputError(`omega: expected one entry (or null) per key, ${keyCount} in all`);
   if (typeof dt !== 'number' || !Number.isFinite(dt) || !(dt > 0)) throw new InputError(`Spring frameTime must be a finite number > 0, got ${String(dt)}`);
-  return omega.map((w, k) => {
-    if (w === null || w === undefined) return null;
-    if (!Array.isArray(w) || w.length !== 3 || !w.every((c) => typeof c === 'number' && Number.isFinite(c))) {
-      throw new InputError(`key ${k}.omega must be three finite numbers [x, y, z]`);
-    }
+  return validateOmega(omega, keyCount).map((w, k) => {
+    if (w === null) return null;
     const turn = Math.hypot(w[0], w[1], w[2]) * dt;
     if (!(turn < MAX_TURN)) {
       throw new InputError(`key ${k}.omega: |ω|·Δt = ${turn.toPrecision(4)} rad per frame is not below π, too large for a frame (use more frames)`);
