@@ -226,7 +226,9 @@ export function tangentNewtonSystem(
       }
     }
 
-    if (vars) {
+    // A term touching a frame that moves with another frame's δ (angular-velocity constraints) scatters
+    // through the variable map; every other term as usual.
+    if (vars && ((vars[i - 1]! >= 0 && vars[i - 1] !== i - 1) || (vars[i]! >= 0 && vars[i] !== i) || (vars[i + 1]! >= 0 && vars[i + 1] !== i + 1))) {
       scatterMapped(vars, i, band, bw);
       continue;
     }
