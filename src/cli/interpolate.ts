@@ -248,6 +248,7 @@ N samples N equally spaced times from the first to the last key time, JSON adds 
 the frame at key k's time or null, CSV adds a column t; Spring puts each key at its nearest frame, and
 --distribute is an error. "omega": [x,y,z] angular velocity at the key (space frame, radians per unit
 time) for hermite and spring (Spring: exact discrete constraint). "tcb": [T,C,B] for kochanek-bartels.
+A method ignores the key fields it does not read.
 Method options by method: ${specific}.
 N must be at least the number of keys and at most the library's MAX_FRAMES. Exit code 2 and one line
 on stderr for bad input.
