@@ -4,7 +4,7 @@
  */
 import { Quaternion } from 'three';
 import { alignHemispheres, sampleCurve, slerpFlat, squadControlPoints, squadFlat, type Quat } from '../../src/lib/index.ts';
-import { rng, timeInterleaved, type BenchResult } from './harness.ts';
+import { cpuClock, rng, timeInterleaved, type BenchResult } from './harness.ts';
 
 /** Aligned random unit keys, consecutive ones 0.1…1.5 rad apart on S³ (seeded). */
 function keys(count: number, seed: number): Quat[] {
@@ -68,6 +68,10 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
     sampleSquad: () => sampleCurve('squad', k, samples, { distribute: 'uniform' }).frames[7],
   };
   const t = timeInterleaved(fns, quick ? 3 : 7);
+  // The issue-15 methods and the Slerp kernel once more on this process's CPU time, which other processes
+  // on a crowded machine disturb far less than wall time.
+  const beyond = ['catmull-rom', 'kochanek-bartels', 'rotation-spline'] as const;
+  const tc = timeInterleaved({ slerp: fns.slerp, ...Object.fromEntries(beyond.map((m) => [m, fns[m]])) }, quick ? 3 : 7, cpuClock);
   // The two kernels must agree on the numbers they are timed on (after the w-first / w-last swap).
   fns.three();
   fns.slerp();
@@ -84,12 +88,14 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
     { name: "interp: sampleCurve('slerp')", ms: t.sampleSlerp!, samples, msamples_per_s: msps(t.sampleSlerp!), ratio_vs_three: t.three! / t.sampleSlerp! },
     { name: "interp: sampleCurve('squad')", ms: t.sampleSquad!, samples, msamples_per_s: msps(t.sampleSquad!), ratio_vs_three: t.three! / t.sampleSquad! },
     // Issue 15 goal: each new method samples 1e6 frames at ≥ 0.5× the throughput of the Slerp kernel.
-    ...(['catmull-rom', 'kochanek-bartels', 'rotation-spline'] as const).map((m) => ({
+    ...beyond.map((m) => ({
       name: `interp.${m}`,
       ms: t[m]!,
       samples,
       msamples_per_s: msps(t[m]!),
       ratio_vs_slerp: t.slerp! / t[m]!,
+      cpu_ms: tc[m]!,
+      ratio_vs_slerp_cpu: tc.slerp! / tc[m]!,
       goal_ratio_vs_slerp: 0.5,
       goal_met: t.slerp! / t[m]! >= 0.5,
     })),
