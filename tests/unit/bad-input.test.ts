@@ -110,7 +110,12 @@ const SPECS: Record<string, Spec> = {
   // Methods, Spring and presets.
   getPreset: { args: t(fc.constantFrom(...lib.PRESET_NAMES)) }, isMethod: { args: t(method) }, parseMethodList: { args: t(method) },
   computeCurve: { args: t(method, keys, fc.integer({ min: 4, max: 12 })) }, spring: { args: t(keys, fc.integer({ min: 4, max: 12 })) },
-  createSpringSolver: { args: t(keys, fc.integer({ min: 4, max: 12 })) }, reportSchedule: { args: t(fc.integer({ min: 4, max: 60 }), fc.integer({ min: 2, max: 4 })) },
+  createSpringSolver: { args: t(keys, fc.integer({ min: 4, max: 12 })) },
+  // Key times, key fields and curves as functions of time (issue 15).
+  frameSteps: { args: t(frames) },
+  sampleCurveTimed: { args: t(method, keys, fc.integer({ min: 4, max: 20 })).map(([m, k, n]) => [m, k, n, { times: (k as unknown[]).map((_, i) => 0.5 * i) }]) },
+  createInterpCurve: { args: t(method, keys) }, createCurve: { args: t(method, keys) },
+  parseKeyFramesWithFields: { args: t(keys) }, parseKeyFrameTextWithFields: { args: t(keys.map((k) => JSON.stringify(k))) }, reportSchedule: { args: t(fc.integer({ min: 4, max: 60 }), fc.integer({ min: 2, max: 4 })) },
 };
 
 /** Public functions outside the property, each with its reason. */

@@ -22,6 +22,10 @@ const INTERNAL = [
   // Input checks and parsing helpers.
   'checkList', 'checkMat3', 'checkNumber', 'checkQuat', 'checkQuatList', 'checkRotationQuat', 'checkTuple', 'checkVec3', 'describeValue',
   'readFiniteNumber', 'readNumbers',
+  // Building blocks of the key-time samplers and the beyond-the-report splines (issue 15).
+  'CUBIC_RANGE_WORK', 'alphaGrid', 'cubicSlerpRange', 'equallySpacedTimes', 'fitRotationSpline', 'hermiteKeyTangents', 'intervalOf',
+  'kbControlPoints', 'kbControlQuaternions', 'knotGrid', 'matchKeyTimes', 'rotationSplineAt', 'rotationSplineDerivatives', 'rotationSplineRates',
+  'sampleCurveAtKeyIndices', 'springFrameTimes', 'timeTolerance', 'validateOmega', 'validateTcb',
 ];
 
 describe('the root export and quatlab/internals', () => {

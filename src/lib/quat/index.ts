@@ -19,7 +19,7 @@ export {
 } from './euler.ts';
 export {
   keyFramesToJson, parseAxisAngleEntry, parseEulerAngles, parseJsonText, parseKeyFrame, parseKeyFrames, parseKeyFrameText, parseQuatEntry,
-  readEulerOrder,
+  parseKeyFramesWithFields, parseKeyFrameTextWithFields, readEulerOrder, type KeyFramesWithFields,
 } from './keyframes.ts';
 export { InputError } from './errors.ts';
 export {

@@ -16,6 +16,7 @@ import type { Quat } from '../quat/types.ts';
 import { distributeFrames } from '../interp/distribute.ts';
 import { springGradient } from './energy.ts';
 import { createSpringProblem, type SpringProblem } from './problem.ts';
+import { enforceConstraints, springConstraints, type SpringConstraints } from './constraints.ts';
 import { resampleCurve } from './resample.ts';
 import {
   breakSymmetry,
@@ -85,6 +86,7 @@ function projectAll(f: Float64Array, problem: SpringProblem): void {
     const r = Math.hypot(f[o], f[o + 1], f[o + 2], f[o + 3]);
     if (r > 0) { f[o] /= r; f[o + 1] /= r; f[o + 2] /= r; f[o + 3] /= r; }
   }
+  if (problem.constraints) enforceConstraints(problem.constraints, f);
 }
 
 /**
@@ -108,7 +110,17 @@ export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperO
 
   const init = initialCurve(keys, n, opts);
   const keyCount = init.keys.length;
-  let schedule = opts.schedule ? [...opts.schedule] : reportSchedule(n, keyCount);
+  /**
+   * The key indices of a stage of m frames: the frame distribution, or with given key indices (keys with
+   * times, issue 15) the same fractions of the curve rounded to m frames; null when two keys would share a frame.
+   */
+  const stageKeys = (m: number): Int32Array | null => {
+    if (!opts.keyIndices) return distributeFrames(init.keys, m, opts.distribute ?? 'angle');
+    if (m === n) return init.curve.keyIndices;
+    const ki = Int32Array.from(init.curve.keyIndices, (k) => Math.round((k * (m - 1)) / (n - 1)));
+    return ki.every((k, i) => i === 0 || k > ki[i - 1]) ? ki : null;
+  };
+  let schedule = opts.schedule ? [...opts.schedule] : reportSchedule(n, keyCount).filter((s) => stageKeys(s.frames) !== null);
   if (schedule.length === 0) throw new InputError('Spring schedule has no stages');
   schedule.forEach((s, k) => {
     if (!Number.isInteger(s.frames) || s.frames < keyCount) throw new InputError(`Spring schedule stage ${k}: ${s.frames} frames cannot hold ${keyCount} keys`);
@@ -128,9 +140,27 @@ export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperO
   let stageIter = 0;
   const state = {} as PaperState;
 
+  /**
+   * The angular-velocity constraints of a stage of m frames: one frame lasts frameTime·(n − 1)/(m − 1) there.
+   * A coarse stage where they cannot hold (a frame would turn by π, or neighbours are keys) goes without
+   * them; the last stage, n frames, always has them (or the InputError).
+   */
+  function stageConstraints(m: number, keyIndices: Int32Array): SpringConstraints | null {
+    const dt = ((opts.frameTime ?? 1) * (n - 1)) / (m - 1);
+    if (m === n) return springConstraints(init.keys, keyIndices, m, opts.omega, dt);
+    try {
+      return springConstraints(init.keys, keyIndices, m, opts.omega, dt);
+    } catch (err) {
+      if (err instanceof InputError) return null;
+      throw err;
+    }
+  }
+
   function enterStage(frames: Float64Array, keyIndices: Int32Array): void {
     const m = frames.length >> 2;
-    problem = createSpringProblem(m, keyIndices, energyOpts);
+    const constraints = stageConstraints(m, keyIndices);
+    problem = createSpringProblem(m, keyIndices, energyOpts, constraints);
+    if (constraints) enforceConstraints(constraints, frames);
     cur = frames;
     next = new Float64Array(4 * m);
     grad = new Float64Array(4 * m);
@@ -148,7 +178,7 @@ export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperO
   }
 
   // Stage 0 starts from the initial guess at its own frame count.
-  const first = schedule[0].frames === n ? init.curve : initialCurve(keys, schedule[0].frames, opts).curve;
+  const first = schedule[0].frames === n ? init.curve : initialCurve(keys, schedule[0].frames, { ...opts, keyIndices: stageKeys(schedule[0].frames) ?? undefined }).curve;
   breakSymmetry(first.frames, first.keyIndices, opts.breakSymmetry ?? 0, opts.seed ?? 1);
   Object.assign(state, { iteration: 0, stages: schedule.length, done: false, status: 'running', stepLength: e });
   enterStage(first.frames, first.keyIndices);
@@ -175,6 +205,7 @@ export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperO
     for (let tries = 0; tries < 60; tries++) {
       for (let i = 0; i < cur.length; i++) next[i] = cur[i] - gscale * grad[i];
       if (project === 'each') projectAll(next, problem);
+      if (problem.constraints) enforceConstraints(problem.constraints, next);
       const En = springGradient(problem, next, gradNext);
       if (Number.isFinite(En) && En <= E) {
         [cur, next] = [next, cur];
@@ -208,7 +239,8 @@ export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperO
           }
           // Multi-step: this stage's result, resampled, is the next stage's initial guess.
           const nf = schedule[stage + 1].frames;
-          const fineKeys = distributeFrames(init.keys, nf, opts.distribute ?? 'angle');
+          const fineKeys = stageKeys(nf);
+          if (!fineKeys) throw new InputError(`Spring schedule stage ${stage + 1}: ${nf} frames cannot give every key its own frame at its time`);
           const fine = resampleCurve(cur, state.keyIndices, fineKeys, new Float64Array(4 * nf));
           stage++;
           enterStage(fine, fineKeys);
