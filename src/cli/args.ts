@@ -64,19 +64,43 @@ export function requireOption(opts: Options, name: string, command: string): str
 }
 
 /**
+ * The largest input file or stdin the command line reads (64 MiB): about 700,000 key frames as
+ * `{ "w", "x", "y", "z" }` objects, more than any accepted frame count can hold, and far below V8's
+ * string limit (about 512 MiB), so a larger input is bad input rather than an engine failure.
+ */
+export const MAX_INPUT_BYTES = 64 * 1024 * 1024;
+
+/** The InputError for an input of more than MAX_INPUT_BYTES. */
+export function inputTooLarge(source: string): InputError {
+  return new InputError(`${source} is larger than the input cap of ${MAX_INPUT_BYTES} bytes (64 MiB)`);
+}
+
+/**
  * The text named by the option `name` (default `in`): a file path, or `-` or no option for stdin.
- * A file that cannot be read is an InputError naming it.
+ * A file that cannot be read is an InputError naming it. A UTF-8 byte-order mark at the start (which
+ * some editors write) is dropped, since JSON.parse rejects it.
  */
 export async function readInputText(opts: Options, io: CliIO, name = 'in'): Promise<{ text: string; source: string }> {
   const path = opts[name];
-  if (path === undefined || path === '-') return { text: await io.readStdin(), source: 'stdin' };
-  if (path === true) throw new InputError(`option --${name} needs a file name or -`);
-  try {
-    return { text: await io.readFile(path), source: path };
-  } catch (err) {
-    const code = (err as { code?: unknown }).code;
-    throw new InputError(`cannot read ${path}${typeof code === 'string' ? ` (${code})` : ''}`);
+  let text: string;
+  let source: string;
+  if (path === undefined || path === '-') {
+    text = await io.readStdin();
+    source = 'stdin';
+  } else if (path === true) {
+    throw new InputError(`option --${name} needs a file name or -`);
+  } else {
+    try {
+      text = await io.readFile(path);
+    } catch (err) {
+      if (err instanceof InputError) throw err;
+      const code = (err as { code?: unknown }).code;
+      throw new InputError(`cannot read ${path}${typeof code === 'string' ? ` (${code})` : ''}`);
+    }
+    source = path;
   }
+  if (text.length > MAX_INPUT_BYTES) throw inputTooLarge(source);
+  return { text: text.charCodeAt(0) === 0xfeff ? text.slice(1) : text, source };
 }
 
 /** Exit code for an error: 2 for bad input (InputError, RangeError), 1 for anything else (a failure). */

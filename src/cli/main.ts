@@ -1,7 +1,7 @@
 /** The quatlab command line: dispatches `quatlab <command> [options]` to the commands registered below. */
-import { readFile } from 'node:fs/promises';
+import { open } from 'node:fs/promises';
 import { pathToFileURL } from 'node:url';
-import { reportError, type CliIO, type Command } from './args.ts';
+import { inputTooLarge, MAX_INPUT_BYTES, reportError, type CliIO, type Command } from './args.ts';
 import { convert } from './convert.ts';
 import { interpolate } from './interpolate.ts';
 
@@ -52,14 +52,27 @@ export async function runCli(argv: string[], io: CliIO): Promise<number> {
   }
 }
 
-/** The real process IO. */
+/** The real process IO. Both readers stop with an InputError past MAX_INPUT_BYTES, before holding more. */
 export const nodeIO: CliIO = {
   async readStdin() {
     const chunks: Buffer[] = [];
-    for await (const chunk of process.stdin) chunks.push(chunk as Buffer);
+    let size = 0;
+    for await (const chunk of process.stdin) {
+      size += (chunk as Buffer).length;
+      if (size > MAX_INPUT_BYTES) throw inputTooLarge('stdin');
+      chunks.push(chunk as Buffer);
+    }
     return Buffer.concat(chunks).toString('utf8');
   },
-  readFile: (path) => readFile(path, 'utf8'),
+  async readFile(path) {
+    const file = await open(path, 'r');
+    try {
+      if ((await file.stat()).size > MAX_INPUT_BYTES) throw inputTooLarge(path);
+      return await file.readFile('utf8');
+    } finally {
+      await file.close();
+    }
+  },
   stdout: (s) => void process.stdout.write(s),
   stderr: (s) => void process.stderr.write(s),
 };

@@ -44,17 +44,41 @@ export function apportion(weights: readonly number[], steps: number): Int32Array
     c[i] = Math.max(1, Math.floor(quota[i]!));
     sum += c[i]!;
   }
-  while (sum !== steps) {
-    let best = -1;
-    for (let i = 0; i < m; i++) {
-      const r = quota[i]! - c[i]!;
-      if (sum < steps) {
-        if (best < 0 || r > quota[best]! - c[best]!) best = i;
-      } else if (c[i]! > 1 && (best < 0 || r < quota[best]! - c[best]!)) best = i;
+  if (sum === steps) return c;
+  // The loop "give one step to the interval of largest remainder (ties to the earlier), again and again"
+  // (or take one back from the smallest remainder that keeps at least one), run on a binary heap:
+  // O(m log m) rather than O(m) per step, which was O(m²) for many keys.
+  const grow = sum < steps;
+  // rem[i] is recomputed as quota − c after each change, the same number the loop compared.
+  const rem = new Float64Array(m);
+  for (let i = 0; i < m; i++) rem[i] = quota[i]! - c[i]!;
+  // `before(a, b)`: interval a is picked before interval b.
+  const before = grow
+    ? (a: number, b: number) => rem[a]! > rem[b]! || (rem[a] === rem[b] && a < b)
+    : (a: number, b: number) => rem[a]! < rem[b]! || (rem[a] === rem[b] && a < b);
+  const heap = new Int32Array(m);
+  let size = 0;
+  for (let i = 0; i < m; i++) if (grow || c[i]! > 1) heap[size++] = i;
+  const down = (at: number): void => {
+    const x = heap[at]!;
+    for (;;) {
+      const l = 2 * at + 1;
+      if (l >= size) break;
+      const child = l + 1 < size && before(heap[l + 1]!, heap[l]!) ? l + 1 : l;
+      if (!before(heap[child]!, x)) break;
+      heap[at] = heap[child]!;
+      at = child;
     }
-    const delta = sum < steps ? 1 : -1;
-    c[best] = c[best]! + delta;
-    sum += delta;
+    heap[at] = x;
+  };
+  for (let i = (size >> 1) - 1; i >= 0; i--) down(i);
+  while (sum !== steps) {
+    const best = heap[0]!;
+    c[best] = c[best]! + (grow ? 1 : -1);
+    sum += grow ? 1 : -1;
+    rem[best] = quota[best]! - c[best]!;
+    if (!grow && c[best] === 1) heap[0] = heap[--size]!;
+    down(0);
   }
   return c;
 }

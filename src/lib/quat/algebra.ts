@@ -81,13 +81,21 @@ export function inverse(q: Quat): Quat {
 /**
  * Unit quaternion q / ‖q‖ (report def. 12, prop. 12: every non-zero quaternion scales onto H₁).
  * Throws for the zero quaternion or a non-finite one: there is no direction to keep.
+ * Components far from 1 in size are first divided by the largest |component|: ‖q‖ of subnormal
+ * components is itself subnormal, with few digits ([1e-320, 0, 0, 1e-320] came out at norm 1.000129),
+ * and of components near 1e308 it overflows. Within 2^±500 the plain quotient is exact to rounding.
  */
 export function normalize(q: Quat): Quat {
-  const n = norm(q);
-  if (!(n > 0) || !Number.isFinite(n)) {
-    throw new RangeError(`normalize: quaternion [${q.join(', ')}] cannot be normalized (norm = ${n})`);
+  let [w, x, y, z] = q;
+  const big = Math.max(Math.abs(w), Math.abs(x), Math.abs(y), Math.abs(z));
+  if (!(big > 0) || !Number.isFinite(big)) {
+    throw new RangeError(`normalize: quaternion [${q.join(', ')}] cannot be normalized (norm = ${norm(q)})`);
   }
-  return [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
+  if (big < 2 ** -500 || big > 2 ** 500) {
+    w /= big; x /= big; y /= big; z /= big;
+  }
+  const n = Math.hypot(w, x, y, z);
+  return [w / n, x / n, y / n, z / n];
 }
 
 /** Negation −q: the same rotation as q (report prop. 18 with r = −1). */

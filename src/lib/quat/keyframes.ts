@@ -1,4 +1,5 @@
 /** The key-frame file of DESIGN.md: parsing untrusted JSON into unit quaternions, and writing it back. */
+import { normalize } from './algebra.ts';
 import { fromAxisAngle } from './rotation.ts';
 import { eulerToQuat, isEulerOrder, EULER_ORDERS, type EulerOrder } from './euler.ts';
 import { InputError } from './errors.ts';
@@ -28,12 +29,26 @@ export function readNumbers(v: unknown, n: number, what: string): number[] {
   return v.map((x, i) => readFiniteNumber(x, `${what}[${i}]`));
 }
 
-/** Normalizes [w, x, y, z] (report def. 12), rejecting the zero quaternion, which is no rotation. */
+/** Unit length to this tolerance is what every parsed key guarantees (a few ulps of rounding). */
+const UNIT_TOL = 1e-15;
+
+/** q itself if it is finite and unit to UNIT_TOL, else an InputError naming `what` (no NaN gets through). */
+function checkedUnit(q: Quat, what: string): Quat {
+  const n = Math.hypot(q[0], q[1], q[2], q[3]);
+  if (!(Math.abs(n - 1) <= UNIT_TOL)) {
+    throw new InputError(`${what} gives no unit quaternion (components [${q.join(', ')}], norm ${n})`);
+  }
+  return q;
+}
+
+/**
+ * Normalizes [w, x, y, z] (report def. 12), rejecting the zero quaternion, which is no rotation.
+ * `normalize` divides by the largest |component| first, so subnormal components (1e-320) and huge ones
+ * (1e308) normalize to a finite unit quaternion instead of a NaN or a norm of 1.0001.
+ */
 function unitQuat(c: readonly number[], what: string): Quat {
-  const n = Math.hypot(c[0], c[1], c[2], c[3]);
-  if (n === 0) throw new InputError(`${what} is the zero quaternion, which is no rotation`);
-  if (!Number.isFinite(n)) throw new InputError(`${what} is too large to normalize (norm ${n})`);
-  return [c[0] / n, c[1] / n, c[2] / n, c[3] / n];
+  if (c[0] === 0 && c[1] === 0 && c[2] === 0 && c[3] === 0) throw new InputError(`${what} is the zero quaternion, which is no rotation`);
+  return checkedUnit(normalize([c[0], c[1], c[2], c[3]]), what);
 }
 
 /**
@@ -60,10 +75,14 @@ export function parseAxisAngleEntry(v: unknown, what: string): Quat {
   if (!('axis' in v)) throw new InputError(`${what} lacks "axis"`);
   const angle = readFiniteNumber(v.angle, `${what}.angle`);
   const axis = readNumbers(v.axis, 3, `${what}.axis`);
-  const n = Math.hypot(axis[0], axis[1], axis[2]);
-  if (n === 0 && angle !== 0) throw new InputError(`${what} has a zero axis with the non-zero angle ${angle}`);
-  if (!Number.isFinite(n)) throw new InputError(`${what}.axis is too large (length ${n})`);
-  return fromAxisAngle([axis[0], axis[1], axis[2]], angle);
+  // Divided by its largest |component| first, so a subnormal axis ([1e-320, 0, 0]) or a huge one (1e308)
+  // has a length near 1 rather than one that rounds or overflows (the axis need not be unit).
+  const big = Math.max(Math.abs(axis[0]), Math.abs(axis[1]), Math.abs(axis[2]));
+  if (big === 0) {
+    if (angle !== 0) throw new InputError(`${what} has a zero axis with the non-zero angle ${angle}`);
+    return [1, 0, 0, 0];
+  }
+  return checkedUnit(fromAxisAngle([axis[0] / big, axis[1] / big, axis[2] / big], angle), what);
 }
 
 /** An Euler order string, or an InputError naming `what` and listing the 24 valid ones. */

@@ -270,6 +270,24 @@ function nearestRotationQuat(m: Mat3): Quat {
 }
 
 /**
+ * m divided by the power of two nearest below its largest |entry| (exact in binary floating point), so the
+ * largest entry is in [1, 2). The nearest rotation of s·m is that of m for every s > 0, and without this
+ * the Jacobi sweeps on entries near 1e160 overflow (the stop test becomes Inf ≤ Inf) and the determinant of
+ * entries near 1e-150 underflows to 0. Throws an InputError for the zero matrix, which is singular.
+ */
+function scaledToUnit(m: Mat3): Mat3 {
+  let big = 0;
+  for (const row of m) for (const v of row) big = Math.max(big, Math.abs(v));
+  if (big === 0) throw new InputError('cannot orthonormalize: the zero matrix is singular, no nearest rotation');
+  let e = Math.floor(Math.log2(big));
+  // log2 can round across a power of two for big just below it; keep big / 2^e in [1, 2).
+  if (big / 2 ** e >= 2) e++;
+  else if (big / 2 ** e < 1) e--;
+  const s = 2 ** e;
+  return m.map((row) => row.map((v) => v / s)) as unknown as Mat3;
+}
+
+/**
  * The rotation nearest to the general 3×3 matrix m in the Frobenius norm (special-orthogonal Procrustes,
  * see {@link nearestRotationQuat}); for det m > 0 this is the orthogonal polar factor of m, and a rotation
  * is returned unchanged up to rounding. For det m ≤ 0 the nearest rotation may not be unique (e.g. for a
@@ -277,7 +295,7 @@ function nearestRotationQuat(m: Mat3): Quat {
  */
 export function nearestRotation(m: Mat3): Mat3 {
   assertFinite(m, 'nearestRotation');
-  return quatToMatrix(nearestRotationQuat(m));
+  return quatToMatrix(nearestRotationQuat(scaledToUnit(m)));
 }
 
 /**
@@ -286,12 +304,14 @@ export function nearestRotation(m: Mat3): Mat3 {
  *
  * m must be a rotation within `opts.tol` (default 1e-6, see {@link checkRotation}); anything else is an
  * InputError. With `opts.orthonormalize` the quaternion of the nearest rotation ({@link nearestRotation})
- * is returned instead, for any m with det m > 0; a matrix with det m ≤ 0 (a reflection or a singular one)
- * has no meaningful nearest rotation and is still an InputError.
+ * is returned instead, for any m with det m > 0 (at any scale: m is scaled to a largest entry in [1, 2)
+ * first); a matrix with det m ≤ 0 (a reflection or a singular one) has no meaningful nearest rotation and
+ * is still an InputError.
  */
 export function matrixToQuat(m: Mat3, opts: { orthonormalize?: boolean; tol?: number } = {}): Quat {
   if (opts.orthonormalize) {
     assertFinite(m, 'not a rotation matrix');
+    m = scaledToUnit(m);
     const det = determinant(m);
     if (!(det > 0)) {
       throw new InputError(

@@ -26,6 +26,8 @@ import {
   breakSymmetry,
   initialCurve,
   maxAbs,
+  MAX_FAST_ITERATIONS,
+  MAX_FAST_WORK,
   springKeys,
   positiveInteger,
   positiveNumber,
@@ -98,6 +100,9 @@ function warmFrames(warm: Curve, keys: readonly Quat[], n: number): Float64Array
  */
 export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOptions = {}): SpringSolver {
   const maxIterations = positiveInteger('maxIterations', opts.maxIterations, 100);
+  if (maxIterations > MAX_FAST_ITERATIONS) {
+    throw new InputError(`Spring option maxIterations is ${maxIterations}, more than the fast solver's cap of ${MAX_FAST_ITERATIONS}`);
+  }
   const tolerance = positiveNumber('tolerance', opts.tolerance, 1e-10);
   let frames: Float64Array;
   let keyIndices: Int32Array;
@@ -130,6 +135,17 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   let factorFresh = false;
   /** The predicted decrease of the last chord step, to see that chord steps still shrink fast. */
   let lastChordPred = Infinity;
+  /** Work so far in frames: n per Hessian assembly, per Cholesky factorization and per chord step; at most MAX_FAST_WORK. */
+  let work_ = 0;
+  /** Books n frames of work; false (and status `max-iterations`) when that would pass MAX_FAST_WORK. */
+  function spend(): boolean {
+    if (work_ + n > MAX_FAST_WORK) {
+      state.status = 'max-iterations';
+      return false;
+    }
+    work_ += n;
+    return true;
+  }
 
   const state: SolverState = {
     frames,
@@ -164,12 +180,14 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
    * the previous iteration, whose frames differ from these by one small, well-predicted Newton step. It
    * costs a gradient and two triangular solves instead of a Hessian assembly and factorization. The
    * factor is positive definite, so δ is a descent direction, and its decrement ½gᵀH⁻¹g estimates how far
-   * F is above the minimum. Returns 'converged' when that is below tolerance·F, 'step' when it took an
+   * F is above the minimum. Returns 'done' (status set) when that is below tolerance·F or the work cap is
+   * reached, 'step' when it took an
    * accepted step, or 'newton' when a full Newton iteration must follow (the step failed, or chord steps
    * shrink too slowly to be worth it).
    */
-  function chord(): 'converged' | 'step' | 'newton' {
+  function chord(): 'done' | 'step' | 'newton' {
     factorFresh = false;
+    if (!spend()) return 'done';
     const E = state.energy;
     springGradient(problem, state.frames, ambient);
     tangentGradient(problem, state.frames, ambient, grad);
@@ -180,7 +198,7 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
     if (!Number.isFinite(pred)) return 'newton';
     if (!(pred > tolerance * E)) {
       state.status = 'converged';
-      return 'converged';
+      return 'done';
     }
     // Linear convergence at a rate below 1e-2 per step, or back to Newton.
     if (big > MAX_STEP || pred > 1e-2 * lastChordPred) return 'newton';
@@ -203,7 +221,7 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   function iterate(): boolean {
     if (factorFresh) {
       const c = chord();
-      if (c === 'converged') return false;
+      if (c === 'done') return false;
       if (c === 'step') return true;
     }
     return newton();
@@ -211,6 +229,7 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
 
   /** One Newton iteration; returns true if it took a step, and sets `status` when the solver is done. */
   function newton(): boolean {
+    if (!spend()) return false;
     const E = tangentNewtonSystem(problem, state.frames, grad, hess, ambient);
     state.gradientNorm = maxAbs(grad);
     if (!Number.isFinite(E) || !Number.isFinite(state.gradientNorm)) {
@@ -220,6 +239,7 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
     for (let r = 0; r < m; r++) scale = Math.max(scale, Math.abs(hess.data[r * (TANGENT_BANDWIDTH + 1)]));
     const muMin = 1e-12 * (scale || 1);
     for (let tries = 0; tries < MAX_TRIES; tries++) {
+      if (!spend()) return false;
       work.data.set(hess.data);
       if (!bandCholesky(work, mu)) {
         mu = Math.max(10 * mu, muMin);

@@ -1,9 +1,9 @@
 /** The Spring layer (report 6.3.7): the energy and its gradient, the `paper` and `fast` solvers as step functions. */
-export { createSpringProblem, curvatureWeights, type SpringEnergyOptions, type SpringProblem } from './problem.ts';
+export { createSpringProblem, curvatureWeights, MAX_SPRING_WEIGHT, type SpringEnergyOptions, type SpringProblem } from './problem.ts';
 export { springEnergy, springGradient } from './energy.ts';
 export { bandCholesky, bandCholeskySolve, bandMultiply, createBandMatrix, type BandMatrix } from './banded.ts';
 export { retract, TANGENT_BANDWIDTH, tangentNewtonSystem } from './tangent.ts';
-export { breakSymmetry, type SolverState, type SolverStatus, type SpringSolver, type SpringSolverOptions } from './solver.ts';
+export { breakSymmetry, MAX_FAST_ITERATIONS, MAX_FAST_WORK, MAX_PAPER_WORK, MAX_SPRING_FRAMES, type SolverState, type SolverStatus, type SpringSolver, type SpringSolverOptions } from './solver.ts';
 export { resampleCurve } from './resample.ts';
 export { createPaperSolver, reportSchedule, type PaperOptions, type PaperState, type ScheduleStage } from './paper.ts';
 export { createFastSolver, solveFast, type FastOptions } from './fast.ts';

@@ -21,6 +21,7 @@ import {
   breakSymmetry,
   initialCurve,
   maxAbs,
+  MAX_PAPER_WORK,
   positiveNumber,
   type SolverState,
   type SpringSolver,
@@ -49,7 +50,11 @@ export interface PaperOptions extends SpringSolverOptions {
    * `maxIterations`, if given, replaces the last stage's iteration count.
    */
   readonly schedule?: readonly ScheduleStage[];
-  /** Stop when F ≤ stopEnergy (report: "the total energy"); default off. */
+  /**
+   * Stop when F ≤ stopEnergy (report: "the total energy"); default off. Like `tolerance` and a stall, this
+   * ends an early stage of the schedule (its result goes on to the next), and the solve on the last one,
+   * so the result always has n frames.
+   */
   readonly stopEnergy?: number;
   /**
    * Stop when the largest component of ∇F is ≤ tolerance (report: "the size of the gradient"); default off.
@@ -118,6 +123,14 @@ export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperO
     if (!Number.isInteger(opts.maxIterations) || opts.maxIterations < 0) throw new InputError(`Spring option maxIterations must be a whole number ≥ 0, got ${opts.maxIterations}`);
     schedule = schedule.map((s, k) => (k === schedule.length - 1 ? { ...s, iterations: opts.maxIterations! } : s));
   }
+  // The work cap: one iteration on m frames costs one gradient of O(m), so Σ frames × iterations bounds the time.
+  const work = schedule.reduce((sum, s) => sum + s.frames * s.iterations, 0);
+  if (work > MAX_PAPER_WORK) {
+    throw new InputError(
+      `Spring paper solver: ${schedule.map((s) => `${s.iterations} iterations on ${s.frames} frames`).join(', ')} ` +
+        `is ${work} frame-iterations, more than the cap of ${MAX_PAPER_WORK}`,
+    );
+  }
 
   let stage = 0;
   let problem!: SpringProblem;
@@ -151,6 +164,10 @@ export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperO
   Object.assign(state, { iteration: 0, stages: schedule.length, done: false, status: 'running', stepLength: e });
   enterStage(first.frames, first.keyIndices);
 
+  /**
+   * Ends the solve. The result always has the solver's n frames: a stop criterion met, or a stall, in an
+   * early stage of the schedule only ends that stage (see `endStage`), so `finish` runs on the last one.
+   */
   function finish(status: PaperState['status']): void {
     if (project !== 'none') {
       projectAll(cur, problem);
@@ -162,8 +179,27 @@ export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperO
     state.done = true;
   }
 
-  /** One gradient step; halves e (up to 60 times) while the step would raise F or make it non-finite. */
-  function iterate(): void {
+  /**
+   * Multi-step: this stage's result, resampled, is the next stage's initial guess (report 6.3.7). On the
+   * last stage the solve finishes with `status`.
+   */
+  function endStage(status: PaperState['status']): void {
+    if (stage === schedule.length - 1) {
+      finish(status);
+      return;
+    }
+    const nf = schedule[stage + 1].frames;
+    const fineKeys = distributeFrames(init.keys, nf, opts.distribute ?? 'angle');
+    const fine = resampleCurve(cur, state.keyIndices, fineKeys, new Float64Array(4 * nf));
+    stage++;
+    enterStage(fine, fineKeys);
+  }
+
+  /**
+   * One gradient step; halves e (up to 60 times) while the step would raise F or make it non-finite.
+   * Returns false when no step was taken (the stage ended stalled).
+   */
+  function iterate(): boolean {
     let gscale = e;
     if (normalized) {
       let s = 0;
@@ -181,14 +217,15 @@ export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperO
         state.frames = cur;
         state.energy = E;
         state.gradientNorm = maxAbs(grad);
-        return;
+        return true;
       }
       e /= 2;
       gscale /= 2;
       state.stepLength = e;
     }
-    // 60 halvings without descent: the gradient is zero to rounding.
-    finish('stalled');
+    // 60 halvings without descent: the gradient is zero to rounding (on this stage's frames).
+    endStage('stalled');
+    return false;
   }
 
   return {
@@ -196,24 +233,19 @@ export function createPaperSolver(keys: readonly Quat[], n: number, opts: PaperO
     step(iterations = Infinity): PaperState {
       for (let k = 0; k < iterations && !state.done; k++) {
         if (state.energy <= stopEnergy || (gradTol > 0 && state.gradientNorm <= gradTol)) {
-          finish('converged');
-          break;
-        }
-        if (stageIter >= schedule[stage].iterations) {
-          if (stage === schedule.length - 1) {
-            finish('max-iterations');
-            break;
-          }
-          // Multi-step: this stage's result, resampled, is the next stage's initial guess.
-          const nf = schedule[stage + 1].frames;
-          const fineKeys = distributeFrames(init.keys, nf, opts.distribute ?? 'angle');
-          const fine = resampleCurve(cur, state.keyIndices, fineKeys, new Float64Array(4 * nf));
-          stage++;
-          enterStage(fine, fineKeys);
+          endStage('converged');
           k--;
           continue;
         }
-        iterate();
+        if (stageIter >= schedule[stage].iterations) {
+          endStage('max-iterations');
+          k--;
+          continue;
+        }
+        if (!iterate()) {
+          k--;
+          continue;
+        }
         stageIter++;
         state.iteration++;
       }

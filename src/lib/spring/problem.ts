@@ -39,10 +39,16 @@ export interface SpringProblem {
   readonly ck: number;
 }
 
+/**
+ * The largest weight c_k, c_g or c_w accepted: far above any useful one (the presets use c_k ≤ 4), and
+ * small enough that F, its gradient and its Hessian stay finite for unit frames at any accepted frame count.
+ */
+export const MAX_SPRING_WEIGHT = 1e6;
+
 function nonNegative(name: string, v: number | undefined, dflt: number): number {
   if (v === undefined) return dflt;
-  if (typeof v !== 'number' || !Number.isFinite(v) || v < 0) {
-    throw new InputError(`Spring option ${name} must be a finite number ≥ 0, got ${String(v)}`);
+  if (typeof v !== 'number' || !Number.isFinite(v) || v < 0 || v > MAX_SPRING_WEIGHT) {
+    throw new InputError(`Spring option ${name} must be a number in 0..${MAX_SPRING_WEIGHT}, got ${String(v)}`);
   }
   return v;
 }

@@ -70,10 +70,24 @@ export interface SpringSolver {
   step(iterations?: number): SolverState;
 }
 
+/**
+ * The caps that keep every accepted Spring solve to seconds (measured on 2 shared cores): at most
+ * MAX_SPRING_FRAMES frames (the `fast` solver converges on 20,000 frames of a preset in about a second);
+ * for `paper`, at most MAX_PAPER_WORK frame-iterations Σ frames × iterations over its schedule (one
+ * iteration is one O(frames) gradient: 100,000 iterations on 550 frames, the benchmark's run, take about
+ * 10 s); for `fast`, at most MAX_FAST_ITERATIONS Newton steps and MAX_FAST_WORK frame-factorizations
+ * (each damping try factors the banded Hessian once, O(frames)), after which it stops as `max-iterations`.
+ */
+export const MAX_SPRING_FRAMES = 20_000;
+export const MAX_PAPER_WORK = 60_000_000;
+export const MAX_FAST_ITERATIONS = 1000;
+export const MAX_FAST_WORK = 500_000;
+
 /** The keys Spring holds fixed: validated, normalized once and aligned (unless `align: false`); n checked against them. */
 export function springKeys(keys: readonly Quat[], n: number, opts: SpringSolverOptions): Quat[] {
   const q = prepareKeys(keys, { align: opts.align });
   validateFrameCount(n, q.length);
+  if (n > MAX_SPRING_FRAMES) throw new InputError(`frames: ${n} exceeds Spring's cap of ${MAX_SPRING_FRAMES}`);
   return q;
 }
 
