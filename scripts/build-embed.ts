@@ -1,5 +1,5 @@
 /**
- * Builds the script embed: `dist/embed/quatlab-widgets.js`, ONE ES module that registers every widget
+ * Builds the script embed: `dist/embed/quatlab-widgets.js`, ONE classic script that registers every widget
  * of src/widgets/registry.ts and needs no other file and no other host. Its CSS is already inlined
  * (`widgets.css?inline` into each shadow root); this build also inlines the Spring worker, so a page on
  * another origin can run it (see src/embed/worker.ts), and checks the output: a single file, no
@@ -81,7 +81,10 @@ export async function buildEmbed(outDir = resolve(ROOT, 'dist/embed'), opts: { m
       // Everything, fonts and images included, goes into the one file.
       assetsInlineLimit: Number.MAX_SAFE_INTEGER,
       copyPublicDir: false,
-      lib: { entry: resolve(ROOT, 'src/embed/widgets.ts'), formats: ['es'], fileName: () => EMBED_FILE },
+      // A classic script, not an ES module: a page loads a classic <script src> from any server, while a
+      // module script from another origin (or into a sandboxed frame, whose origin is opaque) needs the
+      // server to send Access-Control-Allow-Origin. The entry exports nothing, so the IIFE sets no global.
+      lib: { entry: resolve(ROOT, 'src/embed/widgets.ts'), formats: ['iife'], name: 'quatlabWidgets', fileName: () => EMBED_FILE },
       rollupOptions: { output: { inlineDynamicImports: true } },
     },
   });
@@ -93,7 +96,7 @@ export async function buildEmbed(outDir = resolve(ROOT, 'dist/embed'), opts: { m
   let js = readFileSync(file, 'utf8');
   // Vite's library mode keeps an ES bundle's whitespace; one esbuild pass makes it about 40% smaller.
   if (opts.minify ?? true) {
-    js = (await transformWithEsbuild(js, file, { minify: true, format: 'esm', target: 'es2022', legalComments: 'none' })).code;
+    js = (await transformWithEsbuild(js, file, { minify: true, target: 'es2022', legalComments: 'none' })).code;
     writeFileSync(file, js);
   }
   checkSelfContained(js);

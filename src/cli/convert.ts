@@ -16,7 +16,7 @@ import {
   type Mat3,
   type Quat,
 } from '../lib/index.ts';
-import { formatJson, parseOptions, readInputText, requireOption, type CliIO, type Command } from './args.ts';
+import { formatJson, MAX_INPUT_BYTES, parseOptions, readInputText, requireOption, type CliIO, type Command } from './args.ts';
 
 /** A representation named by `--from` / `--to`. */
 type Repr = { kind: 'quat' } | { kind: 'axis-angle' } | { kind: 'matrix' } | { kind: 'euler'; order: EulerOrder };
@@ -102,7 +102,7 @@ R is one of
                 unless --orthonormalize (nearest rotation) is given
   euler:ORDER   [a1, a2, a3] in radians; ORDER is xyz, xzy, yxz, yzx, zxy, zyx, xyx, xzx, yxy, yzy, zxz, zyz
                 (lower case extrinsic: xyz is R = Rz(a3) Ry(a2) Rx(a1)) or the same in upper case (intrinsic)
-Exit code 2 and one line on stderr naming the item for bad input.
+The input is at most ${MAX_INPUT_BYTES} bytes (64 MiB). Exit code 2 and one line on stderr naming the item for bad input.
 `;
 
 /** The `convert` command. */

@@ -4,6 +4,12 @@ import {
   EULER_ORDERS,
   HERMITE_VARIANTS,
   InputError,
+  MAX_FAST_ITERATIONS,
+  MAX_FAST_WORK,
+  MAX_FRAMES,
+  MAX_PAPER_WORK,
+  MAX_SPRING_FRAMES,
+  MAX_SPRING_WEIGHT,
   PRESET_NAMES,
   SQUAD_ENDS,
   comparisonEnergy,
@@ -21,7 +27,7 @@ import {
   type SquadEnds,
   type Vec3,
 } from '../lib/index.ts';
-import { formatJson, parseOptions, readInputText, requireOption, type CliIO, type Command, type Options, type OptionSpec } from './args.ts';
+import { formatJson, MAX_INPUT_BYTES, parseOptions, readInputText, requireOption, type CliIO, type Command, type Options, type OptionSpec } from './args.ts';
 import { springInterpolator } from './spring-method.ts';
 
 /** What a method hands back to the command: the curve, and its own energy and iteration count if it has them. */
@@ -178,8 +184,11 @@ keyIndices[k]). Methods: ${Object.keys(INTERPOLATORS).join(', ')}.
   --omega0 x,y,z     hermite: angular velocity at the first key (space frame, rad per unit h); --omega1 at the last
   --hermite          hermite: exact (seed 3.5, default) or naive (Hanotaux-Peroche)
 Method options by method: ${specific}.
-N must be at least the number of keys and at most the library's MAX_FRAMES. Exit code 2 and one line
-on stderr for bad input.
+Caps (each is bad input, exit 2, when passed): N from the number of keys to ${MAX_FRAMES} (so at most
+${MAX_FRAMES} keys); spring: N ≤ ${MAX_SPRING_FRAMES}, c_k, c_g, c_w ≤ ${MAX_SPRING_WEIGHT}, --solver fast
+--iterations ≤ ${MAX_FAST_ITERATIONS} (it also stops after ${MAX_FAST_WORK} frames of Newton work), --solver
+paper Σ frames × iterations over the schedule ≤ ${MAX_PAPER_WORK}; the key file or stdin ≤ ${MAX_INPUT_BYTES} bytes.
+Exit code 2 and one line on stderr for bad input.
 `;
 }
 

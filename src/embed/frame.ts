@@ -60,6 +60,18 @@ function postHeight(): void {
   window.parent.postMessage(msg, '*');
 }
 
+/**
+ * Caps the 3-D views at 70% of the screen's height, what the site's 70vh gives in a full-screen window:
+ * the reader's viewport is at most the screen, and an 1100-wide square view would otherwise make a
+ * 1,290 px tall frame. (The frame's own height cannot serve, see frame.css.) Set through the CSSOM,
+ * which a Content-Security-Policy does not restrict.
+ */
+function capViews(): void {
+  const h = typeof screen !== 'undefined' ? screen.availHeight : 0;
+  if (h > 0) document.documentElement.style.setProperty('--quat-embed-view-max', `${Math.round(0.7 * h)}px`);
+}
+
+capViews();
 render();
 addEventListener('hashchange', render);
 new ResizeObserver(postHeight).observe(document.documentElement);

@@ -1,8 +1,9 @@
 /**
  * Entry of the script embed, built into `dist/embed/quatlab-widgets.js` by scripts/build-embed.ts:
- * `<script type="module" src="…/quatlab-widgets.js"></script>` registers every quatlab custom element
- * (`quat-explorer`, `quat-sphere`, …) and nothing else. It sets no global besides those element names;
- * styles live in each widget's shadow root, and the Spring worker travels inside this one file.
+ * `<script src="…/quatlab-widgets.js"></script>` (a classic script: no CORS header needed, works in
+ * sandboxed frames) registers every quatlab custom element (`quat-explorer`, `quat-sphere`, …) and
+ * nothing else. It sets no global besides those element names; styles are constructable stylesheets
+ * adopted by each widget's shadow root, and the Spring worker travels inside this one file.
  */
 import { defineAll } from '../widgets/registry.ts';
 

@@ -7,11 +7,17 @@ import { InputError } from '../lib/quat/errors.ts';
 import { normalize } from '../lib/quat/algebra.ts';
 import type { Quat } from '../lib/quat/types.ts';
 import css from './widgets.css?inline';
-import { h } from './dom.ts';
+import { adoptStyles, h } from './dom.ts';
 import { createEmbedCodePanel } from './embed-code.ts';
 import { createEngine } from './engine.ts';
-import { WidgetStore, type StoreEvent } from './store.ts';
+import { WidgetStore, type CurveSnapshot, type StoreEvent } from './store.ts';
 import { decodeState, defaultState, type WidgetState } from './url-state.ts';
+
+/**
+ * How long a widget stays out of view (beyond the 300 px margin) before its Spring worker is freed: long
+ * enough that scrolling past and back keeps it, short enough that a long page holds few threads.
+ */
+export const WORKER_RELEASE_MS = 5000;
 
 /** Attributes every widget reads; their values are untrusted text. */
 export const COMMON_ATTRIBUTES = ['keys', 'preset', 'methods', 'frames', 'distribute', 'dropped', 'solver', 'ck'] as const;
@@ -109,15 +115,17 @@ export abstract class QuatElement extends HTMLElement {
   #visible = false;
   #unwatch: (() => void) | undefined;
   #unsubscribe: (() => void)[] = [];
+  /** What each attribute's current value was rejected for (absent: accepted), so one good attribute never hides another's error. */
+  #attributeErrors = new Map<string, string[]>();
+  #releaseTimer: ReturnType<typeof setTimeout> | undefined;
 
   constructor() {
     super();
     this.shadow = this.attachShadow({ mode: 'open' });
-    const style = document.createElement('style');
-    style.textContent = css;
+    adoptStyles(this.shadow, css);
     this.frame = h('div', 'frame');
     this.errorBox = createErrorBox();
-    this.shadow.append(style, this.frame);
+    this.shadow.append(this.frame);
   }
 
   /** The state store; created on first use from the attributes unless one was given with `useStore`. */
@@ -152,18 +160,32 @@ export abstract class QuatElement extends HTMLElement {
   set keys(value: number[][]) {
     try {
       this.store.set({ keys: parseKeyArray(value), preset: undefined });
-      this.store.clearErrors();
+      this.reportErrors();
     } catch (e) {
       this.store.reportError(e instanceof Error ? e.message : String(e));
       throw e;
     }
   }
 
-  /** Method → `{ frames, keyIndices, energy }` for the curves shown now (read-only copies). */
-  get curves(): Record<string, { frames: number[][]; keyIndices: number[]; energy: number }> {
+  /**
+   * Method → `{ frames, keyIndices, energy, pending }` for the curves of the current state (read-only
+   * copies). A Spring curve still being solved has `pending: true`, or is absent until its first iterate.
+   */
+  get curves(): Record<string, CurveSnapshot> {
     // A script asking for the curves wants Spring's too, seen or not (it arrives with a `change` event).
     if (this.#ownsStore) this.store.holdSolves(false);
     return this.store.curvesSnapshot();
+  }
+
+  /**
+   * Resolves with `curves` once every method shown has its final curve (at once if it has): for a
+   * script that starts listening after the first `change` event, or wants only the finished curves.
+   * Like `curves`, it starts a Spring solve that is waiting for the widget to come into view.
+   */
+  get ready(): Promise<Record<string, CurveSnapshot>> {
+    const store = this.store;
+    if (this.#ownsStore) store.holdSolves(false);
+    return store.whenSettled().then(() => store.curvesSnapshot());
   }
 
   /** Client coordinates of key i's handle, or null when this widget draws no handles (or i is hidden). */
@@ -184,7 +206,7 @@ export abstract class QuatElement extends HTMLElement {
     }
     this.listen(store, 'curves', () => {
       this.onCurves();
-      this.dispatchEvent(new CustomEvent('change', { bubbles: true, detail: { methods: [...store.curves.keys()] } }));
+      this.dispatchEvent(new CustomEvent('change', { bubbles: true, detail: store.changeDetail() }));
     });
     this.listen(store, 'error', () => this.renderErrors());
     this.renderErrors();
@@ -195,6 +217,8 @@ export abstract class QuatElement extends HTMLElement {
   }
 
   disconnectedCallback(): void {
+    clearTimeout(this.#releaseTimer);
+    this.#releaseTimer = undefined;
     this.#unwatch?.();
     this.#unwatch = undefined;
     for (const u of this.#unsubscribe) u();
@@ -223,7 +247,11 @@ export abstract class QuatElement extends HTMLElement {
     this.applyAttributes(name === 'preset' ? ['preset', 'frames', 'ck'] : [name]);
   }
 
-  /** Reads the given common attributes (default: all) onto the current state; rejected values are reported, the rest apply. */
+  /**
+   * Reads the given common attributes (default: all) onto the current state; rejected values are reported,
+   * the rest apply. Each error is filed under the attribute it names (every parser's message starts with
+   * its parameter's name), so it stays shown until that attribute gets a good value.
+   */
   protected applyAttributes(names: readonly string[] = COMMON_ATTRIBUTES): void {
     const store = this.#store;
     if (!store) return;
@@ -231,27 +259,46 @@ export abstract class QuatElement extends HTMLElement {
     for (const a of names) {
       const v = this.getAttribute(a);
       if (v !== null) params.set(a, v);
+      this.#attributeErrors.delete(a);
     }
     const { state, errors } = decodeState(params.toString(), { methods: store.engine.methods, parseJsonKeys: (t) => store.engine.parseKeyText(t, 'keys attribute') }, store.state);
-    this.commit(state, errors.map((e) => `attribute ${e}`));
+    const unfiled: string[] = [];
+    for (const e of errors) {
+      const name = names.find((a) => e.startsWith(`${a}:`) || e.startsWith(`${a} `));
+      if (name === undefined) unfiled.push(`attribute ${e}`);
+      else this.#attributeErrors.set(name, [...(this.#attributeErrors.get(name) ?? []), e]);
+    }
+    this.commit(state, unfiled);
   }
 
   /** Applies a decoded state and shows its errors (the last good state stays for whatever was rejected). */
   protected commit(state: WidgetState, errors: readonly string[]): void {
     const store = this.store;
+    const extra = [...errors];
     try {
       store.set(state);
-      if (errors.length === 0) store.clearErrors();
     } catch (e) {
-      store.reportError(e instanceof Error ? e.message : String(e));
+      extra.unshift(e instanceof Error ? e.message : String(e));
     }
-    for (const e of errors) store.reportError(e);
+    this.reportErrors(extra);
+  }
+
+  /** Shows every attribute's standing error, then `extra`, in place of what the box showed. */
+  private reportErrors(extra: readonly string[] = []): void {
+    const store = this.store;
+    store.clearErrors();
+    for (const list of this.#attributeErrors.values()) for (const e of list) store.reportError(`attribute ${e}`);
+    for (const e of extra) store.reportError(e);
   }
 
   private setVisible(v: boolean): void {
     if (v === this.#visible) return;
     this.#visible = v;
     if (v && this.#ownsStore) this.#store?.holdSolves(false);
+    clearTimeout(this.#releaseTimer);
+    this.#releaseTimer = undefined;
+    // Far out of view for a while: free the Spring worker (the curves stay; a new solve starts another).
+    if (!v && this.#ownsStore) this.#releaseTimer = setTimeout(() => this.#store?.releaseWorker(), WORKER_RELEASE_MS);
     if (v && !this.#running) {
       this.#running = true;
       this.start();

@@ -5,7 +5,7 @@
  * that is not part of another one, and by `FigureElement` to each chapter figure). Attribute values are escaped for HTML; the state comes from
  * `encodeState`, so a pasted snippet reproduces what the reader sees.
  */
-import { h } from './dom.ts';
+import { adoptStyles, h } from './dom.ts';
 import { defaultState, encodeState, type WidgetState } from './url-state.ts';
 
 /** Attributes an element observes that are not the embedder's to set (see src/embed/params.ts). */
@@ -24,13 +24,21 @@ const TITLES: Readonly<Record<string, string>> = {
   'quat-energy': 'Spring energy',
 };
 
+/** False when the document's permissions policy forbids clipboard writes (a cross-origin or sandboxed frame without `allow="clipboard-write"`). */
+function clipboardAllowed(): boolean {
+  const doc = document as Document & { permissionsPolicy?: { allowsFeature(f: string): boolean }; featurePolicy?: { allowsFeature(f: string): boolean } };
+  const policy = doc.permissionsPolicy ?? doc.featurePolicy;
+  return !policy || policy.allowsFeature('clipboard-write');
+}
+
 /**
  * Copies text to the clipboard. Resolves false where the browser has no clipboard API or refuses it
  * (no permission, not a secure context, a sandboxed frame): the caller then shows the text to copy
- * by hand.
+ * by hand. Where the permissions policy forbids it, the API is not called at all, since Chromium
+ * reports a blocked call as a console error even when the page catches it.
  */
 export async function copyText(text: string): Promise<boolean> {
-  if (typeof navigator === 'undefined' || !navigator.clipboard?.writeText) return false;
+  if (typeof navigator === 'undefined' || !navigator.clipboard?.writeText || !clipboardAllowed()) return false;
   try {
     await navigator.clipboard.writeText(text);
     return true;
@@ -99,9 +107,9 @@ export function embedParams(
 }
 
 export interface EmbedSnippets {
-  /** `<script type="module" src="…/embed/quatlab-widgets.js"></script>` and the element with its attributes. */
+  /** `<script src="…/embed/quatlab-widgets.js"></script>` (a classic script) and the element with its attributes. */
   readonly script: string;
-  /** `<iframe src="…/embed.html#widget=…">` with title and allow="fullscreen". */
+  /** `<iframe src="…/embed.html#widget=…">` with title and allow="fullscreen", then the host's resize listener. */
   readonly iframe: string;
   /** The few lines a host page adds so iframes take the height the embed reports. */
   readonly hostResize: string;
@@ -119,12 +127,12 @@ export function embedSnippets(tag: string, params: readonly (readonly [string, s
   const base = root.endsWith('/') ? root : `${root}/`;
   const id = tag.replace(/^quat-/, '');
   const attrs = params.map(([k, v]) => ` ${k}="${escapeHtml(v)}"`).join('');
-  const script = `<script type="module" src="${escapeHtml(`${base}embed/quatlab-widgets.js`)}"></script>\n<${tag}${attrs}></${tag}>`;
+  const script = `<script src="${escapeHtml(`${base}embed/quatlab-widgets.js`)}"></script>\n<${tag}${attrs}></${tag}>`;
   const fragment = [`widget=${id}`, ...params.map(([k, v]) => `${encodeURIComponent(k)}=${encodeValue(v)}`)].join('&');
   const url = `${base}embed.html#${fragment}`;
   const title = `quatlab: ${TITLES[tag] ?? id}`;
   const height = IFRAME_HEIGHT[tag] ?? DEFAULT_IFRAME_HEIGHT;
-  const iframe = `<iframe src="${escapeHtml(url)}" title="${escapeHtml(title)}" width="100%" height="${height}" style="border: 0; max-width: 100%" allow="fullscreen" loading="lazy"></iframe>`;
+  const frame = `<iframe src="${escapeHtml(url)}" title="${escapeHtml(title)}" width="100%" height="${height}" style="border: 0; max-width: 100%" allow="fullscreen" loading="lazy"></iframe>`;
   const hostResize = [
     '<script>',
     '  // quatlab iframes report their content height; size each one to it.',
@@ -136,6 +144,9 @@ export function embedSnippets(tag: string, params: readonly (readonly [string, s
     '  });',
     '</script>',
   ].join('\n');
+  // The listener travels with the iframe, so a pasted frame takes its content's height; a platform that
+  // strips scripts keeps the iframe with its default height.
+  const iframe = `${frame}\n${hostResize}`;
   return { script, iframe, hostResize, url };
 }
 
@@ -169,7 +180,9 @@ export interface EmbedSource {
  */
 export function createEmbedCodePanel(source: EmbedSource, root: string = siteRoot()): HTMLDetailsElement {
   const details = h('details', 'embed-code');
-  const style = h('style', undefined, PANEL_CSS);
+  // The panel's styles go to its widget's shadow root as a constructable sheet (see adoptStyles).
+  const shadow = source.element.shadowRoot;
+  if (shadow) adoptStyles(shadow, PANEL_CSS);
   const summary = h('summary', undefined, 'Embed code');
   summary.title = 'Copy code that puts this widget, as it is now, into another page';
   const body = h('div', 'body');
@@ -200,7 +213,14 @@ export function createEmbedCodePanel(source: EmbedSource, root: string = siteRoo
       const fallback = () => {
         areas[kind].focus();
         areas[kind].select();
-        status.textContent = 'Selected: press Ctrl+C (⌘C) to copy.';
+        // The selection copies with the older command where the clipboard API is not allowed (a sandboxed frame).
+        let copied = false;
+        try {
+          copied = document.execCommand('copy');
+        } catch {
+          copied = false;
+        }
+        status.textContent = copied ? `${label} code copied.` : 'Selected: press Ctrl+C (⌘C) to copy.';
       };
       void copyText(text).then((ok) => (ok ? done() : fallback()));
     });
@@ -215,13 +235,14 @@ export function createEmbedCodePanel(source: EmbedSource, root: string = siteRoo
     return wrap;
   };
   body.append(
-    form('script', 'Script', 'One script per page, then one tag per widget. The script file must be served with Access-Control-Allow-Origin (most static hosts and CDNs do).'),
-    form('iframe', 'Iframe', 'For platforms that allow only iframes. The state sits after #, so it is never sent to a server. For automatic height, see the Embedding page.'),
+    form('script', 'Script', 'One script per page, then one tag per widget. A classic script: it loads from any web server, no special headers needed.'),
+    form('iframe', 'Iframe', 'For platforms that allow only iframes. The state sits after #, so it is never sent to a server. The lines after the iframe size it to its content; a platform that strips them keeps the iframe’s own height.'),
     status,
   );
   details.addEventListener('toggle', () => {
     if (details.open) refresh();
   });
-  details.append(style, summary, body);
+  if (!shadow) details.append(h('style', undefined, PANEL_CSS));
+  details.append(summary, body);
   return details;
 }

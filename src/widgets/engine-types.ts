@@ -59,4 +59,6 @@ export interface Engine {
   keysToJson(keys: readonly Quat[]): string;
   /** Frees the worker. */
   dispose(): void;
+  /** Frees the worker while no solve is running; the next `solve` starts a new one. */
+  release?(): void;
 }

@@ -46,5 +46,9 @@ export function createEngine(): Engine {
       client?.dispose();
       client = undefined;
     },
+    release() {
+      client?.dispose();
+      client = undefined;
+    },
   };
 }

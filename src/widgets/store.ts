@@ -24,6 +24,31 @@ export interface CurveEntry {
   readonly ms: number;
   /** True while an iterative solve is still improving this curve. */
   readonly pending: boolean;
+  /**
+   * The computation (store generation) the curve belongs to. A Spring curve kept from an earlier one
+   * while the new solve starts is drawn, marked pending, but is not a curve of the current state:
+   * `curvesSnapshot` leaves it out.
+   */
+  readonly generation: number;
+}
+
+/** The `detail` of a widget's `change` event. */
+export interface ChangeDetail {
+  /** The methods `curves` holds now (each for the current keys and options). */
+  readonly methods: string[];
+  /** The methods shown whose curve is final for the current state. */
+  readonly final: string[];
+  /** The methods shown still being solved: their curve is absent or marked `pending: true`. */
+  readonly pending: string[];
+}
+
+/** A curve as the `curves` property hands it out. */
+export interface CurveSnapshot {
+  frames: number[][];
+  keyIndices: number[];
+  energy: number;
+  /** True for an iterate of a solve still running (it belongs to the current keys, but is not final). */
+  pending: boolean;
 }
 
 /**
@@ -64,6 +89,12 @@ export class WidgetStore extends EventTarget {
   #heldSolve = false;
   /** Counts curve updates (closed-form and solver progress): the benchmark reads it. */
   updates = 0;
+  /** Iterative methods of the current generation that ended in an error (settled, without a curve). */
+  #failed = new Set<string>();
+  /** Resolvers of `whenSettled` waiting for the current state's curves to be final. */
+  #settleWaiters: (() => void)[] = [];
+  /** A `releaseWorker` asked for while a solve ran: done when it settles. */
+  #releaseWanted = false;
 
   constructor(engine: Engine, initial: WidgetState = defaultState()) {
     super();
@@ -212,26 +243,70 @@ export class WidgetStore extends EventTarget {
     for (const m of s.methods) {
       if (this.engine.iterative.includes(m)) {
         const old = this.curves.get(m);
-        if (old && old.curve.frames.length === 4 * s.frames) fresh.set(m, { ...old, pending: true });
+        // The last curve stays on screen, marked pending, while its successor is solved, if it has the
+        // frames and keys to draw with these keys; it is not a curve of this state (see `generation`).
+        if (old && old.curve.frames.length === 4 * s.frames && old.curve.keyIndices.length === s.keys.length) fresh.set(m, { ...old, pending: true });
         if (this.#holdSolves) this.#heldSolve = true;
         else this.startSolve(m, gen);
         continue;
       }
       try {
-        fresh.set(m, this.entry(m, this.engine.compute(m, s.keys, s.frames, opts), false));
+        fresh.set(m, this.entry(m, this.engine.compute(m, s.keys, s.frames, opts), false, gen));
       } catch (e) {
         failures.push(`${methodLabel(m)}: ${e instanceof Error ? e.message : String(e)}`);
       }
     }
     for (const m of [...this.traces.keys()]) if (!s.methods.includes(m)) this.traces.delete(m);
     this.curves.clear();
+    this.#failed.clear();
     for (const [k, v] of fresh) this.curves.set(k, v);
     if (failures.length > 0) this.reportError(failures.join('; '));
     this.updates++;
     this.emit('curves');
   }
 
-  private entry(method: string, r: ComputedCurve, pending: boolean): CurveEntry {
+  /** True when `m` has its final curve for the current state, or failed for it (nothing more will come). */
+  private settled(m: string): boolean {
+    if (this.#failed.has(m)) return true;
+    const c = this.curves.get(m);
+    if (c) return c.generation === this.#generation && !c.pending;
+    // A closed-form method without a curve failed (its error is shown).
+    return !this.engine.iterative.includes(m);
+  }
+
+  /** The `change` event's detail for the curves now. */
+  changeDetail(): ChangeDetail {
+    const methods: string[] = [];
+    for (const [m, c] of this.curves) if (c.generation === this.#generation) methods.push(m);
+    const shown = this.#state.methods;
+    return { methods, final: shown.filter((m) => this.curves.has(m) && this.settled(m) && !this.#failed.has(m)), pending: shown.filter((m) => !this.settled(m)) };
+  }
+
+  /**
+   * Resolves once every method shown has its final curve for the state as it is then (at once when it
+   * has); a state change meanwhile makes it wait for the new curves. Held solves are not released here.
+   */
+  whenSettled(): Promise<void> {
+    this.flush();
+    if (!this.#dirty && this.#state.methods.every((m) => this.settled(m))) return Promise.resolve();
+    return new Promise((resolve) => this.#settleWaiters.push(resolve));
+  }
+
+  /**
+   * Frees the Spring worker (a widget far out of view holds no thread): now if no solve runs, else when
+   * it settles. The curves stay; the next solve starts a new worker.
+   */
+  releaseWorker(): void {
+    const running = [...this.traces.values()].some((t) => t.running);
+    if (running) {
+      this.#releaseWanted = true;
+      return;
+    }
+    this.#releaseWanted = false;
+    this.engine.release?.();
+  }
+
+  private entry(method: string, r: ComputedCurve, pending: boolean, generation: number): CurveEntry {
     return {
       method,
       label: methodLabel(method),
@@ -242,6 +317,7 @@ export class WidgetStore extends EventTarget {
       iterations: r.iterations,
       ms: r.ms,
       pending,
+      generation,
     };
   }
 
@@ -271,7 +347,7 @@ export class WidgetStore extends EventTarget {
           keyIndices = p.keyIndices ?? keyIndices ?? this.engine.keyIndices(s.keys, s.frames, s.distribution);
           // p.energy is the solver's F; the entry's energy is eq. 6.23, as for a finished curve.
           const energy = this.engine.energy(p.frames);
-          this.curves.set(method, this.entry(method, { curve: { frames: p.frames, keyIndices }, energy, iterations: p.iteration, ms: trace.ms }, true));
+          this.curves.set(method, this.entry(method, { curve: { frames: p.frames, keyIndices }, energy, iterations: p.iteration, ms: trace.ms }, true, gen));
           this.updates++;
           this.emit('curves');
         }
@@ -292,9 +368,10 @@ export class WidgetStore extends EventTarget {
               trace.energies.push(r.objective);
             }
           }
-          this.curves.set(method, this.entry(method, r, false));
+          this.curves.set(method, this.entry(method, r, false, gen));
           this.sortCurves();
           this.updates++;
+          if (this.#releaseWanted) this.releaseWorker();
           this.emit('curves');
           this.emit('progress');
         },
@@ -302,6 +379,8 @@ export class WidgetStore extends EventTarget {
           if (gen !== this.#generation) return;
           trace.running = false;
           this.curves.delete(method);
+          this.#failed.add(method);
+          if (this.#releaseWanted) this.releaseWorker();
           this.reportError(`${methodLabel(method)}: ${e instanceof Error ? e.message : String(e)}`);
           this.emit('curves');
           this.emit('progress');
@@ -317,15 +396,19 @@ export class WidgetStore extends EventTarget {
     for (const [k, v] of sorted) this.curves.set(k, v);
   }
 
-  /** The `curves` property of every widget: method → plain arrays (a copy; safe to keep or serialize). */
-  curvesSnapshot(): Record<string, { frames: number[][]; keyIndices: number[]; energy: number }> {
+  /**
+   * The `curves` property of every widget: method → plain arrays (a copy; safe to keep or serialize),
+   * only curves of the current state: a Spring curve of earlier keys still on screen is left out.
+   */
+  curvesSnapshot(): Record<string, CurveSnapshot> {
     this.flush();
-    const out: Record<string, { frames: number[][]; keyIndices: number[]; energy: number }> = {};
+    const out: Record<string, CurveSnapshot> = {};
     for (const [m, c] of this.curves) {
+      if (c.generation !== this.#generation) continue;
       const f = c.curve.frames;
       const frames: number[][] = [];
       for (let i = 0; i < f.length; i += 4) frames.push([f[i], f[i + 1], f[i + 2], f[i + 3]]);
-      out[m] = { frames, keyIndices: Array.from(c.curve.keyIndices), energy: c.energy };
+      out[m] = { frames, keyIndices: Array.from(c.curve.keyIndices), energy: c.energy, pending: c.pending };
     }
     return out;
   }
@@ -337,10 +420,19 @@ export class WidgetStore extends EventTarget {
 
   private emit(type: StoreEvent): void {
     this.dispatchEvent(new Event(type));
+    if (type === 'curves' && this.#settleWaiters.length > 0 && !this.#dirty && this.#state.methods.every((m) => this.settled(m))) {
+      const waiting = this.#settleWaiters;
+      this.#settleWaiters = [];
+      for (const resolve of waiting) resolve();
+    }
   }
 
   dispose(): void {
     this.#generation++;
     this.engine.dispose();
+    // Nothing more will come: whoever waits for these curves gets them as they are.
+    const waiting = this.#settleWaiters;
+    this.#settleWaiters = [];
+    for (const resolve of waiting) resolve();
   }
 }

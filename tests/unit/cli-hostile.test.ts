@@ -284,11 +284,11 @@ const convertCase = fc
     from: fc.constantFrom(...REPRS),
     to: fc.constantFrom(...REPRS),
     ortho: fc.boolean(),
-    extra: fc.constantFrom([], ['--frames', '3'], ['--in'], ['-x'], ['--to', 'quat']),
+    extra: fc.constantFrom<string[]>([], ['--frames', '3'], ['--in'], ['-x'], ['--to', 'quat']),
   })
   .chain((c) =>
     fc.record({
-      argv: fc.constant(['convert', '--from', c.from, '--to', c.to, ...(c.ortho ? ['--orthonormalize'] : []), ...c.extra]),
+      argv: fc.constant<string[]>(['convert', '--from', c.from, '--to', c.to, ...(c.ortho ? ['--orthonormalize'] : []), ...c.extra]),
       stdin: asText(fc.oneof(fc.array(ITEMS[c.from] ?? eulerItem, { maxLength: 4 }), anyJson)),
       count: fc.constant(-1),
     }),

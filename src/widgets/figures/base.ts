@@ -15,6 +15,7 @@ import css from '../widgets.css?inline';
 import figureCss from './figures.css?inline';
 import { createErrorBox, h, showErrorList, watchVisibility } from '../base.ts';
 import { createEmbedCodePanel } from '../embed-code.ts';
+import { adoptStyles } from '../dom.ts';
 
 export { h };
 
@@ -204,28 +205,30 @@ export abstract class FigureElement extends HTMLElement {
   #built = false;
   #unwatch: (() => void) | undefined;
   #visible = false;
+  /** The attributes' rejections: kept in the box beside whatever the figure's own computation reports. */
+  #attributeErrors: readonly string[] = [];
 
   constructor() {
     super();
     this.shadow = this.attachShadow({ mode: 'open' });
-    const style = document.createElement('style');
-    style.textContent = css + '\n' + figureCss;
+    adoptStyles(this.shadow, css);
+    adoptStyles(this.shadow, figureCss);
     this.frame = h('div', 'frame figure-frame');
     this.errorBox = createErrorBox();
-    this.shadow.append(style, this.frame);
+    this.shadow.append(this.frame);
   }
 
   connectedCallback(): void {
     if (!this.#built) {
       this.#built = true;
-      const errors = this.readAttributes();
+      this.#attributeErrors = this.readAttributes();
       this.build();
       this.frame.prepend(this.errorBox);
       // "Embed code" (src/widgets/embed-code.ts) from `embedAttribute`; `no-embed-code` leaves it out.
       if (!this.hasAttribute('no-embed-code')) {
         this.frame.append(createEmbedCodePanel({ element: this, state: () => undefined, stateAttributes: [], current: (n) => this.embedAttribute(n) }));
       }
-      this.showErrors(errors);
+      this.showErrors([]);
       this.render();
     }
     this.#unwatch = watchVisibility(this, '200px', (v) => this.setVisible(v));
@@ -239,7 +242,8 @@ export abstract class FigureElement extends HTMLElement {
 
   attributeChangedCallback(_n: string, old: string | null, value: string | null): void {
     if (old === value || !this.#built) return;
-    this.showErrors(this.readAttributes());
+    this.#attributeErrors = this.readAttributes();
+    this.showErrors([]);
     this.onAttributes();
     this.render();
   }
@@ -277,8 +281,12 @@ export abstract class FigureElement extends HTMLElement {
     }
   }
 
+  /**
+   * Shows the figure's own problems (`errors`, e.g. a computation that failed; [] when it succeeded)
+   * after every standing attribute error, so a successful redraw never hides a rejected attribute.
+   */
   protected showErrors(errors: readonly string[]): void {
-    showErrorList(this.errorBox, errors);
+    showErrorList(this.errorBox, [...this.#attributeErrors, ...errors]);
   }
 
   /** Reads the attributes into the figure's state; returns the problems found. */
