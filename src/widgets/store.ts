@@ -66,6 +66,9 @@ export interface SolveTrace {
   ms: number;
 }
 
+/** Above this many frames × closed-form methods, the store computes one method per task. */
+export const SLICE_FRAME_METHODS = 4000;
+
 export type StoreEvent = 'state' | 'curves' | 'progress' | 'cursor' | 'selection' | 'error';
 
 const raf: (cb: () => void) => unknown =
@@ -95,6 +98,8 @@ export class WidgetStore extends EventTarget {
   #settleWaiters: (() => void)[] = [];
   /** A `releaseWorker` asked for while a solve ran: done when it settles. */
   #releaseWanted = false;
+  /** Closed-form methods of the current generation still waiting for their task (see `compute`). */
+  #slicing = new Set<string>();
 
   constructor(engine: Engine, initial: WidgetState = defaultState()) {
     super();
@@ -238,16 +243,26 @@ export class WidgetStore extends EventTarget {
     const gen = ++this.#generation;
     const s = this.#state;
     const opts = { distribution: s.distribution, ck: s.ck, solver: s.solver };
+    const closed = s.methods.filter((m) => !this.engine.iterative.includes(m));
+    // A heavy state (many frames, many methods) is computed one method per task, so no single task
+    // holds the page for all of them: up to 200 keys × 5000 frames × 8 methods took seconds in one.
+    const sliced = closed.length > 1 && s.frames * closed.length > SLICE_FRAME_METHODS;
+    this.#slicing = new Set(sliced ? closed : []);
     const fresh = new Map<string, CurveEntry>();
     const failures: string[] = [];
     for (const m of s.methods) {
+      const old = this.curves.get(m);
+      // The last curve stays on screen, marked pending, while its successor is computed, if it has the
+      // frames and keys to draw with these keys; it is not a curve of this state (see `generation`).
+      const keep = old && old.curve.frames.length === 4 * s.frames && old.curve.keyIndices.length === s.keys.length;
       if (this.engine.iterative.includes(m)) {
-        const old = this.curves.get(m);
-        // The last curve stays on screen, marked pending, while its successor is solved, if it has the
-        // frames and keys to draw with these keys; it is not a curve of this state (see `generation`).
-        if (old && old.curve.frames.length === 4 * s.frames && old.curve.keyIndices.length === s.keys.length) fresh.set(m, { ...old, pending: true });
+        if (keep) fresh.set(m, { ...old, pending: true });
         if (this.#holdSolves) this.#heldSolve = true;
         else this.startSolve(m, gen);
+        continue;
+      }
+      if (sliced) {
+        if (keep) fresh.set(m, { ...old, pending: true });
         continue;
       }
       try {
@@ -263,15 +278,41 @@ export class WidgetStore extends EventTarget {
     if (failures.length > 0) this.reportError(failures.join('; '));
     this.updates++;
     this.emit('curves');
+    if (sliced) this.computeSliced(closed, gen, opts);
+  }
+
+  /** Computes the closed-form methods of generation `gen` one per task, then tells the listeners once. */
+  private computeSliced(queue: string[], gen: number, opts: { distribution: WidgetState['distribution']; ck: number; solver: WidgetState['solver'] }): void {
+    const s = this.#state;
+    const next = (): void => {
+      if (gen !== this.#generation) return;
+      const m = queue.shift()!;
+      try {
+        this.curves.set(m, this.entry(m, this.engine.compute(m, s.keys, s.frames, opts), false, gen));
+      } catch (e) {
+        this.curves.delete(m);
+        this.#failed.add(m);
+        this.reportError(`${methodLabel(m)}: ${e instanceof Error ? e.message : String(e)}`);
+      }
+      this.#slicing.delete(m);
+      if (queue.length > 0) {
+        setTimeout(next, 0);
+        return;
+      }
+      this.sortCurves();
+      this.updates++;
+      this.emit('curves');
+    };
+    setTimeout(next, 0);
   }
 
   /** True when `m` has its final curve for the current state, or failed for it (nothing more will come). */
   private settled(m: string): boolean {
     if (this.#failed.has(m)) return true;
     const c = this.curves.get(m);
-    if (c) return c.generation === this.#generation && !c.pending;
-    // A closed-form method without a curve failed (its error is shown).
-    return !this.engine.iterative.includes(m);
+    if (c) return c.generation === this.#generation && !c.pending && !this.#slicing.has(m);
+    // A closed-form method without a curve failed (its error is shown), unless it is still to be computed.
+    return !this.engine.iterative.includes(m) && !this.#slicing.has(m);
   }
 
   /** The `change` event's detail for the curves now. */
