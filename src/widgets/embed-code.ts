@@ -107,7 +107,7 @@ export function embedParams(
 }
 
 export interface EmbedSnippets {
-  /** `<script src="…/embed/quatlab-widgets.js"></script>` (a classic script) and the element with its attributes. */
+  /** `<script defer src="…/embed/quatlab-widgets.js"></script>` (a classic script, run after the page is parsed) and the element with its attributes. */
   readonly script: string;
   /** `<iframe src="…/embed.html#widget=…">` with title and allow="fullscreen", then the host's resize listener. */
   readonly iframe: string;
@@ -127,7 +127,7 @@ export function embedSnippets(tag: string, params: readonly (readonly [string, s
   const base = root.endsWith('/') ? root : `${root}/`;
   const id = tag.replace(/^quat-/, '');
   const attrs = params.map(([k, v]) => ` ${k}="${escapeHtml(v)}"`).join('');
-  const script = `<script src="${escapeHtml(`${base}embed/quatlab-widgets.js`)}"></script>\n<${tag}${attrs}></${tag}>`;
+  const script = `<script defer src="${escapeHtml(`${base}embed/quatlab-widgets.js`)}"></script>\n<${tag}${attrs}></${tag}>`;
   const fragment = [`widget=${id}`, ...params.map(([k, v]) => `${encodeURIComponent(k)}=${encodeValue(v)}`)].join('&');
   const url = `${base}embed.html#${fragment}`;
   const title = `quatlab: ${TITLES[tag] ?? id}`;

@@ -117,7 +117,7 @@ describe('embed URLs and snippets (no browser)', () => {
   it('embedSnippets escapes attribute values and carries title and allow="fullscreen"', () => {
     const s = embedSnippets('quat-sphere', [['keys', '1,0,0,0;0,1,0,0'], ['methods', 'slerp"><script>x</script>']], 'https://example.org/quatlab/');
     expect(s.script).toBe(
-      '<script src="https://example.org/quatlab/embed/quatlab-widgets.js"></script>\n' +
+      '<script defer src="https://example.org/quatlab/embed/quatlab-widgets.js"></script>\n' +
         '<quat-sphere keys="1,0,0,0;0,1,0,0" methods="slerp&quot;&gt;&lt;script&gt;x&lt;/script&gt;"></quat-sphere>',
     );
     expect(s.url).toBe('https://example.org/quatlab/embed.html#widget=sphere&keys=1,0,0,0;0,1,0,0&methods=slerp%22%3E%3Cscript%3Ex%3C%2Fscript%3E');
@@ -373,7 +373,7 @@ describe.skipIf(!hasChromium)('embedding: script and iframe on a page of another
       const panel = page.locator('#sp details.embed-code');
       await panel.locator('summary').click();
       const [script, iframe] = await panel.locator('textarea').evaluateAll((t) => (t as HTMLTextAreaElement[]).map((x) => x.value));
-      expect(script).toMatch(/^<script src="[^"]*\/embed\/quatlab-widgets\.js"><\/script>\n<quat-sphere keys="[-0-9.,;]+" methods="squad,lerp" frames="120"><\/quat-sphere>$/);
+      expect(script).toMatch(/^<script defer src="[^"]*\/embed\/quatlab-widgets\.js"><\/script>\n<quat-sphere keys="[-0-9.,;]+" methods="squad,lerp" frames="120"><\/quat-sphere>$/);
       expect(iframe).toMatch(/^<iframe src="[^"]*\/embed\.html#widget=sphere&amp;keys=[-0-9.,;]+&amp;methods=squad,lerp&amp;frames=120" title="quatlab: [^"]+" [^>]*allow="fullscreen"/);
       await panel.locator('button[data-copy="script"]').click();
       await expect.poll(() => page.evaluate(() => navigator.clipboard.readText())).toBe(script);

@@ -288,6 +288,6 @@ describe.skipIf(!hasChromium)('strict hosts, hostile attributes and the widgetsâ
     const s = embedSnippets('quat-sphere', [['preset', 'cusp']], 'https://example.org/q/');
     expect(s.iframe.startsWith('<iframe src="https://example.org/q/embed.html#widget=sphere&amp;preset=cusp"')).toBe(true);
     expect(s.iframe.endsWith(s.hostResize)).toBe(true);
-    expect(s.script.startsWith('<script src="https://example.org/q/embed/quatlab-widgets.js"></script>')).toBe(true);
+    expect(s.script.startsWith('<script defer src="https://example.org/q/embed/quatlab-widgets.js"></script>')).toBe(true);
   });
 });
