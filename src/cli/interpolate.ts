@@ -4,6 +4,12 @@ import {
   EULER_ORDERS,
   HERMITE_VARIANTS,
   InputError,
+  MAX_FAST_ITERATIONS,
+  MAX_FAST_WORK,
+  MAX_FRAMES,
+  MAX_PAPER_WORK,
+  MAX_SPRING_FRAMES,
+  MAX_SPRING_WEIGHT,
   PRESET_NAMES,
   SQUAD_ENDS,
   comparisonEnergy,
@@ -23,7 +29,7 @@ import {
   type SquadEnds,
   type Vec3,
 } from '../lib/internals.ts';
-import { formatJson, parseOptions, readInputText, requireOption, type CliIO, type Command, type Options, type OptionSpec } from './args.ts';
+import { formatJson, MAX_INPUT_BYTES, parseOptions, readInputText, requireOption, type CliIO, type Command, type Options, type OptionSpec } from './args.ts';
 import { springInterpolator } from './spring-method.ts';
 
 /** What a method hands back to the command: the curve, and its own energy and iteration count if it has them. */
@@ -250,8 +256,11 @@ the frame at key k's time or null, CSV adds a column t; Spring puts each key at 
 time) for hermite and spring (Spring: exact discrete constraint). "tcb": [T,C,B] for kochanek-bartels.
 A method ignores the key fields it does not read.
 Method options by method: ${specific}.
-N must be at least the number of keys and at most the library's MAX_FRAMES. Exit code 2 and one line
-on stderr for bad input.
+Caps (each is bad input, exit 2, when passed): N from the number of keys to ${MAX_FRAMES} (so at most
+${MAX_FRAMES} keys); spring: N ≤ ${MAX_SPRING_FRAMES}, c_k, c_g, c_w ≤ ${MAX_SPRING_WEIGHT}, --solver fast
+--iterations ≤ ${MAX_FAST_ITERATIONS} (it also stops after ${MAX_FAST_WORK} frames of Newton work), --solver
+paper Σ frames × iterations over the schedule ≤ ${MAX_PAPER_WORK}; the key file or stdin ≤ ${MAX_INPUT_BYTES} bytes.
+Exit code 2 and one line on stderr for bad input.
 `;
 }
 

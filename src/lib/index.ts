@@ -14,7 +14,7 @@ export {
 } from './interp/index.ts';
 export * from './analysis/index.ts';
 export {
-  createSpringSolver, reportSchedule, SPRING_SOLVER_NAMES,
+  createSpringSolver, MAX_FAST_ITERATIONS, MAX_FAST_WORK, MAX_PAPER_WORK, MAX_SPRING_FRAMES, MAX_SPRING_WEIGHT, reportSchedule, SPRING_SOLVER_NAMES,
   type FastOptions, type PaperOptions, type ScheduleStage, type SolverState, type SolverStatus, type SpringEnergyOptions, type SpringOptions,
   type SpringSolver, type SpringSolverName, type SpringSolverOptions,
 } from './spring/index.ts';
