@@ -26,6 +26,10 @@ const METHOD_COLORS: Readonly<Record<string, string>> = {
   nlerp: OKABE_ITO.grey,
   bezier: OKABE_ITO.black,
   hermite: '#8C6D31',
+  // Beyond the report (issue 15): dark enough on white, apart in hue or lightness from the eight above.
+  'catmull-rom': '#5E3C99',
+  'kochanek-bartels': '#C51B7D',
+  'rotation-spline': '#01665E',
 };
 
 const FALLBACK = [OKABE_ITO.blue, OKABE_ITO.vermillion, OKABE_ITO.green, OKABE_ITO.purple, OKABE_ITO.orange, OKABE_ITO.sky];
@@ -50,6 +54,9 @@ const METHOD_LABELS: Readonly<Record<string, string>> = {
   nlerp: 'Nlerp',
   bezier: 'Bézier',
   hermite: 'Hermite',
+  'catmull-rom': 'Catmull–Rom',
+  'kochanek-bartels': 'Kochanek–Bartels',
+  'rotation-spline': 'Rotation spline',
 };
 
 /** The report's spelling of a method name (`squad` → `Squad`); unknown names pass through. */

@@ -18,8 +18,18 @@ export interface VelocitySeries {
   readonly keyIndices: ArrayLike<number>;
 }
 
+/** A speed the curve is constrained to at a key (a prescribed angular velocity), in the units of V. */
+export interface SpeedConstraint {
+  readonly frame: number;
+  /** The constrained V: |ω| Δt / 2 for a frame step Δt (a unit quaternion moves at half the rotation's speed). */
+  readonly v: number;
+  readonly label: string;
+}
+
 export interface VelocityData {
   readonly series: readonly VelocitySeries[];
+  /** Constrained speeds, drawn as rings with a label (absent: none). */
+  readonly constraints?: readonly SpeedConstraint[];
   /** Frame index of the playback cursor (0..N−1), or undefined for none. */
   readonly cursor?: number;
 }
@@ -62,6 +72,7 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
   const plot = root.append('g').attr('class', 'plot');
   const linesG = plot.append('g').attr('class', 'lines');
   const marksG = plot.append('g').attr('class', 'key-marks');
+  const constraintsG = plot.append('g').attr('class', 'speed-constraints');
   const cursorLine = plot.append('line').attr('class', 'cursor').attr('display', 'none');
   // In a container of its own, the playback cursor is an HTML line moved by a CSS transform: moving it
   // every animation frame then repaints nothing (an SVG line would repaint the whole chart each frame).
@@ -120,6 +131,7 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
       const v = ser.values;
       for (let j = 0; j < v.length; j++) if (v[j] > vmax && Number.isFinite(v[j])) vmax = v[j];
     }
+    for (const c of data.constraints ?? []) if (Number.isFinite(c.v) && c.v > vmax) vmax = c.v;
     x.domain([0, Math.max(1, n - 1)]).range([0, w]);
     y.domain([0, vmax > 0 ? vmax * 1.08 : 1]).range([h, 0]).nice();
     // Axes only when the frame or the scales changed: a drag redraws the lines 30+ times a second.
@@ -168,6 +180,18 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
       .attr('stroke', (m) => m.color)
       .attr('stroke-width', 1.5)
       .attr('transform', (m) => `translate(${x(m.frame)},${y(m.v)})`);
+
+    const rings = constraintsG
+      .selectAll<SVGGElement, SpeedConstraint>('g.constraint')
+      .data((data.constraints ?? []).filter((c) => Number.isFinite(c.v) && Number.isFinite(c.frame)))
+      .join((enter) => {
+        const g = enter.append('g').attr('class', 'constraint');
+        g.append('circle').attr('r', 6).attr('fill', 'none').attr('stroke', '#d97a00').attr('stroke-width', 2);
+        g.append('text').attr('x', 9).attr('y', -7).attr('font-size', 11).attr('fill', '#a05a00');
+        return g;
+      });
+    rings.attr('transform', (c) => `translate(${x(c.frame)},${y(c.v)})`).attr('data-frame', (c) => c.frame).attr('data-v', (c) => c.v);
+    rings.select('text').text((c) => c.label);
 
     drawLegend(w);
     if (cursorDiv) {

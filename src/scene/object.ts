@@ -13,8 +13,13 @@ import {
   MeshPhongMaterial,
   MeshStandardMaterial,
   PerspectiveCamera,
+  Raycaster,
   Scene,
+  Vector2,
+  Vector3,
 } from 'three';
+import { createArrowLayer, type ArrowData } from './arrow.ts';
+import type { Vec3 } from '../lib/quat/types.ts';
 import type { BufferGeometry } from 'three';
 import { IDENTITY } from '../lib/quat/algebra.ts';
 import type { Quat } from '../lib/quat/types.ts';
@@ -67,6 +72,12 @@ export interface ObjectView {
   /** The current fraction of the full resolution (for the benchmark). */
   readonly resolutionScale: number;
   readonly arcball: ObjectArcball;
+  /** Draws arrows in world coordinates (the letter turns about the origin), e.g. a key's angular velocity ω; [] for none. */
+  setArrows(arrows: readonly ArrowData[]): void;
+  /** Client coordinates of arrow i's tip, or null. */
+  screenPositionOfArrowTip(i: number): { x: number; y: number } | null;
+  /** Where the ray through a client point meets the plane through `point` facing the camera (world coordinates), or null. */
+  pointFacingCamera(clientX: number, clientY: number, point: Vec3): Vec3 | null;
   resize(width: number, height: number): void;
   suspend(): void;
   resume(): void;
@@ -134,6 +145,8 @@ export function createObjectView(canvas: HTMLCanvasElement, opts: ObjectViewOpti
   });
   const ghosts = new Group();
   scene.add(ghosts);
+  const arrows = createArrowLayer({ thickness: 2.2 });
+  scene.add(arrows.group);
 
   const host = createRenderHost(
     canvas,
@@ -215,11 +228,39 @@ export function createObjectView(canvas: HTMLCanvasElement, opts: ObjectViewOpti
       return host.resolutionScale;
     },
     arcball,
+    setArrows(list) {
+      arrows.set(list);
+      host.invalidate();
+    },
+    screenPositionOfArrowTip(i) {
+      const t = arrows.tip(i);
+      const r = canvas.getBoundingClientRect();
+      if (!t || !(r.width > 0 && r.height > 0)) return null;
+      camera.updateMatrixWorld();
+      const v = new Vector3(t[0], t[1], t[2]).project(camera);
+      return { x: r.left + ((v.x + 1) / 2) * r.width, y: r.top + ((1 - v.y) / 2) * r.height };
+    },
+    pointFacingCamera(clientX, clientY, point) {
+      const r = canvas.getBoundingClientRect();
+      if (!(r.width > 0 && r.height > 0)) return null;
+      camera.updateMatrixWorld();
+      const ray = new Raycaster();
+      ray.setFromCamera(new Vector2(((clientX - r.left) / r.width) * 2 - 1, 1 - ((clientY - r.top) / r.height) * 2), camera);
+      const n = camera.getWorldDirection(new Vector3());
+      const p = new Vector3(point[0], point[1], point[2]);
+      const denom = n.dot(ray.ray.direction);
+      if (Math.abs(denom) < 1e-6) return null;
+      const t = n.dot(p.sub(ray.ray.origin)) / denom;
+      if (!(t > 0)) return null;
+      const hitPoint = ray.ray.at(t, new Vector3());
+      return [hitPoint.x, hitPoint.y, hitPoint.z];
+    },
     resize,
     suspend: () => host.suspend(),
     resume: () => host.resume(),
     capture: () => host.capture(),
     dispose() {
+      arrows.dispose();
       ghosts.clear();
       ghostMaterial.dispose();
       disposeObject(body);

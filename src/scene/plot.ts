@@ -590,5 +590,11 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     return new Ray(origin.applyQuaternion(inv), dir.applyQuaternion(inv));
   }
 
-  return { view, content, setData, setCursor, rayAt, invalidate: () => host.invalidate(), host };
+  /** Client coordinates of a point given in the view's own coordinates (null before layout). */
+  function clientOf(x: number, y: number, z: number): { x: number; y: number } | null {
+    camera.updateMatrixWorld();
+    return toClient(world.set(x, y, z).applyQuaternion(content.quaternion));
+  }
+
+  return { view, content, setData, setCursor, rayAt, clientOf, invalidate: () => host.invalidate(), host };
 }

@@ -16,6 +16,7 @@ import {
 import type { Quat, Vec3 } from '../lib/quat/types.ts';
 import { keptCoords, type Coord } from './convert.ts';
 import { disposeObject, makeBackdropBall, makeGraticule, makeLabel } from './parts.ts';
+import { createArrowLayer, type ArrowData } from './arrow.ts';
 import { createPlot, type CurveData, type PlotView, type PlotViewOptions } from './plot.ts';
 
 /** What the sphere view draws. */
@@ -46,6 +47,12 @@ export interface SphereView extends PlotView {
    * a dragged key follows the pointer off the sphere's edge.
    */
   pointOnSphere(clientX: number, clientY: number, clampToRim?: boolean): Vec3 | null;
+  /** Draws arrows (a key's velocity from its prescribed ω), in the projection's coordinates; [] for none. */
+  setArrows(arrows: readonly ArrowData[]): void;
+  /** Client coordinates of arrow i's tip, or null. */
+  screenPositionOfArrowTip(i: number): { x: number; y: number } | null;
+  /** Where the ray through a client point meets the plane through `point` with normal `normal` (projection coordinates), or null. */
+  pointOnPlane(clientX: number, clientY: number, point: Vec3, normal: Vec3): Vec3 | null;
 }
 
 /**
@@ -93,6 +100,8 @@ export function createSphereView(canvas: HTMLCanvasElement, opts: PlotViewOption
   const axes = new LineSegments(axisGeometry, new LineBasicMaterial({ color: '#5a6270', transparent: true, opacity: 0.55 }));
   axes.renderOrder = 5;
   plot.content.add(ball, graticule, axes);
+  const arrows = createArrowLayer({ onTop: true });
+  plot.content.add(arrows.group);
 
   let labels: Sprite[] = [];
   let labelled = '';
@@ -129,6 +138,29 @@ export function createSphereView(canvas: HTMLCanvasElement, opts: PlotViewOption
       setLabels();
     },
     setCursor: plot.setCursor,
+    setArrows(list) {
+      arrows.set(list);
+      plot.invalidate();
+    },
+    screenPositionOfArrowTip(i) {
+      const t = arrows.tip(i);
+      return t ? plot.clientOf(t[0], t[1], t[2]) : null;
+    },
+    pointOnPlane(clientX, clientY, point, normal) {
+      const ray = plot.rayAt(clientX, clientY);
+      if (!ray) return null;
+      const n = new Vector3(normal[0], normal[1], normal[2]);
+      const denom = n.dot(ray.direction);
+      if (Math.abs(denom) < 1e-6) return null;
+      const t = (n.dot(new Vector3(point[0], point[1], point[2])) - n.dot(ray.origin)) / denom;
+      if (!(t > 0)) return null;
+      ray.at(t, hit);
+      return [hit.x, hit.y, hit.z];
+    },
+    dispose() {
+      arrows.dispose();
+      plot.view.dispose();
+    },
     pointOnSphere(clientX, clientY, clampToRim = false) {
       const ray = plot.rayAt(clientX, clientY);
       if (!ray) return null;

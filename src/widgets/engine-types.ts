@@ -1,6 +1,7 @@
 /** The computations a widget store needs, as one interface, so the store is tested against it and the app wires the real library. */
 import type { Quat } from '../lib/quat/types.ts';
 import type { Distribution, SpringSolver } from './url-state.ts';
+import type { KeyFields } from './key-fields.ts';
 
 /** A sampled curve in DESIGN.md's flat form: 4N numbers wxyz, and the frame index of each key. */
 export interface FlatCurve {
@@ -14,6 +15,8 @@ export interface CurveOptions {
   readonly solver: SpringSolver;
   /** A previous solution with the same frame and key counts: the iterative solver's warm start. */
   readonly warm?: FlatCurve;
+  /** The keys' times, ω and TCB; with times every method samples N equally spaced times (issue 15). */
+  readonly fields?: KeyFields;
 }
 
 export interface ComputedCurve {

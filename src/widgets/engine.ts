@@ -5,11 +5,25 @@
  */
 import { velocity } from '../lib/analysis/index.ts';
 import { distributeFrames } from '../lib/interp/distribute.ts';
-import { comparisonEnergy, computeCurve, isMethod, METHODS } from '../lib/methods.ts';
+import { comparisonEnergy, computeCurve, isMethod, METHODS, type MethodOptions } from '../lib/methods.ts';
 import { keyFramesToJson, parseKeyFrameText } from '../lib/quat/keyframes.ts';
 import { InputError } from '../lib/quat/errors.ts';
 import { createSpringClient, type SpringClient } from '../worker/client.ts';
-import type { ComputedCurve, Engine } from './engine-types.ts';
+import type { ComputedCurve, CurveOptions, Engine } from './engine-types.ts';
+
+/**
+ * The library's options for the widget's: key times replace the frame distribution (the two together
+ * are an error in the library), ω and TCB go to the methods that read them.
+ */
+function methodOptions(opts: CurveOptions): MethodOptions {
+  const f = opts.fields;
+  if (!f) return { distribute: opts.distribution };
+  return {
+    ...(f.times ? { times: f.times } : { distribute: opts.distribution }),
+    ...(f.omega ? { omega: f.omega } : {}),
+    ...(f.tcb ? { tcb: f.tcb } : {}),
+  };
+}
 
 /** One engine per store, so each widget has its own worker and its requests never cross another's. */
 export function createEngine(): Engine {
@@ -19,14 +33,14 @@ export function createEngine(): Engine {
     iterative: ['spring'],
     compute(method, keys, frames, opts): ComputedCurve {
       if (!isMethod(method) || method === 'spring') throw new InputError(`method: "${method}" is not a closed-form method`);
-      const r = computeCurve(method, keys, frames, { distribute: opts.distribution });
+      const r = computeCurve(method, keys, frames, methodOptions(opts));
       // Energy is null only for a frame at the origin (raw Lerp through antipodes): show it as missing.
       return { curve: r.curve, energy: r.energy ?? NaN, iterations: r.iterations, ms: r.ms };
     },
     async solve(method, keys, frames, opts, onProgress) {
       if (method !== 'spring') throw new InputError(`method: "${method}" is not solved iteratively`);
       client ??= createSpringClient();
-      const options = { solver: opts.solver, ck: opts.ck, distribute: opts.distribution, ...(opts.warm && opts.solver === 'fast' ? { warm: opts.warm } : {}) };
+      const options = { solver: opts.solver, ck: opts.ck, ...methodOptions(opts), ...(opts.warm && opts.solver === 'fast' ? { warm: opts.warm } : {}) };
       return client.solve(keys, frames, options, onProgress);
     },
     velocity,

@@ -14,14 +14,18 @@ import { renderGif } from './gif.ts';
 import { QuatEnergyElement } from './energy.ts';
 import { QuatObjectElement } from './object.ts';
 import { QuatSphereElement } from './sphere.ts';
+import { QuatTimelineElement } from './timeline.ts';
 import { QuatVelocityElement } from './velocity.ts';
 import { DrawGate, followerIntervalMs, solving } from './draw-gate.ts';
 import { copyText, explorerFragment, explorerLink } from './embed-code.ts';
 import type { WidgetStore } from './store.ts';
 import { decodeState, parseCk, parseFrames, type Distribution, type SpringSolver } from './url-state.ts';
 
-/** Methods offered in the picker, in the report's order (the engine may know more). */
-const PICKER = ['lineuler', 'linmat', 'lerp', 'slerp', 'squad', 'bezier', 'spring'];
+/**
+ * Methods offered in the picker, in the report's order, then the splines beyond the report (section 8
+ * future work; issue 15), shown only when the engine knows them.
+ */
+const PICKER = ['lineuler', 'linmat', 'lerp', 'slerp', 'squad', 'bezier', 'spring', 'hermite', 'catmull-rom', 'kochanek-bartels', 'rotation-spline'];
 
 function download(name: string, type: string, data: BlobPart | Blob): void {
   const blob = data instanceof Blob ? data : new Blob([data], { type });
@@ -45,6 +49,7 @@ export class QuatExplorerElement extends QuatElement {
   #object!: QuatObjectElement;
   #velocity!: QuatVelocityElement;
   #energy!: QuatEnergyElement;
+  #timeline!: QuatTimelineElement;
   #presetSelect!: HTMLSelectElement;
   #presetNote!: HTMLParagraphElement;
   #methodBoxes = new Map<string, HTMLInputElement>();
@@ -67,7 +72,8 @@ export class QuatExplorerElement extends QuatElement {
     this.#object.setAttribute('ghosts', 'off');
     this.#velocity = new QuatVelocityElement();
     this.#energy = new QuatEnergyElement();
-    for (const el of [this.#sphere, this.#object, this.#velocity, this.#energy]) el.useStore(store, true);
+    this.#timeline = new QuatTimelineElement();
+    for (const el of [this.#sphere, this.#object, this.#velocity, this.#energy, this.#timeline]) el.useStore(store, true);
 
     const layout = h('div', 'explorer');
     const panel = h('form', 'controls');
@@ -80,7 +86,9 @@ export class QuatExplorerElement extends QuatElement {
     views.append(this.card('Key frames on the sphere', this.#sphere), this.card('The rotating object', this.#object));
     const charts = h('div', 'stage-charts');
     charts.append(this.card('Angular velocity', this.#velocity), this.card('Energy', this.#energy));
-    stage.append(views, charts);
+    const timeline = this.card('Keys in time', this.#timeline);
+    timeline.classList.add('timeline-card');
+    stage.append(views, timeline, charts);
     layout.append(panel, stage);
     this.frame.classList.add('explorer-frame');
     this.frame.append(layout);
@@ -108,7 +116,7 @@ export class QuatExplorerElement extends QuatElement {
       const name = this.#presetSelect.value;
       if (!name) return;
       const p = getPreset(name);
-      this.edit(() => this.store.set({ keys: p.keys.slice(), preset: p.name, frames: p.frames, ck: p.ck }));
+      this.edit(() => this.store.set({ keys: p.keys.slice(), preset: p.name, frames: p.frames, ck: p.ck, fields: undefined }));
       this.store.select(0);
     });
     label.append(this.#presetSelect);
@@ -383,8 +391,8 @@ export class QuatExplorerElement extends QuatElement {
   }
 
   /** The composed parts, for tests and tutorials. */
-  get parts(): { sphere: QuatSphereElement; object: QuatObjectElement; velocity: QuatVelocityElement; energy: QuatEnergyElement } {
-    return { sphere: this.#sphere, object: this.#object, velocity: this.#velocity, energy: this.#energy };
+  get parts(): { sphere: QuatSphereElement; object: QuatObjectElement; velocity: QuatVelocityElement; energy: QuatEnergyElement; timeline: QuatTimelineElement } {
+    return { sphere: this.#sphere, object: this.#object, velocity: this.#velocity, energy: this.#energy, timeline: this.#timeline };
   }
 
   protected onCurves(): void {}

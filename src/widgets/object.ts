@@ -11,6 +11,8 @@ import { DrawGate, followerIntervalMs, solving } from './draw-gate.ts';
 import { methodLabel } from '../charts/palette.ts';
 import { QuatElement, button, h, setText, setValue } from './base.ts';
 import type { WidgetStore } from './store.ts';
+import { frameTime, keyTimes, meanKeyInterval } from './omega.ts';
+import { withKeyField } from './key-fields.ts';
 
 /** Playback rate at speed 1: frames of the curve per second. */
 const BASE_FPS = 60;
@@ -99,6 +101,64 @@ export class QuatObjectElement extends QuatElement {
     this.#viewBox.setAttribute('aria-roledescription', 'animation');
     this.#viewBox.setAttribute('aria-label', 'The rotating letter R. Space plays or pauses, arrow keys step through the frames, Home and End jump to the ends.');
     this.#viewBox.addEventListener('keydown', (ev) => this.onKey(ev));
+    this.wireOmegaDrag();
+  }
+
+  /** The arrow's length unit: the mean interval between keys (omega.ts). */
+  private omegaScale(): number {
+    const s = this.store.state;
+    const first = this.store.curves.values().next().value;
+    return meanKeyInterval(keyTimes(s, first?.curve.keyIndices.length === s.keys.length ? first.curve.keyIndices : undefined));
+  }
+
+  /** The selected key's prescribed ω as an arrow from the letter's centre (world frame: ω is spatial), if it has one. */
+  private pushOmega(): void {
+    if (!this.#view) return;
+    const k = this.store.selected;
+    const w = this.store.state.fields?.omega?.[k];
+    const tau = this.omegaScale();
+    this.#view.setArrows(w ? [{ origin: [0, 0, 0], vector: [w[0] * tau, w[1] * tau, w[2] * tau], label: `ω${k + 1}`, color: '#d97a00' }] : []);
+  }
+
+  /** Client coordinates of the ω arrow's tip (the selected key's), or null when it has none. */
+  screenPositionOfOmegaTip(): { x: number; y: number } | null {
+    this.store.flush();
+    return this.#view?.screenPositionOfArrowTip(0) ?? null;
+  }
+
+  /** Dragging the arrow's tip sets the selected key's ω: the tip moves in the plane facing the camera. */
+  private wireOmegaDrag(): void {
+    const box = this.#viewBox;
+    let drag: { pointer: number; key: number } | undefined;
+    box.addEventListener('pointerdown', (ev) => {
+      const tip = this.screenPositionOfOmegaTip();
+      if (!tip || Math.hypot(tip.x - ev.clientX, tip.y - ev.clientY) > 16) return;
+      ev.preventDefault();
+      drag = { pointer: ev.pointerId, key: this.store.selected };
+      box.setPointerCapture(ev.pointerId);
+    });
+    box.addEventListener('pointermove', (ev) => {
+      const view = this.#view;
+      const s = this.store.state;
+      const w = s.fields?.omega?.[drag?.key ?? -1];
+      if (!drag || ev.pointerId !== drag.pointer || !view || !w) return;
+      const tau = this.omegaScale();
+      const hit = view.pointFacingCamera(ev.clientX, ev.clientY, [w[0] * tau, w[1] * tau, w[2] * tau]);
+      if (!hit) return;
+      const next: [number, number, number] = [hit[0] / tau, hit[1] / tau, hit[2] / tau];
+      try {
+        this.store.setFields(withKeyField(s.fields, 'omega', drag.key, next, s.keys.length));
+      } catch (e) {
+        this.store.reportError(e instanceof Error ? e.message : String(e));
+      }
+    });
+    const end = (ev: PointerEvent) => {
+      if (!drag || ev.pointerId !== drag.pointer) return;
+      drag = undefined;
+      if (box.hasPointerCapture(ev.pointerId)) box.releasePointerCapture(ev.pointerId);
+    };
+    box.addEventListener('pointerup', end);
+    box.addEventListener('pointercancel', end);
   }
 
   private onKey(ev: KeyboardEvent): void {
@@ -138,7 +198,11 @@ export class QuatObjectElement extends QuatElement {
       if (!this.#playing) this.#position = store.cursor;
       this.showFrame();
     });
-    this.listen(store, 'state', () => this.pushGhosts());
+    this.listen(store, 'state', () => {
+      this.pushGhosts();
+      this.pushOmega();
+    });
+    this.listen(store, 'selection', () => this.pushOmega());
   }
 
   /** Whether the reader asked the system for less motion. */
@@ -159,6 +223,7 @@ export class QuatObjectElement extends QuatElement {
             this.#ro.observe(this.#viewBox);
             this.resizeView();
             this.pushGhosts();
+            this.pushOmega();
             this.showFrame();
             if (this.#playing) this.#view.setMoving(true);
           },
@@ -267,7 +332,7 @@ export class QuatObjectElement extends QuatElement {
     const n = store.state.frames;
     setValue(this.#scrub, String(n - 1), 'max');
     setValue(this.#scrub, String(f));
-    setText(this.#readout, `frame ${f} / ${n - 1}`);
+    setText(this.#readout, store.state.fields?.times ? `frame ${f} / ${n - 1}, t = ${frameTime(store.state, f).toFixed(2)}` : `frame ${f} / ${n - 1}`);
     const q = this.rotationAt(f);
     if (q) {
       this.#view?.setRotation(q);

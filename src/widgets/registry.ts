@@ -3,6 +3,7 @@ import { QuatEnergyElement } from './energy.ts';
 import { QuatExplorerElement } from './explorer.ts';
 import { QuatObjectElement } from './object.ts';
 import { QuatSphereElement } from './sphere.ts';
+import { QuatTimelineElement } from './timeline.ts';
 import { QuatVelocityElement } from './velocity.ts';
 import { FIGURE_ELEMENTS } from './figures/index.ts';
 
@@ -15,6 +16,7 @@ export const WIDGET_ELEMENTS: Readonly<Record<string, CustomElementConstructor>>
   'quat-object': QuatObjectElement,
   'quat-velocity': QuatVelocityElement,
   'quat-energy': QuatEnergyElement,
+  'quat-timeline': QuatTimelineElement,
   'quat-explorer': QuatExplorerElement,
   // The chapter pages' own figures (src/widgets/figures): SVG only, no WebGL context.
   ...FIGURE_ELEMENTS,
@@ -30,4 +32,4 @@ export function defineAll(registry: CustomElementRegistry = customElements): voi
   }
 }
 
-export { QuatEnergyElement, QuatExplorerElement, QuatObjectElement, QuatSphereElement, QuatVelocityElement };
+export { QuatEnergyElement, QuatExplorerElement, QuatObjectElement, QuatSphereElement, QuatTimelineElement, QuatVelocityElement };

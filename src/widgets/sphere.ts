@@ -26,6 +26,9 @@ import { withViews, type Views } from './views.ts';
 import { DrawGate, solving } from './draw-gate.ts';
 import type { WidgetStore } from './store.ts';
 import { DROPPED, type Dropped } from './url-state.ts';
+import { keyTimes, meanKeyInterval, omegaFromSphereTip, sphereArrow } from './omega.ts';
+import { withKeyField } from './key-fields.ts';
+import type { Vec3 } from '../lib/quat/types.ts';
 
 /** The sphere view or the ball view: the same picking/selection API (scene/plot.ts). */
 type KeyView = SphereView | BallView;
@@ -58,7 +61,9 @@ export class QuatSphereElement extends QuatElement {
   #deleteButton!: HTMLButtonElement;
   #mode: Mode = 'sphere';
   #modeChosen = false;
-  #drag: { key: number; pointer: number; keep: number; arcball?: boolean } | undefined;
+  #drag: { key: number; pointer: number; keep: number; arcball?: boolean; omega?: true } | undefined;
+  /** The ω arrows drawn on the sphere: arrow i belongs to key `#arrows[i].key`. */
+  #arrows: { key: number; origin: Vec3; sign: 1 | -1; tau: number }[] = [];
   #ro: ResizeObserver | undefined;
   #webgl = true;
   #listeners: (() => void)[] = [];
@@ -177,6 +182,7 @@ export class QuatSphereElement extends QuatElement {
     const label = `Key frames, ${this.#mode} view. Key ${i + 1} of ${s.keys.length} selected. Use [ and ] to select, arrow keys to move, + to add, Delete to remove.`;
     if (this.#viewBox.getAttribute('aria-label') !== label) this.#viewBox.setAttribute('aria-label', label);
     this.#view?.setSelected(i);
+    if (this.#view && this.#mode === 'sphere' && s.fields?.omega) this.pushArrows();
     if (this.#object && q) {
       this.#object.setRotation(q);
     }
@@ -328,9 +334,79 @@ export class QuatSphereElement extends QuatElement {
     const store = this.store;
     const s = store.state;
     const curves = [...store.curves.values()].map((c) => ({ name: c.method, color: c.color, frames: c.curve.frames, keyIndices: c.curve.keyIndices }));
-    if (this.#mode === 'sphere') (this.#view as SphereView).update({ keys: s.keys, dropped: s.dropped, curves, cursorFrame: store.cursor });
-    else (this.#view as BallView).update({ keys: s.keys, curves, cursorFrame: store.cursor });
+    if (this.#mode === 'sphere') {
+      (this.#view as SphereView).update({ keys: s.keys, dropped: s.dropped, curves, cursorFrame: store.cursor });
+      this.pushArrows();
+    } else (this.#view as BallView).update({ keys: s.keys, curves, cursorFrame: store.cursor });
     this.#view.setSelected(store.selected);
+  }
+
+  /**
+   * Each key with a prescribed ω gets an arrow along its velocity ½ω·q (omega.ts), drawn on the side of
+   * the sphere where the view draws the key (±q as the first curve passes through it).
+   */
+  private pushArrows(): void {
+    const view = this.#view as SphereView;
+    const s = this.store.state;
+    const omega = s.fields?.omega;
+    const first = this.store.curves.values().next().value;
+    const ki = first && first.curve.keyIndices.length === s.keys.length ? first.curve.keyIndices : undefined;
+    const tau = meanKeyInterval(keyTimes(s, ki));
+    this.#arrows = [];
+    const list = [];
+    for (let k = 0; omega && k < s.keys.length; k++) {
+      const w = omega[k];
+      if (!w) continue;
+      const q = s.keys[k];
+      let sign: 1 | -1 = 1;
+      const f = ki ? ki[k] : -1;
+      if (first && f >= 0) {
+        const fr = first.curve.frames;
+        if (q[0] * fr[4 * f] + q[1] * fr[4 * f + 1] + q[2] * fr[4 * f + 2] + q[3] * fr[4 * f + 3] < 0) sign = -1;
+      }
+      const a = sphereArrow(q, w, tau, s.dropped, sign);
+      this.#arrows.push({ key: k, origin: a.origin, sign, tau });
+      list.push({ ...a, label: `ω${k + 1}`, color: k === this.store.selected ? '#d97a00' : '#a05a00' });
+    }
+    view.setArrows(list);
+  }
+
+  /** Client coordinates of the tip of key i's ω arrow on the sphere, or null (no ω, ball view, no WebGL). */
+  screenPositionOfOmegaTip(i: number): { x: number; y: number } | null {
+    this.store.flush();
+    this.#gate.flush();
+    const a = this.#arrows.findIndex((x) => x.key === i);
+    if (a < 0 || this.#mode !== 'sphere' || !this.#view) return null;
+    return (this.#view as SphereView).screenPositionOfArrowTip(a);
+  }
+
+  /** Index into `#arrows` of the arrow whose tip is within 14 px of the client point, or −1. */
+  private pickArrowTip(clientX: number, clientY: number): number {
+    if (this.#mode !== 'sphere' || !this.#view) return -1;
+    const view = this.#view as SphereView;
+    let best = -1;
+    let bestD = 14;
+    this.#arrows.forEach((_, i) => {
+      const p = view.screenPositionOfArrowTip(i);
+      const d = p ? Math.hypot(p.x - clientX, p.y - clientY) : Infinity;
+      if (d < bestD) {
+        best = i;
+        bestD = d;
+      }
+    });
+    return best;
+  }
+
+  /** Drags key k's ω arrow tip to a client point: the tip moves in the sphere's tangent plane at the key. */
+  private dragOmegaTip(k: number, clientX: number, clientY: number): void {
+    const a = this.#arrows.find((x) => x.key === k);
+    if (!a) return;
+    const s = this.store.state;
+    const n = Math.hypot(...a.origin) || 1;
+    const hit = (this.#view as SphereView).pointOnPlane(clientX, clientY, a.origin, [a.origin[0] / n, a.origin[1] / n, a.origin[2] / n]);
+    if (!hit) return;
+    const w = omegaFromSphereTip(s.keys[k], hit, a.tau, s.dropped, a.sign, s.fields?.omega?.[k] ?? null);
+    this.guard(() => this.store.setFields(withKeyField(s.fields, 'omega', k, w, s.keys.length)));
   }
 
   override screenPositionOfKey(i: number): { x: number; y: number } | null {
@@ -364,6 +440,18 @@ export class QuatSphereElement extends QuatElement {
       (ev) => {
         if (!this.#view || ev.button > 0) return;
         this.#gate.flush();
+        const tip = this.pickArrowTip(ev.clientX, ev.clientY);
+        if (tip >= 0) {
+          ev.stopPropagation();
+          ev.preventDefault();
+          box.focus({ preventScroll: true });
+          const key = this.#arrows[tip].key;
+          this.store.select(key);
+          this.#drag = { key, pointer: ev.pointerId, keep: 0, omega: true };
+          box.setPointerCapture(ev.pointerId);
+          this.#view.setDragging(true);
+          return;
+        }
         const k = this.#view.pickKey(ev.clientX, ev.clientY);
         if (k < 0) return;
         ev.stopPropagation();
@@ -393,6 +481,7 @@ export class QuatSphereElement extends QuatElement {
         if (ev.pointerId !== d.pointer) return;
         ev.stopPropagation();
         if (this.#mode !== 'sphere') return;
+        if (d.omega) return this.dragOmegaTip(d.key, ev.clientX, ev.clientY);
         const p = (this.#view as SphereView).pointOnSphere(ev.clientX, ev.clientY, true);
         if (!p) return;
         this.guard(() => this.store.setKey(d.key, liftFromSphere(p, this.store.state.dropped, d.keep)));

@@ -9,6 +9,7 @@ import type { Quat } from '../lib/quat/types.ts';
 import { methodColor, methodLabel } from '../charts/palette.ts';
 import type { ComputedCurve, Engine, FlatCurve } from './engine-types.ts';
 import { defaultState, MAX_KEYS, type WidgetState } from './url-state.ts';
+import { checkKeyFields, deleteKeyFields, insertKeyFields, swapKeyFields, type KeyFields } from './key-fields.ts';
 
 /** One method's current curve, ready for drawing. */
 export interface CurveEntry {
@@ -103,7 +104,10 @@ export class WidgetStore extends EventTarget {
    * keys must number 2..MAX_KEYS. A rejected change throws InputError and changes nothing.
    */
   set(patch: Partial<WidgetState>): void {
-    const next: WidgetState = { ...this.#state, ...patch };
+    let next: WidgetState = { ...this.#state, ...patch };
+    // New keys of another count without their own fields: the old times, ω and TCB belong to no key now.
+    if (patch.keys && !('fields' in patch) && patch.keys.length !== this.#state.keys.length) next = { ...next, fields: undefined };
+    if (next.fields) checkKeyFields(next.fields, next.keys.length);
     if (next.keys.length < 2) throw new InputError(`keys: need at least two key frames, got ${next.keys.length}`);
     if (next.keys.length > MAX_KEYS) throw new InputError(`keys: ${next.keys.length} key frames is more than ${MAX_KEYS}`);
     if (next.frames < next.keys.length) throw new InputError(`frames: ${next.frames} frames cannot hold ${next.keys.length} key frames`);
@@ -138,7 +142,8 @@ export class WidgetStore extends EventTarget {
     const q = (n > 1e-9 ? raw.map((c) => c / n) : [a[0], a[1], a[2], a[3]]) as unknown as Quat;
     keys.splice(i + 1, 0, q);
     const frames = Math.max(this.#state.frames, keys.length);
-    this.set({ keys, preset: undefined, frames });
+    const fields = this.#state.fields && insertKeyFields(this.#state.fields, i + 1, keys.length - 1);
+    this.set({ keys, preset: undefined, frames, fields });
     this.select(i + 1);
   }
 
@@ -146,7 +151,7 @@ export class WidgetStore extends EventTarget {
     if (this.#state.keys.length <= 2) throw new InputError('keys: an interpolation needs at least two key frames');
     const keys = this.#state.keys.slice();
     keys.splice(i, 1);
-    this.set({ keys, preset: undefined });
+    this.set({ keys, preset: undefined, fields: this.#state.fields && deleteKeyFields(this.#state.fields, i) });
     this.select(Math.min(i, keys.length - 1));
   }
 
@@ -156,8 +161,13 @@ export class WidgetStore extends EventTarget {
     const keys = this.#state.keys.slice();
     if (j < 0 || j >= keys.length) return;
     [keys[i], keys[j]] = [keys[j], keys[i]];
-    this.set({ keys, preset: undefined });
+    this.set({ keys, preset: undefined, fields: this.#state.fields && swapKeyFields(this.#state.fields, i, j) });
     this.select(j);
+  }
+
+  /** Replaces the per-key fields (times, ω, TCB; key-fields.ts); InputError naming key and field when one is bad. */
+  setFields(fields: KeyFields | undefined): void {
+    this.set({ fields, preset: undefined });
   }
 
   /** Records an error to show (e.g. a rejected attribute) without changing the state. */
@@ -206,7 +216,7 @@ export class WidgetStore extends EventTarget {
     this.#dirty = false;
     const gen = ++this.#generation;
     const s = this.#state;
-    const opts = { distribution: s.distribution, ck: s.ck, solver: s.solver };
+    const opts = { distribution: s.distribution, ck: s.ck, solver: s.solver, fields: s.fields };
     const fresh = new Map<string, CurveEntry>();
     const failures: string[] = [];
     for (const m of s.methods) {
@@ -255,11 +265,12 @@ export class WidgetStore extends EventTarget {
     // Warm-start from the previous solution only where it has the key indices a cold start would use,
     // so repeated edits never drift the keys away from the chosen distribution.
     let warm: FlatCurve | undefined;
-    if (prev && prev.curve.frames.length === 4 * s.frames && prev.curve.keyIndices.length === s.keys.length) {
+    // With times or ω the key frames and constraints move with the fields: a cold start then.
+    if (!s.fields && prev && prev.curve.frames.length === 4 * s.frames && prev.curve.keyIndices.length === s.keys.length) {
       const ki = this.engine.keyIndices(s.keys, s.frames, s.distribution);
       if (ki.every((v, i) => v === prev.curve.keyIndices[i])) warm = prev.curve;
     }
-    const opts = { distribution: s.distribution, ck: s.ck, solver: s.solver, warm };
+    const opts = { distribution: s.distribution, ck: s.ck, solver: s.solver, warm, fields: s.fields };
     this.emit('progress');
     this.engine
       .solve(method, s.keys, s.frames, opts, (p) => {

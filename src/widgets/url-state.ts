@@ -10,6 +10,7 @@ import { normalize } from '../lib/quat/algebra.ts';
 import { InputError } from '../lib/quat/errors.ts';
 import type { Quat } from '../lib/quat/types.ts';
 import { PRESET_NAMES, getPreset } from '../lib/presets/index.ts';
+import type { KeyFields } from './key-fields.ts';
 
 /** Which quaternion coordinate the sphere view drops to show the other three (report section 5.3). */
 export type Dropped = 'w' | 'x' | 'y' | 'z';
@@ -36,6 +37,8 @@ export interface WidgetState {
   readonly solver: SpringSolver;
   /** Spring's key-frame weight c_k (report section 6.3.7). */
   readonly ck: number;
+  /** The keys' times, prescribed angular velocities and TCB (key-fields.ts); absent: none. */
+  readonly fields?: KeyFields;
 }
 
 /** Frame counts the widgets accept: the interpolators' own cap is checked again when sampling. */

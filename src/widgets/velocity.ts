@@ -4,6 +4,7 @@ import { formatNumber } from '../charts/format.ts';
 import { QuatElement, h } from './base.ts';
 import { DrawGate, StatsLine, followerIntervalMs, solving } from './draw-gate.ts';
 import type { WidgetStore } from './store.ts';
+import { frameStep, length3, nearestFrame } from './omega.ts';
 
 export class QuatVelocityElement extends QuatElement {
   #chart: VelocityChart | undefined;
@@ -16,7 +17,7 @@ export class QuatVelocityElement extends QuatElement {
     this.#host = h('div', 'chart');
     this.#stats = h('div', 'stats');
     this.#statsLine = new StatsLine(this.#stats);
-    this.frame.append(this.#host, h('p', 'chart-caption', 'V(q_i) = (‖q_i − q_{i−1}‖ + ‖q_i − q_{i+1}‖) / 2 (report eq. 5.1) against frame i; ✳ marks a key frame.'), this.#stats);
+    this.frame.append(this.#host, h('p', 'chart-caption', 'V(q_i) = (‖q_i − q_{i−1}‖ + ‖q_i − q_{i+1}‖) / 2 (report eq. 5.1) against frame i; ✳ marks a key frame; a ring marks the speed |ω|Δt/2 a key’s prescribed ω asks for.'), this.#stats);
     this.#chart = createVelocityChart(this.#host, { height: this.embedded ? 230 : 250 });
   }
 
@@ -43,7 +44,7 @@ export class QuatVelocityElement extends QuatElement {
   private draw(): void {
     const store = this.store;
     const series = [...store.curves.values()].map((c) => ({ name: c.method, label: c.label, color: c.color, values: c.velocity, keyIndices: c.curve.keyIndices }));
-    this.#chart?.update({ series, cursor: store.cursor });
+    this.#chart?.update({ series, cursor: store.cursor, constraints: this.constraints() });
     this.#statsLine?.set(
       [...store.curves.values()].map((c) => {
         let lo = Infinity;
@@ -55,6 +56,26 @@ export class QuatVelocityElement extends QuatElement {
         return { color: c.color, text: `${c.label}: V from ${formatNumber(lo)} to ${formatNumber(hi)}` };
       }),
     );
+  }
+
+  /**
+   * The speed each prescribed ω asks for at its key, in the units of V (eq. 5.1 is a chord per frame):
+   * |ω| Δt / 2, the quaternion's speed |q̇| = |ω| / 2 times the frame step Δt; at the key's frame.
+   */
+  private constraints(): { frame: number; v: number; label: string }[] {
+    const s = this.store.state;
+    const omega = s.fields?.omega;
+    if (!omega) return [];
+    const first = this.store.curves.values().next().value;
+    const dt = frameStep(s);
+    const out: { frame: number; v: number; label: string }[] = [];
+    omega.forEach((w, k) => {
+      if (!w) return;
+      const frame = s.fields?.times ? nearestFrame(s, s.fields.times[k]) : first?.curve.keyIndices[k];
+      if (frame === undefined || frame < 0) return;
+      out.push({ frame, v: (length3(w) * dt) / 2, label: `|ω${k + 1}|Δt/2` });
+    });
+    return out;
   }
 
   protected override destroy(): void {
