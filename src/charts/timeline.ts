@@ -1,6 +1,6 @@
 /**
  * The timeline of keys: a time axis from the first key's time to the last's, one mark per key (a
- * diamond, orange when selected; "ω" above a key with a prescribed angular velocity, "tcb" below one
+ * diamond, orange when selected; "ω" above a key with a prescribed angular velocity, "tcb" above one
  * with tension/continuity/bias), and the playback cursor. Drawing and hit-testing only: the widget
  * turns drags into key times.
  */
@@ -38,8 +38,8 @@ export interface TimelineChart {
   dispose(): void;
 }
 
-const MARGIN = { top: 20, right: 18, bottom: 34, left: 18 };
-const HEIGHT = 92;
+const MARGIN = { top: 30, right: 18, bottom: 34, left: 18 };
+const HEIGHT = 100;
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
 /** Draws the timeline into `target`, following its width. */
@@ -78,14 +78,14 @@ export function createTimelineChart(target: HTMLElement): TimelineChart {
         e.append('path').attr('d', 'M0,-11L9,0L0,11L-9,0Z').attr('stroke', '#23262d').attr('stroke-width', 1.5);
         e.append('text').attr('class', 'num').attr('text-anchor', 'middle').attr('dy', '0.35em').attr('font-size', 10);
         e.append('text').attr('class', 'omega').attr('text-anchor', 'middle').attr('y', -15).attr('font-size', 12).text('ω');
-        e.append('text').attr('class', 'tcb').attr('text-anchor', 'middle').attr('y', 23).attr('font-size', 10).text('tcb');
+        e.append('text').attr('class', 'tcb').attr('text-anchor', 'middle').attr('font-size', 10).text('tcb');
         return e;
       });
     g.attr('transform', (k) => `translate(${x(k.t).toFixed(1)},${trackY})`).attr('data-key', (_, i) => i);
     g.select('path').attr('fill', (_, i) => (i === data.selected ? '#ffb000' : '#ffffff'));
     g.select('text.num').text((k) => k.label);
     g.select('text.omega').attr('display', (k) => (k.omega ? null : 'none'));
-    g.select('text.tcb').attr('display', (k) => (k.tcb ? null : 'none'));
+    g.select('text.tcb').attr('display', (k) => (k.tcb ? null : 'none')).attr('y', (k) => (k.omega ? -28 : -15));
     placeCursor();
   }
 

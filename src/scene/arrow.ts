@@ -68,9 +68,12 @@ export function createArrowLayer(opts: { thickness?: number; onTop?: boolean } =
       if (len < 1e-9) return null;
       const m = material(a.color ?? '#ffb000');
       const g = new Group();
+      // A short arrow gets a smaller head, so it still reads as an arrow and not as a cone.
+      const k = Math.min(1, (0.45 * len) / headLength);
       const s = new Mesh(shaft, m);
-      s.scale.set(1, Math.max(1e-6, len - headLength), 1);
+      s.scale.set(1, Math.max(1e-6, len - k * headLength), 1);
       const hd = new Mesh(head, m);
+      hd.scale.setScalar(k);
       hd.position.set(0, len, 0);
       g.add(s, hd);
       if (opts.onTop) g.traverse((o) => (o.renderOrder = 9));

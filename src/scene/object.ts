@@ -145,7 +145,7 @@ export function createObjectView(canvas: HTMLCanvasElement, opts: ObjectViewOpti
   });
   const ghosts = new Group();
   scene.add(ghosts);
-  const arrows = createArrowLayer({ thickness: 2.2 });
+  const arrows = createArrowLayer({ thickness: 2.2, onTop: true });
   scene.add(arrows.group);
 
   const host = createRenderHost(

@@ -232,7 +232,7 @@ export abstract class QuatElement extends HTMLElement {
       const v = this.getAttribute(a);
       if (v !== null) params.set(a, v);
     }
-    const { state, errors } = decodeState(params.toString(), { methods: store.engine.methods, parseJsonKeys: (t) => store.engine.parseKeyText(t, 'keys attribute') }, store.state);
+    const { state, errors } = decodeState(params.toString(), { methods: store.engine.methods, parseJsonKeys: (t) => store.engine.parseKeyFields(t, 'keys attribute') }, store.state);
     this.commit(state, errors.map((e) => `attribute ${e}`));
   }
 

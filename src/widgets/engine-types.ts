@@ -58,6 +58,8 @@ export interface Engine {
   keyIndices(keys: readonly Quat[], frames: number, distribution: Distribution): Int32Array;
   /** Key-frame JSON (DESIGN.md's file format) → unit keys; InputError naming the entry otherwise. */
   parseKeyText(text: string, source: string): Quat[];
+  /** Key-frame JSON with its per-key fields (`t`, `omega`, `tcb`); InputError naming key and field otherwise. */
+  parseKeyFields(text: string, source: string): { keys: Quat[]; fields?: KeyFields };
   /** Unit keys → key-frame JSON. */
   keysToJson(keys: readonly Quat[]): string;
   /** Frees the worker. */

@@ -6,7 +6,7 @@
 import { velocity } from '../lib/analysis/index.ts';
 import { distributeFrames } from '../lib/interp/distribute.ts';
 import { comparisonEnergy, computeCurve, isMethod, METHODS, type MethodOptions } from '../lib/methods.ts';
-import { keyFramesToJson, parseKeyFrameText } from '../lib/quat/keyframes.ts';
+import { keyFramesToJson, parseKeyFrameText, parseKeyFrameTextWithFields } from '../lib/quat/keyframes.ts';
 import { InputError } from '../lib/quat/errors.ts';
 import { createSpringClient, type SpringClient } from '../worker/client.ts';
 import type { ComputedCurve, CurveOptions, Engine } from './engine-types.ts';
@@ -55,6 +55,10 @@ export function createEngine(): Engine {
     },
     keyIndices: (keys, frames, distribution) => distributeFrames(keys, frames, distribution),
     parseKeyText: parseKeyFrameText,
+    parseKeyFields(text, source) {
+      const { keys, ...rest } = parseKeyFrameTextWithFields(text, source);
+      return Object.keys(rest).length > 0 ? { keys, fields: rest } : { keys };
+    },
     keysToJson: keyFramesToJson,
     dispose() {
       client?.dispose();

@@ -254,7 +254,7 @@ export class QuatExplorerElement extends QuatElement {
     if (text.length <= 1) return;
     if (text.replace(/^[?#]/, '') === explorerFragment(this.store.state)) return;
     const store = this.store;
-    const { state, errors } = decodeState(text, { methods: store.engine.methods, parseJsonKeys: (t) => store.engine.parseKeyText(t, 'URL keys') }, store.state);
+    const { state, errors } = decodeState(text, { methods: store.engine.methods, parseJsonKeys: (t) => store.engine.parseKeyFields(t, 'URL keys') }, store.state);
     this.#suppressUrl = true;
     this.commit(state, errors.map((e) => `URL ${e}`));
     this.#suppressUrl = false;
@@ -338,9 +338,9 @@ export class QuatExplorerElement extends QuatElement {
     if (!file) return;
     try {
       if (file.size > 2_000_000) throw new Error(`${file.name}: ${Math.round(file.size / 1000)} kB is too large for a key-frame file`);
-      const keys = this.store.engine.parseKeyText(await file.text(), file.name);
+      const { keys, fields } = this.store.engine.parseKeyFields(await file.text(), file.name);
       const frames = Math.max(this.store.state.frames, keys.length);
-      this.edit(() => this.store.set({ keys, preset: undefined, frames }));
+      this.edit(() => this.store.set({ keys, preset: undefined, frames, fields }));
       this.#status.textContent = `Imported ${keys.length} key frames from ${file.name}.`;
     } catch (e) {
       this.store.reportError(e instanceof Error ? e.message : String(e));

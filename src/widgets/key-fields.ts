@@ -5,6 +5,7 @@
  * or reordered; the methods themselves read them in the library.
  */
 import { InputError } from '../lib/quat/errors.ts';
+import { readNumbers, validateKeyTimes } from '../lib/quat/keyframes.ts';
 import type { Vec3 } from '../lib/quat/types.ts';
 
 /** Tension, continuity and bias of one key (Kochanek & Bartels 1984). */
@@ -18,28 +19,18 @@ export interface KeyFields {
   readonly tcb?: readonly (Tcb | null)[];
 }
 
-/** Throws InputError naming the key and field when `f` does not fit `count` keys (see {@link KeyFields}). */
+/**
+ * Throws InputError naming the key and field when `f` does not fit `count` keys (see {@link KeyFields}),
+ * with the library's own checks of the key-frame file's fields.
+ */
 export function checkKeyFields(f: KeyFields, count: number): void {
-  const { times, omega, tcb } = f;
-  if (times) {
-    if (times.length !== count) throw new InputError(`times: ${times.length} times for ${count} keys (all keys or none)`);
-    times.forEach((t, k) => {
-      if (typeof t !== 'number' || !Number.isFinite(t)) throw new InputError(`key ${k}: "t" is not a finite number`);
-      if (k > 0 && !(t > times[k - 1])) throw new InputError(`key ${k}: "t" = ${t} is not after key ${k - 1}'s time ${times[k - 1]} (times must increase strictly)`);
-    });
+  if (f.times) validateKeyTimes(f.times, count);
+  for (const name of ['omega', 'tcb'] as const) {
+    const list = f[name];
+    if (!list) continue;
+    if (list.length !== count) throw new InputError(`${name}: ${list.length} entries for ${count} keys`);
+    list.forEach((v, k) => v !== null && readNumbers(v, 3, `key ${k}.${name}`));
   }
-  const triples = (arr: readonly (readonly number[] | null)[] | undefined, name: string) => {
-    if (!arr) return;
-    if (arr.length !== count) throw new InputError(`${name}: ${arr.length} entries for ${count} keys`);
-    arr.forEach((v, k) => {
-      if (v === null) return;
-      if (!Array.isArray(v) || v.length !== 3 || !v.every((c) => typeof c === 'number' && Number.isFinite(c))) {
-        throw new InputError(`key ${k}: "${name}" must be three finite numbers`);
-      }
-    });
-  };
-  triples(omega, 'omega');
-  triples(tcb, 'tcb');
 }
 
 /** Only the fields that carry something: an all-null `omega` or `tcb` list is left out. */

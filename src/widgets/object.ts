@@ -14,6 +14,9 @@ import type { WidgetStore } from './store.ts';
 import { frameTime, keyTimes, meanKeyInterval } from './omega.ts';
 import { withKeyField } from './key-fields.ts';
 
+/** Length of the ω arrow for one radian per mean key interval: the letter's own axes' length. */
+const OMEGA_LENGTH = 1.45;
+
 /** Playback rate at speed 1: frames of the curve per second. */
 const BASE_FPS = 60;
 
@@ -104,7 +107,7 @@ export class QuatObjectElement extends QuatElement {
     this.wireOmegaDrag();
   }
 
-  /** The arrow's length unit: the mean interval between keys (omega.ts). */
+  /** The arrow's length per unit of ω: the mean interval between keys (omega.ts), times OMEGA_LENGTH. */
   private omegaScale(): number {
     const s = this.store.state;
     const first = this.store.curves.values().next().value;
@@ -116,7 +119,7 @@ export class QuatObjectElement extends QuatElement {
     if (!this.#view) return;
     const k = this.store.selected;
     const w = this.store.state.fields?.omega?.[k];
-    const tau = this.omegaScale();
+    const tau = this.omegaScale() * OMEGA_LENGTH;
     this.#view.setArrows(w ? [{ origin: [0, 0, 0], vector: [w[0] * tau, w[1] * tau, w[2] * tau], label: `ω${k + 1}`, color: '#d97a00' }] : []);
   }
 
@@ -142,7 +145,7 @@ export class QuatObjectElement extends QuatElement {
       const s = this.store.state;
       const w = s.fields?.omega?.[drag?.key ?? -1];
       if (!drag || ev.pointerId !== drag.pointer || !view || !w) return;
-      const tau = this.omegaScale();
+      const tau = this.omegaScale() * OMEGA_LENGTH;
       const hit = view.pointFacingCamera(ev.clientX, ev.clientY, [w[0] * tau, w[1] * tau, w[2] * tau]);
       if (!hit) return;
       const next: [number, number, number] = [hit[0] / tau, hit[1] / tau, hit[2] / tau];

@@ -178,7 +178,7 @@ const KNOWN_PARAMS = ['preset', 'keys', 'methods', 'frames', 'distribute', 'drop
  */
 export function decodeState(
   text: string,
-  known: { methods: readonly string[]; parseJsonKeys?: (json: string) => Quat[] },
+  known: { methods: readonly string[]; parseJsonKeys?: (json: string) => Quat[] | { keys: Quat[]; fields?: KeyFields } },
   base: WidgetState = defaultState(),
 ): DecodedState {
   const params = new URLSearchParams(text.replace(/^[?#]/, ''));
@@ -199,7 +199,7 @@ export function decodeState(
   if (preset !== undefined) {
     attempt(() => {
       const p = getPreset(parsePresetName(preset));
-      Object.assign(s, { keys: p.keys.slice(), preset: p.name, frames: p.frames, ck: p.ck });
+      Object.assign(s, { keys: p.keys.slice(), preset: p.name, frames: p.frames, ck: p.ck, fields: undefined });
     });
   }
   const keys = get('keys');
@@ -207,14 +207,19 @@ export function decodeState(
     attempt(() => {
       const t = keys.trim();
       let q: Quat[];
+      // Key-frame JSON may carry per-key fields (times, ω, TCB); the compact form carries none.
+      let fields: KeyFields | undefined;
       if (t.startsWith('[') || t.startsWith('{')) {
         if (!known.parseJsonKeys) throw new InputError('keys: key-frame JSON is not accepted here');
-        q = known.parseJsonKeys(t);
+        const r = known.parseJsonKeys(t);
+        q = Array.isArray(r) ? r : r.keys;
+        fields = Array.isArray(r) ? undefined : r.fields;
         if (q.length < 2) throw new InputError(`keys: need at least two key frames, got ${q.length}`);
       } else {
         q = decodeKeys(t);
       }
       s.keys = q;
+      s.fields = fields;
       s.preset = undefined;
     });
   }
