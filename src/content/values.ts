@@ -106,4 +106,26 @@ export const VALUES: Readonly<Record<string, ComputedValue>> = {
     what: 'cusp preset (200 frames): the energy of eq. 6.23 of the Slerp curve',
     compute: energyOf('cusp', 'slerp'),
   },
+  // Beyond the report (content/beyond.md): `beyond-PRESET-METHOD` for the splines beyond the report and
+  // the two of the report on the same keys, and `beyond-PRESET-catmull-rom-aALPHA` for its knot variants.
+  ...beyondEnergies(),
 };
+
+/** Energies (eq. 6.23, l = 1, c_k = 1) of the page "Beyond the report", as the widgets with `preset=…` (and `alpha=…`) compute them. */
+function beyondEnergies(): Record<string, ComputedValue> {
+  const out: Record<string, ComputedValue> = {};
+  const e = (preset: string, method: Method, opts: MethodOptions = {}) => () => {
+    const v = presetResult(preset, method, opts).energy;
+    if (v === null) throw new Error(`${method} on ${preset} has a zero frame and no energy`);
+    return v;
+  };
+  for (const preset of ['cusp', 'softcurve', 'global', 'pendulum']) {
+    for (const method of ['squad', 'spring', 'catmull-rom', 'rotation-spline'] as const) {
+      out[`beyond-${preset}-${method}`] = { what: `${preset} preset (its frames, spread by angle): the energy of eq. 6.23 (l = 1, c_k = 1) of the ${method} curve`, compute: e(preset, method) };
+    }
+    for (const [name, alpha] of [['a05', 0.5], ['a1', 1]] as const) {
+      out[`beyond-${preset}-catmull-rom-${name}`] = { what: `${preset} preset: the energy of eq. 6.23 of the Catmull–Rom curve with knots spaced by (rotation angle)^${alpha}`, compute: e(preset, 'catmull-rom', { alpha }) };
+    }
+  }
+  return out;
+}

@@ -8,7 +8,7 @@
  */
 import { METHODS } from '../lib/methods.ts';
 import { InputError } from '../lib/quat/errors.ts';
-import { parseKeyFrameText } from '../lib/quat/keyframes.ts';
+import { parseKeyFrameText, parseKeyFrameTextWithFields } from '../lib/quat/keyframes.ts';
 import {
   decodeKeys,
   parseCk,
@@ -18,6 +18,7 @@ import {
   parseMethods,
   parsePresetName,
   parseSolver,
+  parseAlpha,
 } from '../widgets/url-state.ts';
 
 /** The 12 Euler orders of DESIGN.md: lower case extrinsic, upper case intrinsic. */
@@ -63,7 +64,7 @@ export interface WidgetSpec {
 
 /** Key-frame JSON (DESIGN.md) as the library reads it, or the widgets' compact `w,x,y,z;…` form. */
 function parseKeysAttr(text: string): unknown {
-  return /^\s*[[{]/.test(text) ? parseKeyFrameText(text, 'keys') : decodeKeys(text);
+  return /^\s*[[{]/.test(text) ? parseKeyFrameTextWithFields(text, 'keys') : decodeKeys(text);
 }
 
 /** Exactly four keys (the worked example follows keys 1 and 2 and needs their neighbours for Squad). */
@@ -88,6 +89,7 @@ const curveAttrs: Record<string, AttrSpec> = {
   dropped: { type: parsed(parseDropped), doc: 'the quaternion coordinate the sphere view leaves out' },
   solver: { type: parsed(parseSolver), doc: 'Spring solver: fast or paper' },
   ck: { type: parsed(parseCk), doc: 'Spring key-frame weight c_k (report 6.3.7)' },
+  alpha: { type: parsed(parseAlpha), doc: 'Catmull–Rom and Kochanek–Bartels knots without key times: 0 uniform, 0.5 centripetal, 1 chordal' },
 };
 const axis: AttrSpec = { type: { kind: 'vec3' }, doc: 'rotation axis x,y,z (need not be unit)' };
 const angle: AttrSpec = { type: { kind: 'number', min: -10, max: 10 }, doc: 'rotation angle, radians' };

@@ -14,7 +14,7 @@ import { WidgetStore, type StoreEvent } from './store.ts';
 import { decodeState, defaultState, type WidgetState } from './url-state.ts';
 
 /** Attributes every widget reads; their values are untrusted text. */
-export const COMMON_ATTRIBUTES = ['keys', 'preset', 'methods', 'frames', 'distribute', 'dropped', 'solver', 'ck'] as const;
+export const COMMON_ATTRIBUTES = ['keys', 'preset', 'methods', 'frames', 'distribute', 'dropped', 'solver', 'ck', 'alpha'] as const;
 
 export { h } from './dom.ts';
 

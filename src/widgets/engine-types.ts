@@ -17,6 +17,8 @@ export interface CurveOptions {
   readonly warm?: FlatCurve;
   /** The keys' times, ω and TCB; with times every method samples N equally spaced times (issue 15). */
   readonly fields?: KeyFields;
+  /** Catmull–Rom / Kochanek–Bartels knot spacing exponent without key times (0 uniform). */
+  readonly alpha?: number;
 }
 
 export interface ComputedCurve {

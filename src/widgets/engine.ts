@@ -17,9 +17,10 @@ import type { ComputedCurve, CurveOptions, Engine } from './engine-types.ts';
  */
 function methodOptions(opts: CurveOptions): MethodOptions {
   const f = opts.fields;
-  if (!f) return { distribute: opts.distribution };
+  const alpha = opts.alpha ? { alpha: opts.alpha } : {};
+  if (!f) return { distribute: opts.distribution, ...alpha };
   return {
-    ...(f.times ? { times: f.times } : { distribute: opts.distribution }),
+    ...(f.times ? { times: f.times } : { distribute: opts.distribution, ...alpha }),
     ...(f.omega ? { omega: f.omega } : {}),
     ...(f.tcb ? { tcb: f.tcb } : {}),
   };

@@ -19,7 +19,7 @@ import { QuatVelocityElement } from './velocity.ts';
 import { DrawGate, followerIntervalMs, solving } from './draw-gate.ts';
 import { copyText, explorerFragment, explorerLink } from './embed-code.ts';
 import type { WidgetStore } from './store.ts';
-import { decodeState, parseCk, parseFrames, type Distribution, type SpringSolver } from './url-state.ts';
+import { decodeState, parseAlpha, parseCk, parseFrames, type Distribution, type SpringSolver } from './url-state.ts';
 
 /**
  * Methods offered in the picker, in the report's order, then the splines beyond the report (section 8
@@ -55,6 +55,7 @@ export class QuatExplorerElement extends QuatElement {
   #methodBoxes = new Map<string, HTMLInputElement>();
   #frames!: HTMLInputElement;
   #distribution!: HTMLSelectElement;
+  #alpha!: HTMLSelectElement;
   #solver!: HTMLSelectElement;
   #ck!: HTMLInputElement;
   #progress!: HTMLParagraphElement;
@@ -167,7 +168,13 @@ export class QuatExplorerElement extends QuatElement {
     this.#distribution.append(new Option('by angle between keys', 'angle'), new Option('equal per interval', 'uniform'));
     this.#distribution.addEventListener('change', () => this.edit(() => this.store.set({ distribution: this.#distribution.value as Distribution })));
     dl.append(this.#distribution);
-    f.append(fl, dl);
+    const al = h('label', 'stack', 'Catmull–Rom, Kochanek–Bartels knots');
+    this.#alpha = h('select');
+    this.#alpha.title = 'Knot spacing (rotation angle)^α when the keys carry no times; key times fix the knots';
+    this.#alpha.append(new Option('uniform (α = 0)', '0'), new Option('centripetal (α = 0.5)', '0.5'), new Option('chordal (α = 1)', '1'));
+    this.#alpha.addEventListener('change', () => this.edit(() => this.store.set({ alpha: parseAlpha(this.#alpha.value) })));
+    al.append(this.#alpha);
+    f.append(fl, dl, al);
     return f;
   }
 
@@ -295,6 +302,9 @@ export class QuatExplorerElement extends QuatElement {
     }
     if (this.shadow.activeElement !== this.#frames) setValue(this.#frames, String(s.frames));
     setValue(this.#distribution, s.distribution);
+    // Key times replace both the frame distribution and the α knots.
+    setValue(this.#alpha, String(s.alpha ?? 0));
+    this.#distribution.disabled = this.#alpha.disabled = !!s.fields?.times;
     setValue(this.#solver, s.solver);
     if (this.shadow.activeElement !== this.#ck) setValue(this.#ck, String(s.ck));
     this.#progressGate.request();

@@ -216,7 +216,7 @@ export class WidgetStore extends EventTarget {
     this.#dirty = false;
     const gen = ++this.#generation;
     const s = this.#state;
-    const opts = { distribution: s.distribution, ck: s.ck, solver: s.solver, fields: s.fields };
+    const opts = { distribution: s.distribution, ck: s.ck, solver: s.solver, fields: s.fields, alpha: s.alpha };
     const fresh = new Map<string, CurveEntry>();
     const failures: string[] = [];
     for (const m of s.methods) {

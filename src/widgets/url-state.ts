@@ -39,6 +39,8 @@ export interface WidgetState {
   readonly ck: number;
   /** The keys' times, prescribed angular velocities and TCB (key-fields.ts); absent: none. */
   readonly fields?: KeyFields;
+  /** Catmull–Rom and Kochanek–Bartels knots without key times: spacing (rotation angle)^α; absent: 0. */
+  readonly alpha?: number;
 }
 
 /** Frame counts the widgets accept: the interpolators' own cap is checked again when sampling. */
@@ -93,6 +95,14 @@ export function parseCk(text: string, where = 'ck'): number {
   const t = text.trim();
   const v = /^[+]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$/.test(t) ? Number(t) : NaN;
   if (!Number.isFinite(v) || v < 1 || v > 100) throw new InputError(`${where}: "${clip(text)}" is not a number in 1..100`);
+  return v;
+}
+
+/** Parses the Catmull–Rom parameterization α: a number in [0, 1] (0 uniform, 0.5 centripetal, 1 chordal). */
+export function parseAlpha(text: string, where = 'alpha'): number {
+  const t = text.trim();
+  const v = /^[+]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$/.test(t) ? Number(t) : NaN;
+  if (!Number.isFinite(v) || v < 0 || v > 1) throw new InputError(`${where}: "${clip(text)}" is not a number in 0..1 (0 uniform, 0.5 centripetal, 1 chordal)`);
   return v;
 }
 
@@ -157,6 +167,7 @@ export function encodeState(state: WidgetState, defaults: WidgetState = defaultS
   if (state.solver !== defaults.solver) out.push(['solver', state.solver]);
   const presetCk = state.preset !== undefined ? getPreset(state.preset).ck : defaults.ck;
   if (state.ck !== presetCk) out.push(['ck', compactNumber(state.ck)]);
+  if (state.alpha !== undefined && state.alpha !== 0) out.push(['alpha', compactNumber(state.alpha)]);
   return out.map(([k, v]) => `${k}=${encodeValue(v)}`).join('&');
 }
 
@@ -167,7 +178,7 @@ export interface DecodedState {
 }
 
 /** Parameters `decodeState` reads; any other name is reported, so a typo does not pass silently. */
-const KNOWN_PARAMS = ['preset', 'keys', 'methods', 'frames', 'distribute', 'dropped', 'solver', 'ck', 'widget'];
+const KNOWN_PARAMS = ['preset', 'keys', 'methods', 'frames', 'distribute', 'dropped', 'solver', 'ck', 'alpha', 'widget'];
 
 /**
  * Reads URL parameters (a query `?…`, a fragment `#…`, or the bare `a=b&c=d`) onto `base`.
@@ -235,6 +246,8 @@ export function decodeState(
   if (solver !== undefined) attempt(() => (s.solver = parseSolver(solver)));
   const ck = get('ck');
   if (ck !== undefined) attempt(() => (s.ck = parseCk(ck)));
+  const alpha = get('alpha');
+  if (alpha !== undefined) attempt(() => (s.alpha = parseAlpha(alpha)));
   if (s.frames < s.keys.length) {
     errors.push(`frames: ${s.frames} frames cannot hold ${s.keys.length} key frames; using ${Math.max(s.keys.length, base.frames)}`);
     s.frames = Math.max(s.keys.length, base.frames);
