@@ -114,16 +114,23 @@ export class QuatObjectElement extends QuatElement {
     return meanKeyInterval(keyTimes(s, first?.curve.keyIndices.length === s.keys.length ? first.curve.keyIndices : undefined));
   }
 
-  /** The selected key's prescribed ω as an arrow from the letter's centre (world frame: ω is spatial), if it has one. */
+  /** The key whose ω the letter shows: the selected one if it has ω, else the first key with one; −1 for none. */
+  private omegaKey(): number {
+    const omega = this.store.state.fields?.omega;
+    if (!omega) return -1;
+    return omega[this.store.selected] ? this.store.selected : omega.findIndex((w) => w !== null);
+  }
+
+  /** A key's prescribed ω as an arrow from the letter's centre (world frame: ω is spatial): see omegaKey. */
   private pushOmega(): void {
     if (!this.#view) return;
-    const k = this.store.selected;
-    const w = this.store.state.fields?.omega?.[k];
+    const k = this.omegaKey();
+    const w = k >= 0 ? this.store.state.fields?.omega?.[k] : undefined;
     const tau = this.omegaScale() * OMEGA_LENGTH;
     this.#view.setArrows(w ? [{ origin: [0, 0, 0], vector: [w[0] * tau, w[1] * tau, w[2] * tau], label: `ω${k + 1}`, color: '#d97a00' }] : []);
   }
 
-  /** Client coordinates of the ω arrow's tip (the selected key's), or null when it has none. */
+  /** Client coordinates of the ω arrow's tip (see omegaKey), or null when no key has ω. */
   screenPositionOfOmegaTip(): { x: number; y: number } | null {
     this.store.flush();
     return this.#view?.screenPositionOfArrowTip(0) ?? null;
@@ -137,7 +144,7 @@ export class QuatObjectElement extends QuatElement {
       const tip = this.screenPositionOfOmegaTip();
       if (!tip || Math.hypot(tip.x - ev.clientX, tip.y - ev.clientY) > 16) return;
       ev.preventDefault();
-      drag = { pointer: ev.pointerId, key: this.store.selected };
+      drag = { pointer: ev.pointerId, key: this.omegaKey() };
       box.setPointerCapture(ev.pointerId);
     });
     box.addEventListener('pointermove', (ev) => {
