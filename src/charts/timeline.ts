@@ -34,6 +34,8 @@ export interface TimelineChart {
   keyAt(clientX: number, radiusPx?: number): number;
   /** Client x of time t. */
   clientX(t: number): number;
+  /** Client coordinates of key i's mark, or null. */
+  clientPointOfKey(i: number): { x: number; y: number } | null;
   readonly svg: SVGSVGElement;
   dispose(): void;
 }
@@ -116,6 +118,12 @@ export function createTimelineChart(target: HTMLElement): TimelineChart {
     },
     timeAt: (clientX) => x.invert(clientX - left()),
     clientX: (t) => left() + x(t),
+    clientPointOfKey(i) {
+      const k = data.keys[i];
+      if (!k) return null;
+      const r = svgEl.getBoundingClientRect();
+      return { x: r.left + MARGIN.left + x(k.t), y: r.top + MARGIN.top + trackY };
+    },
     keyAt(clientX, radiusPx = 14) {
       const px = clientX - left();
       let best = -1;

@@ -52,7 +52,7 @@ export class QuatTimelineElement extends QuatElement {
       l.append(input);
       return { l, input };
     };
-    const t = field('t', 'The selected key’s time (strictly between its neighbours’)', 'frame', (v) => this.edit(() => this.setTime(this.store.selected, parseNumber(v, `key ${this.store.selected}: "t"`))));
+    const t = field('t', 'The selected key’s time (strictly between its neighbours’)', 'frame', (v) => this.edit(() => this.setTime(this.store.selected, parseNumber(v, `key ${this.store.selected}.t`))));
     this.#time = t.input;
     const o = field('ω', 'The angular velocity the curve must have at this key: x, y, z in radians per unit time, in the space frame (empty: none)', 'none', (v) => this.edit(() => this.setField('omega', v)));
     this.#omega = o.input;
@@ -80,6 +80,13 @@ export class QuatTimelineElement extends QuatElement {
   protected override destroy(): void {
     this.#chart?.dispose();
     this.#chart = undefined;
+  }
+
+  /** Client coordinates of key i's mark on the timeline (tests and tutorials start a drag there). */
+  override screenPositionOfKey(i: number): { x: number; y: number } | null {
+    this.store.flush();
+    this.draw();
+    return this.#chart?.clientPointOfKey(i) ?? null;
   }
 
   /** Key indices of the first curve of the current state (undefined before any is computed). */
@@ -130,7 +137,7 @@ export class QuatTimelineElement extends QuatElement {
   private setField(field: 'omega' | 'tcb', text: string): void {
     const s = this.store.state;
     const k = this.store.selected;
-    const v = text.trim() === '' ? null : parseTriple(text, `key ${k}: "${field}"`);
+    const v = text.trim() === '' ? null : parseTriple(text, `key ${k}.${field}`);
     this.store.setFields(withKeyField(s.fields, field, k, v, s.keys.length));
   }
 
