@@ -15,6 +15,7 @@ import { QuatEnergyElement } from './energy.ts';
 import { QuatObjectElement } from './object.ts';
 import { QuatSphereElement } from './sphere.ts';
 import { QuatTimelineElement } from './timeline.ts';
+import { keyFramesWithFieldsJson } from './key-fields.ts';
 import { QuatVelocityElement } from './velocity.ts';
 import { DrawGate, followerIntervalMs, solving } from './draw-gate.ts';
 import { copyText, explorerFragment, explorerLink } from './embed-code.ts';
@@ -212,7 +213,10 @@ export class QuatExplorerElement extends QuatElement {
     const row1 = h('div', 'buttons');
     row1.append(
       button('Import keys…', 'Import key frames from a JSON file', () => this.#fileInput.click()),
-      button('Export keys', 'Download the key frames as JSON', () => download('keyframes.json', 'application/json', this.store.engine.keysToJson(this.store.state.keys))),
+      button('Export keys', 'Download the key frames as JSON', () => {
+        const { keys, fields } = this.store.state;
+        download('keyframes.json', 'application/json', fields ? `${keyFramesWithFieldsJson(keys, fields)}\n` : this.store.engine.keysToJson(keys));
+      }),
     );
     const row2 = h('div', 'buttons');
     this.#gifButton = button('GIF', 'Download an animated GIF of the rotating object', () => void this.exportGif());

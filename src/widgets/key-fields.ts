@@ -6,7 +6,7 @@
  */
 import { InputError } from '../lib/quat/errors.ts';
 import { readNumbers, validateKeyTimes } from '../lib/quat/keyframes.ts';
-import type { Vec3 } from '../lib/quat/types.ts';
+import type { Quat, Vec3 } from '../lib/quat/types.ts';
 
 /** Tension, continuity and bias of one key (Kochanek & Bartels 1984). */
 export type Tcb = readonly [number, number, number];
@@ -96,4 +96,22 @@ export function withKeyField(f: KeyFields | undefined, field: 'omega' | 'tcb', k
   list[k] = value;
   const next = compactKeyFields({ ...f, [field]: list });
   return Object.keys(next).length > 0 ? next : undefined;
+}
+
+/**
+ * Key-frame JSON (DESIGN.md's file) for keys with their fields: `{ "w", "x", "y", "z" }` per key plus
+ * `"t"`, `"omega"`, `"tcb"` where set. `format` writes each number (default: full precision, as
+ * `keyFramesToJson`; the URL rounds). Reads back through the library's `parseKeyFramesWithFields`.
+ */
+export function keyFramesWithFieldsJson(keys: readonly Quat[], f: KeyFields, format: (v: number) => string = (v) => JSON.stringify(v)): string {
+  const entries = keys.map((q, k) => {
+    const parts = (['w', 'x', 'y', 'z'] as const).map((c, j) => `"${c}":${format(q[j])}`);
+    if (f.times) parts.push(`"t":${format(f.times[k])}`);
+    const w = f.omega?.[k];
+    if (w) parts.push(`"omega":[${w.map(format).join(',')}]`);
+    const tcb = f.tcb?.[k];
+    if (tcb) parts.push(`"tcb":[${tcb.map(format).join(',')}]`);
+    return `{${parts.join(',')}}`;
+  });
+  return `[${entries.join(',')}]`;
 }

@@ -107,6 +107,7 @@ export class WidgetStore extends EventTarget {
     let next: WidgetState = { ...this.#state, ...patch };
     // New keys of another count without their own fields: the old times, ω and TCB belong to no key now.
     if (patch.keys && !('fields' in patch) && patch.keys.length !== this.#state.keys.length) next = { ...next, fields: undefined };
+    if (next.fields && Object.keys(next.fields).length === 0) next = { ...next, fields: undefined };
     if (next.fields) checkKeyFields(next.fields, next.keys.length);
     if (next.keys.length < 2) throw new InputError(`keys: need at least two key frames, got ${next.keys.length}`);
     if (next.keys.length > MAX_KEYS) throw new InputError(`keys: ${next.keys.length} key frames is more than ${MAX_KEYS}`);

@@ -10,7 +10,7 @@ import { normalize } from '../lib/quat/algebra.ts';
 import { InputError } from '../lib/quat/errors.ts';
 import type { Quat } from '../lib/quat/types.ts';
 import { PRESET_NAMES, getPreset } from '../lib/presets/index.ts';
-import type { KeyFields } from './key-fields.ts';
+import { keyFramesWithFieldsJson, type KeyFields } from './key-fields.ts';
 
 /** Which quaternion coordinate the sphere view drops to show the other three (report section 5.3). */
 export type Dropped = 'w' | 'x' | 'y' | 'z';
@@ -157,6 +157,8 @@ function encodeValue(v: string): string {
 export function encodeState(state: WidgetState, defaults: WidgetState = defaultState()): string {
   const out: [string, string][] = [];
   if (state.preset !== undefined) out.push(['preset', state.preset]);
+  // Keys with times, ω or TCB go as key-frame JSON, which carries the fields (same rounding as the compact form).
+  else if (state.fields) out.push(['keys', keyFramesWithFieldsJson(state.keys, state.fields, compactNumber)]);
   else out.push(['keys', encodeKeys(state.keys)]);
   const same = (a: readonly string[], b: readonly string[]) => a.length === b.length && a.every((x, i) => x === b[i]);
   if (!same(state.methods, defaults.methods)) out.push(['methods', state.methods.join(',')]);

@@ -86,7 +86,7 @@ describe.skipIf(!hasChromium)('key times, ω and TCB in the explorer (issue 15)'
     expect(errors).toEqual([]);
   });
 
-  it('a typed ω draws the arrows, and the ring of the velocity chart matches Spring’s speed at the key to 2 %', async () => {
+  it('a typed ω draws the arrows, and the ring of the velocity chart matches Spring’s speed at the key to 0.5 % (measured 0.07 %)', async () => {
     await page.locator('quat-explorer quat-timeline').getByRole('button', { name: /Forget the key times/ }).click();
     expect(await fields(page)).toBeNull();
     await select(page, 1);
@@ -112,7 +112,7 @@ describe.skipIf(!hasChromium)('key times, ω and TCB in the explorer (issue 15)'
     const c = await curves(page);
     expect(frame).toBe(c.spring.keyIndices[1]);
     const speed = velocityAt(c.spring.frames, frame);
-    expect(Math.abs(speed - v) / v).toBeLessThan(0.02);
+    expect(Math.abs(speed - v) / v).toBeLessThan(0.005);
     expect(allFinite(c)).toBe(true);
   });
 

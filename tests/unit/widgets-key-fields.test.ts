@@ -10,7 +10,11 @@ import { fromAxisAngle } from '../../src/lib/quat/rotation.ts';
 import type { Quat, Vec3 } from '../../src/lib/quat/types.ts';
 import { checkKeyFields, type KeyFields, deleteKeyFields, insertKeyFields, parseTriple, swapKeyFields, withKeyField } from '../../src/widgets/key-fields.ts';
 import { frameStep, frameTime, keyTimes, meanKeyInterval, nearestFrame, omegaFromSphereTip, sphereArrow } from '../../src/widgets/omega.ts';
-import { defaultState, type Dropped } from '../../src/widgets/url-state.ts';
+import { decodeState, defaultState, encodeState, type Dropped } from '../../src/widgets/url-state.ts';
+import { createEngine } from '../../src/widgets/engine.ts';
+import { METHODS } from '../../src/lib/methods.ts';
+import { keyFramesWithFieldsJson } from '../../src/widgets/key-fields.ts';
+import { parseKeyFrameTextWithFields } from '../../src/lib/quat/keyframes.ts';
 
 const TOL = 1e-12;
 
@@ -105,5 +109,26 @@ describe('ω arrows', () => {
     const tip: Vec3 = [a.origin[0] + a.vector[0], a.origin[1] + a.vector[1], a.origin[2] + a.vector[2]];
     const back = omegaFromSphereTip(q, tip, 3, dropped, sign, w);
     back.forEach((v, i) => expect(Math.abs(v - w[i])).toBeLessThan(TOL));
+  });
+});
+
+describe('key fields in files and links', () => {
+  const keys: Quat[] = [fromAxisAngle([1, 0, 0], 0), fromAxisAngle([0, 1, 0], 1.2), fromAxisAngle([1, 1, 0], 1.8)];
+  const fields = { times: [0, 0.5, 2.25], omega: [null, [0, 0.6, -0.1] as Vec3, null], tcb: [null, null, [0.5, -0.25, 1] as const] };
+  it('keyFramesWithFieldsJson reads back through the library parser with the same keys and fields', () => {
+    const r = parseKeyFrameTextWithFields(keyFramesWithFieldsJson(keys, fields));
+    expect(r.times).toEqual(fields.times);
+    expect(r.omega).toEqual(fields.omega);
+    expect(r.tcb).toEqual(fields.tcb);
+    // The parser normalizes again: a unit key may move by an ulp.
+    r.keys.forEach((q, i) => q.forEach((c, j) => expect(Math.abs(c - keys[i][j])).toBeLessThan(1e-15)));
+  });
+  it('a link of a state with fields restores the fields (numbers rounded to 7 decimals)', () => {
+    const state = { ...defaultState(), keys, preset: undefined, fields };
+    const engine = createEngine();
+    const { state: back, errors } = decodeState(encodeState(state), { methods: METHODS, parseJsonKeys: (t) => engine.parseKeyFields(t, 'URL keys') });
+    expect(errors).toEqual([]);
+    expect(back.fields).toEqual(fields);
+    back.keys.forEach((q, i) => q.forEach((c, j) => expect(Math.abs(c - keys[i][j])).toBeLessThan(1e-7)));
   });
 });
