@@ -108,11 +108,6 @@ export const WIDGETS: Readonly<Record<string, WidgetSpec>> = {
   'quat-sphere': { implemented: true, doc: 'the curves on the unit sphere, keys draggable', attrs: curveAttrs, contexts: 2 },
   'quat-object': { implemented: true, doc: 'the letter R rotated along the curve, with playback', attrs: curveAttrs, contexts: 1 },
   'quat-velocity': { implemented: true, doc: 'the angular-velocity graph of report eq. 5.1', attrs: curveAttrs },
-  'quat-timeline': {
-    implemented: true,
-    doc: 'the keys along time: drag a key to change its time; type its time, angular velocity ω and TCB',
-    attrs: curveAttrs,
-  },
   'quat-energy': {
     implemented: true,
     doc: 'Spring energy per iteration, and the energy of each curve printed',
