@@ -285,13 +285,7 @@ export class QuatExplorerElement extends QuatElement {
 
   /** Runs a change from a control; a rejected value is shown and the controls return to the state. */
   private edit(fn: () => void): void {
-    try {
-      fn();
-      this.store.clearErrors();
-    } catch (e) {
-      this.store.reportError(e instanceof Error ? e.message : String(e));
-      this.syncControls();
-    }
+    if (!this.store.tryEdit(fn)) this.syncControls();
   }
 
   /** Brings the controls to the state, touching only what differs (it runs on every step of a drag). */

@@ -156,11 +156,8 @@ export class QuatObjectElement extends QuatElement {
       const hit = view.pointFacingCamera(ev.clientX, ev.clientY, [w[0] * tau, w[1] * tau, w[2] * tau]);
       if (!hit) return;
       const next: [number, number, number] = [hit[0] / tau, hit[1] / tau, hit[2] / tau];
-      try {
-        this.store.setFields(withKeyField(s.fields, 'omega', drag.key, next, s.keys.length));
-      } catch (e) {
-        this.store.reportError(e instanceof Error ? e.message : String(e));
-      }
+      const key = drag.key;
+      this.store.tryEdit(() => this.store.setFields(withKeyField(s.fields, 'omega', key, next, s.keys.length)));
     });
     const end = (ev: PointerEvent) => {
       if (!drag || ev.pointerId !== drag.pointer) return;

@@ -171,6 +171,21 @@ export class WidgetStore extends EventTarget {
     this.set({ fields, preset: undefined });
   }
 
+  /**
+   * Runs an edit from a control: a good one clears the shown errors, a rejected one (it threw) is shown
+   * and changes nothing. Returns whether it was accepted, so the control can return to the state.
+   */
+  tryEdit(fn: () => void): boolean {
+    try {
+      fn();
+      this.clearErrors();
+      return true;
+    } catch (e) {
+      this.reportError(e instanceof Error ? e.message : String(e));
+      return false;
+    }
+  }
+
   /** Records an error to show (e.g. a rejected attribute) without changing the state. */
   reportError(message: string): void {
     this.errors = [...this.errors.slice(-4), message];

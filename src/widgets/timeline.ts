@@ -120,13 +120,7 @@ export class QuatTimelineElement extends QuatElement {
 
   /** Runs an edit of the fields; a rejected one is shown in the error box and the inputs return to the state. */
   private edit(fn: () => void): void {
-    try {
-      fn();
-      this.store.clearErrors();
-    } catch (e) {
-      this.store.reportError(e instanceof Error ? e.message : String(e));
-      this.draw();
-    }
+    if (!this.store.tryEdit(fn)) this.draw();
   }
 
   private patch(p: Partial<KeyFields>): void {
