@@ -116,7 +116,7 @@ describe.skipIf(!hasChromium)('key times, ω and TCB in the explorer (issue 15)'
     expect(allFinite(c)).toBe(true);
   });
 
-  it('dragging the tip of the ω arrow on the sphere changes ω', async () => {
+  it('dragging the tip of the ω arrow on the sphere, and then on the letter, changes ω', async () => {
     const tip = await page.evaluate(() => (document.querySelector('quat-explorer') as unknown as { parts: { sphere: { screenPositionOfOmegaTip(i: number): { x: number; y: number } | null } } }).parts.sphere.screenPositionOfOmegaTip(1));
     expect(tip).not.toBeNull();
     await page.mouse.move(tip!.x, tip!.y);
@@ -128,6 +128,18 @@ describe.skipIf(!hasChromium)('key times, ω and TCB in the explorer (issue 15)'
     expect(w).toBeTruthy();
     expect(w!.every(Number.isFinite)).toBe(true);
     expect(Math.hypot(w![0] - 0, w![1] - 0.004, w![2] - 0.006)).toBeGreaterThan(1e-4);
+    // The letter's arrow: its tip moves in the plane facing the camera, so ω changes again.
+    await page.locator('quat-explorer quat-object').scrollIntoViewIfNeeded();
+    const tip2 = await page.evaluate(() => (document.querySelector('quat-explorer') as unknown as { parts: { object: { screenPositionOfOmegaTip(): { x: number; y: number } | null } } }).parts.object.screenPositionOfOmegaTip());
+    expect(tip2).not.toBeNull();
+    await page.mouse.move(tip2!.x, tip2!.y);
+    await page.mouse.down();
+    for (let s = 1; s <= 5; s++) await page.mouse.move(tip2!.x + 8 * s, tip2!.y - 6 * s);
+    await page.mouse.up();
+    await page.waitForTimeout(200);
+    const w2 = (await fields(page))?.omega?.[1];
+    expect(w2!.every(Number.isFinite)).toBe(true);
+    expect(Math.hypot(w2![0] - w![0], w2![1] - w![1], w2![2] - w![2])).toBeGreaterThan(1e-4);
   });
 
   it('bad times and ω are shown in the error box and leave the state and the curves finite', async () => {
