@@ -195,8 +195,8 @@ export interface KeyFramesWithFields {
 }
 
 /**
- * Key times `t_0 < t_1 < … ` as given: every entry finite and strictly above the one before. Throws an
- * InputError naming the key and the field (`what` prefixes it, e.g. "key 3.t").
+ * Key times t_0 < t_1 < … as given (issue 15): one per key, every entry finite and strictly above the one
+ * before. Throws an InputError naming the key and the field, e.g. "key 3.t is 0.5, not above key 2.t = 0.5".
  */
 export function validateKeyTimes(times: readonly number[], keyCount: number): number[] {
   if (!Array.isArray(times)) throw new InputError('times: expected an array of numbers, one per key');
@@ -242,6 +242,26 @@ export function parseKeyFramesWithFields(data: unknown): KeyFramesWithFields {
   });
   if (tcb.some((v) => v !== null)) out.tcb = tcb;
   return out;
+}
+
+/**
+ * A per-key list of optional triples (issue 15's `omega` and `tcb` options): one entry per key, each null,
+ * undefined or three finite numbers. InputError naming the key and field (`key 2.omega must be …`).
+ */
+export function validatePerKeyTriples(
+  list: readonly (readonly number[] | null | undefined)[],
+  keyCount: number,
+  field: string,
+  shape: string,
+): ([number, number, number] | null)[] {
+  if (!Array.isArray(list) || list.length !== keyCount) throw new InputError(`${field}: expected one entry (or null) per key, ${keyCount} in all`);
+  return list.map((v, i) => {
+    if (v === null || v === undefined) return null;
+    if (!Array.isArray(v) || v.length !== 3 || !v.every((c) => typeof c === 'number' && Number.isFinite(c))) {
+      throw new InputError(`key ${i}.${field} must be three finite numbers ${shape}`);
+    }
+    return [v[0]!, v[1]!, v[2]!];
+  });
 }
 
 /** {@link parseKeyFramesWithFields} from the text of a key-frame file; errors are InputErrors prefixed with `source`. */
