@@ -20,7 +20,7 @@ import { decodeState, defaultState, type WidgetState } from './url-state.ts';
 export const WORKER_RELEASE_MS = 5000;
 
 /** Attributes every widget reads; their values are untrusted text. */
-export const COMMON_ATTRIBUTES = ['keys', 'preset', 'methods', 'frames', 'distribute', 'dropped', 'solver', 'ck'] as const;
+export const COMMON_ATTRIBUTES = ['keys', 'preset', 'methods', 'frames', 'distribute', 'dropped', 'solver', 'ck', 'alpha'] as const;
 
 export { h } from './dom.ts';
 
@@ -261,7 +261,7 @@ export abstract class QuatElement extends HTMLElement {
       if (v !== null) params.set(a, v);
       this.#attributeErrors.delete(a);
     }
-    const { state, errors } = decodeState(params.toString(), { methods: store.engine.methods, parseJsonKeys: (t) => store.engine.parseKeyText(t, 'keys attribute') }, store.state);
+    const { state, errors } = decodeState(params.toString(), { methods: store.engine.methods, parseJsonKeys: (t) => store.engine.parseKeyFields(t, 'keys attribute') }, store.state);
     const unfiled: string[] = [];
     for (const e of errors) {
       const name = names.find((a) => e.startsWith(`${a}:`) || e.startsWith(`${a} `));

@@ -14,14 +14,19 @@ import { renderGif } from './gif.ts';
 import { QuatEnergyElement } from './energy.ts';
 import { QuatObjectElement } from './object.ts';
 import { QuatSphereElement } from './sphere.ts';
+import { QuatTimelineElement } from './timeline.ts';
+import { keyFramesWithFieldsJson } from './key-fields.ts';
 import { QuatVelocityElement } from './velocity.ts';
 import { DrawGate, followerIntervalMs, solving } from './draw-gate.ts';
 import { copyText, explorerFragment, explorerLink } from './embed-code.ts';
 import type { WidgetStore } from './store.ts';
-import { decodeState, parseCk, parseFrames, type Distribution, type SpringSolver } from './url-state.ts';
+import { decodeState, parseAlpha, parseCk, parseFrames, type Distribution, type SpringSolver } from './url-state.ts';
 
-/** Methods offered in the picker, in the report's order (the engine may know more). */
-const PICKER = ['lineuler', 'linmat', 'lerp', 'slerp', 'squad', 'bezier', 'spring'];
+/**
+ * Methods offered in the picker, in the report's order, then the splines beyond the report (section 8
+ * future work; issue 15), shown only when the engine knows them.
+ */
+const PICKER = ['lineuler', 'linmat', 'lerp', 'slerp', 'squad', 'bezier', 'spring', 'hermite', 'catmull-rom', 'kochanek-bartels', 'rotation-spline'];
 
 function download(name: string, type: string, data: BlobPart | Blob): void {
   const blob = data instanceof Blob ? data : new Blob([data], { type });
@@ -45,11 +50,13 @@ export class QuatExplorerElement extends QuatElement {
   #object!: QuatObjectElement;
   #velocity!: QuatVelocityElement;
   #energy!: QuatEnergyElement;
+  #timeline!: QuatTimelineElement;
   #presetSelect!: HTMLSelectElement;
   #presetNote!: HTMLParagraphElement;
   #methodBoxes = new Map<string, HTMLInputElement>();
   #frames!: HTMLInputElement;
   #distribution!: HTMLSelectElement;
+  #alpha!: HTMLSelectElement;
   #solver!: HTMLSelectElement;
   #ck!: HTMLInputElement;
   #progress!: HTMLParagraphElement;
@@ -67,7 +74,8 @@ export class QuatExplorerElement extends QuatElement {
     this.#object.setAttribute('ghosts', 'off');
     this.#velocity = new QuatVelocityElement();
     this.#energy = new QuatEnergyElement();
-    for (const el of [this.#sphere, this.#object, this.#velocity, this.#energy]) el.useStore(store, true);
+    this.#timeline = new QuatTimelineElement();
+    for (const el of [this.#sphere, this.#object, this.#velocity, this.#energy, this.#timeline]) el.useStore(store, true);
 
     const layout = h('div', 'explorer');
     const panel = h('form', 'controls');
@@ -80,7 +88,9 @@ export class QuatExplorerElement extends QuatElement {
     views.append(this.card('Key frames on the sphere', this.#sphere), this.card('The rotating object', this.#object));
     const charts = h('div', 'stage-charts');
     charts.append(this.card('Angular velocity', this.#velocity), this.card('Energy', this.#energy));
-    stage.append(views, charts);
+    const timeline = this.card('Keys in time', this.#timeline);
+    timeline.classList.add('timeline-card');
+    stage.append(views, timeline, charts);
     layout.append(panel, stage);
     this.frame.classList.add('explorer-frame');
     this.frame.append(layout);
@@ -108,7 +118,7 @@ export class QuatExplorerElement extends QuatElement {
       const name = this.#presetSelect.value;
       if (!name) return;
       const p = getPreset(name);
-      this.edit(() => this.store.set({ keys: p.keys.slice(), preset: p.name, frames: p.frames, ck: p.ck }));
+      this.edit(() => this.store.set({ keys: p.keys.slice(), preset: p.name, frames: p.frames, ck: p.ck, fields: undefined }));
       this.store.select(0);
     });
     label.append(this.#presetSelect);
@@ -159,7 +169,13 @@ export class QuatExplorerElement extends QuatElement {
     this.#distribution.append(new Option('by angle between keys', 'angle'), new Option('equal per interval', 'uniform'));
     this.#distribution.addEventListener('change', () => this.edit(() => this.store.set({ distribution: this.#distribution.value as Distribution })));
     dl.append(this.#distribution);
-    f.append(fl, dl);
+    const al = h('label', 'stack', 'Catmull–Rom, Kochanek–Bartels knots');
+    this.#alpha = h('select');
+    this.#alpha.title = 'Knot spacing (rotation angle)^α when the keys carry no times; key times fix the knots';
+    this.#alpha.append(new Option('uniform (α = 0)', '0'), new Option('centripetal (α = 0.5)', '0.5'), new Option('chordal (α = 1)', '1'));
+    this.#alpha.addEventListener('change', () => this.edit(() => this.store.set({ alpha: parseAlpha(this.#alpha.value) })));
+    al.append(this.#alpha);
+    f.append(fl, dl, al);
     return f;
   }
 
@@ -197,7 +213,10 @@ export class QuatExplorerElement extends QuatElement {
     const row1 = h('div', 'buttons');
     row1.append(
       button('Import keys…', 'Import key frames from a JSON file', () => this.#fileInput.click()),
-      button('Export keys', 'Download the key frames as JSON', () => download('keyframes.json', 'application/json', this.store.engine.keysToJson(this.store.state.keys))),
+      button('Export keys', 'Download the key frames as JSON', () => {
+        const { keys, fields } = this.store.state;
+        download('keyframes.json', 'application/json', fields ? `${keyFramesWithFieldsJson(keys, fields)}\n` : this.store.engine.keysToJson(keys));
+      }),
     );
     const row2 = h('div', 'buttons');
     this.#gifButton = button('GIF', 'Download an animated GIF of the rotating object', () => void this.exportGif());
@@ -246,7 +265,7 @@ export class QuatExplorerElement extends QuatElement {
     if (text.length <= 1) return;
     if (text.replace(/^[?#]/, '') === explorerFragment(this.store.state)) return;
     const store = this.store;
-    const { state, errors } = decodeState(text, { methods: store.engine.methods, parseJsonKeys: (t) => store.engine.parseKeyText(t, 'URL keys') }, store.state);
+    const { state, errors } = decodeState(text, { methods: store.engine.methods, parseJsonKeys: (t) => store.engine.parseKeyFields(t, 'URL keys') }, store.state);
     this.#suppressUrl = true;
     this.commit(state, errors.map((e) => `URL ${e}`));
     this.#suppressUrl = false;
@@ -266,13 +285,7 @@ export class QuatExplorerElement extends QuatElement {
 
   /** Runs a change from a control; a rejected value is shown and the controls return to the state. */
   private edit(fn: () => void): void {
-    try {
-      fn();
-      this.store.clearErrors();
-    } catch (e) {
-      this.store.reportError(e instanceof Error ? e.message : String(e));
-      this.syncControls();
-    }
+    if (!this.store.tryEdit(fn)) this.syncControls();
   }
 
   /** Brings the controls to the state, touching only what differs (it runs on every step of a drag). */
@@ -287,6 +300,9 @@ export class QuatExplorerElement extends QuatElement {
     }
     if (this.shadow.activeElement !== this.#frames) setValue(this.#frames, String(s.frames));
     setValue(this.#distribution, s.distribution);
+    // Key times replace both the frame distribution and the α knots.
+    setValue(this.#alpha, String(s.alpha ?? 0));
+    this.#distribution.disabled = this.#alpha.disabled = !!s.fields?.times;
     setValue(this.#solver, s.solver);
     if (this.shadow.activeElement !== this.#ck) setValue(this.#ck, String(s.ck));
     this.#progressGate.request();
@@ -330,9 +346,9 @@ export class QuatExplorerElement extends QuatElement {
     if (!file) return;
     try {
       if (file.size > 2_000_000) throw new Error(`${file.name}: ${Math.round(file.size / 1000)} kB is too large for a key-frame file`);
-      const keys = this.store.engine.parseKeyText(await file.text(), file.name);
+      const { keys, fields } = this.store.engine.parseKeyFields(await file.text(), file.name);
       const frames = Math.max(this.store.state.frames, keys.length);
-      this.edit(() => this.store.set({ keys, preset: undefined, frames }));
+      this.edit(() => this.store.set({ keys, preset: undefined, frames, fields }));
       this.#status.textContent = `Imported ${keys.length} key frames from ${file.name}.`;
     } catch (e) {
       this.store.reportError(e instanceof Error ? e.message : String(e));
@@ -383,8 +399,8 @@ export class QuatExplorerElement extends QuatElement {
   }
 
   /** The composed parts, for tests and tutorials. */
-  get parts(): { sphere: QuatSphereElement; object: QuatObjectElement; velocity: QuatVelocityElement; energy: QuatEnergyElement } {
-    return { sphere: this.#sphere, object: this.#object, velocity: this.#velocity, energy: this.#energy };
+  get parts(): { sphere: QuatSphereElement; object: QuatObjectElement; velocity: QuatVelocityElement; energy: QuatEnergyElement; timeline: QuatTimelineElement } {
+    return { sphere: this.#sphere, object: this.#object, velocity: this.#velocity, energy: this.#energy, timeline: this.#timeline };
   }
 
   protected onCurves(): void {}

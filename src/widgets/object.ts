@@ -11,6 +11,11 @@ import { DrawGate, followerIntervalMs, solving } from './draw-gate.ts';
 import { methodLabel } from '../charts/palette.ts';
 import { QuatElement, button, h, setText, setValue } from './base.ts';
 import type { WidgetStore } from './store.ts';
+import { frameTime, keyTimes, meanKeyInterval } from './omega.ts';
+import { withKeyField } from './key-fields.ts';
+
+/** Length of the ω arrow for one radian per mean key interval: the letter's own axes' length. */
+const OMEGA_LENGTH = 1.45;
 
 /** Playback rate at speed 1: frames of the curve per second. */
 const BASE_FPS = 60;
@@ -99,6 +104,68 @@ export class QuatObjectElement extends QuatElement {
     this.#viewBox.setAttribute('aria-roledescription', 'animation');
     this.#viewBox.setAttribute('aria-label', 'The rotating letter R. Space plays or pauses, arrow keys step through the frames, Home and End jump to the ends.');
     this.#viewBox.addEventListener('keydown', (ev) => this.onKey(ev));
+    this.wireOmegaDrag();
+  }
+
+  /** The arrow's length per unit of ω: the mean interval between keys (omega.ts), times OMEGA_LENGTH. */
+  private omegaScale(): number {
+    const s = this.store.state;
+    const first = this.store.curves.values().next().value;
+    return meanKeyInterval(keyTimes(s, first?.curve.keyIndices.length === s.keys.length ? first.curve.keyIndices : undefined));
+  }
+
+  /** The key whose ω the letter shows: the selected one if it has ω, else the first key with one; −1 for none. */
+  private omegaKey(): number {
+    const omega = this.store.state.fields?.omega;
+    if (!omega) return -1;
+    return omega[this.store.selected] ? this.store.selected : omega.findIndex((w) => w !== null);
+  }
+
+  /** A key's prescribed ω as an arrow from the letter's centre (world frame: ω is spatial): see omegaKey. */
+  private pushOmega(): void {
+    if (!this.#view) return;
+    const k = this.omegaKey();
+    const w = k >= 0 ? this.store.state.fields?.omega?.[k] : undefined;
+    const tau = this.omegaScale() * OMEGA_LENGTH;
+    this.#view.setArrows(w ? [{ origin: [0, 0, 0], vector: [w[0] * tau, w[1] * tau, w[2] * tau], label: `ω${k + 1}`, color: '#d97a00' }] : []);
+  }
+
+  /** Client coordinates of the ω arrow's tip (see omegaKey), or null when no key has ω. */
+  screenPositionOfOmegaTip(): { x: number; y: number } | null {
+    this.store.flush();
+    return this.#view?.screenPositionOfArrowTip(0) ?? null;
+  }
+
+  /** Dragging the arrow's tip sets the selected key's ω: the tip moves in the plane facing the camera. */
+  private wireOmegaDrag(): void {
+    const box = this.#viewBox;
+    let drag: { pointer: number; key: number } | undefined;
+    box.addEventListener('pointerdown', (ev) => {
+      const tip = this.screenPositionOfOmegaTip();
+      if (!tip || Math.hypot(tip.x - ev.clientX, tip.y - ev.clientY) > 16) return;
+      ev.preventDefault();
+      drag = { pointer: ev.pointerId, key: this.omegaKey() };
+      box.setPointerCapture(ev.pointerId);
+    });
+    box.addEventListener('pointermove', (ev) => {
+      const view = this.#view;
+      const s = this.store.state;
+      const w = s.fields?.omega?.[drag?.key ?? -1];
+      if (!drag || ev.pointerId !== drag.pointer || !view || !w) return;
+      const tau = this.omegaScale() * OMEGA_LENGTH;
+      const hit = view.pointFacingCamera(ev.clientX, ev.clientY, [w[0] * tau, w[1] * tau, w[2] * tau]);
+      if (!hit) return;
+      const next: [number, number, number] = [hit[0] / tau, hit[1] / tau, hit[2] / tau];
+      const key = drag.key;
+      this.store.tryEdit(() => this.store.setFields(withKeyField(s.fields, 'omega', key, next, s.keys.length)));
+    });
+    const end = (ev: PointerEvent) => {
+      if (!drag || ev.pointerId !== drag.pointer) return;
+      drag = undefined;
+      if (box.hasPointerCapture(ev.pointerId)) box.releasePointerCapture(ev.pointerId);
+    };
+    box.addEventListener('pointerup', end);
+    box.addEventListener('pointercancel', end);
   }
 
   private onKey(ev: KeyboardEvent): void {
@@ -138,7 +205,11 @@ export class QuatObjectElement extends QuatElement {
       if (!this.#playing) this.#position = store.cursor;
       this.showFrame();
     });
-    this.listen(store, 'state', () => this.pushGhosts());
+    this.listen(store, 'state', () => {
+      this.pushGhosts();
+      this.pushOmega();
+    });
+    this.listen(store, 'selection', () => this.pushOmega());
   }
 
   /** Whether the reader asked the system for less motion. */
@@ -159,6 +230,7 @@ export class QuatObjectElement extends QuatElement {
             this.#ro.observe(this.#viewBox);
             this.resizeView();
             this.pushGhosts();
+            this.pushOmega();
             this.showFrame();
             if (this.#playing) this.#view.setMoving(true);
           },
@@ -267,7 +339,7 @@ export class QuatObjectElement extends QuatElement {
     const n = store.state.frames;
     setValue(this.#scrub, String(n - 1), 'max');
     setValue(this.#scrub, String(f));
-    setText(this.#readout, `frame ${f} / ${n - 1}`);
+    setText(this.#readout, store.state.fields?.times ? `frame ${f} / ${n - 1}, t = ${frameTime(store.state, f).toFixed(2)}` : `frame ${f} / ${n - 1}`);
     const q = this.rotationAt(f);
     if (q) {
       this.#view?.setRotation(q);

@@ -10,6 +10,7 @@ import { normalize } from '../lib/quat/algebra.ts';
 import { InputError } from '../lib/quat/errors.ts';
 import type { Quat } from '../lib/quat/types.ts';
 import { PRESET_NAMES, getPreset } from '../lib/presets/index.ts';
+import { keyFramesWithFieldsJson, type KeyFields } from './key-fields.ts';
 
 /** Which quaternion coordinate the sphere view drops to show the other three (report section 5.3). */
 export type Dropped = 'w' | 'x' | 'y' | 'z';
@@ -36,6 +37,10 @@ export interface WidgetState {
   readonly solver: SpringSolver;
   /** Spring's key-frame weight c_k (report section 6.3.7). */
   readonly ck: number;
+  /** The keys' times, prescribed angular velocities and TCB (key-fields.ts); absent: none. */
+  readonly fields?: KeyFields;
+  /** Catmull–Rom and Kochanek–Bartels knots without key times: spacing (rotation angle)^α; absent: 0. */
+  readonly alpha?: number;
 }
 
 /** Frame counts the widgets accept: the interpolators' own cap is checked again when sampling. */
@@ -93,6 +98,14 @@ export function parseCk(text: string, where = 'ck'): number {
   return v;
 }
 
+/** Parses the Catmull–Rom parameterization α: a number in [0, 1] (0 uniform, 0.5 centripetal, 1 chordal). */
+export function parseAlpha(text: string, where = 'alpha'): number {
+  const t = text.trim();
+  const v = /^[+]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$/.test(t) ? Number(t) : NaN;
+  if (!Number.isFinite(v) || v < 0 || v > 1) throw new InputError(`${where}: "${clip(text)}" is not a number in 0..1 (0 uniform, 0.5 centripetal, 1 chordal)`);
+  return v;
+}
+
 /** Decimal places of a key component in a URL: 1e-7 is far below what a drag or a screen resolves. */
 const KEY_DIGITS = 7;
 
@@ -144,6 +157,8 @@ function encodeValue(v: string): string {
 export function encodeState(state: WidgetState, defaults: WidgetState = defaultState()): string {
   const out: [string, string][] = [];
   if (state.preset !== undefined) out.push(['preset', state.preset]);
+  // Keys with times, ω or TCB go as key-frame JSON, which carries the fields (same rounding as the compact form).
+  else if (state.fields) out.push(['keys', keyFramesWithFieldsJson(state.keys, state.fields, compactNumber)]);
   else out.push(['keys', encodeKeys(state.keys)]);
   const same = (a: readonly string[], b: readonly string[]) => a.length === b.length && a.every((x, i) => x === b[i]);
   if (!same(state.methods, defaults.methods)) out.push(['methods', state.methods.join(',')]);
@@ -154,6 +169,7 @@ export function encodeState(state: WidgetState, defaults: WidgetState = defaultS
   if (state.solver !== defaults.solver) out.push(['solver', state.solver]);
   const presetCk = state.preset !== undefined ? getPreset(state.preset).ck : defaults.ck;
   if (state.ck !== presetCk) out.push(['ck', compactNumber(state.ck)]);
+  if (state.alpha !== undefined && state.alpha !== 0) out.push(['alpha', compactNumber(state.alpha)]);
   return out.map(([k, v]) => `${k}=${encodeValue(v)}`).join('&');
 }
 
@@ -164,7 +180,7 @@ export interface DecodedState {
 }
 
 /** Parameters `decodeState` reads; any other name is reported, so a typo does not pass silently. */
-const KNOWN_PARAMS = ['preset', 'keys', 'methods', 'frames', 'distribute', 'dropped', 'solver', 'ck', 'widget'];
+const KNOWN_PARAMS = ['preset', 'keys', 'methods', 'frames', 'distribute', 'dropped', 'solver', 'ck', 'alpha', 'widget'];
 
 /**
  * Reads URL parameters (a query `?…`, a fragment `#…`, or the bare `a=b&c=d`) onto `base`.
@@ -175,7 +191,7 @@ const KNOWN_PARAMS = ['preset', 'keys', 'methods', 'frames', 'distribute', 'drop
  */
 export function decodeState(
   text: string,
-  known: { methods: readonly string[]; parseJsonKeys?: (json: string) => Quat[] },
+  known: { methods: readonly string[]; parseJsonKeys?: (json: string) => Quat[] | { keys: Quat[]; fields?: KeyFields } },
   base: WidgetState = defaultState(),
 ): DecodedState {
   const params = new URLSearchParams(text.replace(/^[?#]/, ''));
@@ -196,7 +212,7 @@ export function decodeState(
   if (preset !== undefined) {
     attempt(() => {
       const p = getPreset(parsePresetName(preset));
-      Object.assign(s, { keys: p.keys.slice(), preset: p.name, frames: p.frames, ck: p.ck });
+      Object.assign(s, { keys: p.keys.slice(), preset: p.name, frames: p.frames, ck: p.ck, fields: undefined });
     });
   }
   const keys = get('keys');
@@ -204,14 +220,19 @@ export function decodeState(
     attempt(() => {
       const t = keys.trim();
       let q: Quat[];
+      // Key-frame JSON may carry per-key fields (times, ω, TCB); the compact form carries none.
+      let fields: KeyFields | undefined;
       if (t.startsWith('[') || t.startsWith('{')) {
         if (!known.parseJsonKeys) throw new InputError('keys: key-frame JSON is not accepted here');
-        q = known.parseJsonKeys(t);
+        const r = known.parseJsonKeys(t);
+        q = Array.isArray(r) ? r : r.keys;
+        fields = Array.isArray(r) ? undefined : r.fields;
         if (q.length < 2) throw new InputError(`keys: need at least two key frames, got ${q.length}`);
       } else {
         q = decodeKeys(t);
       }
       s.keys = q;
+      s.fields = fields;
       s.preset = undefined;
     });
   }
@@ -227,6 +248,8 @@ export function decodeState(
   if (solver !== undefined) attempt(() => (s.solver = parseSolver(solver)));
   const ck = get('ck');
   if (ck !== undefined) attempt(() => (s.ck = parseCk(ck)));
+  const alpha = get('alpha');
+  if (alpha !== undefined) attempt(() => (s.alpha = parseAlpha(alpha)));
   if (s.frames < s.keys.length) {
     errors.push(`frames: ${s.frames} frames cannot hold ${s.keys.length} key frames; using ${Math.max(s.keys.length, base.frames)}`);
     s.frames = Math.max(s.keys.length, base.frames);
