@@ -394,3 +394,24 @@ describe('chapters 2–7 show, then tell', () => {
     expect(text.split(/\s+/).filter((w) => /[A-Za-z]/.test(w)).length).toBeLessThanOrEqual(800);
   });
 });
+
+describe('rotational-modalities.md, experiment 4 (review 36)', () => {
+  it('"why the half angle": for r ⟂ n, q p is r turned by θ and (q p) q* turns it by θ again; for r ∥ n, q p q* = p', () => {
+    const n: Vec3 = [2 / 3, -1 / 3, 2 / 3];
+    const theta = 0.7;
+    const q: Quat = [Math.cos(theta), Math.sin(theta) * n[0], Math.sin(theta) * n[1], Math.sin(theta) * n[2]];
+    const perp: Vec3 = [1 / Math.sqrt(5), 2 / Math.sqrt(5), 0]; // n·perp = 0
+    const qp = mul(q, [0, ...perp]);
+    expect(Math.abs(qp[0])).toBeLessThan(1e-15);
+    const turnedOnce = rotate(fromAxisAngle(n, theta), perp);
+    for (let c = 0; c < 3; c++) expect(qp[c + 1]).toBeCloseTo(turnedOnce[c]!, 14);
+    const qpq = mul(qp, conj(q));
+    const turnedTwice = rotate(fromAxisAngle(n, theta), turnedOnce);
+    for (let c = 0; c < 3; c++) expect(qpq[c + 1]).toBeCloseTo(turnedTwice[c]!, 14);
+    const along: Quat = [0, 1.5 * n[0], 1.5 * n[1], 1.5 * n[2]];
+    const qa = mul(q, along);
+    expect(Math.abs(qa[0])).toBeGreaterThan(0.5); // the real part q creates …
+    const back = mul(qa, conj(q));
+    for (let c = 0; c < 4; c++) expect(back[c]).toBeCloseTo(along[c]!, 14); // … and q* cancels it
+  });
+});
