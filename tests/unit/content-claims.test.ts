@@ -415,3 +415,14 @@ describe('rotational-modalities.md, experiment 4 (review 36)', () => {
     for (let c = 0; c < 4; c++) expect(back[c]).toBeCloseTo(along[c]!, 14); // … and q* cancels it
   });
 });
+
+describe('interpolation.md, figure 6.3 (review 36)', () => {
+  it('"normalized (nlerp) … the velocity graph bulges in the middle": fastest mid-interval, Slerp flat on the same keys', () => {
+    const nl = angularSpeed(computeCurve('nlerp', TWO_KEYS, 302).curve.frames);
+    const mid = nl[Math.floor(nl.length / 2)]!;
+    expect(mid / nl[0]!).toBeGreaterThan(1.2);
+    expect(mid / nl[nl.length - 1]!).toBeGreaterThan(1.2);
+    const sl = angularSpeed(computeCurve('slerp', TWO_KEYS, 302).curve.frames);
+    expect(Math.max(...sl) / Math.min(...sl) - 1).toBeLessThan(1e-9);
+  });
+});
