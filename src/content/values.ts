@@ -296,4 +296,41 @@ export const VALUES: Readonly<Record<string, ComputedValue>> = {
     compute: () => maxApartDegrees(presetResult('table51', 'spring', { ck: 1 }).curve.frames, presetResult('table51', 'spring', { ck: 1.3 }).curve.frames),
     digits: 2,
   },
+  // Chapter 7 read again (i11-review-rest): how much of Squad's energy on the soft curve and the global
+  // bend is its frame distribution (frames spread by angle make its per-frame step jump at some keys, and
+  // eq. 6.25 with l = 1 counts that as curvature), measured against Squad with frames spread uniformly.
+  ...Object.fromEntries(
+    (['softcurve', 'global'] as const).flatMap((preset) => [
+      [
+        `c7-${preset}-ratio-uniform`,
+        {
+          what: `${preset} preset: Spring\u2019s energy (6.23) divided by that of Squad with frames spread uniformly`,
+          compute: () => energyOf(preset, 'spring')() / presetResult(preset, 'squad', { distribute: 'uniform' }).energy!,
+          digits: 2,
+        },
+      ],
+      [
+        `c7-${preset}-kappa-uniform`,
+        {
+          what: `${preset} preset: Spring\u2019s largest local curvature (6.25, l = 1) divided by that of Squad with frames spread uniformly`,
+          compute: () => maxCurvature(presetResult(preset, 'spring').curve.frames) / maxCurvature(presetResult(preset, 'squad', { distribute: 'uniform' }).curve.frames),
+          digits: 2,
+        },
+      ],
+      [
+        `c7-${preset}-squad-step-before-key1`,
+        {
+          what: `${preset} preset, Squad, frames spread by angle: the per-frame step \u2016q_{i+1} \u2212 q_i\u2016 just before key 1 (the second key)`,
+          compute: () => stepAtKey(presetResult(preset, 'squad').curve, 1, -1),
+        },
+      ],
+      [
+        `c7-${preset}-squad-step-after-key1`,
+        {
+          what: `${preset} preset, Squad, frames spread by angle: the per-frame step just after key 1 (the second key)`,
+          compute: () => stepAtKey(presetResult(preset, 'squad').curve, 1, 1),
+        },
+      ],
+    ]),
+  ),
 };

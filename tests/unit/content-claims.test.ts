@@ -290,7 +290,7 @@ describe('squad-and-spring.md', () => {
     expect(minSpeedRatio(frames('semicircle', 'squad').frames)).toBeGreaterThan(0.5);
     expect(minSpeedRatio(frames('semicircle', 'spring').frames)).toBeGreaterThan(0.5);
   });
-  it('7.2 soft curve: "Spring\'s turns are rounder … its velocity graph is flatter … a clear difference"', () => {
+  it('7.2 soft curve: "Spring\'s velocity graph is flatter … Spring\'s largest local curvature is … of Squad\'s … the first large difference in the numbers"', () => {
     const kSquad = maxCurvature(frames('softcurve', 'squad').frames);
     const kSpring = maxCurvature(frames('softcurve', 'spring').frames);
     expect(kSpring).toBeLessThan(kSquad / 5);
@@ -392,5 +392,40 @@ describe('chapters 2–7 show, then tell', () => {
       .replace(/<[^>]+>/g, ' ');
     expect(end).toBeGreaterThan(0);
     expect(text.split(/\s+/).filter((w) => /[A-Za-z]/.test(w)).length).toBeLessThanOrEqual(800);
+  });
+});
+
+describe('squad-and-spring.md: what the frame distribution does to Squad\'s energy', () => {
+  const uniform = (preset: string) => presetResult(preset, 'squad', { distribute: 'uniform' });
+  it('7.2: "Squad\'s peak is at the second key, where its per-frame step jumps … Spread Squad\'s frames uniformly and its energy is practically Spring\'s, and its largest curvature close to Spring\'s"', () => {
+    const c = frames('softcurve', 'squad');
+    const k = curvature(c.frames);
+    const at = k.indexOf(maxOver(k)) + 1; // curvature[j] belongs to frame j + 1
+    expect(Math.abs(at - c.keyIndices[1]!)).toBeLessThanOrEqual(2);
+    const s = frameSteps(c.frames);
+    expect(s[c.keyIndices[1]!]! / s[c.keyIndices[1]! - 1]!).toBeGreaterThan(1.5); // "much farther apart just after"
+    const r = energy('softcurve', 'spring') / uniform('softcurve').energy!;
+    expect(r).toBeGreaterThan(0.95);
+    expect(r).toBeLessThan(1);
+    expect(maxCurvature(frames('softcurve', 'spring').frames) / maxCurvature(uniform('softcurve').curve.frames)).toBeGreaterThan(0.8);
+  });
+  it('7.6: "Squad\'s peaks are at the second and fourth keys … against Squad with frames spread uniformly the gap is smaller but still the widest … turning concentrated at the middle key"', () => {
+    const c = frames('global', 'squad');
+    const k = curvature(c.frames);
+    const top2 = Array.from(k.keys()).sort((a, b) => k[b]! - k[a]!).slice(0, 2).map((j) => j + 1).sort((a, b) => a - b);
+    expect(Math.abs(top2[0]! - c.keyIndices[1]!)).toBeLessThanOrEqual(2);
+    expect(Math.abs(top2[1]! - c.keyIndices[3]!)).toBeLessThanOrEqual(2);
+    const rU = (p: string) => energy(p, 'spring') / uniform(p).energy!;
+    expect(rU('global')).toBeGreaterThan(ratio('global'));
+    for (const p of PRESETS) if (p.name !== 'table51' && p.name !== 'global') expect(rU('global'), p.name).toBeLessThan(rU(p.name));
+    expect(rU('global')).toBeLessThan(0.6); // "a real gain"
+    const u = uniform('global').curve;
+    const ku = curvature(u.frames);
+    expect(Math.abs(ku.indexOf(maxOver(ku)) + 1 - u.keyIndices[2]!)).toBeLessThanOrEqual(3);
+    expect(maxCurvature(frames('global', 'spring').frames)).toBeLessThan(0.8 * maxOver(ku));
+  });
+  it('conclusion: "much of it is Squad\'s frame distribution" on the soft curve and the global bend; the tight group changes little', () => {
+    for (const p of ['softcurve', 'global']) expect(energy(p, 'squad') / uniform(p).energy!, p).toBeGreaterThan(5);
+    for (const p of ['semicircle', 'cusp', 'pendulum', 'perturbed-pendulum']) expect(Math.abs(energy(p, 'squad') / uniform(p).energy! - 1), p).toBeLessThan(0.05);
   });
 });
