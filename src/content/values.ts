@@ -306,7 +306,6 @@ export const VALUES: Readonly<Record<string, ComputedValue>> = {
         {
           what: `${preset} preset: Spring\u2019s energy (6.23) divided by that of Squad with frames spread uniformly`,
           compute: () => energyOf(preset, 'spring')() / presetResult(preset, 'squad', { distribute: 'uniform' }).energy!,
-          digits: 2,
         },
       ],
       [

@@ -397,13 +397,15 @@ describe('chapters 2–7 show, then tell', () => {
 
 describe('squad-and-spring.md: what the frame distribution does to Squad\'s energy', () => {
   const uniform = (preset: string) => presetResult(preset, 'squad', { distribute: 'uniform' });
-  it('7.2: "Squad\'s peak is at the second key, where its per-frame step jumps … Spread Squad\'s frames uniformly and its energy is practically Spring\'s, and its largest curvature close to Spring\'s"', () => {
+  it('7.2: "Squad\'s two highest peaks are at the second and fourth keys, where its per-frame step jumps … Spread Squad\'s frames uniformly and its energy is practically Spring\'s, and its largest curvature close to Spring\'s"', () => {
     const c = frames('softcurve', 'squad');
     const k = curvature(c.frames);
-    const at = k.indexOf(maxOver(k)) + 1; // curvature[j] belongs to frame j + 1
-    expect(Math.abs(at - c.keyIndices[1]!)).toBeLessThanOrEqual(2);
+    const top2 = Array.from(k.keys()).sort((a, b) => k[b]! - k[a]!).slice(0, 2).map((j) => j + 1).sort((a, b) => a - b); // curvature[j] belongs to frame j + 1
+    expect(Math.abs(top2[0]! - c.keyIndices[1]!)).toBeLessThanOrEqual(2);
+    expect(Math.abs(top2[1]! - c.keyIndices[3]!)).toBeLessThanOrEqual(2);
     const s = frameSteps(c.frames);
-    expect(s[c.keyIndices[1]!]! / s[c.keyIndices[1]! - 1]!).toBeGreaterThan(1.5); // "much farther apart just after"
+    expect(s[c.keyIndices[1]!]! / s[c.keyIndices[1]! - 1]!).toBeGreaterThan(1.5); // "much farther apart just after the second key"
+    expect(s[c.keyIndices[3]!]! / s[c.keyIndices[3]! - 1]!).toBeLessThan(1 / 1.5); // "much closer together just after the fourth"
     const r = energy('softcurve', 'spring') / uniform('softcurve').energy!;
     expect(r).toBeGreaterThan(0.95);
     expect(r).toBeLessThan(1);
