@@ -18,6 +18,11 @@ export default defineConfig({
     emptyOutDir: true,
     rollupOptions: {
       input: { main: resolve(root, 'index.html'), embed: resolve(root, 'embed.html'), ...chapterInputs(root) },
+      output: {
+        // three.js in a chunk of its own, named so (tests/bench/pages.ts reports the bytes before it); the
+        // widgets' code is split per widget by the dynamic imports of src/widgets/loaders.ts.
+        manualChunks: (id) => (id.includes('/node_modules/three/') ? 'three' : undefined),
+      },
     },
   },
 });

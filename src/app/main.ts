@@ -1,4 +1,8 @@
-/** The landing page: registers the widgets, so the explorer in index.html comes alive. */
-import { defineAll } from '../widgets/registry.ts';
+/**
+ * The landing page: loads and registers the explorer (and the widgets it is built from), so the
+ * `<quat-explorer>` in index.html comes alive. Only the widgets on the page are downloaded
+ * (src/widgets/loaders.ts); three.js follows when the 3-D views come into view.
+ */
+import { defineUsedWidgets } from '../widgets/loaders.ts';
 
-defineAll();
+void defineUsedWidgets();

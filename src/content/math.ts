@@ -1,11 +1,14 @@
 /**
- * A markdown-it plugin that typesets `$…$` and `$$…$$` with KaTeX at build time, as HTML plus MathML
- * (so screen readers read the formulas), failing loudly on a formula KaTeX cannot parse.
+ * A markdown-it plugin that typesets `$…$` and `$$…$$` with KaTeX at build time, as MathML only, which
+ * browsers render natively and screen readers read (src/content/mathml.ts says why and what is fixed
+ * up), failing loudly on a formula KaTeX cannot parse.
  *
- * A display block that carries `\tag{6.14}` keeps the report's number and gets the anchor id
- * `eq-6.14`, so prose and other pages can link to an equation by its report number.
+ * A display block that carries `\tag{6.14}` keeps the report's number (set as text after the formula,
+ * `<span class="eq-tag">(6.14)</span>`) and gets the anchor id `eq-6.14`, so prose and other pages can
+ * link to an equation by its report number.
  */
 import katex from 'katex';
+import { coreMathml, inlineRows } from './mathml.ts';
 import type { MarkdownIt, StateBlock, StateInline } from 'markdown-it';
 
 /** Shorthands used across the chapters; one place so every page spells H_1, H̊ etc. alike. */
@@ -26,17 +29,24 @@ export const MACROS: Record<string, string> = {
 
 export class MathError extends Error {}
 
+const TAG = /\\tag(\*?)\{([^}]+)\}/;
+const escapeText = (s: string) => s.replace(/[&<>]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;' })[c] as string);
+
 /** Typeset one formula; throws MathError naming the formula when KaTeX rejects it. */
 export function typeset(tex: string, display: boolean): string {
+  // A display's \tag is set as text after the formula (MathML Core has no equation labels).
+  const tag = display ? TAG.exec(tex) : null;
+  const label = tag ? `<span class="eq-tag">${escapeText(tag[1] ? tag[2].trim() : `(${tag[2].trim()})`)}</span>` : '';
   try {
-    return katex.renderToString(tex, {
+    const html = katex.renderToString(tag ? tex.replace(TAG, '') : tex, {
       displayMode: display,
-      output: 'htmlAndMathml',
+      output: 'mathml',
       throwOnError: true,
       strict: 'error',
       macros: { ...MACROS },
       trust: false,
     });
+    return coreMathml(html, display) + label;
   } catch (e) {
     throw new MathError(`KaTeX cannot typeset ${display ? '$$' : '$'}${tex}${display ? '$$' : '$'}: ${(e as Error).message}`);
   }
@@ -79,16 +89,15 @@ function mathInline(state: StateInline, silent: boolean): boolean {
 }
 
 /**
- * Inline math with the punctuation that follows it. A formula KaTeX lays out as one box (one `base`)
- * cannot break inside anyway, so formula and punctuation go in one `white-space: nowrap` span
- * (class `math-nobr`, src/content/prose.css); a longer
- * formula keeps its own break points, and the punctuation simply follows it.
+ * Inline math with the punctuation that follows it. A formula that is one box (no relation or binary
+ * operator at its top level to break after, see src/content/mathml.ts) cannot break inside anyway, so
+ * formula and punctuation go in one `white-space: nowrap` span (class `math-nobr`,
+ * src/content/prose.css); a longer formula keeps its own break points, and the punctuation simply follows it.
  */
 function renderInline(tex: string, tail: string, escape: (s: string) => string): string {
   const html = typeset(tex, false);
   if (!tail) return html;
-  const bases = html.match(/class="(?:katex-)?base"/g)?.length ?? 0; // KaTeX ≥ 0.17 names them katex-base
-  return bases === 1 ? `<span class="math-nobr">${html}${escape(tail)}</span>` : `${html}${escape(tail)}`;
+  return inlineRows(html) <= 1 ? `<span class="math-nobr">${html}${escape(tail)}</span>` : `${html}${escape(tail)}`;
 }
 
 function mathBlock(state: StateBlock, startLine: number, endLine: number, silent: boolean): boolean {

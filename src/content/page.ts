@@ -7,6 +7,10 @@
  * its element in a `<template>` (rendered by src/content/directive.ts); mounting clones it. The page's
  * CSS arrives by a `<link>` in the template, not through this script, so it applies before any script.
  */
+// Each figure's widget is loaded on its own as the figure approaches the viewport (src/widgets/loaders.ts):
+// a page downloads the code of the widgets it shows, not the whole set.
+import { defineWidget } from '../widgets/loaders.ts';
+
 /** Start a figure this far before it scrolls into view (Distill's habit). */
 const ROOT_MARGIN = '600px 0px';
 /**
@@ -19,27 +23,6 @@ const MAX_EAGER = 4;
 
 const contextsOf = (figure: HTMLElement) => Number(figure.dataset.contexts ?? 0) || 0;
 const liveContexts = () => [...live].reduce((n, f) => n + contextsOf(f), 0);
-
-interface Registry {
-  defineAll?: () => void | Promise<void>;
-}
-
-// The widget registry comes from src/widgets (helper D2). import.meta.glob yields {} while that file
-// does not exist, so the pages build and read fine before the widgets land.
-const registryModules = import.meta.glob<Registry>('../widgets/registry.ts');
-
-let registry: Promise<boolean> | undefined;
-
-function loadRegistry(): Promise<boolean> {
-  registry ??= (async () => {
-    const load = Object.values(registryModules)[0];
-    if (!load) return false;
-    const mod = await load();
-    await mod.defineAll?.();
-    return true;
-  })();
-  return registry;
-}
 
 const live = new Set<HTMLElement>();
 /** The key frames each live figure held just after it mounted, to tell a reader's edits from none. */
@@ -96,7 +79,13 @@ async function mount(figure: HTMLElement): Promise<void> {
   const template = slot?.querySelector('template');
   const tag = figure.dataset.widget ?? '';
   if (!slot || !template) return;
-  const ok = await loadRegistry();
+  let ok: boolean;
+  try {
+    ok = await defineWidget(tag);
+  } catch (e) {
+    setNote(figure, `This interactive figure could not be loaded (${e instanceof Error ? e.message : String(e)}); the caption describes what it shows.`);
+    return;
+  }
   if (!ok || !customElements.get(tag)) {
     figure.classList.add('pending');
     setNote(figure, `This interactive figure (${tag}) is not built yet; the caption describes what it will show.`);
@@ -139,38 +128,8 @@ function start(): void {
   figures.forEach((f) => io.observe(f));
 }
 
-/**
- * KaTeX pins an equation number to the right edge of the text column; an equation wider than the column
- * runs under it. Such a display gets the class `tag-after` (src/content/prose.css), which sets the number
- * after the equation instead, and the two scroll together. Checked once the fonts are in and on resize.
- */
-function fitEquationNumbers(): void {
-  const displays = [...document.querySelectorAll<HTMLElement>('.math-display')];
-  // Write, then read every display, then write: one layout for the page instead of one per equation.
-  for (const d of displays) d.classList.remove('tag-after');
-  const tooWide = displays.filter((d) => {
-    const tag = d.querySelector<HTMLElement>('.katex-html > .katex-tag, .katex-html > .tag');
-    if (!tag) return false;
-    let right = -Infinity;
-    for (const b of d.querySelectorAll<HTMLElement>('.katex-html > .katex-base, .katex-html > .base')) right = Math.max(right, b.getBoundingClientRect().right);
-    return right + 8 > tag.getBoundingClientRect().left;
-  });
-  for (const d of tooWide) d.classList.add('tag-after');
-}
-
-function startEquations(): void {
-  void (document.fonts?.ready ?? Promise.resolve()).then(fitEquationNumbers);
-  let pending = false;
-  addEventListener('resize', () => {
-    if (pending) return;
-    pending = true;
-    requestAnimationFrame(() => ((pending = false), fitEquationNumbers()));
-  });
-}
-
 function boot(): void {
   start();
-  startEquations();
 }
 
 if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', boot);

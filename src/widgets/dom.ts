@@ -1,4 +1,8 @@
-/** The one element builder of the widgets (a module of its own, so that every widget module can use it). */
+/**
+ * The widgets' element builder and the small DOM helpers every widget and figure shares (a module of its
+ * own, with no imports, so that a chapter figure can use them without loading the curve engine, the
+ * Spring solver or three.js that the explorer's base class brings: src/widgets/base.ts re-exports them).
+ */
 
 /** Creates an element with a class and optional text (always `textContent`, never HTML). */
 export function h<K extends keyof HTMLElementTagNameMap>(tag: K, className?: string, text?: string): HTMLElementTagNameMap[K] {
@@ -6,4 +10,67 @@ export function h<K extends keyof HTMLElementTagNameMap>(tag: K, className?: str
   if (className) el.className = className;
   if (text !== undefined) el.textContent = text;
   return el;
+}
+
+/**
+ * Sets an element's text only when it differs. Assigning `textContent`, even the same text, replaces
+ * the text node, and the page is laid out and repainted again: readouts run on every step of a drag.
+ */
+export function setText(el: Element, text: string): void {
+  if (el.textContent !== text) el.textContent = text;
+}
+
+/** Sets a form control's value (or an attribute, when `attr` is given) only when it differs (see setText). */
+export function setValue(el: HTMLInputElement | HTMLSelectElement, value: string, attr?: string): void {
+  if (attr === undefined) {
+    if (el.value !== value) el.value = value;
+  } else if (el.getAttribute(attr) !== value) el.setAttribute(attr, value);
+}
+
+/** A labelled button. */
+export function button(label: string, title: string, onClick: () => void): HTMLButtonElement {
+  const b = h('button', undefined, label);
+  b.type = 'button';
+  b.title = title;
+  b.setAttribute('aria-label', title);
+  b.addEventListener('click', onClick);
+  return b;
+}
+
+/** The error box every widget and figure shows its rejected input in (hidden while empty). */
+export function createErrorBox(): HTMLDivElement {
+  const box = h('div', 'errors');
+  box.hidden = true;
+  box.setAttribute('role', 'alert');
+  return box;
+}
+
+/** Lists `errors` in `box` as text (never as HTML); with `onDismiss`, a × button that calls it. */
+export function showErrorList(box: HTMLElement, errors: readonly string[], onDismiss?: () => void): void {
+  box.replaceChildren();
+  box.hidden = errors.length === 0;
+  if (errors.length === 0) return;
+  box.append(h('p', 'title', errors.length === 1 ? 'Something in the input was not accepted:' : 'Some of the input was not accepted:'));
+  const ul = h('ul');
+  for (const e of errors) ul.append(h('li', undefined, e));
+  box.append(ul);
+  if (onDismiss) {
+    const close = button('×', 'Dismiss these messages', onDismiss);
+    close.className = 'close';
+    box.append(close);
+  }
+}
+
+/**
+ * Calls `onChange` as `el` comes within `margin` of the viewport and leaves it (at once with true where
+ * there is no IntersectionObserver); the returned function stops watching.
+ */
+export function watchVisibility(el: Element, margin: string, onChange: (visible: boolean) => void): () => void {
+  if (typeof IntersectionObserver !== 'function') {
+    onChange(true);
+    return () => {};
+  }
+  const io = new IntersectionObserver((entries) => onChange(entries[entries.length - 1].isIntersecting), { rootMargin: margin });
+  io.observe(el);
+  return () => io.disconnect();
 }

@@ -10,7 +10,6 @@ import { formatNumber } from '../charts/format.ts';
 import { methodColor, methodLabel } from '../charts/palette.ts';
 import { QuatElement, button, h, setText, setValue } from './base.ts';
 import { curvesToCsv, curvesToJson } from './export.ts';
-import { renderGif } from './gif.ts';
 import { QuatEnergyElement } from './energy.ts';
 import { QuatObjectElement } from './object.ts';
 import { QuatSphereElement } from './sphere.ts';
@@ -356,6 +355,8 @@ export class QuatExplorerElement extends QuatElement {
         const q = this.#object.rotationAt(f);
         if (q) rotations.push(q);
       }
+      // The GIF encoder is downloaded on the first export only (a chunk of its own in the build).
+      const { renderGif } = await import('./gif.ts');
       const blob = await renderGif(view, rotations);
       download('quatlab.gif', 'image/gif', blob);
       this.#status.textContent = `GIF ready (${Math.round(blob.size / 1000)} kB).`;

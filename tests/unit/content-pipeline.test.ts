@@ -11,12 +11,13 @@ import { displayTitle, parseFrontMatter } from '../../src/content/site.ts';
 import { attrProblem, directiveProblems, WIDGETS } from '../../src/content/widgets.ts';
 
 describe('math', () => {
-  it('renders inline $…$ as KaTeX HTML with MathML and leaves no dollar sign', () => {
+  it('renders inline $…$ as MathML only (no HTML copy) and leaves no dollar sign', () => {
     const { html } = renderBody('A unit quaternion $q = [\\cos\\theta, \\sin\\theta\\,\\mathbf{n}]$ rotates.');
     expect(html).toContain('class="katex"');
     expect(html).toContain('<math');
-    expect(html).toContain('<annotation encoding="application/x-tex">q = [\\cos\\theta, \\sin\\theta\\,\\mathbf{n}]</annotation>');
-    expect(html.replace(/<annotation[\s\S]*?<\/annotation>/g, '')).not.toContain('$');
+    expect(html).not.toContain('katex-html');
+    expect(html).toContain('<mi>𝐧</mi>'); // \mathbf{n} as the Unicode bold letter (src/content/mathml.ts)
+    expect(html).not.toContain('$');
   });
 
   it('keeps a dollar amount followed by a space as text', () => {
@@ -46,8 +47,8 @@ describe('math', () => {
   it('renders a $$ block with \\tag as a numbered display equation with an anchor', () => {
     const { html } = renderBody('$$\n\\Slerp(p,q,h) = p(p^*q)^h \\tag{6.4}\n$$\n');
     expect(html).toContain('<div class="math-display" id="eq-6.4">');
-    expect(html).toContain('katex-display');
-    expect(html).toContain('(6.4)');
+    expect(html).toContain('<math xmlns="http://www.w3.org/1998/Math/MathML" display="block">');
+    expect(html).toContain('</math></span><span class="eq-tag">(6.4)</span></div>');
     expect(equationTag('x \\tag{3.4}')).toBe('3.4');
   });
 

@@ -13,7 +13,7 @@ import { createView3d, type View3d, type View3dOptions } from '../../charts/svg3
 import { letterROutline } from '../../scene/letter-r.ts';
 import css from '../widgets.css?inline';
 import figureCss from './figures.css?inline';
-import { createErrorBox, h, showErrorList, watchVisibility } from '../base.ts';
+import { createErrorBox, h, showErrorList, watchVisibility } from '../dom.ts';
 import { createEmbedCodePanel } from '../embed-code.ts';
 
 export { h };

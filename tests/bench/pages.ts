@@ -1,0 +1,187 @@
+/**
+ * Page weight and Lighthouse (issue 12): builds the site (`npm run build`), serves `dist/` with gzip
+ * (tests/bench/serve.ts) and runs Lighthouse 12 on Debian's Chromium, mobile (Lighthouse's default:
+ * a mid-range phone, simulated slow 4G and a 4× slower CPU) and desktop, for the explorer, chapter 6,
+ * chapter 7 and a page with one flat diagram (chapter 2's conventions). Per page and form factor it
+ * writes the three scores, LCP, TBT, CLS, the DOM size, the longest main-thread task and the bytes
+ * transferred (all, and JavaScript, gzipped as served; `js_before_three_bytes` leaves out the three.js
+ * chunk) to tests/bench/out/pages.json and prints the same JSON.
+ *
+ *   npm run bench:pages                      (about 5 minutes on a 2-core machine)
+ *   npm run bench:pages -- --no-build        (measure the dist/ already built)
+ *   npm run bench:pages -- --runs 3          (medians of three Lighthouse runs per page)
+ *   npm run bench:pages -- --only chapter6   (one page)
+ *   npm run bench:pages -- --no-build --dist /tmp/old-dist   (another build, e.g. of an older commit)
+ *
+ * Lighthouse's simulated throttling scales the tasks it observes, so a machine busy with other work
+ * reports more blocking time than an idle one: compare figures from one run, and read `max_task_ms`
+ * with that in mind.
+ */
+import { spawnSync } from 'node:child_process';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { loadavg } from 'node:os';
+import { join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import * as chromeLauncher from 'chrome-launcher';
+import lighthouse, { desktopConfig, type Result as LhResult } from 'lighthouse';
+import { CHROMIUM, CHROMIUM_ARGS } from '../browser/harness.ts';
+import { median } from './harness.ts';
+import { serveStatic } from './serve.ts';
+
+const ROOT = fileURLToPath(new URL('../..', import.meta.url));
+const OUT = join(ROOT, 'tests/bench/out/pages.json');
+
+/** The pages measured: name → path under dist/. */
+export const PAGES: Readonly<Record<string, string>> = {
+  explorer: 'index.html',
+  chapter6: 'chapters/interpolation.html',
+  chapter7: 'chapters/squad-and-spring.html',
+  flat: 'chapters/conventions.html',
+};
+
+const CATEGORIES = ['performance', 'accessibility', 'best-practices'] as const;
+
+/** The build's three.js chunk (vite.config.ts names it `three`). */
+const isThreeChunk = (url: string) => /\/assets\/three-[\w-]+\.js$/.test(new URL(url).pathname);
+
+export interface PageFigures {
+  page: string;
+  form: 'mobile' | 'desktop';
+  performance: number;
+  accessibility: number;
+  best_practices: number;
+  lcp_ms: number;
+  tbt_ms: number;
+  cls: number;
+  dom_elements: number;
+  max_task_ms: number;
+  transfer_bytes: number;
+  js_bytes: number;
+  js_before_three_bytes: number;
+  js_requests: number;
+  /** Audits of the accessibility and best-practices categories that did not pass (id: title). */
+  failing: string[];
+}
+
+interface NetworkItem {
+  url: string;
+  transferSize?: number;
+  resourceType?: string;
+  mimeType?: string;
+}
+
+function figures(page: string, form: 'mobile' | 'desktop', lhr: LhResult): PageFigures {
+  const audit = (id: string) => lhr.audits[id];
+  const num = (id: string) => {
+    const v = audit(id)?.numericValue;
+    if (typeof v !== 'number' || !Number.isFinite(v)) throw new Error(`${page} (${form}): Lighthouse gave no value for ${id}`);
+    return v;
+  };
+  const score = (id: (typeof CATEGORIES)[number]) => {
+    const s = lhr.categories[id]?.score;
+    if (typeof s !== 'number') throw new Error(`${page} (${form}): Lighthouse gave no ${id} score`);
+    return Math.round(s * 100);
+  };
+  const items = ((audit('network-requests')?.details as { items?: NetworkItem[] } | undefined)?.items ?? []).filter((r) => /^https?:/.test(r.url));
+  const isJs = (r: NetworkItem) => r.resourceType === 'Script' || /javascript/.test(r.mimeType ?? '') || /\.m?js$/.test(new URL(r.url).pathname);
+  const js = items.filter(isJs);
+  const bytes = (rs: NetworkItem[]) => rs.reduce((s, r) => s + (r.transferSize ?? 0), 0);
+  const tasks = (audit('long-tasks')?.details as { items?: { duration: number }[] } | undefined)?.items ?? [];
+  const failing: string[] = [];
+  for (const cat of ['accessibility', 'best-practices'] as const) {
+    for (const ref of lhr.categories[cat]?.auditRefs ?? []) {
+      const a = audit(ref.id);
+      if (ref.weight > 0 && a && a.score !== null && a.score < 1) failing.push(`${ref.id}: ${a.title}`);
+    }
+  }
+  return {
+    page,
+    form,
+    performance: score('performance'),
+    accessibility: score('accessibility'),
+    best_practices: score('best-practices'),
+    lcp_ms: Math.round(num('largest-contentful-paint')),
+    tbt_ms: Math.round(num('total-blocking-time')),
+    cls: Math.round(num('cumulative-layout-shift') * 1000) / 1000,
+    dom_elements: Math.round(num('dom-size')),
+    max_task_ms: Math.round(tasks.reduce((m, t) => Math.max(m, t.duration), 0)),
+    transfer_bytes: bytes(items),
+    js_bytes: bytes(js),
+    js_before_three_bytes: bytes(js.filter((r) => !isThreeChunk(r.url))),
+    js_requests: js.length,
+    failing,
+  };
+}
+
+/** Medians of the numeric figures of several runs of one page (the failing audits of the first). */
+function medianFigures(runs: PageFigures[]): PageFigures {
+  const out = { ...runs[0] } as unknown as Record<string, unknown>;
+  for (const [k, v] of Object.entries(runs[0])) if (typeof v === 'number') out[k] = median(runs.map((r) => r[k as keyof PageFigures] as number));
+  return out as unknown as PageFigures;
+}
+
+/**
+ * One Lighthouse run. A machine crowded by other work can make Chromium miss Lighthouse's fixed 30 s
+ * protocol timeout; such a run is tried again, up to three times in all.
+ */
+async function audit(port: number, url: string, form: 'mobile' | 'desktop'): Promise<LhResult> {
+  for (let attempt = 1; ; attempt++) {
+    const res = await lighthouse(
+      url,
+      { port, output: 'json', logLevel: 'error', onlyCategories: [...CATEGORIES], maxWaitForLoad: 90_000 },
+      form === 'desktop' ? desktopConfig : undefined,
+    );
+    if (!res) throw new Error(`lighthouse returned nothing for ${url}`);
+    const err = res.lhr.runtimeError;
+    if (!err) return res.lhr;
+    if (err.code !== 'PROTOCOL_TIMEOUT' || attempt === 3) throw new Error(`lighthouse ${url}: ${err.code} ${err.message}`);
+    process.stderr.write(`  ${err.code}, trying again\n`);
+  }
+}
+
+async function main(): Promise<void> {
+  const args = process.argv.slice(2);
+  const runsAt = args.indexOf('--runs');
+  const runs = runsAt >= 0 ? Math.max(1, Number(args[runsAt + 1]) || 1) : 1;
+  const onlyAt = args.indexOf('--only');
+  const only = onlyAt >= 0 ? args[onlyAt + 1].split(',') : Object.keys(PAGES);
+  for (const p of only) if (!(p in PAGES)) throw new Error(`--only: no page ${p} (pages: ${Object.keys(PAGES).join(', ')})`);
+
+  if (!args.includes('--no-build')) {
+    process.stderr.write('npm run build ...\n');
+    const b = spawnSync('npm', ['run', 'build'], { cwd: ROOT, stdio: ['ignore', 2, 2] });
+    if (b.status !== 0) throw new Error(`npm run build failed (exit ${b.status})`);
+  }
+  const distAt = args.indexOf('--dist');
+  const site = await serveStatic(distAt >= 0 ? resolve(args[distAt + 1]) : resolve(ROOT, 'dist'));
+  const chrome = await chromeLauncher.launch({ chromePath: CHROMIUM, chromeFlags: [...CHROMIUM_ARGS, '--headless=new'], logLevel: 'silent' });
+  const results: PageFigures[] = [];
+  const load0 = loadavg()[0];
+  try {
+    for (const form of ['mobile', 'desktop'] as const) {
+      for (const page of only) {
+        const all: PageFigures[] = [];
+        for (let r = 0; r < runs; r++) {
+          process.stderr.write(`lighthouse ${form} ${page} (${r + 1}/${runs}) ...\n`);
+          all.push(figures(page, form, await audit(chrome.port, site.url + PAGES[page], form)));
+        }
+        results.push(medianFigures(all));
+      }
+    }
+  } finally {
+    chrome.kill();
+    await site.close();
+  }
+  const out = { lighthouse: '12.2.3', chromium: CHROMIUM, runs, loadavg_1min: [Math.round(load0 * 100) / 100, Math.round(loadavg()[0] * 100) / 100], results };
+  mkdirSync(join(ROOT, 'tests/bench/out'), { recursive: true });
+  const text = JSON.stringify(out, null, 2) + '\n';
+  writeFileSync(OUT, text);
+  process.stdout.write(text);
+}
+
+if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
+  main().catch((e: unknown) => {
+    process.stderr.write(`bench:pages: ${e instanceof Error ? e.message : String(e)}\n`);
+    process.exit(1);
+  });
+}
