@@ -39,7 +39,8 @@ export function pageShell(p: ShellParts): string {
 <meta name="viewport" content="width=device-width, initial-scale=1" />
 <title>${escapeHtml(pageTitle)}</title>
 <meta name="description" content="${escapeHtml(p.description)}" />
-<link rel="icon" href="data:," />
+<link rel="icon" href="/favicon.svg" type="image/svg+xml" />
+<link rel="apple-touch-icon" href="/apple-touch-icon.png" />
 <link rel="stylesheet" href="/src/content/prose.css" />
 <script type="module" src="/src/content/page.ts"></script>
 </head>

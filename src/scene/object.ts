@@ -142,6 +142,7 @@ export function createObjectView(canvas: HTMLCanvasElement, opts: ObjectViewOpti
         renderer.render(scene, camera);
         return false;
       },
+      compile: (renderer) => renderer.compileAsync(scene, camera),
       release: () => releaseGpu(scene),
     },
     opts,

@@ -181,7 +181,7 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
   /** The canvas's CSS size, as last passed to resize (read by the overlay without forcing a layout). */
   let cssWidth = 0;
   let cssHeight = 0;
-  const host = createRenderHost(canvas, { draw, release: () => releaseGpu(scene) }, opts);
+  const host = createRenderHost(canvas, { draw, compile: (r) => r.compileAsync(scene, camera), release: () => releaseGpu(scene) }, opts);
   const controls = new OrbitControls(camera, canvas);
   controls.enablePan = false;
   controls.enableDamping = true;

@@ -48,6 +48,12 @@ export interface RenderHostOptions {
 export interface RenderHostHooks {
   /** Renders the view; returns true when it wants another frame right away (camera damping). */
   draw(renderer: WebGLRenderer): boolean;
+  /**
+   * Compiles the view's shaders without drawing, e.g. `renderer.compileAsync(scene, camera)`; the host
+   * calls it on a new or restored context and draws only once it has resolved, so compiling and linking
+   * happen off the main thread (KHR_parallel_shader_compile) instead of blocking the first frame.
+   */
+  compile?(renderer: WebGLRenderer): Promise<unknown>;
   /** Frees the view's GPU objects (not the objects themselves) just before the context is given up. */
   release?(): void;
 }
@@ -131,6 +137,29 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
   let held = false;
   /** suspend() asked for the context loss and the browser has not delivered it yet. */
   let lossRequested = false;
+  /** The shaders of a new context are being compiled (hooks.compile): no frame until they are. */
+  let compiling = false;
+
+  /**
+   * Starts compiling the view's shaders on a fresh context and draws when they are ready. Where the
+   * browser cannot report a program's status without blocking (no KHR_parallel_shader_compile, e.g.
+   * SwiftShader), the GPU process still compiles on its own thread: the first frame then waits for an
+   * idle moment of the page (at most 400 ms) to give it the time.
+   */
+  function compileFirst(): void {
+    if (!hooks.compile || !renderer) return;
+    const r = renderer;
+    compiling = true;
+    const parallel = r.extensions.has('KHR_parallel_shader_compile');
+    void hooks
+      .compile(r)
+      .then(() => (parallel ? undefined : idle(400)))
+      .catch(() => undefined) // a failed compile shows in the first render, as without this step
+      .then(() => {
+        compiling = false;
+        invalidate();
+      });
+  }
 
   function onLost(event: Event): void {
     event.preventDefault(); // allows restoration (three.js does the same)
@@ -162,6 +191,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       renderer?.forceContextLoss();
       return;
     }
+    compileFirst();
     invalidate();
     if (lostByBrowser) {
       lostByBrowser = false;
@@ -184,6 +214,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       });
     }
     applySize();
+    compileFirst();
   }
 
   function applySize(): void {
@@ -200,6 +231,14 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
 
   function live(): boolean {
     return !disposed && !suspended && !lost && renderer !== null;
+  }
+
+  /** Resolves at the page's next idle moment, or after `timeout` ms at the latest. */
+  function idle(timeout: number): Promise<void> {
+    return new Promise((done) => {
+      if (typeof requestIdleCallback === 'function') requestIdleCallback(() => done(), { timeout });
+      else setTimeout(done, Math.min(timeout, 50));
+    });
   }
 
   /** Tracks the interval between animation frames while moving and adapts the resolution. */
@@ -236,7 +275,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
 
   function tick(now: number): void {
     frame = 0;
-    if (!live()) return;
+    if (!live() || compiling) return;
     const dt = lastFrameAt > 0 ? now - lastFrameAt : Infinity;
     lastFrameAt = now;
     if (moving) adapt(dt);
