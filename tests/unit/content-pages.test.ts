@@ -111,6 +111,11 @@ describe('chapter pages', () => {
           continue;
         }
         if (href.startsWith('/src/')) continue; // assets, rewritten by Vite
+        if (href.startsWith('/')) {
+          // public/ files (favicon, icons): served at the root, copied by the build, linked relatively in dist
+          if (!existsSync(resolve(root, 'public', href.slice(1)))) broken.push(`${path}: ${href} (no public${href})`);
+          continue;
+        }
         const [file, anchor] = href.split('#');
         const target = file === '' ? path : posix.normalize(posix.join(posix.dirname(path), file));
         const page = site.get(target);
