@@ -20,6 +20,9 @@ describe.skipIf(!hasChromium)('the widgets on their own', () => {
     errors = collectErrors(page);
     await page.goto(site.url);
     await waitForExplorer(page);
+    // The explorer page loads only the explorer's widgets (src/widgets/loaders.ts): register them all, as
+    // the script embed does (a string, so that the test runner leaves the page's dynamic import alone).
+    await page.evaluate(`import('/src/widgets/registry.ts').then((m) => m.defineAll())`);
     // A bare host page: the explorer goes, single widgets come in by tag name.
     await page.evaluate(() => {
       document.body.replaceChildren();
