@@ -10,7 +10,7 @@
  *   npm run bench:pages                      (about 5 minutes on a 2-core machine)
  *   npm run bench:pages -- --no-build        (measure the dist/ already built)
  *   npm run bench:pages -- --runs 3          (medians of three Lighthouse runs per page)
- *   npm run bench:pages -- --only chapter6   (one page)
+ *   npm run bench:pages -- --only chapter6   (one page; --form mobile: one form factor)
  *   npm run bench:pages -- --no-build --dist /tmp/old-dist   (another build, e.g. of an older commit)
  *
  * Lighthouse's simulated throttling scales the tasks it observes, so a machine busy with other work
@@ -156,27 +156,37 @@ async function main(): Promise<void> {
   const site = await serveStatic(distAt >= 0 ? resolve(args[distAt + 1]) : resolve(ROOT, 'dist'));
   const chrome = await chromeLauncher.launch({ chromePath: CHROMIUM, chromeFlags: [...CHROMIUM_ARGS, '--headless=new'], logLevel: 'silent' });
   const results: PageFigures[] = [];
+  const failed: string[] = [];
   const load0 = loadavg()[0];
   try {
-    for (const form of ['mobile', 'desktop'] as const) {
+    const formAt = args.indexOf('--form');
+    const forms = formAt >= 0 ? [args[formAt + 1] as 'mobile' | 'desktop'] : (['mobile', 'desktop'] as const);
+    for (const form of forms) {
       for (const page of only) {
         const all: PageFigures[] = [];
         for (let r = 0; r < runs; r++) {
           process.stderr.write(`lighthouse ${form} ${page} (${r + 1}/${runs}) ...\n`);
-          all.push(figures(page, form, await audit(chrome.port, site.url + PAGES[page], form)));
+          try {
+            all.push(figures(page, form, await audit(chrome.port, site.url + PAGES[page], form)));
+          } catch (e) {
+            // One page's failure (a crowded machine) does not cost the figures of the others.
+            process.stderr.write(`  ${e instanceof Error ? e.message : String(e)}\n`);
+          }
         }
-        results.push(medianFigures(all));
+        if (all.length) results.push(medianFigures(all));
+        else failed.push(`${page} (${form})`);
       }
     }
   } finally {
     chrome.kill();
     await site.close();
   }
-  const out = { lighthouse: '12.2.3', chromium: CHROMIUM, runs, loadavg_1min: [Math.round(load0 * 100) / 100, Math.round(loadavg()[0] * 100) / 100], results };
+  const out = { lighthouse: '12.2.3', chromium: CHROMIUM, runs, loadavg_1min: [Math.round(load0 * 100) / 100, Math.round(loadavg()[0] * 100) / 100], results, failed };
   mkdirSync(join(ROOT, 'tests/bench/out'), { recursive: true });
   const text = JSON.stringify(out, null, 2) + '\n';
   writeFileSync(OUT, text);
   process.stdout.write(text);
+  if (failed.length) throw new Error(`no figures for ${failed.join(', ')}`);
 }
 
 if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
