@@ -41,6 +41,7 @@ export function pageShell(p: ShellParts): string {
 <meta name="description" content="${escapeHtml(p.description)}" />
 <link rel="icon" href="/favicon.svg" type="image/svg+xml" />
 <link rel="apple-touch-icon" href="/apple-touch-icon.png" />
+<link rel="preload" href="/src/content/fonts/quatlab-math.woff2" as="font" type="font/woff2" crossorigin />
 <link rel="stylesheet" href="/src/content/prose.css" />
 <script type="module" src="/src/content/page.ts"></script>
 </head>
