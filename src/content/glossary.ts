@@ -59,7 +59,7 @@ export function symbolIds(tex: string): string[] {
  * `\sym` may produce), or null when they are fine.
  */
 export function symbolProblem(tex: string): string | null {
-  if (/\\html(?:Data|Class|Id|Style)\b/.test(tex)) return 'write \\sym{id}{symbol} instead of KaTeX\u2019s \\html… commands';
+  if (/\\(?:html(?:Data|Class|Id|Style)|href|url)\b/.test(tex)) return 'write \\sym{id}{symbol} instead of KaTeX\u2019s \\html…, \\href and \\url commands';
   const bad = symbolIds(tex).filter((id) => !Object.hasOwn(GLOSSARY, id));
   return bad.length ? `unknown glossary symbol ${bad.map((b) => `"${b}"`).join(', ')} in \\sym (the symbols are listed in src/content/glossary.ts)` : null;
 }

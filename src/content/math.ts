@@ -1,11 +1,14 @@
 /**
- * A markdown-it plugin that typesets `$…$` and `$$…$$` with KaTeX at build time, as HTML plus MathML
- * (so screen readers read the formulas), failing loudly on a formula KaTeX cannot parse.
+ * A markdown-it plugin that typesets `$…$` and `$$…$$` with KaTeX at build time, as MathML only, which
+ * browsers render natively and screen readers read (src/content/mathml.ts says why and what is fixed
+ * up), failing loudly on a formula KaTeX cannot parse.
  *
- * A display block that carries `\tag{6.14}` keeps the report's number and gets the anchor id
- * `eq-6.14`, so prose and other pages can link to an equation by its report number.
+ * A display block that carries `\tag{6.14}` keeps the report's number (set as text after the formula,
+ * `<span class="eq-tag">(6.14)</span>`) and gets the anchor id `eq-6.14`, so prose and other pages can
+ * link to an equation by its report number.
  */
 import katex from 'katex';
+import { coreMathml, inlineRows } from './mathml.ts';
 import type { MarkdownIt, StateBlock, StateInline } from 'markdown-it';
 import { escapeHtml } from './escape.ts';
 import { annotateSymbols, symbolProblem } from './glossary.ts';
@@ -25,29 +28,39 @@ export const MACROS: Record<string, string> = {
   '\\Bezier': '\\operatorname{Bezier}',
   '\\dexp': '\\operatorname{dexp}',
   /** `\sym{id}{θ}`: a symbol of the glossary (src/content/glossary.ts), shown with its meaning on hover. */
-  '\\sym': '\\htmlData{glossary=#1}{#2}',
+  '\\sym': '\\href{glossary:#1}{#2}',
 };
 
-/** KaTeX may emit HTML attributes for one thing only: the glossary mark of `\sym` (data-glossary). */
-const trustGlossary = (ctx: { command: string; attributes?: Record<string, string> }): boolean =>
-  ctx.command === '\\htmlData' && Object.keys(ctx.attributes ?? {}).every((k) => k === 'data-glossary');
+/** KaTeX may trust one thing only: the glossary mark of `\sym`, an \href to `glossary:ID` (made data-glossary below). */
+const trustGlossary = (ctx: { command: string; url?: string }): boolean =>
+  ctx.command === '\\href' && typeof ctx.url === 'string' && /^glossary:[A-Za-z][\w.-]*$/.test(ctx.url);
 
 export class MathError extends Error {}
+
+const TAG = /\\tag(\*?)\{([^}]+)\}/;
+const escapeText = (s: string) => s.replace(/[&<>]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;' })[c] as string);
 
 /** Typeset one formula; throws MathError naming the formula when KaTeX rejects it. */
 export function typeset(tex: string, display: boolean): string {
   const symbols = symbolProblem(tex);
   if (symbols) throw new MathError(`${display ? '$$' : '$'}${tex}${display ? '$$' : '$'}: ${symbols}`);
+  // A display's \tag is set as text after the formula (MathML Core has no equation labels).
+  const tag = display ? TAG.exec(tex) : null;
+  const label = tag ? `<span class="eq-tag">${escapeText(tag[1] ? tag[2].trim() : `(${tag[2].trim()})`)}</span>` : '';
   try {
-    return annotateSymbols(katex.renderToString(tex, {
+    const html = katex.renderToString(tag ? tex.replace(TAG, '') : tex, {
       displayMode: display,
-      output: 'htmlAndMathml',
+      output: 'mathml',
       throwOnError: true,
-      // Strict, except for the \htmlData that \sym expands to (checked by symbolProblem and trustGlossary).
+      // Strict (\sym's \href is allowed by trustGlossary alone; symbolProblem refuses a direct \href).
       strict: (code: string) => (code === 'htmlExtension' ? 'ignore' : 'error'),
       macros: { ...MACROS },
       trust: trustGlossary,
-    }), escapeHtml);
+    });
+    // KaTeX's MathML keeps an \href's target as the attribute href on its <mrow>: that is where \sym's
+    // mark survives, and it becomes the data-glossary that the page script's tooltip reads.
+    const marked = coreMathml(html, display).replace(/ href="glossary:([^"]*)"/g, ' data-glossary="$1"');
+    return annotateSymbols(marked, escapeHtml) + label;
   } catch (e) {
     throw new MathError(`KaTeX cannot typeset ${display ? '$$' : '$'}${tex}${display ? '$$' : '$'}: ${(e as Error).message}`);
   }
@@ -90,16 +103,15 @@ function mathInline(state: StateInline, silent: boolean): boolean {
 }
 
 /**
- * Inline math with the punctuation that follows it. A formula KaTeX lays out as one box (one `base`)
- * cannot break inside anyway, so formula and punctuation go in one `white-space: nowrap` span
- * (class `math-nobr`, src/content/prose.css); a longer
- * formula keeps its own break points, and the punctuation simply follows it.
+ * Inline math with the punctuation that follows it. A formula that is one box (no relation or binary
+ * operator at its top level to break after, see src/content/mathml.ts) cannot break inside anyway, so
+ * formula and punctuation go in one `white-space: nowrap` span (class `math-nobr`,
+ * src/content/prose.css); a longer formula keeps its own break points, and the punctuation simply follows it.
  */
 function renderInline(tex: string, tail: string, escape: (s: string) => string): string {
   const html = typeset(tex, false);
   if (!tail) return html;
-  const bases = html.match(/class="(?:katex-)?base"/g)?.length ?? 0; // KaTeX ≥ 0.17 names them katex-base
-  return bases === 1 ? `<span class="math-nobr">${html}${escape(tail)}</span>` : `${html}${escape(tail)}`;
+  return inlineRows(html) <= 1 ? `<span class="math-nobr">${html}${escape(tail)}</span>` : `${html}${escape(tail)}`;
 }
 
 function mathBlock(state: StateBlock, startLine: number, endLine: number, silent: boolean): boolean {
