@@ -12,7 +12,7 @@ original name, so the subset is renamed "Quatlab Math". Its notice is in src/con
   npm run build && python3 scripts/make-math-font.py /tmp/lm/usr/share/texmf/fonts/opentype/public/lm-math/latinmodern-math.otf
 
 It also writes src/content/fonts/quatlab-math.json, the code points the font covers, which
-tests/unit/content-math-font.test.ts checks every chapter's formulas against: after new content uses a
+tests/unit/content-mathml.test.ts checks every chapter's formulas against: after new content uses a
 new symbol, run this again.
 """
 

@@ -159,7 +159,7 @@ describe('glossary symbols', () => {
   it('\\sym{id}{tex} typesets the symbol with data-glossary and its meaning, as the plain symbol would', () => {
     const { html } = renderBody('The half angle $\\sym{theta}{\\theta}$.');
     expect(html).toContain(`data-glossary="theta" data-meaning="${GLOSSARY.theta.meaning}"`);
-    expect(html).toContain('<mi>θ</mi>');
+    expect(html).toMatch(/<mi data-glossary="theta"[^>]*>θ<\/mi>/);
     expect(symbolIds('\\sym{theta}{\\theta} + \\sym{ h }{h}')).toEqual(['theta', 'h']);
   });
 
