@@ -156,6 +156,34 @@ function fitEquationNumbers(): void {
     return right + 8 > tag.getBoundingClientRect().left;
   });
   for (const d of tooWide) d.classList.add('tag-after');
+  markScrollers();
+}
+
+/**
+ * A display, table or code block still wider than its box scrolls sideways inside it: it gets the class
+ * `scrolls` (prose.css shows edge shadows and a scroll bar there) and a tab stop with a name, so a keyboard
+ * can scroll it too (axe `scrollable-region-focusable`). Boxes that fit get neither, so Tab does not stop
+ * at every equation.
+ */
+function markScrollers(): void {
+  const boxes = [...document.querySelectorAll<HTMLElement>('.math-display, .prose > table, .prose > pre')];
+  const wide = boxes.map((b) => b.scrollWidth > b.clientWidth + 1);
+  boxes.forEach((b, i) => {
+    b.classList.toggle('scrolls', wide[i]);
+    const table = b.tagName === 'TABLE'; // keeps its table role and its own name
+    if (wide[i]) {
+      b.tabIndex = 0;
+      if (table) return;
+      b.setAttribute('role', 'group');
+      const what = b.tagName === 'PRE' ? 'Code' : `Equation${b.id ? ` (${b.id.slice(3)})` : ''}`;
+      b.setAttribute('aria-label', `${what}, wider than the page: scroll sideways to see all of it`);
+    } else {
+      b.removeAttribute('tabindex');
+      if (table) return;
+      b.removeAttribute('role');
+      b.removeAttribute('aria-label');
+    }
+  });
 }
 
 function startEquations(): void {

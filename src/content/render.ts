@@ -115,6 +115,7 @@ export function pageFromBody(body: RenderedBody, meta: PageMeta, site: SiteConte
     prev: site.prev,
     next: site.next,
     isContents: meta.slug === 'index',
+    slug: meta.slug,
   });
 }
 

@@ -20,6 +20,8 @@ export interface ShellParts {
   readonly prev?: NavLink;
   readonly next?: NavLink;
   readonly isContents: boolean;
+  /** The page's file name without `.html` (marks the Embedding page in the header). */
+  readonly slug?: string;
 }
 
 function navLink(link: NavLink | undefined, rel: 'prev' | 'next'): string {
@@ -28,6 +30,27 @@ function navLink(link: NavLink | undefined, rel: 'prev' | 'next'): string {
   const after = rel === 'next' ? ' →' : '';
   const kind = rel === 'prev' ? 'Previous' : 'Next';
   return `<a class="pn-${rel}" rel="${rel}" href="${escapeHtml(link.href)}"><span class="pn-kind">${kind}</span>${arrow}${escapeHtml(link.label)}${after}</a>`;
+}
+
+/** Which page of the site is open, for the header's `aria-current`. */
+export type SitePlace = 'explorer' | 'contents' | 'embedding' | 'chapter';
+
+/**
+ * The one header of the site, on the explorer (index.html, which holds this same markup: a unit test
+ * compares them) and on every chapter page: a skip link, the site's name and its three places.
+ * `root` is the way from the page to the site's root folder (`./` or `../`).
+ */
+export function siteHeader(place: SitePlace, root: string): string {
+  const link = (href: string, label: string, here: boolean) => `<a href="${root}${href}"${here ? ' aria-current="page"' : ''}>${label}</a>`;
+  return `<a class="skip" href="#content">Skip to the content</a>
+<header class="site-header">
+<a class="site-name" href="${root}index.html">quatlab</a>
+<nav class="site-links" aria-label="Site">
+${link('index.html', 'Explorer', place === 'explorer')}
+${link('chapters/index.html', 'Chapters', place === 'contents')}
+${link('chapters/embedding.html', 'Embedding', place === 'embedding')}
+</nav>
+</header>`;
 }
 
 export function pageShell(p: ShellParts): string {
@@ -44,14 +67,7 @@ export function pageShell(p: ShellParts): string {
 <script type="module" src="/src/content/page.ts"></script>
 </head>
 <body class="chapter-page">
-<a class="skip" href="#content">Skip to the text</a>
-<header class="site-header">
-<a class="site-name" href="../index.html">quatlab</a>
-<nav class="site-links" aria-label="Site">
-<a href="../index.html">Explorer</a>
-<a href="index.html"${p.isContents ? ' aria-current="page"' : ''}>Contents</a>
-</nav>
-</header>
+${siteHeader(p.isContents ? 'contents' : p.slug === 'embedding' ? 'embedding' : 'chapter', '../')}
 <main id="content" class="layout${p.toc ? '' : ' no-toc'}">
 <header class="page-head">
 ${p.heading}
