@@ -23,6 +23,7 @@ import {
   PointsMaterial,
   Ray,
   Scene,
+  TOUCH,
   Vector3,
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
@@ -189,6 +190,10 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
   controls.rotateSpeed = 0.7;
   controls.minDistance = 1.6 * R;
   controls.maxDistance = 12 * R;
+  // Touch: one finger orbits sideways while a vertical swipe scrolls the page (OrbitControls sets
+  // touch-action none); two fingers orbit and pinch-zoom. The widget keeps a swipe that starts on a key.
+  controls.touches = { ONE: TOUCH.ROTATE, TWO: TOUCH.DOLLY_ROTATE };
+  canvas.style.touchAction = 'pan-y';
   let notifyCamera = false;
   const onChange = (): void => {
     notifyCamera = true;

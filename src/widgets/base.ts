@@ -38,7 +38,9 @@ export function button(label: string, title: string, onClick: () => void): HTMLB
   const b = h('button', undefined, label);
   b.type = 'button';
   b.title = title;
-  b.setAttribute('aria-label', title);
+  // A worded button is named by its words (what a speech-input user says); the title describes it.
+  // A symbol (◀ ▶) is named by the title.
+  if (!/[\p{L}\p{N}]/u.test(label)) b.setAttribute('aria-label', title);
   b.addEventListener('click', onClick);
   return b;
 }

@@ -72,6 +72,8 @@ export class QuatExplorerElement extends QuatElement {
     const layout = h('div', 'explorer');
     const panel = h('form', 'controls');
     panel.addEventListener('submit', (e) => e.preventDefault());
+    // A named group, not a form landmark: a page may hold several explorers.
+    panel.setAttribute('role', 'group');
     panel.setAttribute('aria-label', 'Explorer settings');
     panel.append(this.buildPresetControls(), this.buildMethodControls(), this.buildFrameControls(), this.buildSpringControls(), this.buildFileControls());
 
@@ -88,7 +90,8 @@ export class QuatExplorerElement extends QuatElement {
 
   private card(title: string, el: HTMLElement): HTMLElement {
     const s = h('section', 'card');
-    s.append(h('h3', 'card-title', title), el);
+    // The cards' headings sit one level below the page's: h2 on a page of its own, h3 in a chapter's section.
+    s.append(h(this.closest('article, section') ? 'h3' : 'h2', 'card-title', title), el);
     return s;
   }
 

@@ -413,8 +413,35 @@ export class QuatSphereElement extends QuatElement {
     this.on(box, 'pointercancel', end, { capture: true });
     this.on(box, 'keydown', (ev) => this.onKey(ev));
 
+    // Touch: the canvas lets the browser scroll the page on a vertical swipe (touch-action pan-y, set by
+    // scene/plot.ts), so a page with a sphere can be scrolled past it. A touch that lands on a key, or a
+    // second finger (orbit and pinch), is kept from the browser: cancelling touchstart stops the scroll.
+    this.on(
+      box,
+      'touchstart',
+      (ev) => {
+        if (!this.#view) return;
+        const t = ev.touches[0];
+        if (ev.touches.length > 1 || (t && this.#view.pickKey(t.clientX, t.clientY) >= 0)) ev.preventDefault();
+      },
+      { capture: true, passive: false },
+    );
+    // A mouse wheel over the view scrolls the page until the view is clicked or focused; then it zooms
+    // (OrbitControls listens on the canvas, below this capturing listener).
+    this.on(box, 'pointerdown', () => box.focus({ preventScroll: true }));
+    this.on(
+      box,
+      'wheel',
+      (ev) => {
+        if (!box.matches(':focus')) ev.stopPropagation();
+      },
+      { capture: true },
+    );
+
     // Arcball on the R (ball mode): turns the selected key.
     const ob = this.#objectBox;
+    // The R is the selected key's handle: a touch on it turns the key and never scrolls the page.
+    ob.style.touchAction = 'none';
     this.on(ob, 'pointerdown', (ev) => {
       if (!this.#object) return;
       ev.preventDefault();

@@ -40,7 +40,9 @@ export class QuatCalculatorElement extends FigureElement {
     const table = h('table', 'fig-table');
     const head = h('thead');
     const tr = h('tr');
-    for (const t of ['', 'w', 'x', 'y', 'z', 'norm']) tr.append(h('th', undefined, t));
+    // The corner over the row names is an empty cell, not a header without a name.
+    tr.append(h('td'));
+    for (const t of ['w', 'x', 'y', 'z', 'norm']) tr.append(h('th', undefined, t));
     head.append(tr);
     this.#table = h('tbody');
     table.append(head, this.#table);

@@ -160,7 +160,13 @@ export class QuatPlaneCurvesElement extends FigureElement {
     const names = this.#kind === 'bezier' ? ['P₁', 'B₁', 'A₂', 'P₂', 'B₂', 'A₃', 'P₃'] : this.#pts.map((_, i) => `P${'₁₂₃₄₅₆₇₈'[i]}`);
     this.#pts.forEach((pt, i) => {
       const isCtl = this.#kind === 'bezier' && ![0, 3, 6].includes(i);
-      const g = svgEl('g', { class: 'handle', tabindex: i === derived ? -1 : 0, role: 'slider', 'aria-label': `${names[i]} at ${Math.round(pt[0])}, ${Math.round(pt[1])}; arrow keys move it` }, svg);
+      // A draggable point is a two-way slider: aria-valuenow holds x, aria-valuetext both coordinates. A
+      // derived point (set by the others) is a plain labelled picture.
+      const at = `${Math.round(pt[0])}, ${Math.round(pt[1])}`;
+      const g =
+        i === derived
+          ? svgEl('g', { class: 'handle', role: 'img', 'aria-label': `${names[i]} at ${at}, set by the other points` }, svg)
+          : svgEl('g', { class: 'handle', tabindex: 0, role: 'slider', 'aria-label': `${names[i]}; arrow keys move it`, 'aria-valuenow': Math.round(pt[0]), 'aria-valuemin': 0, 'aria-valuemax': W, 'aria-valuetext': at }, svg);
       svgEl('circle', { cx: pt[0], cy: pt[1], r: isCtl ? 6 : 7.5, fill: i === derived ? '#fff' : isCtl ? '#fff' : '#1d232b', stroke: '#1d232b', 'stroke-width': 2 }, g);
       const t = svgEl('text', { x: pt[0] + 10, y: pt[1] - 10, class: 'label', fill: '#1d232b' }, g);
       t.textContent = names[i];
@@ -210,6 +216,8 @@ export class QuatPlaneCurvesElement extends FigureElement {
       const pt = new DOMPoint(e.clientX, e.clientY).matrixTransform(m.inverse());
       return [Math.max(8, Math.min(W - 8, pt.x)), Math.max(8, Math.min(H - 8, pt.y))];
     };
+    // The figure lets a vertical swipe scroll the page (touch-action pan-y); a touch on a point drags it.
+    g.addEventListener('touchstart', (e) => e.preventDefault(), { passive: false });
     g.addEventListener('pointerdown', (e) => {
       e.preventDefault();
       // render() rebuilds the handles, so follow the pointer on the window, not on this element.
