@@ -39,6 +39,32 @@ export interface EnergyChart {
 const MARGIN = { top: 14, right: 16, bottom: 40, left: 62 };
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
+/** Height of a label's box (12 px text and its descent), and its width per character (a 12 px UI font's average). */
+const LABEL_H = 14;
+const textWidth = (t: string) => 6.6 * t.length;
+/** A box [x0, y0, x1, y1] and a segment [x0, y0, x1, y1] in the plot's coordinates. */
+type Box = readonly [number, number, number, number];
+type Seg = readonly [number, number, number, number];
+const overlaps = (a: Box, b: Box) => a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+/** Whether a segment passes through a box (Liang–Barsky clipping of the segment against the box). */
+function crosses(b: Box, s: Seg): boolean {
+  let t0 = 0;
+  let t1 = 1;
+  const dx = s[2] - s[0];
+  const dy = s[3] - s[1];
+  for (const [p, q] of [[-dx, s[0] - b[0]], [dx, b[2] - s[0]], [-dy, s[1] - b[1]], [dy, b[3] - s[1]]] as const) {
+    if (p === 0) {
+      if (q < 0) return false;
+      continue;
+    }
+    const r = q / p;
+    if (p < 0) t0 = Math.max(t0, r);
+    else t1 = Math.min(t1, r);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
 /** Keeps only points a log axis can show: finite, positive energies at finite iterations. */
 function positivePoints(s: EnergySeries): [number, number][] {
   const out: [number, number][] = [];
@@ -125,7 +151,9 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
   }
 
   function drawAxes(x: ScaleLinear<number, number>, y: ScaleLogarithmic<number, number>, w: number, h: number): void {
-    gx.attr('transform', `translate(0,${h})`).call(axisBottom(x).ticks(Math.max(2, Math.floor(w / 80))).tickFormat((d) => formatNumber(+d)));
+    // Iterations are whole numbers: only integer ticks (a two-iteration solve gets 0, 1, 2).
+    const xTicks = x.ticks(Math.max(2, Math.floor(w / 80))).filter((t) => Number.isInteger(t));
+    gx.attr('transform', `translate(0,${h})`).call(axisBottom(x).tickValues(xTicks).tickFormat((d) => formatNumber(+d)));
     const decades = Math.log10(y.domain()[1] / y.domain()[0]);
     gy.call(
       axisLeft(y)
@@ -144,18 +172,6 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
   function drawData(x: ScaleLinear<number, number>, y: ScaleLogarithmic<number, number>, w: number, pts: [number, number][][], refs: EnergyReference[]): void {
     const h = y.range()[0];
 
-    const ref = refsG
-      .selectAll<SVGGElement, EnergyReference>('g')
-      .data(refs, (r) => r.label)
-      .join((enter) => {
-        const g = enter.append('g');
-        g.append('line').attr('stroke-dasharray', '4 3').attr('stroke-width', 1.25);
-        g.append('text').attr('text-anchor', 'end').attr('dy', '-0.3em');
-        return g;
-      });
-    ref.select('line').attr('x1', 0).attr('x2', w).attr('y1', (r) => y(r.value)).attr('y2', (r) => y(r.value)).attr('stroke', (r) => r.color);
-    ref.select('text').attr('x', w).attr('y', (r) => y(r.value)).attr('fill', (r) => r.color).text((r) => `${r.label} ${formatNumber(r.value)}`);
-
     const path = line<[number, number]>()
       .digits(1)
       .x((p) => x(p[0]))
@@ -169,6 +185,75 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
       .attr('stroke-width', 1.75)
       .attr('data-method', (d) => d.s.name)
       .attr('d', (d) => (d.p.length > 0 ? path(d.p) ?? '' : ''));
+    // Each run ends in a dot, so a warm re-solve of one or two iterations (a line too short to see) is
+    // still on the chart; such a short run also gets its value written beside the dot.
+    const ends = data.series
+      .map((s, i) => ({ s, p: pts[i] }))
+      .filter((d) => d.p.length > 0)
+      .map((d) => ({ s: d.s, last: d.p[d.p.length - 1], short: d.p.length <= 2 }));
+    linesG
+      .selectAll('circle')
+      .data(ends)
+      .join('circle')
+      .attr('class', 'end')
+      .attr('r', 3.5)
+      .attr('fill', (d) => d.s.color)
+      .attr('data-method', (d) => d.s.name)
+      .attr('cx', (d) => x(d.last[0]))
+      .attr('cy', (d) => y(d.last[1]));
+
+    // The labels (the short runs' values and the dashed lines' names) go where they cover neither each
+    // other nor any run's line: the first free place of a few, beside the dot or at either end of its line.
+    const segments = pts.flatMap((p) => p.slice(1).map((q, k): Seg => [x(p[k][0]), y(p[k][1]), x(q[0]), y(q[1])]));
+    for (const e of ends) segments.push([x(e.last[0]) - 4, y(e.last[1]), x(e.last[0]) + 4, y(e.last[1])]);
+    const placed: Box[] = [];
+    const labels: { text: string; color: string; cls: string; at: Box }[] = [];
+    const place = (text: string, color: string, cls: string, candidates: [number, number, 'start' | 'end'][]) => {
+      const tw = textWidth(text);
+      const boxes = candidates.map(([cx, cy, anchor]): Box => {
+        const x0 = Math.max(0, Math.min(w - tw, anchor === 'end' ? cx - tw : cx));
+        const y0 = Math.max(-MARGIN.top + 1, Math.min(h - LABEL_H, cy));
+        return [x0, y0, x0 + tw, y0 + LABEL_H];
+      });
+      const free =
+        boxes.find((b) => !placed.some((o) => overlaps(b, o)) && !segments.some((sg) => crosses(b, sg))) ??
+        boxes.find((b) => !placed.some((o) => overlaps(b, o))) ??
+        boxes[0];
+      placed.push(free);
+      labels.push({ text, color, cls, at: free });
+    };
+    for (const e of ends) {
+      if (!e.short) continue;
+      const [ex, ey] = [x(e.last[0]), y(e.last[1])];
+      const n = e.last[0];
+      const text = `${e.s.label ?? e.s.name} ${formatNumber(e.last[1])} (${n} iteration${n === 1 ? '' : 's'})`;
+      place(text, e.s.color, 'end-label', [[ex - 7, ey - LABEL_H - 2, 'end'], [ex - 7, ey + 3, 'end'], [ex + 7, ey - LABEL_H - 2, 'start'], [ex + 7, ey + 3, 'start']]);
+    }
+    for (const r of refs) {
+      const ry = y(r.value);
+      place(`${r.label} ${formatNumber(r.value)}`, r.color, 'ref-label', [[w, ry - LABEL_H - 1, 'end'], [w, ry + 2, 'end'], [0, ry - LABEL_H - 1, 'start'], [0, ry + 2, 'start'], [w / 2, ry - LABEL_H - 1, 'start'], [w / 2, ry + 2, 'start']]);
+    }
+
+    refsG
+      .selectAll<SVGLineElement, EnergyReference>('line')
+      .data(refs, (r) => r.label)
+      .join('line')
+      .attr('stroke-dasharray', '4 3')
+      .attr('stroke-width', 1.25)
+      .attr('x1', 0)
+      .attr('x2', w)
+      .attr('y1', (r) => y(r.value))
+      .attr('y2', (r) => y(r.value))
+      .attr('stroke', (r) => r.color);
+    refsG
+      .selectAll('text')
+      .data(labels)
+      .join('text')
+      .attr('class', (d) => d.cls)
+      .attr('x', (d) => d.at[0])
+      .attr('y', (d) => d.at[3] - 3)
+      .attr('fill', (d) => d.color)
+      .text((d) => d.text);
     const anyPoints = pts.some((p) => p.length > 0);
     // Two short lines, so the note fits a narrow chart without running over the axes.
     empty.attr('x', w / 2).attr('y', h / 2).selectAll('tspan')

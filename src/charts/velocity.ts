@@ -52,13 +52,13 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
   const svgEl = ownsSvg ? (document.createElementNS(SVG_NS, 'svg') as SVGSVGElement) : (target as SVGSVGElement);
   if (ownsSvg) target.appendChild(svgEl);
   const svg = select(svgEl).attr('class', 'quat-chart quat-velocity-chart').attr('role', 'img');
-  svg.append('title').text(opts.title ?? 'Angular velocity V(q_i) against frame index');
+  svg.append('title').text(opts.title ?? 'Angular velocity V(qᵢ) against frame index');
 
   const root = svg.append('g');
   const gx = root.append('g').attr('class', 'axis axis-x');
   const gy = root.append('g').attr('class', 'axis axis-y');
   const xLabel = root.append('text').attr('class', 'axis-label').attr('text-anchor', 'middle').text('frame i');
-  const yLabel = root.append('text').attr('class', 'axis-label').attr('text-anchor', 'middle').text('V(q_i)');
+  const yLabel = root.append('text').attr('class', 'axis-label').attr('text-anchor', 'middle').text('V(qᵢ)');
   const plot = root.append('g').attr('class', 'plot');
   const linesG = plot.append('g').attr('class', 'lines');
   const marksG = plot.append('g').attr('class', 'key-marks');

@@ -25,7 +25,7 @@ export class QuatEnergyElement extends QuatElement {
     this.#statsLine = new StatsLine(this.#stats);
     this.frame.append(
       this.#host,
-      h('p', 'chart-caption', 'Line: the energy F Spring’s solver minimizes, per iteration (eq. 6.23, l = 1, with the key weight c_k; for paper also its penalty off the sphere). Dashed: Σ‖κ̃(q_i)‖² (eq. 6.23) of the other methods. The figures below give eq. 6.23 for every method.'),
+      h('p', 'chart-caption', 'Line: the energy F that Spring’s solver minimizes, per iteration (eq. 6.23, l = 1, with the key weight cₖ; for paper also its penalty off the sphere); the dot is the last iteration. Dashed: Σ‖κ̃(qᵢ)‖² (eq. 6.23) of the other methods. The figures below give eq. 6.23 for every method.'),
       this.#stats,
     );
     this.#chart = createEnergyChart(this.#host, { height: this.embedded ? 200 : 220 });

@@ -78,6 +78,7 @@ export class QuatExplorerElement extends QuatElement {
     panel.append(this.buildPresetControls(), this.buildMethodControls(), this.buildFrameControls(), this.buildSpringControls(), this.buildFileControls());
 
     const stage = h('div', 'stage');
+    stage.append(h('p', 'try-first', 'Try this first: drag the yellow key on the sphere and watch the letter R and both charts follow; press Play to run through the frames.'));
     const views = h('div', 'stage-views');
     views.append(this.card('Key frames on the sphere', this.#sphere), this.card('The rotating object', this.#object));
     const charts = h('div', 'stage-charts');
@@ -122,6 +123,7 @@ export class QuatExplorerElement extends QuatElement {
 
   private buildMethodControls(): HTMLElement {
     const f = this.fieldset('Methods');
+    f.classList.add('methods-set');
     const list = h('div', 'methods');
     for (const m of PICKER.filter((x) => this.store.engine.methods.includes(x))) {
       const l = h('label', 'method');
@@ -168,12 +170,12 @@ export class QuatExplorerElement extends QuatElement {
 
   private buildSpringControls(): HTMLElement {
     const f = this.fieldset('Spring');
-    const sl = h('label', 'stack', 'Solver');
+    const sl = h('label', 'stack', 'Spring’s solver');
     this.#solver = h('select');
-    this.#solver.append(new Option('fast (quatlab)', 'fast'), new Option('paper (report 6.3)', 'paper'));
+    this.#solver.append(new Option('Newton’s method (fast)', 'fast'), new Option('the report’s gradient descent', 'paper'));
     this.#solver.addEventListener('change', () => this.edit(() => this.store.set({ solver: this.#solver.value as SpringSolver })));
     sl.append(this.#solver);
-    const cl = h('label', 'stack', 'Key weight c_k');
+    const cl = h('label', 'stack', 'Key weight cₖ (1: keys weigh as any frame)');
     this.#ck = h('input');
     this.#ck.type = 'number';
     this.#ck.min = '1';
@@ -183,7 +185,7 @@ export class QuatExplorerElement extends QuatElement {
     cl.append(this.#ck);
     this.#progress = h('p', 'progress');
     this.#progress.setAttribute('aria-live', 'polite');
-    this.#progress.title = 'F is what the solver minimizes: eq. 6.23 with the key weight c_k (and, for paper, its penalty on frames off the sphere). The energy chart’s legend gives eq. 6.23 alone.';
+    this.#progress.title = 'F is what the solver minimizes: eq. 6.23 with the key weight cₖ (and, for paper, its penalty on frames off the sphere). The energy chart’s legend gives eq. 6.23 alone.';
     f.append(sl, cl, this.#progress);
     return f;
   }
@@ -314,7 +316,7 @@ export class QuatExplorerElement extends QuatElement {
     const it = t.iterations[t.iterations.length - 1];
     const e = t.energies[t.energies.length - 1];
     // e is the solver's own F (c_k-weighted; for `paper` with its penalty), the quantity of the chart's line.
-    setText(this.#progress, `${t.running ? 'Solving' : 'Done'}: iteration ${it}, solver’s energy F ${formatNumber(e)}, ${formatNumber(t.ms)} ms`);
+    setText(this.#progress, t.running ? `Solving: iteration ${it}, energy F = ${formatNumber(e)}` : `Solved in ${it} iteration${it === 1 ? '' : 's'} (${formatNumber(t.ms)} ms); energy F = ${formatNumber(e)}`);
   }
 
   private exportCurves(kind: 'csv' | 'json'): void {

@@ -51,6 +51,9 @@ export class QuatSphereElement extends QuatElement {
   #objectCanvas!: HTMLCanvasElement;
   #badge!: HTMLParagraphElement;
   #hint!: HTMLParagraphElement;
+  #legend!: HTMLUListElement;
+  /** The curves the legend lists, as last drawn (it is rebuilt only when they change). */
+  #legendKey = '';
   #selectLabel!: HTMLSpanElement;
   #droppedSelect!: HTMLSelectElement;
   #modeSelect!: HTMLSelectElement;
@@ -80,7 +83,12 @@ export class QuatSphereElement extends QuatElement {
     this.#hint = h('p', 'hint');
     this.#cursorLayer = h('div', 'cursor-layer');
     this.#cursorLayer.setAttribute('aria-hidden', 'true');
-    this.#viewBox.append(this.#canvas, this.#cursorLayer, this.#badge, this.#hint);
+    this.#viewBox.append(this.#canvas, this.#cursorLayer);
+    // What the marks mean, the selected key's value and the hint go under the view, never over the sphere.
+    this.#legend = h('ul', 'legend');
+    this.#legend.setAttribute('aria-label', 'Legend of the sphere view');
+    const notes = h('div', 'view-notes');
+    notes.append(this.#legend, this.#badge, this.#hint);
     this.#objectBox = h('div', 'view object-mini');
     this.#objectBox.hidden = true;
     this.#objectCanvas = h('canvas');
@@ -104,16 +112,16 @@ export class QuatSphereElement extends QuatElement {
       button('Earlier', 'Move the selected key earlier in the sequence (<)', () => this.guard(() => this.store.moveKey(this.store.selected, -1))),
       button('Later', 'Move the selected key later in the sequence (>)', () => this.guard(() => this.store.moveKey(this.store.selected, 1))),
     );
-    const dropLabel = h('label', undefined, 'Drop');
+    const dropLabel = h('label', undefined, 'Coordinate left out');
     this.#dropLabel = dropLabel;
     this.#droppedSelect = h('select');
-    this.#droppedSelect.setAttribute('aria-label', 'Quaternion coordinate left out of the sphere view');
+    this.#droppedSelect.title = 'The sphere shows three of the four coordinates w, x, y, z; this is the one it leaves out';
     for (const c of DROPPED) this.#droppedSelect.append(new Option(c, c));
     this.#droppedSelect.addEventListener('change', () => this.guard(() => this.store.set({ dropped: this.#droppedSelect.value as Dropped })));
     dropLabel.append(this.#droppedSelect);
     const modeLabel = h('label', undefined, 'View');
     this.#modeSelect = h('select');
-    this.#modeSelect.setAttribute('aria-label', 'Sphere of a hyperplane, or the rotation-vector ball');
+    this.#modeSelect.title = 'The sphere of a hyperplane, or the ball of rotation vectors (axis·angle)';
     this.#modeSelect.append(new Option('sphere', 'sphere'), new Option('ball (axis·angle)', 'ball'));
     this.#modeSelect.addEventListener('change', () => {
       this.#modeChosen = true;
@@ -122,12 +130,12 @@ export class QuatSphereElement extends QuatElement {
     modeLabel.append(this.#modeSelect);
     const cam = button('Reset view', 'Reset the camera (Home)', () => this.#view?.resetCamera());
     bar.append(sel, edit, dropLabel, modeLabel, cam);
-    this.frame.append(views, bar);
+    this.frame.append(views, notes, bar);
 
     this.#webgl = hasWebGL();
     if (!this.#webgl) {
       const note = h('div', 'no-webgl', 'This browser has no WebGL, so the 3-D sphere is not shown. The keys can still be edited from the keyboard and the buttons below, and the charts and numbers still work.');
-      this.#viewBox.replaceChildren(note, this.#badge);
+      this.#viewBox.replaceChildren(note);
       this.#objectBox.replaceChildren();
       this.#modeSelect.disabled = true;
       cam.disabled = true;
@@ -281,9 +289,32 @@ export class QuatSphereElement extends QuatElement {
     const [a, b, c] = keptCoords(s.dropped);
     const hint =
       this.#mode === 'sphere'
-        ? `Axes ${a}, ${b}, ${c} (${s.dropped} left out). ${this.insideNote()}Drag a key; drag elsewhere to turn the view. Keys: [ ] select, arrows move.`
+        ? `Axes ${a}, ${b}, ${c} (${s.dropped} left out). ${this.insideNote()}Drag a key; drag elsewhere to turn the view; click the view, then the wheel zooms. Keys: [ ] select, arrows move.`
         : 'Rotation vectors (axis·angle) in the ball of radius π. Select a key and drag the R to turn it.';
     setText(this.#hint, hint);
+    this.updateLegend();
+  }
+
+  /** The legend: the key marks, the current-frame dot and one line per curve in its colour. */
+  private updateLegend(): void {
+    const curves = [...this.store.curves.values()];
+    const key = curves.map((c) => `${c.label}:${c.color}`).join('|');
+    if (key === this.#legendKey) return;
+    this.#legendKey = key;
+    const item = (mark: string, text: string, color?: string) => {
+      const li = h('li');
+      const m = h('span', `mark ${mark}`);
+      m.setAttribute('aria-hidden', 'true');
+      if (color) m.style.setProperty('--c', color);
+      li.append(m, text);
+      return li;
+    };
+    this.#legend.replaceChildren(
+      item('key-selected', 'selected key'),
+      item('key', 'other keys'),
+      item('cursor', 'current frame (moves with playback)'),
+      ...curves.map((c) => item('curve', c.label, c.color)),
+    );
   }
 
   /**

@@ -16,7 +16,7 @@ export class QuatVelocityElement extends QuatElement {
     this.#host = h('div', 'chart');
     this.#stats = h('div', 'stats');
     this.#statsLine = new StatsLine(this.#stats);
-    this.frame.append(this.#host, h('p', 'chart-caption', 'V(q_i) = (‖q_i − q_{i−1}‖ + ‖q_i − q_{i+1}‖) / 2 (report eq. 5.1) against frame i; ✳ marks a key frame.'), this.#stats);
+    this.frame.append(this.#host, h('p', 'chart-caption', 'V(qᵢ) = (‖qᵢ − qᵢ₋₁‖ + ‖qᵢ − qᵢ₊₁‖) / 2 (report eq. 5.1), how far the rotation moves per frame, against frame i; ✳ marks a key frame.'), this.#stats);
     this.#chart = createVelocityChart(this.#host, { height: this.embedded ? 230 : 250 });
   }
 
