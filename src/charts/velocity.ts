@@ -29,6 +29,8 @@ export interface VelocityChartOptions {
   readonly height?: number;
   /** Accessible title of the figure. */
   readonly title?: string;
+  /** The y axis's label (default V(qᵢ)); values may then be negative too, e.g. a difference of two velocities. */
+  readonly yLabel?: string;
 }
 
 export interface VelocityChart {
@@ -58,7 +60,7 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
   const gx = root.append('g').attr('class', 'axis axis-x');
   const gy = root.append('g').attr('class', 'axis axis-y');
   const xLabel = root.append('text').attr('class', 'axis-label').attr('text-anchor', 'middle').text('frame i');
-  const yLabel = root.append('text').attr('class', 'axis-label').attr('text-anchor', 'middle').text('V(qᵢ)');
+  const yLabel = root.append('text').attr('class', 'axis-label').attr('text-anchor', 'middle').text(opts.yLabel ?? 'V(qᵢ)');
   const plot = root.append('g').attr('class', 'plot');
   const linesG = plot.append('g').attr('class', 'lines');
   const marksG = plot.append('g').attr('class', 'key-marks');
@@ -116,12 +118,17 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
     const h = height - MARGIN.top - MARGIN.bottom;
     const n = frameCount();
     let vmax = 0;
+    let vmin = 0;
     for (const ser of data.series) {
       const v = ser.values;
-      for (let j = 0; j < v.length; j++) if (v[j] > vmax && Number.isFinite(v[j])) vmax = v[j];
+      for (let j = 0; j < v.length; j++) {
+        if (!Number.isFinite(v[j])) continue;
+        if (v[j] > vmax) vmax = v[j];
+        if (v[j] < vmin) vmin = v[j];
+      }
     }
     x.domain([0, Math.max(1, n - 1)]).range([0, w]);
-    y.domain([0, vmax > 0 ? vmax * 1.08 : 1]).range([h, 0]).nice();
+    y.domain([vmin * 1.08, vmax > 0 || vmin < 0 ? vmax * 1.08 : 1]).range([h, 0]).nice();
     // Axes only when the frame or the scales changed: a drag redraws the lines 30+ times a second.
     const axesKey = `${w},${h},${x.domain().join(',')},${y.domain().join(',')}`;
     if (axesKey !== lastAxes) {

@@ -196,9 +196,53 @@ function startEquations(): void {
   });
 }
 
+/**
+ * The contents column follows the reading: the link of the last section heading above the top third of
+ * the window gets `aria-current="location"`, and the column scrolls itself (never the page) to keep it shown.
+ */
+function followSections(): void {
+  const toc = document.querySelector<HTMLElement>('.page-toc');
+  if (!toc) return;
+  const links = new Map<string, HTMLAnchorElement>();
+  for (const a of toc.querySelectorAll<HTMLAnchorElement>('a[href^="#"]')) links.set(decodeURIComponent(a.hash.slice(1)), a);
+  const heads = [...links.keys()].map((id) => document.getElementById(id)).filter((e): e is HTMLElement => e !== null);
+  let current: HTMLAnchorElement | undefined;
+  let pending = false;
+  const update = () => {
+    pending = false;
+    const line = innerHeight / 3;
+    let at: HTMLElement | undefined;
+    for (const el of heads) {
+      if (el.getBoundingClientRect().top <= line) at = el;
+      else break;
+    }
+    const link = at ? links.get(at.id) : undefined;
+    if (link === current) return;
+    current?.removeAttribute('aria-current');
+    current = link;
+    if (!link) return;
+    link.setAttribute('aria-current', 'location');
+    if (toc.scrollHeight > toc.clientHeight) {
+      const top = link.getBoundingClientRect().top - toc.getBoundingClientRect().top + toc.scrollTop;
+      if (top < toc.scrollTop || top + link.offsetHeight > toc.scrollTop + toc.clientHeight) toc.scrollTop = top - toc.clientHeight / 3;
+    }
+  };
+  addEventListener(
+    'scroll',
+    () => {
+      if (pending) return;
+      pending = true;
+      requestAnimationFrame(update);
+    },
+    { passive: true },
+  );
+  update();
+}
+
 function boot(): void {
   start();
   startEquations();
+  followSections();
 }
 
 if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', boot);

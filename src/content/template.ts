@@ -76,7 +76,7 @@ ${p.toc}
 <article class="prose">
 ${p.article}
 </article>
-<nav class="prev-next" aria-label="Chapters">
+<nav class="prev-next" aria-label="Previous and next chapter">
 ${navLink(p.prev, 'prev')}
 ${navLink(p.next, 'next')}
 </nav>

@@ -70,9 +70,8 @@ export class QuatExplorerElement extends QuatElement {
     for (const el of [this.#sphere, this.#object, this.#velocity, this.#energy]) el.useStore(store, true);
 
     const layout = h('div', 'explorer');
-    const panel = h('form', 'controls');
-    panel.addEventListener('submit', (e) => e.preventDefault());
     // A named group, not a form landmark: a page may hold several explorers.
+    const panel = h('div', 'controls');
     panel.setAttribute('role', 'group');
     panel.setAttribute('aria-label', 'Explorer settings');
     panel.append(this.buildPresetControls(), this.buildMethodControls(), this.buildFrameControls(), this.buildSpringControls(), this.buildFileControls());
@@ -84,7 +83,9 @@ export class QuatExplorerElement extends QuatElement {
     const charts = h('div', 'stage-charts');
     charts.append(this.card('Angular velocity', this.#velocity), this.card('Energy', this.#energy));
     stage.append(views, charts);
-    layout.append(panel, stage);
+    // The views come first in the page (the sphere is a few Tab stops from the top); CSS sets the settings
+    // beside them on the left where there is room.
+    layout.append(stage, panel);
     this.frame.classList.add('explorer-frame');
     this.frame.append(layout);
   }

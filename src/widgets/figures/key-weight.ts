@@ -23,6 +23,8 @@ export class QuatKeyWeightElement extends FigureElement {
   #views: View3d[] = [];
   #titles: HTMLElement[] = [];
   #chart: VelocityChart | undefined;
+  /** The weighting's effect alone: V with c_k minus V without, on its own scale (the two V lines nearly coincide). */
+  #diffChart: VelocityChart | undefined;
   #slider!: ReturnType<typeof slider>;
   #out!: HTMLDivElement;
   #results: ReturnType<typeof computeCurve>[] = [];
@@ -51,12 +53,17 @@ export class QuatKeyWeightElement extends FigureElement {
     const host = h('div', 'chart');
     chartCell.append(host);
     this.#chart = createVelocityChart(host, { height: 200, title: 'Angular velocity of Spring with and without key weighting' });
+    const diffCell = h('div', 'fig-view');
+    diffCell.append(h('p', 'fig-view-title', 'What the weight changes: V(qᵢ) with cₖ minus V(qᵢ) without'));
+    const diffHost = h('div', 'chart');
+    diffCell.append(diffHost);
+    this.#diffChart = createVelocityChart(diffHost, { height: 160, yLabel: 'ΔV(qᵢ)', title: 'Angular velocity with key weighting minus without' });
     const panel = h('div', 'fig-panel');
-    this.#slider = slider({ label: 'weight c_k', min: 1, max: 10, step: 0.05, value: this.#input.ck, onInput: (v) => ((this.#input.ck = v), this.compute()) });
+    this.#slider = slider({ label: 'weight cₖ', min: 1, max: 10, step: 0.05, value: this.#input.ck, onInput: (v) => ((this.#input.ck = v), this.compute()) });
     this.#out = h('div', 'readout');
     this.#out.setAttribute('aria-live', 'polite');
     panel.append(this.#slider.root, this.#out);
-    this.frame.append(views, chartCell, panel);
+    this.frame.append(views, chartCell, diffCell, panel);
     this.compute();
   }
 
@@ -94,10 +101,14 @@ export class QuatKeyWeightElement extends FigureElement {
       drawSphere(v, dropped);
       drawCurve(v, r.curve.frames, r.curve.keyIndices, dropped, COLORS[i]);
       v.end();
-      this.#titles[i].textContent = i ? `c_k = ${fixed(this.#input.ck, 2)} (figure 6.19)` : 'c_k = 1, no key weighting (figure 6.18)';
+      this.#titles[i].textContent = i ? `cₖ = ${fixed(this.#input.ck, 2)} (figure 6.19)` : 'cₖ = 1, no key weighting (figure 6.18)';
     });
     this.#chart?.update({
-      series: this.#results.map((r, i) => ({ name: `ck${i}`, label: i ? `c_k = ${fixed(this.#input.ck, 2)}` : 'c_k = 1', color: COLORS[i], values: velocity(r.curve.frames), keyIndices: r.curve.keyIndices })),
+      series: this.#results.map((r, i) => ({ name: `ck${i}`, label: i ? `cₖ = ${fixed(this.#input.ck, 2)}` : 'cₖ = 1', color: COLORS[i], values: velocity(r.curve.frames), keyIndices: r.curve.keyIndices })),
+    });
+    const [v0, v1] = this.#results.map((r) => velocity(r.curve.frames));
+    this.#diffChart?.update({
+      series: [{ name: 'diff', label: `cₖ = ${fixed(this.#input.ck, 2)} minus cₖ = 1`, color: COLORS[1], values: v1.map((v, j) => v - v0[j]), keyIndices: this.#results[1].curve.keyIndices }],
     });
     const [a, b] = this.#results;
     let apart = 0;
@@ -106,8 +117,8 @@ export class QuatKeyWeightElement extends FigureElement {
       apart = Math.max(apart, 2 * Math.acos(Math.min(1, d)));
     }
     this.#out.replaceChildren(
-      h('div', undefined, `The two curves are at most ${fixed((apart * 180) / Math.PI, 2)}° of rotation apart; the weight multiplies the curvature term of each inner key by c_k, so its effect grows with c_k.`),
-      h('div', undefined, `Energy (6.23, every frame weighted 1): c_k = 1: ${formatNumber(a.energy ?? NaN)} · c_k = ${fixed(this.#input.ck, 2)}: ${formatNumber(b.energy ?? NaN)}.`),
+      h('div', undefined, `The two curves are at most ${fixed((apart * 180) / Math.PI, 2)}° of rotation apart; the weight multiplies the curvature term of each inner key by cₖ, so its effect grows with cₖ.`),
+      h('div', undefined, `Energy (6.23, every frame weighted 1): cₖ = 1: ${formatNumber(a.energy ?? NaN)} · cₖ = ${fixed(this.#input.ck, 2)}: ${formatNumber(b.energy ?? NaN)}.`),
       h('div', undefined, `The weight trades a little of the unweighted energy for a rounder turn at the keys; solved in ${fixed(a.ms + b.ms, 1)} ms (${a.iterations} and ${b.iterations} iterations of the fast solver).`),
     );
   }
