@@ -254,13 +254,16 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
     readout.selectAll('tspan').remove();
     if (hoverFrame === undefined || data.series.length === 0) return;
     const f = hoverFrame;
-    readout.attr('x', 8).attr('y', 12);
-    readout.append('tspan').attr('class', 'readout-frame').text(`frame ${f}`);
+    // One value a line, at the left under the legend's row (which is right-aligned above the plot), so
+    // the readout never runs into the legend however many methods are shown.
+    readout.attr('x', 8).attr('y', 20);
+    readout.append('tspan').attr('class', 'readout-frame').attr('x', 8).text(`frame ${f}`);
     for (const s of data.series) {
       const v = f >= 1 && f <= s.values.length ? s.values[f - 1] : NaN;
       readout
         .append('tspan')
-        .attr('dx', 12)
+        .attr('x', 8)
+        .attr('dy', '1.25em')
         .attr('fill', s.color)
         .text(`${s.label ?? s.name} ${formatNumber(v)}`);
     }
