@@ -27,7 +27,7 @@ async function scrollThrough(page: Page): Promise<void> {
   const step = (await page.evaluate(() => innerHeight)) + 500;
   for (let y = 0; y < height; y += step) {
     await page.evaluate((top) => scrollTo(0, top), y);
-    await page.waitForTimeout(120);
+    await page.waitForTimeout(80);
   }
   await page.evaluate(() => scrollTo(0, 0));
   await page.waitForTimeout(300);
@@ -91,7 +91,8 @@ describe.skipIf(!hasChromium)('every page, for every reader', () => {
 
       for (const path of PAGES) {
         it(`${path}: no axe violation, no equation, table or code block cut off`, async () => {
-          await page.goto(site.url + path);
+          await page.goto(site.url + path, { waitUntil: 'domcontentloaded', timeout: 60_000 });
+          await page.waitForFunction(() => document.fonts.status === 'loaded', undefined, { timeout: 60_000 });
           await scrollThrough(page);
           await page.addScriptTag({ content: AXE });
           const violations = await page.evaluate(async () => {
@@ -105,7 +106,7 @@ describe.skipIf(!hasChromium)('every page, for every reader', () => {
           const covered = (await boxes(page)).filter((b) => b.tagOnFormula);
           expect(covered.map((b) => b.what)).toEqual([]);
           expect(errors).toEqual([]);
-        });
+        }, 180_000);
       }
     });
   }

@@ -106,7 +106,9 @@ export class QuatEulerTheoremElement extends FigureElement {
     this.#out.replaceChildren(
       h('div', undefined, `O = ${quatText(q0)}, O′ = ${quatText(q1)}`),
       h('div', undefined, `One turn does it: axis l = ${vecText(axis)}, angle θ = ${deg(angle)}; now at ${deg(this.#s * angle)}.`),
-      h('div', ok ? 'ok' : 'warn', ok ? 'Turning O by θ about l lands exactly on O′ (checked).' : 'Turning O about l misses O′ (this is a bug).'),
+      h('div', undefined, 'Turning O by θ about l lands exactly on O′: one rotation about one axis does it (Euler’s theorem).'),
     );
+    // The axis and angle come from O⁻¹O′; turning O by them must land on O′.
+    if (!ok) this.showErrors(['turning O by θ about l misses O′']);
   }
 }

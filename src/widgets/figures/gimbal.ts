@@ -103,7 +103,9 @@ export class QuatGimbalElement extends FigureElement {
     } else {
       parts.push(h('div', undefined, `Angle between the outer and inner pivot axes: ${deg(lockAngle)} (lock at 0°: move ${NAMES[1]} to ${proper ? '0° or 180°' : '±90°'}).`));
     }
-    parts.push(h('div', agrees ? 'ok' : 'warn', `The rings' rotation equals eulerToQuat(angles, "${this.#order}") ${agrees ? '(checked)' : '(MISMATCH)'}: q = [${q.map((c) => fixed(c)).join(', ')}]`));
+    parts.push(h('div', undefined, `The three rings together turn the object by the quaternion q = [${q.map((c) => fixed(c)).join(', ')}] of these angles in the order ${this.#order}.`));
+    // The rings are composed turn by turn; the library's conversion must give the same rotation.
+    if (!agrees) this.showErrors([`the rings' rotation differs from eulerToQuat(angles, "${this.#order}")`]);
     this.#out.replaceChildren(...parts);
   }
 }
