@@ -22,6 +22,8 @@ export interface EnergyReference {
 export interface EnergyData {
   readonly series: readonly EnergySeries[];
   readonly references?: readonly EnergyReference[];
+  /** The two lines shown while no run has a point (default: a prompt to add Spring). */
+  readonly emptyNote?: readonly [string, string];
 }
 
 export interface EnergyChartOptions {
@@ -206,7 +208,11 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
     // other nor any run's line: the first free place of a few, beside the dot or at either end of its line.
     const segments = pts.flatMap((p) => p.slice(1).map((q, k): Seg => [x(p[k][0]), y(p[k][1]), x(q[0]), y(q[1])]));
     for (const e of ends) segments.push([x(e.last[0]) - 4, y(e.last[1]), x(e.last[0]) + 4, y(e.last[1])]);
-    const placed: Box[] = [];
+    const anyPoints = pts.some((p) => p.length > 0);
+    const note = anyPoints ? [] : data.emptyNote ?? ['Add Spring to the methods', 'to watch its energy fall.'];
+    // The note is placed first, in the middle; the labels keep clear of it.
+    const noteW = Math.min(w, Math.max(0, ...note.map(textWidth)));
+    const placed: Box[] = note.length > 0 ? [[(w - noteW) / 2, h / 2 - 16, (w + noteW) / 2, h / 2 + 20]] : [];
     const labels: { text: string; color: string; cls: string; at: Box }[] = [];
     const place = (text: string, color: string, cls: string, candidates: [number, number, 'start' | 'end'][]) => {
       const tw = textWidth(text);
@@ -254,10 +260,9 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
       .attr('y', (d) => d.at[3] - 3)
       .attr('fill', (d) => d.color)
       .text((d) => d.text);
-    const anyPoints = pts.some((p) => p.length > 0);
     // Two short lines, so the note fits a narrow chart without running over the axes.
     empty.attr('x', w / 2).attr('y', h / 2).selectAll('tspan')
-      .data(anyPoints ? [] : ['Add Spring to the methods', 'to watch its energy fall.'])
+      .data(note)
       .join('tspan').attr('x', w / 2).attr('dy', (_, i) => (i === 0 ? '-0.2em' : '1.3em')).text((d) => d);
   }
 

@@ -49,7 +49,8 @@ export class QuatEnergyElement extends QuatElement {
     const iterative = store.engine.iterative;
     const series = [...store.traces.values()].map((t) => ({ name: t.method, label: methodLabel(t.method), color: methodColor(t.method), iterations: t.iterations, energies: t.energies }));
     const references = [...store.curves.values()].filter((c) => !iterative.includes(c.method)).map((c) => ({ label: c.label, color: c.color, value: c.energy }));
-    this.#chart?.update({ series, references });
+    const springShown = store.state.methods.some((m) => iterative.includes(m));
+    this.#chart?.update({ series, references, emptyNote: springShown ? ['Spring’s energy appears here', 'as its solver runs.'] : undefined });
     const items: { color: string; text: string }[] = [];
     for (const c of store.curves.values()) {
       const t = store.traces.get(c.method);
