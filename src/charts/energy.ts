@@ -231,13 +231,18 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
     for (const e of ends) {
       if (!e.short) continue;
       const [ex, ey] = [x(e.last[0]), y(e.last[1])];
-      const n = e.last[0];
-      const text = `${e.s.label ?? e.s.name} ${formatNumber(e.last[1])} (${n} iteration${n === 1 ? '' : 's'})`;
+      const text = `${e.s.label ?? e.s.name} ${formatNumber(e.last[1])}`;
       place(text, e.s.color, 'end-label', [[ex - 7, ey - LABEL_H - 2, 'end'], [ex - 7, ey + 3, 'end'], [ex + 7, ey - LABEL_H - 2, 'start'], [ex + 7, ey + 3, 'start']]);
     }
     for (const r of refs) {
       const ry = y(r.value);
-      place(`${r.label} ${formatNumber(r.value)}`, r.color, 'ref-label', [[w, ry - LABEL_H - 1, 'end'], [w, ry + 2, 'end'], [0, ry - LABEL_H - 1, 'start'], [0, ry + 2, 'start'], [w / 2, ry - LABEL_H - 1, 'start'], [w / 2, ry + 2, 'start']]);
+      const above = ry - LABEL_H - 1;
+      const below = ry + 2;
+      place(`${r.label} ${formatNumber(r.value)}`, r.color, 'ref-label', [
+        [w, above, 'end'], [w, below, 'end'], [0, above, 'start'], [0, below, 'start'], [w / 2, above, 'start'], [w / 2, below, 'start'],
+        // A crowded level: one row further off.
+        [w, above - LABEL_H, 'end'], [w, below + LABEL_H, 'end'], [0, above - LABEL_H, 'start'], [0, below + LABEL_H, 'start'],
+      ]);
     }
 
     refsG
