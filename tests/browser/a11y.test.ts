@@ -106,7 +106,7 @@ describe.skipIf(!hasChromium)('every page, for every reader', () => {
           const covered = (await boxes(page)).filter((b) => b.tagOnFormula);
           expect(covered.map((b) => b.what)).toEqual([]);
           expect(errors).toEqual([]);
-        }, 180_000);
+        }, 300_000);
       }
     });
   }

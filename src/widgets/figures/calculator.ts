@@ -37,6 +37,10 @@ export class QuatCalculatorElement extends FigureElement {
     };
     this.#rows = [numberRow('p', WXYZ, this.#p, set(0)), numberRow('q', WXYZ, this.#q, set(1))];
     const wrap = h('div', 'table-wrap');
+    // On a phone the table scrolls sideways inside this box, which a keyboard can then reach too.
+    wrap.tabIndex = 0;
+    wrap.setAttribute('role', 'group');
+    wrap.setAttribute('aria-label', 'Calculator table (scrolls sideways on a narrow screen)');
     const table = h('table', 'fig-table');
     const head = h('thead');
     const tr = h('tr');
