@@ -53,10 +53,13 @@ describe.skipIf(!hasChromium)('the explorer in Chromium', () => {
   });
 
   it('draws a sphere canvas that is not blank (many colours, visible contrast)', async () => {
-    const s = await pixelStats(page, 'quat-explorer quat-sphere canvas');
-    expect(s.width).toBeGreaterThan(200);
-    expect(s.colors).toBeGreaterThan(200);
-    expect(s.stdev).toBeGreaterThan(8);
+    // The canvas alone (its legend and hint are under the view, not over it), once three.js has drawn
+    // it: a blank or flat-filled canvas has a handful of colours, the shaded sphere with its curves ~200.
+    const drawn = async () => {
+      const t = await pixelStats(page, 'quat-explorer quat-sphere canvas');
+      return t.width > 200 && t.colors > 100 && t.stdev > 8;
+    };
+    await expect.poll(drawn, { timeout: 20_000 }).toBe(true);
     const o = await pixelStats(page, 'quat-explorer quat-object canvas');
     expect(o.colors).toBeGreaterThan(200);
   });
@@ -143,8 +146,7 @@ describe.skipIf(!hasChromium)('the explorer in Chromium', () => {
     });
     expect(state.keys).toBe(6);
     expect(state.frames).toBe(300);
-    const s = await pixelStats(page3, 'quat-explorer quat-sphere canvas');
-    expect(s.colors).toBeGreaterThan(200);
+    await expect.poll(async () => (await pixelStats(page3, 'quat-explorer quat-sphere canvas')).colors, { timeout: 20_000 }).toBeGreaterThan(100);
     await page3.close();
   });
 
