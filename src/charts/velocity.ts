@@ -39,6 +39,8 @@ export interface VelocityChartOptions {
   readonly height?: number;
   /** Accessible title of the figure. */
   readonly title?: string;
+  /** The y axis's label (default V(qᵢ)); values may then be negative too, e.g. a difference of two velocities. */
+  readonly yLabel?: string;
 }
 
 export interface VelocityChart {
@@ -62,13 +64,13 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
   const svgEl = ownsSvg ? (document.createElementNS(SVG_NS, 'svg') as SVGSVGElement) : (target as SVGSVGElement);
   if (ownsSvg) target.appendChild(svgEl);
   const svg = select(svgEl).attr('class', 'quat-chart quat-velocity-chart').attr('role', 'img');
-  svg.append('title').text(opts.title ?? 'Angular velocity V(q_i) against frame index');
+  svg.append('title').text(opts.title ?? 'Angular velocity V(qᵢ) against frame index');
 
   const root = svg.append('g');
   const gx = root.append('g').attr('class', 'axis axis-x');
   const gy = root.append('g').attr('class', 'axis axis-y');
   const xLabel = root.append('text').attr('class', 'axis-label').attr('text-anchor', 'middle').text('frame i');
-  const yLabel = root.append('text').attr('class', 'axis-label').attr('text-anchor', 'middle').text('V(q_i)');
+  const yLabel = root.append('text').attr('class', 'axis-label').attr('text-anchor', 'middle').text(opts.yLabel ?? 'V(qᵢ)');
   const plot = root.append('g').attr('class', 'plot');
   const linesG = plot.append('g').attr('class', 'lines');
   const marksG = plot.append('g').attr('class', 'key-marks');
@@ -127,13 +129,18 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
     const h = height - MARGIN.top - MARGIN.bottom;
     const n = frameCount();
     let vmax = 0;
+    let vmin = 0;
     for (const ser of data.series) {
       const v = ser.values;
-      for (let j = 0; j < v.length; j++) if (v[j] > vmax && Number.isFinite(v[j])) vmax = v[j];
+      for (let j = 0; j < v.length; j++) {
+        if (!Number.isFinite(v[j])) continue;
+        if (v[j] > vmax) vmax = v[j];
+        if (v[j] < vmin) vmin = v[j];
+      }
     }
     for (const c of data.constraints ?? []) if (Number.isFinite(c.v) && c.v > vmax) vmax = c.v;
     x.domain([0, Math.max(1, n - 1)]).range([0, w]);
-    y.domain([0, vmax > 0 ? vmax * 1.08 : 1]).range([h, 0]).nice();
+    y.domain([vmin * 1.08, vmax > 0 || vmin < 0 ? vmax * 1.08 : 1]).range([h, 0]).nice();
     // Axes only when the frame or the scales changed: a drag redraws the lines 30+ times a second.
     const axesKey = `${w},${h},${x.domain().join(',')},${y.domain().join(',')}`;
     if (axesKey !== lastAxes) {
@@ -271,13 +278,16 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
     readout.selectAll('tspan').remove();
     if (hoverFrame === undefined || data.series.length === 0) return;
     const f = hoverFrame;
-    readout.attr('x', 8).attr('y', 12);
-    readout.append('tspan').attr('class', 'readout-frame').text(`frame ${f}`);
+    // One value a line, at the left under the legend's row (which is right-aligned above the plot), so
+    // the readout never runs into the legend however many methods are shown.
+    readout.attr('x', 8).attr('y', 20);
+    readout.append('tspan').attr('class', 'readout-frame').attr('x', 8).text(`frame ${f}`);
     for (const s of data.series) {
       const v = f >= 1 && f <= s.values.length ? s.values[f - 1] : NaN;
       readout
         .append('tspan')
-        .attr('dx', 12)
+        .attr('x', 8)
+        .attr('dy', '1.25em')
         .attr('fill', s.color)
         .text(`${s.label ?? s.name} ${formatNumber(v)}`);
     }

@@ -129,8 +129,91 @@ function start(): void {
   figures.forEach((f) => io.observe(f));
 }
 
+/**
+ * A display, table or code block still wider than its box scrolls sideways inside it: it gets the class
+ * `scrolls` (prose.css shows edge shadows and a scroll bar there) and a tab stop with a name, so a keyboard
+ * can scroll it too (axe `scrollable-region-focusable`). Boxes that fit get neither, so Tab does not stop
+ * at every equation.
+ */
+function markScrollers(): void {
+  const boxes = [...document.querySelectorAll<HTMLElement>('.math-display, .prose > table, .prose > pre')];
+  const wide = boxes.map((b) => b.scrollWidth > b.clientWidth + 1);
+  boxes.forEach((b, i) => {
+    b.classList.toggle('scrolls', wide[i]);
+    const table = b.tagName === 'TABLE'; // keeps its table role and its own name
+    if (wide[i]) {
+      b.tabIndex = 0;
+      if (table) return;
+      b.setAttribute('role', 'group');
+      const what = b.tagName === 'PRE' ? 'Code' : `Equation${b.id ? ` (${b.id.slice(3)})` : ''}`;
+      b.setAttribute('aria-label', `${what}, wider than the page: scroll sideways to see all of it`);
+    } else {
+      b.removeAttribute('tabindex');
+      if (table) return;
+      b.removeAttribute('role');
+      b.removeAttribute('aria-label');
+    }
+  });
+}
+
+/** Marks the scrolling boxes once the fonts are in (they change the formulas' widths) and again on resize. */
+function startScrollers(): void {
+  void (document.fonts?.ready ?? Promise.resolve()).then(markScrollers);
+  let pending = false;
+  addEventListener('resize', () => {
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(() => ((pending = false), markScrollers()));
+  });
+}
+
+/**
+ * The contents column follows the reading: the link of the last section heading above the top third of
+ * the window gets `aria-current="location"`, and the column scrolls itself (never the page) to keep it shown.
+ */
+function followSections(): void {
+  const toc = document.querySelector<HTMLElement>('.page-toc');
+  if (!toc) return;
+  const links = new Map<string, HTMLAnchorElement>();
+  for (const a of toc.querySelectorAll<HTMLAnchorElement>('a[href^="#"]')) links.set(decodeURIComponent(a.hash.slice(1)), a);
+  const heads = [...links.keys()].map((id) => document.getElementById(id)).filter((e): e is HTMLElement => e !== null);
+  let current: HTMLAnchorElement | undefined;
+  let pending = false;
+  const update = () => {
+    pending = false;
+    const line = innerHeight / 3;
+    let at: HTMLElement | undefined;
+    for (const el of heads) {
+      if (el.getBoundingClientRect().top <= line) at = el;
+      else break;
+    }
+    const link = at ? links.get(at.id) : undefined;
+    if (link === current) return;
+    current?.removeAttribute('aria-current');
+    current = link;
+    if (!link) return;
+    link.setAttribute('aria-current', 'location');
+    if (toc.scrollHeight > toc.clientHeight) {
+      const top = link.getBoundingClientRect().top - toc.getBoundingClientRect().top + toc.scrollTop;
+      if (top < toc.scrollTop || top + link.offsetHeight > toc.scrollTop + toc.clientHeight) toc.scrollTop = top - toc.clientHeight / 3;
+    }
+  };
+  addEventListener(
+    'scroll',
+    () => {
+      if (pending) return;
+      pending = true;
+      requestAnimationFrame(update);
+    },
+    { passive: true },
+  );
+  update();
+}
+
 function boot(): void {
   start();
+  startScrollers();
+  followSections();
   startPredicts();
   startGlossary();
 }

@@ -121,6 +121,7 @@ export function pageFromBody(body: RenderedBody, meta: PageMeta, site: SiteConte
     next: site.next,
     isContents: meta.slug === 'index',
     isGlossary: meta.slug === 'glossary',
+    slug: meta.slug,
   });
 }
 

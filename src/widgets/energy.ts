@@ -25,7 +25,7 @@ export class QuatEnergyElement extends QuatElement {
     this.#statsLine = new StatsLine(this.#stats);
     this.frame.append(
       this.#host,
-      h('p', 'chart-caption', 'Line: the energy F Spring’s solver minimizes, per iteration (eq. 6.23, l = 1, with the key weight c_k; for paper also its penalty off the sphere). Dashed: Σ‖κ̃(q_i)‖² (eq. 6.23) of the other methods. The figures below give eq. 6.23 for every method.'),
+      h('p', 'chart-caption', 'Line: the energy F that Spring’s solver minimizes, per iteration (eq. 6.23, l = 1, with the key weight cₖ; for paper also its penalty off the sphere); the dot is the last iteration. Dashed: Σ‖κ̃(qᵢ)‖² (eq. 6.23) of the other methods. The figures below give eq. 6.23 for every method.'),
       this.#stats,
     );
     this.#chart = createEnergyChart(this.#host, { height: this.embedded ? 200 : 220 });
@@ -49,7 +49,8 @@ export class QuatEnergyElement extends QuatElement {
     const iterative = store.engine.iterative;
     const series = [...store.traces.values()].map((t) => ({ name: t.method, label: methodLabel(t.method), color: methodColor(t.method), iterations: t.iterations, energies: t.energies }));
     const references = [...store.curves.values()].filter((c) => !iterative.includes(c.method)).map((c) => ({ label: c.label, color: c.color, value: c.energy }));
-    this.#chart?.update({ series, references });
+    const springShown = store.state.methods.some((m) => iterative.includes(m));
+    this.#chart?.update({ series, references, emptyNote: springShown ? ['Spring’s energy appears here', 'as its solver runs.'] : undefined });
     const items: { color: string; text: string }[] = [];
     for (const c of store.curves.values()) {
       const t = store.traces.get(c.method);
