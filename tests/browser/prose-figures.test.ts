@@ -10,7 +10,8 @@ import { collectErrors, hasChromium, launch, startSite, type Site } from './harn
 import { mul } from '../../src/lib/quat/algebra.ts';
 import type { PaperState } from '../../src/lib/spring/paper.ts';
 import { GLOSSARY } from '../../src/content/glossary.ts';
-import { complex, longWayNumbers, sandwichNumbers, unitComplex, workedNumbers, WORKED_KEYS, workedSpringSolver } from '../../src/widgets/figures/numbers.ts';
+import { complex, longWayNumbers, sandwichNumbers, unitComplex, workedNumbers, WORKED_KEYS } from '../../src/widgets/figures/numbers.ts';
+import { workedSpringSolver } from '../../src/widgets/figures/worked-spring.ts';
 
 const deg = (r: number) => `${((r * 180) / Math.PI).toFixed(1)}°`;
 

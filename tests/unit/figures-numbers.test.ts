@@ -15,8 +15,8 @@ import {
   unitComplex,
   workedNumbers,
   WORKED_KEYS,
-  workedSpringSolver,
 } from '../../src/widgets/figures/numbers.ts';
+import { workedSpringSolver } from '../../src/widgets/figures/worked-spring.ts';
 
 const DEG = Math.PI / 180;
 

@@ -13,7 +13,6 @@ import { alignHemispheres } from '../../lib/interp/align.ts';
 import { slerp, SLERP_FORMS } from '../../lib/interp/slerp.ts';
 import { squadInnerPoint } from '../../lib/interp/squad.ts';
 import { angularSpeed, arcLength } from '../../lib/analysis/speed.ts';
-import { createPaperSolver } from '../../lib/spring/paper.ts';
 
 export const dotv = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 export const crossv = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
@@ -150,18 +149,4 @@ export function workedNumbers(keys: readonly Quat[], h: number) {
     slerpDiff: Math.max(...powForm.map((c, k) => Math.abs(c - sineForm[k]!))),
     tangent,
   };
-}
-
-/** Frames of the worked example's Spring run (keys included): few, so each iteration shows in the numbers. */
-export const WORKED_FRAMES = 31;
-/** Iteration cap of that run. */
-export const WORKED_MAX_ITERATIONS = 5000;
-
-/**
- * The worked example's Spring run: the report's gradient descent (6.3.7, the `paper` solver) on
- * {@link WORKED_FRAMES} frames in one stage (no multi-step schedule), from the Slerp curve, each `step(1)`
- * one iteration q ← q − e∇F.
- */
-export function workedSpringSolver(keys: readonly Quat[]) {
-  return createPaperSolver(keys, WORKED_FRAMES, { schedule: [{ frames: WORKED_FRAMES, iterations: WORKED_MAX_ITERATIONS }] });
 }

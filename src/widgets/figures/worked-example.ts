@@ -12,7 +12,8 @@ import { squad } from '../../lib/interp/squad.ts';
 import type { Quat, Vec3 } from '../../lib/quat/types.ts';
 import { createView3d, drawAxes, type View3d } from '../../charts/svg3d.ts';
 import { deg, FigureElement, fixed, h, parseKeyCount, parseNumber, quatText, slider, vecText, legendRow } from './base.ts';
-import { addv, scalev, WORKED_FRAMES, workedNumbers, WORKED_KEYS, workedSpringSolver } from './numbers.ts';
+import { addv, scalev, workedNumbers, WORKED_KEYS } from './numbers.ts';
+import { WORKED_FRAMES, workedSpringSolver } from './worked-spring.ts';
 
 const parseKeys = parseKeyCount(4, 'key frames');
 
