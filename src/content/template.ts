@@ -73,16 +73,7 @@ export function pageShell(p: ShellParts): string {
 <noscript><style>.predict-answer[hidden] { display: block; } .predict-button { display: none; }</style></noscript>
 </head>
 <body class="chapter-page">
-<a class="skip" href="#content">Skip to the text</a>
-<header class="site-header">
-<a class="site-name" href="../index.html">quatlab</a>
-<nav class="site-links" aria-label="Site">
-<a href="../index.html">Explorer</a>
-<a href="index.html"${p.isContents ? ' aria-current="page"' : ''}>Contents</a>
-<a href="glossary.html"${p.isGlossary ? ' aria-current="page"' : ''}>Symbols</a>
-</nav>
-</header>
-${siteHeader(p.isContents ? 'contents' : p.slug === 'embedding' ? 'embedding' : 'chapter', '../')}
+${siteHeader(p.isContents ? 'contents' : p.slug === 'embedding' ? 'embedding' : p.isGlossary ? 'glossary' : 'chapter', '../')}
 <main id="content" class="layout${p.toc ? '' : ' no-toc'}">
 <header class="page-head">
 ${p.heading}

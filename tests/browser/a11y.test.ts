@@ -47,18 +47,17 @@ function boxes(page: Page): Promise<BoxReport[]> {
   return page.evaluate(() =>
     [...document.querySelectorAll<HTMLElement>('.math-display, .prose > table, .prose > pre')].map((b) => {
       const cs = getComputedStyle(b);
-      const tag = b.querySelector<HTMLElement>('.katex-html > .tag, .katex-html > .katex-tag');
-      let right = -Infinity;
-      for (const base of b.querySelectorAll<HTMLElement>('.katex-html > .base, .katex-html > .katex-base')) right = Math.max(right, base.getBoundingClientRect().right);
-      const tr = tag?.getBoundingClientRect();
+      // The number (6.14) is text after the MathML formula (src/content/math.ts): it must not sit on it.
+      const tr = b.querySelector<HTMLElement>('.eq-tag')?.getBoundingClientRect();
+      const fr = b.querySelector('math')?.getBoundingClientRect();
       return {
         what: `${b.tagName.toLowerCase()}${b.id ? `#${b.id}` : ''} «${(b.textContent ?? '').slice(0, 40)}»`,
         fits: b.scrollWidth <= b.clientWidth + 1,
         scrolls: ['auto', 'scroll'].includes(cs.overflowX) && b.classList.contains('scrolls'),
         focusable: b.tabIndex >= 0 && b.hasAttribute('tabindex'),
         scrollbar: cs.scrollbarWidth,
-        // The number starts after the formula's last box, or sits on its own line under it.
-        tagOnFormula: !!tr && tr.width > 0 && tr.left < right - 1 && tr.top < b.getBoundingClientRect().bottom && Math.abs(tr.top - (b.querySelector('.katex-html > .base, .katex-html > .katex-base')?.getBoundingClientRect().top ?? tr.top)) < tr.height,
+        // The number starts after the formula, or sits on its own line under it.
+        tagOnFormula: !!tr && !!fr && tr.width > 0 && tr.left < fr.right - 1 && tr.top < fr.bottom - 1 && tr.bottom > fr.top + 1,
       };
     }),
   );
@@ -111,7 +110,7 @@ describe.skipIf(!hasChromium)('every page, for every reader', () => {
     });
   }
 
-  it('the first Tab stop is a visible skip link to the content, and the sphere is the sixth Tab stop (after the site’s links)', async () => {
+  it('the first Tab stop is a visible skip link to the content, and the sphere is the seventh Tab stop (after the site’s five links)', async () => {
     const page = await browser.newPage({ viewport: { width: 1280, height: 900 }, reducedMotion: 'reduce' });
     await page.goto(site.url);
     await page.waitForFunction(() => customElements.get('quat-explorer') !== undefined);
@@ -131,11 +130,11 @@ describe.skipIf(!hasChromium)('every page, for every reader', () => {
         return `in ${host} ${a?.getAttribute('role') ?? a?.tagName.toLowerCase()}`;
       });
     const seen = [await focused()];
-    for (let k = 0; k < 5; k++) {
+    for (let k = 0; k < 6; k++) {
       await page.keyboard.press('Tab');
       seen.push(await focused());
     }
-    expect(seen).toEqual(['in page a', 'in page a', 'in page a', 'in page a', 'in page a', 'in quat-sphere application']);
+    expect(seen).toEqual(['in page a', 'in page a', 'in page a', 'in page a', 'in page a', 'in page a', 'in quat-sphere application']);
     await page.close();
   });
 });

@@ -24,7 +24,7 @@ describe('the site header', () => {
   it('every chapter page holds siteHeader with the page marked current, and its skip link target', () => {
     for (const [path, p] of site) {
       const slug = posix.basename(path, '.html');
-      const place = slug === 'index' ? 'contents' : slug === 'embedding' ? 'embedding' : 'chapter';
+      const place = slug === 'index' ? 'contents' : slug === 'embedding' ? 'embedding' : slug === 'glossary' ? 'glossary' : 'chapter';
       expect(p.html, path).toContain(siteHeader(place, '../'));
       expect(p.html, path).toMatch(/<main id="content"/);
       expect((p.html.match(/aria-current="page"/g) ?? []).length, path).toBe(place === 'chapter' ? 0 : 1);
