@@ -368,10 +368,12 @@ describe(`the npm package ${PKG.name}, packed and installed into a fresh project
       expect(plain.spring).toContain('createPaperSolver');
     });
 
-    it('slerp alone minifies to under 4 kB, sampleCurve (every closed-form method) under 30 kB, and both to under half of spring', () => {
+    // sampleCurve holds every closed-form method, since issue 15 also the Catmull–Rom, Kochanek–Bartels and
+    // rotation splines and sampling at key times (48.9 kB when this bound was set); spring holds all of that too.
+    it('slerp alone minifies to under 4 kB, sampleCurve (every closed-form method) under 55 kB, and both to less than spring', () => {
       expect(sizes.slerp).toBeLessThan(4_000);
-      expect(sizes.sampleCurve).toBeLessThan(30_000);
-      expect(sizes.sampleCurve! * 2).toBeLessThan(sizes.spring!);
+      expect(sizes.sampleCurve).toBeLessThan(55_000);
+      expect(sizes.sampleCurve! + 5_000).toBeLessThan(sizes.spring!);
     });
   });
 });
