@@ -261,9 +261,10 @@ describe.skipIf(!hasChromium)('embedding: script and iframe on a page of another
       const inner = await frame.evaluate(() => Math.ceil(document.documentElement.getBoundingClientRect().height));
       expect(r.frame).toBe(r.last);
       expect(inner).toBe(r.last);
-      // The square sphere view alone is as tall as the 420 px frame is wide: the frame grew from 300 px.
+      // The square sphere view alone is as tall as the 420 px frame is wide: the frame grew from 300 px; the
+      // sphere's legend and the selected key's readout sit under the view (764 px when this bound was set).
       expect(r.last).toBeGreaterThan(420);
-      expect(r.last).toBeLessThan(700);
+      expect(r.last).toBeLessThan(900);
       // It settles: a handful of messages, not a feedback loop.
       expect(r.count).toBeLessThan(8);
     });
