@@ -78,9 +78,9 @@ export function createTimelineChart(target: HTMLElement): TimelineChart {
       .join((enter) => {
         const e = enter.append('g').attr('class', 'key');
         e.append('path').attr('d', 'M0,-11L9,0L0,11L-9,0Z').attr('stroke', '#23262d').attr('stroke-width', 1.5);
-        e.append('text').attr('class', 'num').attr('text-anchor', 'middle').attr('dy', '0.35em').attr('font-size', 10);
+        e.append('text').attr('class', 'num').attr('text-anchor', 'middle').attr('dy', '0.35em').attr('font-size', 11);
         e.append('text').attr('class', 'omega').attr('text-anchor', 'middle').attr('y', -15).attr('font-size', 12).text('ω');
-        e.append('text').attr('class', 'tcb').attr('text-anchor', 'middle').attr('font-size', 10).text('tcb');
+        e.append('text').attr('class', 'tcb').attr('text-anchor', 'middle').attr('font-size', 11).text('tcb');
         return e;
       });
     g.attr('transform', (k) => `translate(${x(k.t).toFixed(1)},${trackY})`).attr('data-key', (_, i) => i);
