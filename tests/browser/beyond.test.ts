@@ -87,7 +87,7 @@ describe.skipIf(!hasChromium)('key times, ω and TCB in the explorer (issue 15)'
   });
 
   it('a typed ω draws the arrows, and the ring of the velocity chart matches Spring’s speed at the key to 0.5 % (measured 0.07 %)', async () => {
-    await page.locator('quat-explorer quat-timeline').getByRole('button', { name: /Forget the key times/ }).click();
+    await page.locator('quat-explorer quat-timeline').locator('button[title*="Forget the key times"]').click();
     expect(await fields(page)).toBeNull();
     await select(page, 1);
     await typeField(page, 'ω', '0, 0.004, 0.006');
@@ -117,6 +117,8 @@ describe.skipIf(!hasChromium)('key times, ω and TCB in the explorer (issue 15)'
   });
 
   it('dragging the tip of the ω arrow on the sphere, and then on the letter, changes ω', async () => {
+    // The ω field just typed in is under the timeline: bring the sphere back into view before grabbing its tip.
+    await page.locator('quat-explorer quat-sphere').scrollIntoViewIfNeeded();
     const tip = await page.evaluate(() => (document.querySelector('quat-explorer') as unknown as { parts: { sphere: { screenPositionOfOmegaTip(i: number): { x: number; y: number } | null } } }).parts.sphere.screenPositionOfOmegaTip(1));
     expect(tip).not.toBeNull();
     await page.mouse.move(tip!.x, tip!.y);

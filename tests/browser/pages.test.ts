@@ -87,7 +87,7 @@ describe.skipIf(!hasChromium)('page loading', () => {
     expect(urls.filter((u) => u.includes('/src/widgets/figures/'))).toEqual([]);
     // The first GIF export fetches the encoder.
     await page.waitForFunction(() => (document.querySelector('quat-explorer') as HTMLElement & { parts: { object: { view: unknown } } }).parts.object.view != null, undefined, { timeout: 30_000 });
-    await page.locator('quat-explorer').locator('button[aria-label^="Download an animated GIF"]').click();
+    await page.locator('quat-explorer').locator('button[title^="Download an animated GIF"]').click();
     await expect.poll(() => urls.some((u) => /\/src\/widgets\/gif\.ts/.test(u)), { timeout: 20_000 }).toBe(true);
     expect(errors).toEqual([]);
     await page.close();

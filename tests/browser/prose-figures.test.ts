@@ -198,7 +198,7 @@ describe.skipIf(!hasChromium)('prose directives and the issue-11 figures', () =>
   it('the glossary page lists every symbol, is linked from every page header, and no console error occurred', async () => {
     await page.goto(`${site.url}chapters/glossary.html`);
     expect(await page.locator('table.glossary tbody tr').count()).toBe(Object.keys(GLOSSARY).length);
-    expect(await page.locator('.site-links a[href="glossary.html"]').getAttribute('aria-current')).toBe('page');
+    expect(await page.locator('.site-links a[href="../chapters/glossary.html"]').getAttribute('aria-current')).toBe('page');
     await page.goto(`${site.url}chapters/index.html`);
     expect(await page.locator('.contents a[href="glossary.html"]').count()).toBeGreaterThan(0);
     expect(errors).toEqual([]);
