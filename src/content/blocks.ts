@@ -14,7 +14,7 @@
  *     ::: glossary                        →  the table of symbols of src/content/glossary.ts
  *     :::
  *
- * A predict block renders an `<aside data-predict>` with the question, a button and the hidden answer;
+ * A predict block renders a `<div role="group" data-predict>` (no landmark: a page has many) with the question, a button and the hidden answer;
  * pressing the button (src/content/interactive.ts) reveals the answer and sets the `set` attributes
  * (`name=value` pairs separated by `;`, carried as JSON in `data-set`) on the widget of the next figure after the block, or of the
  * figure whose anchor `for` names. Both the target and the attributes are checked at build time against
@@ -193,7 +193,7 @@ export function blocksPlugin(md: MarkdownIt): void {
     const m = tokens[idx].meta as unknown as PredictMeta;
     const id = `predict-${m.n}`;
     return (
-      `<aside class="predict" id="${id}" data-predict="${id}" data-target="${esc(m.target ?? '')}"` +
+      `<div class="predict" role="group" id="${id}" data-predict="${id}" data-target="${esc(m.target ?? '')}"` +
       (Object.keys(m.set).length ? ` data-set="${esc(JSON.stringify(m.set))}"` : '') +
       ` aria-labelledby="${id}-label">\n<p class="predict-label" id="${id}-label">Predict, then see</p>\n<div class="predict-question">\n`
     );
@@ -205,5 +205,5 @@ export function blocksPlugin(md: MarkdownIt): void {
       `<div class="predict-answer" id="${id}-answer" role="region" aria-label="Answer" hidden>\n`
     );
   };
-  md.renderer.rules.predict_close = () => '</div>\n</aside>\n';
+  md.renderer.rules.predict_close = () => '</div>\n</div>\n';
 }

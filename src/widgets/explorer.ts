@@ -101,8 +101,8 @@ export class QuatExplorerElement extends QuatElement {
 
   private card(title: string, el: HTMLElement): HTMLElement {
     const s = h('section', 'card');
-    // The cards' headings sit one level below the page's: h2 on a page of its own, h3 in a chapter's section.
-    s.append(h(this.closest('article, section') ? 'h3' : 'h2', 'card-title', title), el);
+    // The cards' headings sit one level below the last heading before the explorer in the page.
+    s.append(h(cardHeading(this), 'card-title', title), el);
     return s;
   }
 
@@ -411,4 +411,14 @@ export class QuatExplorerElement extends QuatElement {
   }
 
   protected onCurves(): void {}
+}
+
+/** The card heading one level below the last page heading before `el` (h2 when none is), at most h6. */
+function cardHeading(el: Element): 'h2' | 'h3' | 'h4' | 'h5' | 'h6' {
+  let level = 1;
+  for (const hd of el.ownerDocument.querySelectorAll('h1, h2, h3, h4, h5, h6')) {
+    if (hd.compareDocumentPosition(el) & Node.DOCUMENT_POSITION_FOLLOWING) level = Number(hd.tagName[1]);
+    else break;
+  }
+  return `h${Math.min(6, Math.max(2, level + 1))}` as 'h2' | 'h3' | 'h4' | 'h5' | 'h6';
 }

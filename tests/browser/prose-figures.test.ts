@@ -41,7 +41,7 @@ describe.skipIf(!hasChromium)('prose directives and the issue-11 figures', () =>
   });
 
   it('a predict button reveals its answer, says so with aria-expanded, and negates the key of the next figure', async () => {
-    const aside = page.locator('aside[data-predict]').first();
+    const aside = page.locator('div[data-predict]').first();
     const button = aside.locator('button.predict-button');
     const answer = aside.locator('.predict-answer');
     await aside.scrollIntoViewIfNeeded();

@@ -112,7 +112,7 @@ describe('::: predict', () => {
 
   it('renders question, a Show me button with aria-expanded, and the hidden answer region, aimed at the next figure', () => {
     const { html } = renderBody(predict('set="methods=slerp,squad; frames=100"'));
-    expect(html).toContain('<aside class="predict" id="predict-1" data-predict="predict-1" data-target="fig-5.1"');
+    expect(html).toContain('<div class="predict" role="group" id="predict-1" data-predict="predict-1" data-target="fig-5.1"');
     expect(html).toContain(`data-set="${'{"methods":"slerp,squad","frames":"100"}'.replace(/"/g, '&quot;')}"`);
     expect(html).toContain('<div class="predict-question">\n<p>Which curve will the <strong>R</strong> follow?</p>\n</div>');
     expect(html).toContain('<button type="button" class="predict-button" aria-expanded="false" aria-controls="predict-1-answer">Show me</button>');
