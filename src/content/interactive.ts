@@ -33,9 +33,9 @@ function inView(el: HTMLElement): boolean {
   return r.bottom > 0 && r.top < innerHeight;
 }
 
-/** Wires every `aside[data-predict]` of the page. */
+/** Wires every `div[data-predict]` of the page. */
 export function startPredicts(root: ParentNode = document): void {
-  for (const aside of root.querySelectorAll<HTMLElement>('aside[data-predict]')) {
+  for (const aside of root.querySelectorAll<HTMLElement>('div[data-predict]')) {
     const button = aside.querySelector<HTMLButtonElement>(':scope > .predict-button');
     const answer = aside.querySelector<HTMLElement>(':scope > .predict-answer');
     if (!button || !answer) continue;
