@@ -16,7 +16,7 @@ import { getPreset } from '../lib/presets/index.ts';
 import { frameSteps } from '../lib/analysis/velocity.ts';
 import type { Curve } from '../lib/interp/curve.ts';
 import { velocity } from '../lib/analysis/velocity.ts';
-import { angularSpeed } from '../lib/analysis/speed.ts';
+import { angularSpeed, maxRotationBetween } from '../lib/analysis/speed.ts';
 import { curvature } from '../lib/analysis/curvature.ts';
 import { sampleLinMat } from '../lib/interp/sample.ts';
 import { fromAxisAngle } from '../lib/quat/rotation.ts';
@@ -102,16 +102,6 @@ export function stepsRun(which: 'one' | 'multi'): { energy: number; iterations: 
     stepRuns.set(which, r);
   }
   return r;
-}
-
-/** Largest rotation angle (degrees) between corresponding frames of two curves, as <quat-key-weight> reads it out. */
-export function maxApartDegrees(a: Float64Array, b: Float64Array): number {
-  let apart = 0;
-  for (let i = 0; i < a.length; i += 4) {
-    const d = Math.abs(a[i]! * b[i]! + a[i + 1]! * b[i + 1]! + a[i + 2]! * b[i + 2]! + a[i + 3]! * b[i + 3]!);
-    apart = Math.max(apart, 2 * Math.acos(Math.min(1, d)));
-  }
-  return (apart * 180) / Math.PI;
 }
 
 /** The four keys of chapter 6's worked example (the first four of Table 5.1), as its widget's `keys` attribute gives them. */
@@ -212,7 +202,7 @@ export const VALUES: Readonly<Record<string, ComputedValue>> = {
   },
   'cusp-ck12-apart-deg': {
     what: 'figures 6.18\u20136.19: the largest rotation angle, in degrees, between Spring\u2019s curves with c_k = 1 and c_k = 1.2 on the cusp keys, 200 frames',
-    compute: () => maxApartDegrees(presetResult('cusp', 'spring', { ck: 1 }).curve.frames, presetResult('cusp', 'spring', { ck: 1.2 }).curve.frames),
+    compute: () => (maxRotationBetween(presetResult('cusp', 'spring', { ck: 1 }).curve.frames, presetResult('cusp', 'spring', { ck: 1.2 }).curve.frames) * 180) / Math.PI,
     digits: 2,
   },
   'c7-semicircle-slerp-over-squad': {
@@ -293,7 +283,7 @@ export const VALUES: Readonly<Record<string, ComputedValue>> = {
   },
   't51-ck13-apart-deg': {
     what: 'figure 6.20: the largest rotation angle, in degrees, between Spring\u2019s curves with c_k = 1 and c_k = 1.3 on the Table 5.1 keys, 550 frames',
-    compute: () => maxApartDegrees(presetResult('table51', 'spring', { ck: 1 }).curve.frames, presetResult('table51', 'spring', { ck: 1.3 }).curve.frames),
+    compute: () => (maxRotationBetween(presetResult('table51', 'spring', { ck: 1 }).curve.frames, presetResult('table51', 'spring', { ck: 1.3 }).curve.frames) * 180) / Math.PI,
     digits: 2,
   },
   // Beyond the report (content/beyond.md): `beyond-PRESET-METHOD` for the splines beyond the report and

@@ -43,10 +43,16 @@ export function setText(el: Element, text: string): void {
   if (el.textContent !== text) el.textContent = text;
 }
 
-/** Sets a form control's value (or an attribute, when `attr` is given) only when it differs (see setText). */
-export function setValue(el: HTMLInputElement | HTMLSelectElement, value: string, attr?: string): void {
+/**
+ * Sets a form control's value, or any element's attribute when `attr` is given, only when it differs
+ * (see setText).
+ */
+export function setValue(el: HTMLInputElement | HTMLSelectElement, value: string): void;
+export function setValue(el: Element, value: string, attr: string): void;
+export function setValue(el: Element, value: string, attr?: string): void {
   if (attr === undefined) {
-    if (el.value !== value) el.value = value;
+    const control = el as HTMLInputElement | HTMLSelectElement;
+    if (control.value !== value) control.value = value;
   } else if (el.getAttribute(attr) !== value) el.setAttribute(attr, value);
 }
 

@@ -109,10 +109,10 @@ export class QuatTimelineElement extends QuatElement {
     const k = store.selected;
     setText(this.#title, `Key ${k + 1} of ${s.keys.length}`);
     // The slider's value is the selected key's time (its frame when the keys carry no times).
-    setValue(this.#host as unknown as HTMLInputElement, String(times[0]), 'aria-valuemin');
-    setValue(this.#host as unknown as HTMLInputElement, String(times[times.length - 1]), 'aria-valuemax');
-    setValue(this.#host as unknown as HTMLInputElement, String(times[k]), 'aria-valuenow');
-    setValue(this.#host as unknown as HTMLInputElement, `key ${k + 1} of ${s.keys.length} at ${f?.times ? `t = ${formatNumber(times[k]!)}` : `frame ${times[k]}`}`, 'aria-valuetext');
+    setValue(this.#host, String(times[0]), 'aria-valuemin');
+    setValue(this.#host, String(times[times.length - 1]), 'aria-valuemax');
+    setValue(this.#host, String(times[k]), 'aria-valuenow');
+    setValue(this.#host, `key ${k + 1} of ${s.keys.length} at ${f?.times ? `t = ${formatNumber(times[k]!)}` : `frame ${times[k]}`}`, 'aria-valuetext');
     if (this.shadow.activeElement !== this.#time) setValue(this.#time, f?.times ? formatNumber(f.times[k]) : '');
     this.#time.placeholder = `frame ${times[k]}`;
     const w = f?.omega?.[k] ?? null;

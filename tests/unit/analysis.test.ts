@@ -5,6 +5,7 @@ import {
   InputError,
   angularSpeed,
   arcLength,
+  maxRotationBetween,
   curvature,
   curveFromQuats,
   energy,
@@ -190,5 +191,17 @@ describe('arcLength', () => {
     const l = sampleCurve('lerp', [[1, 0, 0, 0], [Math.cos(1.2), 0, 0, Math.sin(1.2)]], 77);
     expect(Math.abs(arcLength(l.frames) - 1.2)).toBeLessThan(1e-14);
     expect(() => arcLength(flat([[1, 0, 0, 0], [0, 0, 0, 0]]))).toThrow(/frame 1 is zero/);
+  });
+});
+
+describe('maxRotationBetween', () => {
+  it('is the largest rotation angle between corresponding frames, sign-insensitive', () => {
+    const a = sampleCurve('slerp', [[1, 0, 0, 0], [Math.cos(0.6), 0, 0, Math.sin(0.6)]], 7).frames;
+    const b = sampleCurve('slerp', [[1, 0, 0, 0], [Math.cos(0.3), 0, 0, Math.sin(0.3)]], 7).frames;
+    // Frame i of a turns 1.2·i/6 rad about z, of b 0.6·i/6: the last frames are 0.6 rad apart.
+    expect(Math.abs(maxRotationBetween(a, b) - 0.6)).toBeLessThan(1e-15);
+    expect(Math.abs(maxRotationBetween(a, b.map((v) => -v)) - 0.6)).toBeLessThan(1e-15);
+    expect(maxRotationBetween(a, a)).toBe(0);
+    expect(() => maxRotationBetween(a, b.subarray(0, 24))).toThrow(/7 and 6 frames/);
   });
 });

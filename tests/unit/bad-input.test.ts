@@ -104,7 +104,7 @@ const SPECS: Record<string, Spec> = {
   squad: { args: t(unitQuat, unitQuat, unitQuat, unitQuat, h), unit: true }, squadControlPoints: { args: t(keys) },
   squadInnerPoint: { args: t(unitQuat, unitQuat, unitQuat), unit: true },
   // Analysis.
-  velocity: { args: t(frames) }, angularSpeed: { args: t(frames) }, arcLength: { args: t(frames) }, curvature: { args: t(frames) },
+  velocity: { args: t(frames) }, angularSpeed: { args: t(frames) }, arcLength: { args: t(frames) }, maxRotationBetween: { args: t(frames, frames) }, curvature: { args: t(frames) },
   energy: { args: t(frames) }, unitNormDeviation: { args: t(frames) }, maxUnitNormDeviation: { args: t(frames) },
   keyDerivativeJumps: { args: t(curve) }, comparisonEnergy: { args: t(frames) },
   // Methods, Spring and presets.

@@ -31,8 +31,9 @@ import {
 } from '../../src/lib/index.ts';
 import { keysToEuler } from '../../src/lib/internals.ts';
 import { frameSteps } from '../../src/lib/analysis/velocity.ts';
+import { maxRotationBetween } from '../../src/lib/analysis/speed.ts';
 import { wattBezier, bez, type P } from '../../src/lib/analysis/plane.ts';
-import { maxApartDegrees, maxCurvature, minSpeedRatio, presetResult, stepsRun, TWO_KEYS, WORKED_KEYS } from '../../src/content/values.ts';
+import { maxCurvature, minSpeedRatio, presetResult, stepsRun, TWO_KEYS, WORKED_KEYS } from '../../src/content/values.ts';
 
 const minOver = (a: ArrayLike<number>): number => Math.min(...Array.from(a));
 const maxOver = (a: ArrayLike<number>): number => Math.max(...Array.from(a));
@@ -242,7 +243,7 @@ describe('interpolation.md, figures 6.14 and 6.20', () => {
   it('"As in the report, the key weight changes little on these keys" (Table 5.1, c_k = 1.3 against 1: under a degree, energy within 1%)', () => {
     const a = presetResult('table51', 'spring', { ck: 1 });
     const b = presetResult('table51', 'spring', { ck: 1.3 });
-    expect(maxApartDegrees(a.curve.frames, b.curve.frames)).toBeLessThan(1);
+    expect((maxRotationBetween(a.curve.frames, b.curve.frames) * 180) / Math.PI).toBeLessThan(1);
     expect(Math.abs(b.energy! / a.energy! - 1)).toBeLessThan(0.01);
   });
 

@@ -50,3 +50,25 @@ export function arcLength(frames: Float64Array): number {
   }
   return sum;
 }
+
+/**
+ * Largest rotation angle between corresponding frames of two curves of equal length: the maximum over i of
+ * 2|log(a_i* b_i)| (report cor. 4), in radians in [0, π], sign-insensitive as {@link angularSpeed} (q and −q
+ * rotate alike, prop. 18) and computed the same accurate way. How far apart two solutions of the same keys
+ * are (e.g. Spring with and without a key weight c_k).
+ */
+export function maxRotationBetween(a: Float64Array, b: Float64Array): number {
+  const n = checkFrames(a, 1, 'maxRotationBetween');
+  if (checkFrames(b, 1, 'maxRotationBetween') !== n) throw new InputError(`maxRotationBetween: the curves have ${n} and ${b.length >> 2} frames; they must have as many`);
+  let apart = 0;
+  for (let o = 0; o < 4 * n; o += 4) {
+    const aw = a[o]!, ax = -a[o + 1]!, ay = -a[o + 2]!, az = -a[o + 3]!;
+    const bw = b[o]!, bx = b[o + 1]!, by = b[o + 2]!, bz = b[o + 3]!;
+    const w = aw * bw - ax * bx - ay * by - az * bz;
+    const x = aw * bx + ax * bw + ay * bz - az * by;
+    const y = aw * by - ax * bz + ay * bw + az * bx;
+    const z = aw * bz + ax * by - ay * bx + az * bw;
+    apart = Math.max(apart, 2 * Math.atan2(Math.sqrt(x * x + y * y + z * z), Math.abs(w)));
+  }
+  return apart;
+}

@@ -5,6 +5,7 @@
  */
 import { computeCurve } from '../../lib/methods.ts';
 import { velocity } from '../../lib/analysis/velocity.ts';
+import { maxRotationBetween } from '../../lib/analysis/speed.ts';
 import { getPreset } from '../../lib/presets/index.ts';
 import { createView3d, type View3d } from '../../charts/svg3d.ts';
 import { createVelocityChart, type VelocityChart } from '../../charts/velocity.ts';
@@ -111,11 +112,7 @@ export class QuatKeyWeightElement extends FigureElement {
       series: [{ name: 'diff', label: `cₖ = ${fixed(this.#input.ck, 2)} minus cₖ = 1`, color: COLORS[1], values: v1.map((v, j) => v - v0[j]), keyIndices: this.#results[1].curve.keyIndices }],
     });
     const [a, b] = this.#results;
-    let apart = 0;
-    for (let i = 0; i < a.curve.frames.length; i += 4) {
-      const d = Math.abs(a.curve.frames[i] * b.curve.frames[i] + a.curve.frames[i + 1] * b.curve.frames[i + 1] + a.curve.frames[i + 2] * b.curve.frames[i + 2] + a.curve.frames[i + 3] * b.curve.frames[i + 3]);
-      apart = Math.max(apart, 2 * Math.acos(Math.min(1, d)));
-    }
+    const apart = maxRotationBetween(a.curve.frames, b.curve.frames);
     this.#out.replaceChildren(
       h('div', undefined, `The two curves are at most ${fixed((apart * 180) / Math.PI, 2)}° of rotation apart; the weight multiplies the curvature term of each inner key by cₖ, so its effect grows with cₖ.`),
       h('div', undefined, `Energy (6.23, every frame weighted 1): cₖ = 1: ${formatNumber(a.energy ?? NaN)} · cₖ = ${fixed(this.#input.ck, 2)}: ${formatNumber(b.energy ?? NaN)}.`),
