@@ -159,6 +159,12 @@ describe.skipIf(!hasChromium)('prose directives and the issue-11 figures', () =>
     await row.nth(2).fill('0');
     const t2 = await readout('quat-sandwich');
     expect(t2).toContain('(0 only because p ⟂ n)');
+    // At θ = 0, q = 1 and q p = p for every p: the scalar part is 0 for that reason, not p ⟂ n.
+    await row.nth(2).fill('0.5');
+    await el.evaluate((e) => e.setAttribute('theta', '0'));
+    const t3 = await readout('quat-sandwich');
+    expect(t3).toContain('(0 because sin θ = 0: q is the real number ±1)');
+    expect(t3).not.toContain('p ⟂ n');
   });
 
   it('quat-worked-example: log/exp and Slerp both ways as the library computes them, and Spring stepped iteration by iteration', async () => {

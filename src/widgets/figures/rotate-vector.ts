@@ -34,7 +34,7 @@ export class QuatRotateVectorElement extends FigureElement {
     const { views, view } = this.singleView({ title: 'A vector r rotated about the axis n', extent: 1.45 });
     this.#view = view;
     const panel = h('div', 'fig-panel');
-    this.#angleSlider = slider({ label: 'angle θ', min: -2 * Math.PI, max: 2 * Math.PI, step: 0.01, value: this.#angle, format: deg, onInput: (v) => ((this.#angle = v), this.render()) });
+    this.#angleSlider = slider({ label: 'angle φ', min: -2 * Math.PI, max: 2 * Math.PI, step: 0.01, value: this.#angle, format: deg, onInput: (v) => ((this.#angle = v), this.render()) });
     this.#axisRow = numberRow('axis n', ['x', 'y', 'z'], this.#axis, (v) => {
       if (Math.hypot(v[0], v[1], v[2]) === 0) return this.showErrors(['axis n: the zero vector is no axis']);
       this.showErrors([]);
@@ -64,7 +64,7 @@ export class QuatRotateVectorElement extends FigureElement {
     // Report section 3.4: the image of r is the vector part of q [0, r] q*.
     const image = mul(mul(q, [0, r[0], r[1], r[2]]), conj(q));
     const rr: Vec3 = [image[1], image[2], image[3]];
-    // Rodrigues' formula (3.4) with φ = θ, computed with vectors only.
+    // Rodrigues' formula (3.4) for the rotation angle φ, computed with vectors only.
     const c = Math.cos(this.#angle);
     const sn = Math.sin(this.#angle);
     const rn = dotv(r, n);
@@ -109,7 +109,7 @@ export class QuatRotateVectorElement extends FigureElement {
     const dev = Math.max(...rr.map((x, i) => Math.abs(x - viaRodrigues[i])));
     const devM = Math.max(...rr.map((x, i) => Math.abs(x - viaMatrix[i])));
     this.#out.replaceChildren(
-      h('div', undefined, `q = [cos θ/2, sin θ/2 n] = ${quatText(q)}`),
+      h('div', undefined, `q = [cos φ/2, sin φ/2 n] = ${quatText(q)}`),
       h('div', undefined, `q [0, r] q* = ${quatText(image)} → rotated r = ${vecText(rr)}`),
       h('div', undefined, `r∥ = (r·n) n = ${vecText(par)}, ‖r⊥‖ = ${fixed(rp)}; the length stays ${fixed(Math.hypot(...r))} → ${fixed(Math.hypot(...rr))}`),
       h('div', dev < 1e-12 ? 'ok' : 'warn', `Rodrigues' formula (3.4) gives the same vector (largest difference ${dev < 1e-16 ? '0' : dev.toExponential(1)}), and so does the rotation matrix of q (difference ${devM < 1e-16 ? '0' : devM.toExponential(1)}).`),

@@ -112,7 +112,7 @@ export class QuatSandwichElement extends FigureElement {
     this.#out.replaceChildren(
       h('div', undefined, `q = [cos θ, sin θ n] = ${quatText(q)}   (θ = ${deg(theta)})`),
       h('div', undefined, `p as a quaternion: [0, p] = ${quatText([0, p[0], p[1], p[2]])}, length ${fixed(lenv(p))}`),
-      h('div', Math.abs(qp[0]) > 1e-9 ? 'warn' : undefined, `q p = ${quatText(qp)}: scalar part −sin θ (n·p) = ${fixed(qp[0])}${Math.abs(qp[0]) > 1e-9 ? ' (not 0: q p is no vector)' : ' (0 only because p ⟂ n)'}; vector part of length ${fixed(lenv(vec(qp)))}, turned by ${deg(turnPlain)} about n.`),
+      h('div', Math.abs(qp[0]) > 1e-9 ? 'warn' : undefined, `q p = ${quatText(qp)}: scalar part −sin θ (n·p) = ${fixed(qp[0])}${Math.abs(qp[0]) > 1e-9 ? ' (not 0: q p is no vector)' : Math.abs(Math.sin(theta)) < 1e-12 ? ' (0 because sin θ = 0: q is the real number ±1)' : ' (0 only because p ⟂ n)'}; vector part of length ${fixed(lenv(vec(qp)))}, turned by ${deg(turnPlain)} about n.`),
       h('div', 'ok', `q p q* = ${quatText(qpq)}: scalar part ${zero(qpq[0])}, length ${fixed(lenv(vec(qpq)))}, turned by ${deg(turnSandwich)} about n = 2θ.`),
       h('div', undefined, `So the rotation of q is 2θ = ${deg(rotationAngle)} (corollary 4${Math.abs(theta) > Math.PI / 2 ? ', taken in [0°, 180°]' : ''}): to rotate by an angle α, a quaternion uses the half angle α/2.${Math.abs(np) < 1e-12 ? '' : ` Here n·p = ${fixed(np)}.`}`),
     );
