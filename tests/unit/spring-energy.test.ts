@@ -192,6 +192,44 @@ describe('bandCholesky', () => {
     for (let i = 0; i < n; i++) expect(Math.abs(sol[i] - x[i])).toBeLessThan(1e-12);
   });
 
+  it('at half-bandwidth 8 (the unrolled path) gives the generic factor and solution bit for bit, and solves to 1e-12', () => {
+    const rand = mulberry32(5);
+    const n = 61, b = 8;
+    const A = createBandMatrix(n, b);
+    // The same matrix stored with b = 9 runs the generic loops (the extra diagonal is zero).
+    const G = createBandMatrix(n, b + 1);
+    for (let r = 0; r < n; r++) {
+      for (let c = Math.max(0, r - b); c <= r; c++) {
+        const v = r === c ? 14 + rand() : rand() - 0.5;
+        A.data[r * (b + 1) + r - c] = v;
+        G.data[r * (b + 2) + r - c] = v;
+      }
+    }
+    const x = Float64Array.from({ length: n }, () => rand() - 0.5);
+    const y = bandMultiply(A, x, new Float64Array(n));
+    expect(bandCholesky(A, 0.25)).toBe(true);
+    expect(bandCholesky(G, 0.25)).toBe(true);
+    for (let r = 0; r < n; r++) for (let d = 0; d <= b; d++) expect(Object.is(A.data[r * (b + 1) + d], G.data[r * (b + 2) + d])).toBe(true);
+    const s8 = bandCholeskySolve(A, y, new Float64Array(n));
+    const s9 = bandCholeskySolve(G, y, new Float64Array(n));
+    for (let i = 0; i < n; i++) expect(Object.is(s8[i], s9[i])).toBe(true);
+    // Unshifted: the solution of A x = y.
+    const B = createBandMatrix(n, b);
+    for (let r = 0; r < n; r++) for (let c = Math.max(0, r - b); c <= r; c++) B.data[r * (b + 1) + r - c] = r === c ? 14 + ((r * 7) % 5) : Math.sin(r + 3 * c);
+    const z = bandMultiply(B, x, new Float64Array(n));
+    expect(bandCholesky(B)).toBe(true);
+    const sol = bandCholeskySolve(B, z, new Float64Array(n));
+    for (let i = 0; i < n; i++) expect(Math.abs(sol[i] - x[i])).toBeLessThan(1e-12);
+  });
+
+  it('at half-bandwidth 8 reports a pivot that fails past the first eight rows', () => {
+    const n = 30, b = 8;
+    const A = createBandMatrix(n, b);
+    for (let r = 0; r < n; r++) A.data[r * (b + 1)] = r === 20 ? -1 : 2;
+    expect(bandCholesky({ ...A, data: Float64Array.from(A.data) })).toBe(false);
+    expect(bandCholesky({ ...A, data: Float64Array.from(A.data) }, 2)).toBe(true);
+  });
+
   it('reports an indefinite matrix, and succeeds once the shift makes it definite', () => {
     const A = createBandMatrix(3, 1);
     A.data.set([1, 0, -1, 2, 1, 2]); // A00 = 1; A11 = −1, A10 = 2; A22 = 1, A21 = 2

@@ -17,36 +17,81 @@ export function createBandMatrix(n: number, b: number): BandMatrix {
   return { n, b, data: new Float64Array(n * (b + 1)) };
 }
 
+/** Reciprocal pivots 1/L_jj of the factorization in progress, grown as needed (scratch; never shared between calls). */
+let pivotInv = new Float64Array(0);
+
 /**
  * In-place Cholesky factorization A = L Lᵀ of the band matrix `a` (L overwrites the lower band), after
  * adding `shift` to every diagonal entry (the Levenberg–Marquardt damping). Returns false, leaving `a`
  * half-overwritten, when a pivot is not positive (A + shift·I is not positive definite) or not finite.
+ *
+ * Row by row (L_ij = (A_ij − Σ_{k<j} L_ik L_jk)/L_jj, then L_ii = √(A_ii + shift − Σ_{k<i} L_ik²)); for the
+ * `fast` solver's half-bandwidth 8 the rows past the first eight run unrolled ({@link cholesky8}), with the
+ * same operations in the same order, so both paths give the same factor bit for bit.
  */
 export function bandCholesky(a: BandMatrix, shift = 0): boolean {
   const { n, b, data } = a;
   const w = b + 1;
-  for (let j = 0; j < n; j++) {
-    const rowJ = j * w;
-    // Diagonal: L_jj² = A_jj − Σ_k L_jk².
-    let s = data[rowJ] + shift;
-    const k0 = j - b > 0 ? j - b : 0;
-    for (let k = k0; k < j; k++) {
-      const l = data[rowJ + (j - k)];
+  if (pivotInv.length < n) pivotInv = new Float64Array(Math.max(n, 2 * pivotInv.length));
+  const inv = pivotInv;
+  const generic = b === 8 ? Math.min(n, 8) : n;
+  for (let i = 0; i < generic; i++) {
+    const rowI = i * w;
+    const j0 = i - b > 0 ? i - b : 0;
+    // Below the diagonal: L_ij = (A_ij − Σ_k L_ik L_jk) / L_jj, columns left to right.
+    for (let j = j0; j < i; j++) {
+      const rowJ = j * w;
+      let t = data[rowI + (i - j)];
+      for (let k = j0; k < j; k++) t -= data[rowI + (i - k)] * data[rowJ + (j - k)];
+      data[rowI + (i - j)] = t * inv[j];
+    }
+    // Diagonal: L_ii² = A_ii + shift − Σ_k L_ik².
+    let s = data[rowI] + shift;
+    for (let k = j0; k < i; k++) {
+      const l = data[rowI + (i - k)];
       s -= l * l;
     }
     if (!(s > 0) || !Number.isFinite(s)) return false;
+    const lii = Math.sqrt(s);
+    data[rowI] = lii;
+    inv[i] = 1 / lii;
+  }
+  return generic === n || cholesky8(data, inv, n, shift);
+}
+
+/** Rows i ≥ 8 of bandCholesky for b = 8, unrolled: the same operations in the same order (bit-identical). */
+function cholesky8(data: Float64Array, inv: Float64Array, n: number, shift: number): boolean {
+  for (let i = 8; i < n; i++) {
+    const R = i * 9;
+    const o8 = R - 72;
+    const o7 = R - 63;
+    const o6 = R - 54;
+    const o5 = R - 45;
+    const o4 = R - 36;
+    const o3 = R - 27;
+    const o2 = R - 18;
+    const o1 = R - 9;
+    const l8 = (data[R + 8]) * inv[i - 8];
+    data[R + 8] = l8;
+    const l7 = (data[R + 7] - l8 * data[o7 + 1]) * inv[i - 7];
+    data[R + 7] = l7;
+    const l6 = (data[R + 6] - l8 * data[o6 + 2] - l7 * data[o6 + 1]) * inv[i - 6];
+    data[R + 6] = l6;
+    const l5 = (data[R + 5] - l8 * data[o5 + 3] - l7 * data[o5 + 2] - l6 * data[o5 + 1]) * inv[i - 5];
+    data[R + 5] = l5;
+    const l4 = (data[R + 4] - l8 * data[o4 + 4] - l7 * data[o4 + 3] - l6 * data[o4 + 2] - l5 * data[o4 + 1]) * inv[i - 4];
+    data[R + 4] = l4;
+    const l3 = (data[R + 3] - l8 * data[o3 + 5] - l7 * data[o3 + 4] - l6 * data[o3 + 3] - l5 * data[o3 + 2] - l4 * data[o3 + 1]) * inv[i - 3];
+    data[R + 3] = l3;
+    const l2 = (data[R + 2] - l8 * data[o2 + 6] - l7 * data[o2 + 5] - l6 * data[o2 + 4] - l5 * data[o2 + 3] - l4 * data[o2 + 2] - l3 * data[o2 + 1]) * inv[i - 2];
+    data[R + 2] = l2;
+    const l1 = (data[R + 1] - l8 * data[o1 + 7] - l7 * data[o1 + 6] - l6 * data[o1 + 5] - l5 * data[o1 + 4] - l4 * data[o1 + 3] - l3 * data[o1 + 2] - l2 * data[o1 + 1]) * inv[i - 1];
+    data[R + 1] = l1;
+    const s = data[R] + shift - l8 * l8 - l7 * l7 - l6 * l6 - l5 * l5 - l4 * l4 - l3 * l3 - l2 * l2 - l1 * l1;
+    if (!(s > 0) || !Number.isFinite(s)) return false;
     const ljj = Math.sqrt(s);
-    data[rowJ] = ljj;
-    const inv = 1 / ljj;
-    // Column j below the diagonal: L_ij = (A_ij − Σ_k L_ik L_jk) / L_jj.
-    const iMax = j + b < n - 1 ? j + b : n - 1;
-    for (let i = j + 1; i <= iMax; i++) {
-      const rowI = i * w;
-      let t = data[rowI + (i - j)];
-      const kk0 = i - b > 0 ? i - b : 0;
-      for (let k = kk0; k < j; k++) t -= data[rowI + (i - k)] * data[rowJ + (j - k)];
-      data[rowI + (i - j)] = t * inv;
-    }
+    data[R] = ljj;
+    inv[i] = 1 / ljj;
   }
   return true;
 }
@@ -54,6 +99,10 @@ export function bandCholesky(a: BandMatrix, shift = 0): boolean {
 /** Solves L Lᵀ x = rhs with the factor from `bandCholesky`; `x` may be `rhs`. */
 export function bandCholeskySolve(l: BandMatrix, rhs: Float64Array, x: Float64Array): Float64Array {
   const { n, b, data } = l;
+  if (b === 8) {
+    solve8(data, rhs, x, n);
+    return x;
+  }
   const w = b + 1;
   // Forward: L y = rhs.
   for (let i = 0; i < n; i++) {
@@ -70,6 +119,40 @@ export function bandCholeskySolve(l: BandMatrix, rhs: Float64Array, x: Float64Ar
     x[i] = t / data[i * w];
   }
   return x;
+}
+
+/** Forward and backward substitution for b = 8, rows away from the ends unrolled with the last eight unknowns in locals; same order as `bandCholeskySolve`. */
+function solve8(data: Float64Array, rhs: Float64Array, x: Float64Array, n: number): void {
+  const head = n < 8 ? n : 8;
+  for (let i = 0; i < head; i++) {
+    let t = rhs[i];
+    for (let k = 0; k < i; k++) t -= data[i * 9 + (i - k)] * x[k];
+    x[i] = t / data[i * 9];
+  }
+  if (n > 8) {
+    let x8 = x[0]; let x7 = x[1]; let x6 = x[2]; let x5 = x[3]; let x4 = x[4]; let x3 = x[5]; let x2 = x[6]; let x1 = x[7];
+    for (let i = 8; i < n; i++) {
+      const R = i * 9;
+      const xi = (rhs[i] - data[R + 8] * x8 - data[R + 7] * x7 - data[R + 6] * x6 - data[R + 5] * x5 - data[R + 4] * x4 - data[R + 3] * x3 - data[R + 2] * x2 - data[R + 1] * x1) / data[R];
+      x[i] = xi;
+      x8 = x7; x7 = x6; x6 = x5; x5 = x4; x4 = x3; x3 = x2; x2 = x1; x1 = xi;
+    }
+  }
+  const tail = n - 8 > 0 ? n - 8 : 0;
+  for (let i = n - 1; i >= tail; i--) {
+    let t = x[i];
+    for (let k = i + 1; k < n; k++) t -= data[k * 9 + (k - i)] * x[k];
+    x[i] = t / data[i * 9];
+  }
+  if (n > 8) {
+    let y1 = x[n - 8]; let y2 = x[n - 7]; let y3 = x[n - 6]; let y4 = x[n - 5]; let y5 = x[n - 4]; let y6 = x[n - 3]; let y7 = x[n - 2]; let y8 = x[n - 1];
+    for (let i = n - 9; i >= 0; i--) {
+      const R = i * 9;
+      const xi = (x[i] - data[R + 10] * y1 - data[R + 20] * y2 - data[R + 30] * y3 - data[R + 40] * y4 - data[R + 50] * y5 - data[R + 60] * y6 - data[R + 70] * y7 - data[R + 80] * y8) / data[R];
+      x[i] = xi;
+      y8 = y7; y7 = y6; y6 = y5; y5 = y4; y4 = y3; y3 = y2; y2 = y1; y1 = xi;
+    }
+  }
 }
 
 /** y = A x for the symmetric band matrix `a` (not factored). */
