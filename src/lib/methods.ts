@@ -90,13 +90,21 @@ export function spring(keys: readonly Quat[], n: number, opts: SpringOptions = {
   const t0 = now();
   const solver = createSpringSolver(keys, n, opts);
   const state = solver.step();
-  const frames = Float64Array.from(state.frames);
+  // The solver is not stepped again, so its buffer is the result (a warm re-solve from it finds the
+  // fast solver's last Hessian factor by this array: see FastOptions.warm).
+  const frames = state.frames;
+  const ki = state.keyIndices;
+  const keyFrames = new Float64Array(4 * ki.length);
+  for (let k = 0; k < ki.length; k++) keyFrames.set(frames.subarray(4 * ki[k], 4 * ki[k] + 4), 4 * k);
   for (let i = 0; i < frames.length; i += 4) {
-    const r = Math.hypot(frames[i], frames[i + 1], frames[i + 2], frames[i + 3]);
-    if (r !== 1) for (let c = 0; c < 4; c++) frames[i + c] /= r;
+    const w = frames[i], x = frames[i + 1], y = frames[i + 2], z = frames[i + 3];
+    const r = Math.sqrt(w * w + x * x + y * y + z * z);
+    if (r !== 1) {
+      frames[i] = w / r; frames[i + 1] = x / r; frames[i + 2] = y / r; frames[i + 3] = z / r;
+    }
   }
-  // Key frames exactly as the solver holds them (unit keys; the division above is skipped for them).
-  for (const k of state.keyIndices) frames.set(state.frames.subarray(4 * k, 4 * k + 4), 4 * k);
+  // Key frames exactly as the solver holds them (unit keys; the division above may move them by an ulp).
+  for (let k = 0; k < ki.length; k++) frames.set(keyFrames.subarray(4 * k, 4 * k + 4), 4 * ki[k]);
   const ms = now() - t0;
   const curve: Curve = { frames, keyIndices: Int32Array.from(state.keyIndices) };
   return { curve, energy: comparisonEnergy(frames), iterations: state.iteration, ms, status: state.status };

@@ -19,7 +19,7 @@ import { InputError } from '../quat/errors.ts';
 import { pow } from '../quat/explog.ts';
 import type { Quat } from '../quat/types.ts';
 import type { Curve } from '../interp/curve.ts';
-import { bandCholesky, bandCholeskySolve, createBandMatrix } from './banded.ts';
+import { bandCholesky, bandCholeskySolve, createBandMatrix, type BandMatrix } from './banded.ts';
 import { springEnergy, springGradient } from './energy.ts';
 import { createSpringProblem } from './problem.ts';
 import { enforceConstraints, springConstraints } from './constraints.ts';
@@ -47,6 +47,20 @@ export interface FastOptions extends SpringSolverOptions {
    */
   readonly warm?: Curve;
 }
+
+/**
+ * The Hessian factor a fast solve ended with, kept for a warm re-solve from its frames: `frames` of a
+ * finished solver (the array `spring()` returns, or `state.frames`) → the Cholesky factor of the tangent
+ * Hessian last assembled on the way there, with what it was a factor of. Weak: it lives as long as the frames.
+ */
+interface KeptFactor {
+  readonly factor: BandMatrix;
+  readonly isKey: Uint8Array;
+  readonly l: 'one' | 'average';
+  readonly ck: number;
+  readonly cw: number;
+}
+const keptFactors = new WeakMap<Float64Array, KeptFactor>();
 
 /** Largest tangent step per frame and Newton iteration (|δ| = 0.5 is a rotation of the frame by ~27°). */
 const MAX_STEP = 0.5;
@@ -134,6 +148,8 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   const ambient = new Float64Array(4 * n);
   let cand: Float64Array = new Float64Array(4 * n);
   let mu = 0;
+  /** True while `work` holds a positive definite Cholesky factor (of H + μI at some earlier iterate). */
+  let haveFactor = false;
   /**
    * True while `work` holds the Cholesky factor of an undamped Hessian whose quadratic model just
    * predicted an accepted full step to 10%: the next iterations try that factor again (see `chord`).
@@ -165,6 +181,14 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
     status: 'running',
   };
   if (!Number.isFinite(state.energy)) throw new InputError('Spring: the initial guess has a non-finite energy');
+  if (opts.warm) {
+    const kept = keptFactors.get(opts.warm.frames);
+    if (kept && kept.factor.b === bandwidth && kept.factor.n === m && kept.l === (opts.l ?? 'one') && kept.ck === problem.ck && kept.cw === problem.cw && sameBytes(kept.isKey, problem.isKey)) {
+      work.data.set(kept.factor.data);
+      haveFactor = true;
+      factorFresh = true;
+    }
+  }
 
   /** The step δ = −(factored H)⁻¹ grad into `delta`; returns gᵀδ, ‖δ‖² and the largest per-frame |δ_j|. */
   function solveStep(): { gd: number; dd: number; big: number } {
@@ -248,9 +272,11 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
       if (!spend()) return false;
       work.data.set(hess.data);
       if (!bandCholesky(work, mu)) {
+        haveFactor = false;
         mu = Math.max(10 * mu, muMin);
         continue;
       }
+      haveFactor = true;
       const { gd, dd, big } = solveStep();
       const t = big > MAX_STEP ? MAX_STEP / big : 1;
       // Model decrease for the step tδ: −t gᵀδ − ½t² δᵀHδ, where δᵀHδ = −gᵀδ − μ‖δ‖².
@@ -299,12 +325,19 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
         if (iterate()) state.iteration++;
         if (state.status !== 'running') {
           state.done = true;
+          if (haveFactor && state.status === 'converged') keptFactors.set(state.frames, { factor: work, isKey: problem.isKey, l: opts.l ?? 'one', ck: problem.ck, cw: problem.cw });
           break;
         }
       }
       return state;
     },
   };
+}
+
+function sameBytes(a: Uint8Array, b: Uint8Array): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
 }
 
 /** Runs the fast solver to the end and returns its final state. */

@@ -29,9 +29,7 @@ const kh = new Float64Array(9); // B̂ᵀ∇K
 const h1 = new Float64Array(9); // B̂ᵀ(−e1, e1, 0)
 const h2 = new Float64Array(9); // B̂ᵀ(0, e2, −e2)
 const H = new Float64Array(81);
-const C01 = new Float64Array(9), C12 = new Float64Array(9), C02 = new Float64Array(9);
 const amb = new Float64Array(12); // ambient gradient of the term at (q_{i−1}, q_i, q_{i+1})
-const alpha = new Float64Array(9); // identity-pattern coefficient of each 3×3 block pair (j, k)
 
 /** Writes Bᵀv (3 numbers) at out[o..o+2] for the frame q = f[qo..qo+3] and the 4-vector v. */
 function project(f: Float64Array, qo: number, vw: number, vx: number, vy: number, vz: number, out: Float64Array, o: number): void {
@@ -42,15 +40,6 @@ function project(f: Float64Array, qo: number, vw: number, vx: number, vy: number
   out[o + 2] = -z * vw + y * vx - x * vy + w * vz;
 }
 
-/** C = B(q_a)ᵀ B(q_b), 3×3 row-major, for frames at offsets ao, bo. */
-function cross(f: Float64Array, ao: number, bo: number, out: Float64Array): void {
-  const w = f[bo], x = f[bo + 1], y = f[bo + 2], z = f[bo + 3];
-  // Columns of B(q_b), then project each onto B(q_a).
-  project(f, ao, -x, w, z, -y, gTmp, 0);
-  project(f, ao, -y, -z, w, x, gTmp, 3);
-  project(f, ao, -z, y, -x, w, gTmp, 6);
-  for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) out[r * 3 + c] = gTmp[c * 3 + r];
-}
 const gTmp = new Float64Array(9);
 
 /** Adds s·u uᵀ to the lower triangle of the local 9×9 block (only the lower half is scattered). */
@@ -74,27 +63,18 @@ function addSym(s: number, u: Float64Array, v: Float64Array): void {
 }
 
 /**
- * Adds the identity-pattern term Σ_jk α_jk B_jᵀB_k to the lower triangle of the local block: α on the
- * diagonal of the diagonal blocks, α·(B_kᵀB_j)ᵀ in block (j, k) for j > k.
+ * Writes block (bj, bk), bj > bk, of the local block: α·B_jᵀB_k − 2wl·(B_jᵀγ_j)(B_kᵀγ_k)ᵀ, where
+ * [s, (u, v, t)] = conj(q_k)·q_j gives B_kᵀB_j = sI + [w]× and so B_jᵀB_k = sI − [w]×.
  */
-function addIdentityPattern(): void {
-  for (let bj = 0; bj < 3; bj++) {
-    const s = alpha[bj * 4];
-    for (let r = 0; r < 3; r++) H[(bj * 3 + r) * 10] += s;
-  }
-  offDiagonal(1, 0, alpha[3], C01);
-  offDiagonal(2, 1, alpha[7], C12);
-  offDiagonal(2, 0, alpha[6], C02);
-}
-
-function offDiagonal(bj: number, bk: number, s: number, C: Float64Array): void {
-  if (s === 0) return;
-  for (let r = 0; r < 3; r++) {
-    const row = (bj * 3 + r) * 9 + bk * 3;
-    H[row] += s * C[r];
-    H[row + 1] += s * C[3 + r];
-    H[row + 2] += s * C[6 + r];
-  }
+function offDiagonalBlock(bj: number, bk: number, alpha: number, s: number, u: number, v: number, t: number, g2: number): void {
+  // sI − [w]× = [[s, t, −v], [−t, s, u], [v, −u, s]].
+  const ro = bj * 3, co = bk * 3;
+  const m0 = (ro) * 9 + co, m1 = (ro + 1) * 9 + co, m2 = (ro + 2) * 9 + co;
+  const g0 = g2 * gh[ro], g1 = g2 * gh[ro + 1], gg2 = g2 * gh[ro + 2];
+  const k0 = gh[co], k1 = gh[co + 1], k2 = gh[co + 2];
+  H[m0] = alpha * s + g0 * k0; H[m0 + 1] = alpha * t + g0 * k1; H[m0 + 2] = -alpha * v + g0 * k2;
+  H[m1] = -alpha * t + g1 * k0; H[m1 + 1] = alpha * s + g1 * k1; H[m1 + 2] = alpha * u + g1 * k2;
+  H[m2] = alpha * v + gg2 * k0; H[m2 + 1] = -alpha * u + gg2 * k1; H[m2 + 2] = alpha * s + gg2 * k2;
 }
 
 /**
@@ -178,29 +158,49 @@ export function tangentNewtonSystem(
     // Skip the Hessian of terms that touch no free frame.
     if (vars ? vars[i - 1]! < 0 && vars[i]! < 0 && vars[i + 1]! < 0 : isKey[i - 1] && isKey[i] && isKey[i + 1]) continue;
 
-    // Projected vectors.
-    project(f, a0, qw, qx, qy, qz, gh, 0);
-    project(f, b0, dw - 2 * qw, dx - 2 * qx, dy - 2 * qy, dz - 2 * qz, gh, 3);
-    project(f, c0, qw, qx, qy, qz, gh, 6);
-    cross(f, a0, b0, C01);
-    cross(f, b0, c0, C12);
-    cross(f, a0, c0, C02);
+    // The tangent bases meet in ρ_ab = conj(q_a)·q_b = [s_ab, w_ab]: B_aᵀB_b = s_ab I + [w_ab]× (3×3, with
+    // [w]× v = w × v), and the projections of γ = ∂(d·q) = (q, d − 2q, q) are B_pᵀq = w_01,
+    // B_qᵀ(p + r − 4q) = w_12 − w_01 and B_rᵀq = −w_12 (B_qᵀq = 0).
+    const s01 = pw * qw + px * qx + py * qy + pz * qz;
+    const u01 = pw * qx - qw * px - (py * qz - pz * qy);
+    const v01 = pw * qy - qw * py - (pz * qx - px * qz);
+    const t01 = pw * qz - qw * pz - (px * qy - py * qx);
+    const s12 = qw * rw + qx * rx + qy * ry + qz * rz;
+    const u12 = qw * rx - rw * qx - (qy * rz - qz * ry);
+    const v12 = qw * ry - rw * qy - (qz * rx - qx * rz);
+    const t12 = qw * rz - rw * qz - (qx * ry - qy * rx);
+    const s02 = pw * rw + px * rx + py * ry + pz * rz;
+    const u02 = pw * rx - rw * px - (py * rz - pz * ry);
+    const v02 = pw * ry - rw * py - (pz * rx - px * rz);
+    const t02 = pw * rz - rw * pz - (px * ry - py * rx);
+    gh[0] = u01; gh[1] = v01; gh[2] = t01;
+    gh[3] = u12 - u01; gh[4] = v12 - v01; gh[5] = t12 - t01;
+    gh[6] = -u12; gh[7] = -v12; gh[8] = -t12;
 
-    H.fill(0);
     // ∇²K = Σ_jk 2(c_j c_k − a M_jk) I − 2γγᵀ with c = (1, −2, 1), M_01 = M_12 = 1, M_11 = −4.
     const wl = W * L;
-    alpha[0] = 2 * wl; alpha[1] = (-4 - 2 * a) * wl; alpha[2] = 2 * wl;
-    alpha[4] = (8 + 8 * a) * wl; alpha[5] = (-4 - 2 * a) * wl; alpha[8] = 2 * wl;
+    let a00 = 2 * wl, a10 = (-4 - 2 * a) * wl, a20 = 2 * wl, a11 = (8 + 8 * a) * wl, a21 = (-4 - 2 * a) * wl, a22 = 2 * wl;
     if (needChords) {
       // ∇²l = ½[(P1 − h1h1ᵀ)/r1 + (P2 − h2h2ᵀ)/r2], ∇²w = (P1 − h1h1ᵀ)/r1 − (P2 − h2h2ᵀ)/r2, where P1, P2
       // are the identity patterns [[I, −I], [−I, I]] on frames (i−1, i) and (i, i+1).
       const s1 = W * K * dL * 0.5 * i1 + cww * i1;
       const s2 = W * K * dL * 0.5 * i2 - cww * i2;
-      alpha[0] += s1; alpha[1] -= s1; alpha[4] += s1 + s2; alpha[5] -= s2; alpha[8] += s2;
+      a00 += s1; a10 -= s1; a11 += s1 + s2; a21 -= s2; a22 += s2;
     }
-    alpha[3] = alpha[1]; alpha[6] = alpha[2]; alpha[7] = alpha[5];
-    addIdentityPattern();
-    addOuter(-2 * wl, gh);
+    // The local 9×9 block (lower triangle): block (j, k) = α_jk B_jᵀB_k − 2wl (B_jᵀγ_j)(B_kᵀγ_k)ᵀ, where
+    // B_jᵀB_k = (B_kᵀB_j)ᵀ = s I − [w]× for j > k.
+    const g2 = -2 * wl;
+    for (let bj = 0; bj < 3; bj++) {
+      const ajj = bj === 0 ? a00 : bj === 1 ? a11 : a22;
+      for (let r = 0; r < 3; r++) {
+        const row = (bj * 3 + r) * 9 + bj * 3;
+        const gr = g2 * gh[bj * 3 + r];
+        for (let c = 0; c <= r; c++) H[row + c] = gr * gh[bj * 3 + c] + (r === c ? ajj : 0);
+      }
+    }
+    offDiagonalBlock(1, 0, a10, s01, u01, v01, t01, g2);
+    offDiagonalBlock(2, 1, a21, s12, u12, v12, t12, g2);
+    offDiagonalBlock(2, 0, a20, s02, u02, v02, t02, g2);
     if (needChords) {
       project(f, a0, -e1w, -e1x, -e1y, -e1z, h1, 0);
       project(f, b0, e1w, e1x, e1y, e1z, h1, 3);
@@ -232,7 +232,22 @@ export function tangentNewtonSystem(
       scatterMapped(vars, i, band, bw);
       continue;
     }
-    // Scatter the lower half of the local block into the band, skipping key frames.
+    // Scatter the lower half of the local block into the band, skipping key frames: unrolled when no
+    // frame of the term is a key frame and the band is the unconstrained one (the usual term).
+    if (bw === 9 && !isKey[i - 1] && !isKey[i] && !isKey[i + 1]) {
+      const R0 = 27 * (i - 1);
+      band[R0 + 0] += H[0]; band[R0 + 10] += H[9]; band[R0 + 9] += H[10]; band[R0 + 20] += H[18]; band[R0 + 19] += H[19];
+      band[R0 + 18] += H[20]; band[R0 + 30] += H[27]; band[R0 + 29] += H[28]; band[R0 + 28] += H[29]; band[R0 + 27] += H[30];
+      band[R0 + 40] += H[36]; band[R0 + 39] += H[37]; band[R0 + 38] += H[38]; band[R0 + 37] += H[39]; band[R0 + 36] += H[40];
+      band[R0 + 50] += H[45]; band[R0 + 49] += H[46]; band[R0 + 48] += H[47]; band[R0 + 47] += H[48]; band[R0 + 46] += H[49];
+      band[R0 + 45] += H[50]; band[R0 + 60] += H[54]; band[R0 + 59] += H[55]; band[R0 + 58] += H[56]; band[R0 + 57] += H[57];
+      band[R0 + 56] += H[58]; band[R0 + 55] += H[59]; band[R0 + 54] += H[60]; band[R0 + 70] += H[63]; band[R0 + 69] += H[64];
+      band[R0 + 68] += H[65]; band[R0 + 67] += H[66]; band[R0 + 66] += H[67]; band[R0 + 65] += H[68]; band[R0 + 64] += H[69];
+      band[R0 + 63] += H[70]; band[R0 + 80] += H[72]; band[R0 + 79] += H[73]; band[R0 + 78] += H[74]; band[R0 + 77] += H[75];
+      band[R0 + 76] += H[76]; band[R0 + 75] += H[77]; band[R0 + 74] += H[78]; band[R0 + 73] += H[79]; band[R0 + 72] += H[80];
+
+      continue;
+    }
     for (let bj = 0; bj < 3; bj++) {
       const fj = i - 1 + bj;
       if (isKey[fj]) continue;
