@@ -14,9 +14,7 @@
  * tolerance of the minimum without assembling the Hessian again: a warm re-solve factors it once.
  * Unit norm holds by construction (each step ends in a normalization) and key frames are never written.
  */
-import { conj, dot, mul, normalize } from '../quat/algebra.ts';
 import { InputError } from '../quat/errors.ts';
-import { pow } from '../quat/explog.ts';
 import type { Quat } from '../quat/types.ts';
 import type { Curve } from '../interp/curve.ts';
 import { bandCholesky, bandCholeskySolve, createBandMatrix, type BandMatrix } from './banded.ts';
@@ -83,24 +81,46 @@ function warmFrames(warm: Curve, keys: readonly Quat[], n: number): Float64Array
     throw new InputError(`Spring warm start has ${ki.length} keys, expected ${keys.length}`);
   }
   const f = Float64Array.from(warm.frames);
-  for (let i = 0; i < n; i++) {
-    const o = 4 * i;
-    const r = Math.hypot(f[o], f[o + 1], f[o + 2], f[o + 3]);
-    if (!(r > 0) || !Number.isFinite(r)) throw new InputError(`Spring warm start frame ${i} is zero or not finite`);
-    f[o] /= r; f[o + 1] /= r; f[o + 2] /= r; f[o + 3] /= r;
+  for (let o = 0; o < 4 * n; o += 4) {
+    const w = f[o], x = f[o + 1], y = f[o + 2], z = f[o + 3];
+    const r = Math.sqrt(w * w + x * x + y * y + z * z);
+    if (!(r > 0) || !Number.isFinite(r)) throw new InputError(`Spring warm start frame ${o >> 2} is zero or not finite`);
+    if (r !== 1) { f[o] = w / r; f[o + 1] = x / r; f[o + 2] = y / r; f[o + 3] = z / r; }
   }
   for (let k = 0; k < keys.length; k++) {
     const o = 4 * ki[k];
-    const old: Quat = [f[o], f[o + 1], f[o + 2], f[o + 3]];
-    const q = keys[k];
-    if (dot(old, q) < 0) return null;
-    if (old[0] === q[0] && old[1] === q[1] && old[2] === q[2] && old[3] === q[3]) continue;
-    const move = normalize(mul(q, conj(old)));
-    for (const [a, b] of [[k > 0 ? ki[k - 1] : ki[k], ki[k]], [ki[k], k + 1 < keys.length ? ki[k + 1] : ki[k]]]) {
+    const ow = f[o], ox = f[o + 1], oy = f[o + 2], oz = f[o + 3];
+    const [qw, qx, qy, qz] = keys[k];
+    if (ow * qw + ox * qx + oy * qy + oz * qz < 0) return null;
+    if (ow === qw && ox === qx && oy === qy && oz === qz) continue;
+    // The move r = Q_new·Q_old⁻¹ = [cos φ, sin φ·u] (φ ≤ π/2: same hemisphere), and r^w = [cos wφ, sin wφ·u]
+    // (report def. 15 / eq. 4.9: r^w = exp(w log r)).
+    let mw = qw * ow + qx * ox + qy * oy + qz * oz;
+    let mx = -qw * ox + qx * ow - qy * oz + qz * oy;
+    let my = -qw * oy + qy * ow - qz * ox + qx * oz;
+    let mz = -qw * oz + qz * ow - qx * oy + qy * ox;
+    const mr = Math.sqrt(mw * mw + mx * mx + my * my + mz * mz);
+    mw /= mr; mx /= mr; my /= mr; mz /= mr;
+    const sv = Math.sqrt(mx * mx + my * my + mz * mz);
+    if (!(sv > 0)) continue;
+    const phi = Math.atan2(sv, mw);
+    const ux = mx / sv, uy = my / sv, uz = mz / sv;
+    for (let side = 0; side < 2; side++) {
+      const a = side === 0 ? (k > 0 ? ki[k - 1] : ki[k]) : ki[k];
+      const b = side === 0 ? ki[k] : k + 1 < keys.length ? ki[k + 1] : ki[k];
       for (let j = a + 1; j < b; j++) {
-        const w = a === ki[k] ? (b - j) / (b - a) : (j - a) / (b - a);
-        const p = normalize(mul(pow(move, w), [f[4 * j], f[4 * j + 1], f[4 * j + 2], f[4 * j + 3]]));
-        f.set(p, 4 * j);
+        const wgt = side === 1 ? (b - j) / (b - a) : (j - a) / (b - a);
+        const c = Math.cos(wgt * phi), sn = Math.sin(wgt * phi);
+        const rx = sn * ux, ry = sn * uy, rz = sn * uz;
+        const p = 4 * j;
+        const pw = f[p], px = f[p + 1], py = f[p + 2], pz = f[p + 3];
+        // r^w · q_j, normalized.
+        const nw = c * pw - rx * px - ry * py - rz * pz;
+        const nx = c * px + rx * pw + ry * pz - rz * py;
+        const ny = c * py - rx * pz + ry * pw + rz * px;
+        const nz = c * pz + rx * py - ry * px + rz * pw;
+        const nr = Math.sqrt(nw * nw + nx * nx + ny * ny + nz * nz);
+        f[p] = nw / nr; f[p + 1] = nx / nr; f[p + 2] = ny / nr; f[p + 3] = nz / nr;
       }
     }
   }
@@ -140,12 +160,16 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   const bandwidth = constraints ? constraints.bandwidth : TANGENT_BANDWIDTH;
 
   const m = 3 * n;
-  const hess = createBandMatrix(m, bandwidth);
+  /** The assembled Hessian, kept for the damping tries; allocated by the first Newton iteration. */
+  let hess: BandMatrix | null = null;
   const work = createBandMatrix(m, bandwidth);
   const grad = new Float64Array(m);
   const rhs = new Float64Array(m);
   const delta = new Float64Array(m);
-  const ambient = new Float64Array(4 * n);
+  /** Euclidean gradient of F at the current frames, valid while `gradReady`; `candAmbient` the candidate's. */
+  let ambient = new Float64Array(4 * n);
+  let candAmbient = new Float64Array(4 * n);
+  let gradReady = false;
   let cand: Float64Array = new Float64Array(4 * n);
   let mu = 0;
   /** True while `work` holds a positive definite Cholesky factor (of H + μI at some earlier iterate). */
@@ -169,11 +193,14 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
     return true;
   }
 
+  const kept = opts.warm ? keptFactors.get(opts.warm.frames) : undefined;
+  const useKept = kept !== undefined && kept.factor.b === bandwidth && kept.factor.n === m && kept.l === (opts.l ?? 'one') && kept.ck === problem.ck && kept.cw === problem.cw && sameBytes(kept.isKey, problem.isKey);
   const state: SolverState = {
     frames,
     keyIndices,
     iteration: 0,
-    energy: springEnergy(problem, frames),
+    // With a kept factor the first iteration is a chord step, which needs this gradient.
+    energy: useKept ? springGradient(problem, frames, ambient) : springEnergy(problem, frames),
     gradientNorm: Infinity,
     stage: 0,
     stages: 1,
@@ -181,13 +208,28 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
     status: 'running',
   };
   if (!Number.isFinite(state.energy)) throw new InputError('Spring: the initial guess has a non-finite energy');
-  if (opts.warm) {
-    const kept = keptFactors.get(opts.warm.frames);
-    if (kept && kept.factor.b === bandwidth && kept.factor.n === m && kept.l === (opts.l ?? 'one') && kept.ck === problem.ck && kept.cw === problem.cw && sameBytes(kept.isKey, problem.isKey)) {
-      work.data.set(kept.factor.data);
-      haveFactor = true;
-      factorFresh = true;
-    }
+  if (useKept) {
+    // Warm re-solve from the frames of a finished solve: start with chord steps on its last factor.
+    work.data.set(kept.factor.data);
+    haveFactor = true;
+    factorFresh = true;
+    gradReady = true;
+  }
+
+  /** Evaluates F and its gradient at `cand` into `candAmbient`; on acceptance they become the current ones. */
+  function evaluateCandidate(): number {
+    return springGradient(problem, cand, candAmbient);
+  }
+  /** Makes `cand` (evaluated by {@link evaluateCandidate}, energy Ec) the current frames. */
+  function accept(Ec: number): void {
+    const old = state.frames;
+    state.frames = cand;
+    cand = old;
+    const g = ambient;
+    ambient = candAmbient;
+    candAmbient = g;
+    gradReady = true;
+    state.energy = Ec;
   }
 
   /** The step δ = −(factored H)⁻¹ grad into `delta`; returns gᵀδ, ‖δ‖² and the largest per-frame |δ_j|. */
@@ -219,7 +261,7 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
     factorFresh = false;
     if (!spend()) return 'done';
     const E = state.energy;
-    springGradient(problem, state.frames, ambient);
+    if (!gradReady) springGradient(problem, state.frames, ambient);
     tangentGradient(problem, state.frames, ambient, grad);
     state.gradientNorm = maxAbs(grad);
     if (!Number.isFinite(state.gradientNorm)) return 'newton';
@@ -233,13 +275,10 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
     // Linear convergence at a rate below 1e-2 per step, or back to Newton.
     if (big > MAX_STEP || pred > 1e-2 * lastChordPred) return 'newton';
     retract(problem, state.frames, delta, 1, cand);
-    const Ec = springEnergy(problem, cand);
+    const Ec = evaluateCandidate();
     if (!(Number.isFinite(Ec) && Ec <= E)) return 'newton';
     const rho = (E - Ec) / pred;
-    const old = state.frames;
-    state.frames = cand;
-    cand = old;
-    state.energy = Ec;
+    accept(Ec);
     if (Math.abs(rho - 1) < 0.1) {
       factorFresh = true;
       lastChordPred = pred;
@@ -260,7 +299,9 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   /** One Newton iteration; returns true if it took a step, and sets `status` when the solver is done. */
   function newton(): boolean {
     if (!spend()) return false;
+    hess ??= createBandMatrix(m, bandwidth);
     const E = tangentNewtonSystem(problem, state.frames, grad, hess, ambient);
+    gradReady = true;
     state.gradientNorm = maxAbs(grad);
     if (!Number.isFinite(E) || !Number.isFinite(state.gradientNorm)) {
       throw new Error('Spring fast solver: the energy or its gradient became non-finite (this is a bug: frames are unit)');
@@ -288,12 +329,9 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
         return false;
       }
       retract(problem, state.frames, delta, t, cand);
-      const Ec = springEnergy(problem, cand);
+      const Ec = evaluateCandidate();
       if (Number.isFinite(Ec) && Ec <= E) {
-        const old = state.frames;
-        state.frames = cand;
-        cand = old;
-        state.energy = Ec;
+        accept(Ec);
         const rho = (E - Ec) / pred;
         // An undamped Newton step whose quadratic model was exact to 1% and whose decrease was below
         // √tolerance·F: Newton converges quadratically, so the next decrease would be below tolerance·F.
