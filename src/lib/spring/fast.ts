@@ -162,9 +162,11 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   const m = 3 * n;
   /** The assembled Hessian, kept for the damping tries; allocated by the first Newton iteration. */
   let hess: BandMatrix | null = null;
-  const work = createBandMatrix(m, bandwidth);
+  /** The Cholesky factor in use (shared, read-only, while it is a kept one: see `ownWork`). */
+  let work: BandMatrix | null = null;
+  /** True once `work` is this solver's own, which Newton iterations overwrite. */
+  let ownWork = false;
   const grad = new Float64Array(m);
-  const rhs = new Float64Array(m);
   const delta = new Float64Array(m);
   /** Euclidean gradient of F at the current frames, valid while `gradReady`; `candAmbient` the candidate's. */
   let ambient = new Float64Array(4 * n);
@@ -181,6 +183,8 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   let factorFresh = false;
   /** The predicted decrease of the last chord step, to see that chord steps still shrink fast. */
   let lastChordPred = Infinity;
+  /** The ratio pred/lastChordPred of the chord step before the last (Infinity when there was none). */
+  let lastChordRate = Infinity;
   /** Work so far in frames: n per Hessian assembly, per Cholesky factorization and per chord step; at most MAX_FAST_WORK. */
   let work_ = 0;
   /** Books n frames of work; false (and status `max-iterations`) when that would pass MAX_FAST_WORK. */
@@ -210,7 +214,7 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   if (!Number.isFinite(state.energy)) throw new InputError('Spring: the initial guess has a non-finite energy');
   if (useKept) {
     // Warm re-solve from the frames of a finished solve: start with chord steps on its last factor.
-    work.data.set(kept.factor.data);
+    work = kept.factor;
     haveFactor = true;
     factorFresh = true;
     gradReady = true;
@@ -234,11 +238,11 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
 
   /** The step δ = −(factored H)⁻¹ grad into `delta`; returns gᵀδ, ‖δ‖² and the largest per-frame |δ_j|. */
   function solveStep(): { gd: number; dd: number; big: number } {
-    for (let r = 0; r < m; r++) rhs[r] = -grad[r];
-    bandCholeskySolve(work, rhs, delta);
+    bandCholeskySolve(work!, grad, delta);
     let gd = 0, dd = 0, big = 0;
     for (let j = 0; j < n; j++) {
-      const a = delta[3 * j], b = delta[3 * j + 1], c = delta[3 * j + 2];
+      const a = -delta[3 * j], b = -delta[3 * j + 1], c = -delta[3 * j + 2];
+      delta[3 * j] = a; delta[3 * j + 1] = b; delta[3 * j + 2] = c;
       gd += grad[3 * j] * a + grad[3 * j + 1] * b + grad[3 * j + 2] * c;
       const s = a * a + b * b + c * c;
       dd += s;
@@ -280,6 +284,12 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
     const rho = (E - Ec) / pred;
     accept(Ec);
     if (Math.abs(rho - 1) < 0.1) {
+      // Chord steps converge linearly: with each decrease θ times the one before, what remains after this
+      // step is about θ·pred/(1 − θ). Once two successive rates agree that this is below a tenth of the
+      // tolerance, F is within tolerance·F of the minimum without another gradient and solve to see it.
+      const theta = Math.max(pred / lastChordPred, lastChordRate);
+      if (theta < 1 && (theta * pred) / (1 - theta) <= 0.1 * tolerance * Ec) state.status = 'converged';
+      lastChordRate = lastChordPred === Infinity ? Infinity : pred / lastChordPred;
       factorFresh = true;
       lastChordPred = pred;
     }
@@ -311,8 +321,12 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
     const muMin = 1e-12 * (scale || 1);
     for (let tries = 0; tries < MAX_TRIES; tries++) {
       if (!spend()) return false;
-      work.data.set(hess.data);
-      if (!bandCholesky(work, mu)) {
+      if (!ownWork) {
+        work = createBandMatrix(m, bandwidth);
+        ownWork = true;
+      }
+      work!.data.set(hess.data);
+      if (!bandCholesky(work!, mu)) {
         haveFactor = false;
         mu = Math.max(10 * mu, muMin);
         continue;
@@ -342,6 +356,7 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
         // A full undamped step the model predicted well: the next iteration tries this factor again.
         factorFresh = mu === 0 && t === 1 && Math.abs(rho - 1) < 0.1;
         lastChordPred = Infinity;
+        lastChordRate = Infinity;
         mu = rho > 0.75 ? (mu / 10 < muMin ? 0 : mu / 10) : rho < 0.25 ? Math.max(4 * mu, muMin) : mu;
         return true;
       }
@@ -363,7 +378,7 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
         if (iterate()) state.iteration++;
         if (state.status !== 'running') {
           state.done = true;
-          if (haveFactor && state.status === 'converged') keptFactors.set(state.frames, { factor: work, isKey: problem.isKey, l: opts.l ?? 'one', ck: problem.ck, cw: problem.cw });
+          if (haveFactor && state.status === 'converged') keptFactors.set(state.frames, { factor: work!, isKey: problem.isKey, l: opts.l ?? 'one', ck: problem.ck, cw: problem.cw });
           break;
         }
       }
