@@ -257,9 +257,9 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
    * costs a gradient and two triangular solves instead of a Hessian assembly and factorization. The
    * factor is positive definite, so δ is a descent direction, and its decrement ½gᵀH⁻¹g estimates how far
    * F is above the minimum. Returns 'done' (status set) when that is below tolerance·F or the work cap is
-   * reached, 'step' when it took an
-   * accepted step, or 'newton' when a full Newton iteration must follow (the step failed, or chord steps
-   * shrink too slowly to be worth it).
+   * reached, 'step' when it took an accepted step (after which a Newton iteration follows if chord steps
+   * shrink too slowly to be worth going on), or 'newton' when a full Newton iteration must follow instead
+   * (the step was too long or did not descend).
    */
   function chord(): 'done' | 'step' | 'newton' {
     factorFresh = false;
@@ -276,14 +276,16 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
       state.status = 'converged';
       return 'done';
     }
-    // Linear convergence at a rate below 1e-2 per step, or back to Newton.
-    if (big > MAX_STEP || pred > 1e-2 * lastChordPred) return 'newton';
+    if (big > MAX_STEP) return 'newton';
+    // Linear convergence at a rate below 1e-2 per step, or back to Newton after this step: the step is
+    // paid for and still descends, and the Newton iteration then starts closer to the minimum.
+    const slow = pred > 1e-2 * lastChordPred;
     retract(problem, state.frames, delta, 1, cand);
     const Ec = evaluateCandidate();
     if (!(Number.isFinite(Ec) && Ec <= E)) return 'newton';
     const rho = (E - Ec) / pred;
     accept(Ec);
-    if (Math.abs(rho - 1) < 0.1) {
+    if (!slow && Math.abs(rho - 1) < 0.1) {
       // Chord steps converge linearly: with each decrease θ times the one before, what remains after this
       // step is about θ·pred/(1 − θ). Once two successive rates agree that this is below a tenth of the
       // tolerance, F is within tolerance·F of the minimum without another gradient and solve to see it.
