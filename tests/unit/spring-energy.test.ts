@@ -192,35 +192,57 @@ describe('bandCholesky', () => {
     for (let i = 0; i < n; i++) expect(Math.abs(sol[i] - x[i])).toBeLessThan(1e-12);
   });
 
-  it('at half-bandwidth 8 (the unrolled path) gives the generic factor and solution bit for bit, and solves to 1e-12', () => {
-    const rand = mulberry32(5);
-    const n = 61, b = 8;
-    const A = createBandMatrix(n, b);
-    // The same matrix stored with b = 9 runs the generic loops (the extra diagonal is zero).
-    const G = createBandMatrix(n, b + 1);
+  /** Dense Cholesky row by row, every sum over k = 0 … j − 1 ascending (zeros included), 1/L_jj as a reciprocal. */
+  function denseCholesky(A: number[][], shift: number): number[][] {
+    const n = A.length;
+    const L = A.map((r) => r.map(() => 0));
+    const inv: number[] = [];
+    for (let i = 0; i < n; i++) {
+      for (let j = 0; j < i; j++) {
+        let t = A[i][j];
+        for (let k = 0; k < j; k++) t -= L[i][k] * L[j][k];
+        L[i][j] = t * inv[j];
+      }
+      let s = A[i][i] + shift;
+      for (let k = 0; k < i; k++) s -= L[i][k] * L[i][k];
+      L[i][i] = Math.sqrt(s);
+      inv[i] = 1 / L[i][i];
+    }
+    return L;
+  }
+  /** A random symmetric positive definite band matrix, with entries at distance > 8 only in rows `wide`. */
+  function randomBand(n: number, b: number, wide: (r: number) => boolean, seed: number): { band: ReturnType<typeof createBandMatrix>; dense: number[][] } {
+    const rand = mulberry32(seed);
+    const band = createBandMatrix(n, b);
+    const dense = Array.from({ length: n }, () => new Array<number>(n).fill(0));
     for (let r = 0; r < n; r++) {
       for (let c = Math.max(0, r - b); c <= r; c++) {
-        const v = r === c ? 14 + rand() : rand() - 0.5;
-        A.data[r * (b + 1) + r - c] = v;
-        G.data[r * (b + 2) + r - c] = v;
+        if (r - c > 8 && !wide(r)) continue;
+        const v = r === c ? 3 * b + rand() : rand() - 0.5;
+        band.data[r * (b + 1) + r - c] = v;
+        dense[r][c] = v;
+        dense[c][r] = v;
       }
     }
-    const x = Float64Array.from({ length: n }, () => rand() - 0.5);
-    const y = bandMultiply(A, x, new Float64Array(n));
-    expect(bandCholesky(A, 0.25)).toBe(true);
-    expect(bandCholesky(G, 0.25)).toBe(true);
-    for (let r = 0; r < n; r++) for (let d = 0; d <= b; d++) expect(Object.is(A.data[r * (b + 1) + d], G.data[r * (b + 2) + d])).toBe(true);
-    const s8 = bandCholeskySolve(A, y, new Float64Array(n));
-    const s9 = bandCholeskySolve(G, y, new Float64Array(n));
-    for (let i = 0; i < n; i++) expect(Object.is(s8[i], s9[i])).toBe(true);
-    // Unshifted: the solution of A x = y.
-    const B = createBandMatrix(n, b);
-    for (let r = 0; r < n; r++) for (let c = Math.max(0, r - b); c <= r; c++) B.data[r * (b + 1) + r - c] = r === c ? 14 + ((r * 7) % 5) : Math.sin(r + 3 * c);
-    const z = bandMultiply(B, x, new Float64Array(n));
-    expect(bandCholesky(B)).toBe(true);
-    const sol = bandCholeskySolve(B, z, new Float64Array(n));
-    for (let i = 0; i < n; i++) expect(Math.abs(sol[i] - x[i])).toBeLessThan(1e-12);
-  });
+    return { band, dense };
+  }
+
+  for (const [b, label] of [[8, 'half-bandwidth 8 (unrolled rows)'], [14, 'half-bandwidth 14 with a few wide rows (envelope rows and unrolled ones)']] as const) {
+    it(`at ${label}: the dense row-by-row factor bit for bit, and solutions to 1e-12`, () => {
+      const n = 61;
+      const { band, dense } = randomBand(n, b, (r) => r === 20 || r === 21 || r === 45, 5 + b);
+      const L = denseCholesky(dense, 0.25);
+      const F = { ...band, data: Float64Array.from(band.data) };
+      expect(bandCholesky(F, 0.25)).toBe(true);
+      for (let r = 0; r < n; r++) for (let c = Math.max(0, r - b); c <= r; c++) expect(Object.is(F.data[r * (b + 1) + r - c], L[r][c]), `L(${r}, ${c})`).toBe(true);
+      // Unshifted: the solution of A x = y.
+      const x = Float64Array.from({ length: n }, (_, i) => Math.sin(3 * i + 1));
+      const y = bandMultiply(band, x, new Float64Array(n));
+      expect(bandCholesky(band)).toBe(true);
+      const sol = bandCholeskySolve(band, y, new Float64Array(n));
+      for (let i = 0; i < n; i++) expect(Math.abs(sol[i] - x[i])).toBeLessThan(1e-12);
+    });
+  }
 
   it('at half-bandwidth 8 reports a pivot that fails past the first eight rows', () => {
     const n = 30, b = 8;

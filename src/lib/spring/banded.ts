@@ -10,6 +10,11 @@ export interface BandMatrix {
   readonly n: number;
   readonly b: number;
   readonly data: Float64Array;
+  /**
+   * Set by {@link bandCholesky} when b > 8: the column of each row's first entry that may be non-zero (its
+   * envelope, which L shares with A), so the solves skip the zeros left of it.
+   */
+  envelope?: Int32Array;
 }
 
 /** A zero band matrix. */
@@ -25,19 +30,41 @@ let pivotInv = new Float64Array(0);
  * adding `shift` to every diagonal entry (the Levenberg–Marquardt damping). Returns false, leaving `a`
  * half-overwritten, when a pivot is not positive (A + shift·I is not positive definite) or not finite.
  *
- * Row by row (L_ij = (A_ij − Σ_{k<j} L_ik L_jk)/L_jj, then L_ii = √(A_ii + shift − Σ_{k<i} L_ik²)); for the
- * `fast` solver's half-bandwidth 8 the rows past the first eight run unrolled ({@link cholesky8}), with the
- * same operations in the same order, so both paths give the same factor bit for bit.
+ * Row by row: L_ij = (A_ij − Σ_{k<j} L_ik L_jk)/L_jj, then L_ii = √(A_ii + shift − Σ_{k<i} L_ik²), each sum
+ * from the first non-zero entry of row i on (L is zero left of A's envelope). Rows past the eighth whose
+ * envelope lies within 8 of the diagonal — every row at the `fast` solver's half-bandwidth 8, and all but
+ * the rows near a constraint at the wider bands of angular-velocity constraints — run unrolled
+ * ({@link cholesky8}), with the same operations in the same order: the same factor bit for bit.
  */
 export function bandCholesky(a: BandMatrix, shift = 0): boolean {
   const { n, b, data } = a;
   const w = b + 1;
   if (pivotInv.length < n) pivotInv = new Float64Array(Math.max(n, 2 * pivotInv.length));
   const inv = pivotInv;
-  const generic = b === 8 ? Math.min(n, 8) : n;
-  for (let i = 0; i < generic; i++) {
+  let env: Int32Array | undefined;
+  if (b > 8) {
+    env = a.envelope && a.envelope.length === n ? a.envelope : new Int32Array(n);
+    a.envelope = env;
+  }
+  /** True when row i has no entry farther than 8 left of the diagonal (only zeros at distances 9…b). */
+  const narrow = (i: number): boolean => {
     const rowI = i * w;
-    const j0 = i - b > 0 ? i - b : 0;
+    for (let d = 9; d <= b; d++) if (data[rowI + d] !== 0) return false;
+    return true;
+  };
+  for (let i = 0; i < n; ) {
+    if (b >= 8 && i >= 8 && narrow(i)) {
+      let e = i + 1;
+      while (e < n && narrow(e)) e++;
+      if (env) for (let r = i; r < e; r++) env[r] = r - 8;
+      if (!cholesky8(data, inv, w, i, e, shift)) return false;
+      i = e;
+      continue;
+    }
+    const rowI = i * w;
+    let j0 = i - b > 0 ? i - b : 0;
+    while (j0 < i && data[rowI + (i - j0)] === 0) j0++;
+    if (env) env[i] = j0;
     // Below the diagonal: L_ij = (A_ij − Σ_k L_ik L_jk) / L_jj, columns left to right.
     for (let j = j0; j < i; j++) {
       const rowJ = j * w;
@@ -55,23 +82,28 @@ export function bandCholesky(a: BandMatrix, shift = 0): boolean {
     const lii = Math.sqrt(s);
     data[rowI] = lii;
     inv[i] = 1 / lii;
+    i++;
   }
-  return generic === n || cholesky8(data, inv, n, shift);
+  return true;
 }
 
-/** Rows i ≥ 8 of bandCholesky for b = 8, unrolled: the same operations in the same order (bit-identical). */
-function cholesky8(data: Float64Array, inv: Float64Array, n: number, shift: number): boolean {
-  for (let i = 8; i < n; i++) {
-    const R = i * 9;
-    const o8 = R - 72;
-    const o7 = R - 63;
-    const o6 = R - 54;
-    const o5 = R - 45;
-    const o4 = R - 36;
-    const o3 = R - 27;
-    const o2 = R - 18;
-    const o1 = R - 9;
-    const l8 = (data[R + 8]) * inv[i - 8];
+/**
+ * Rows i0 ≤ i < i1 (i0 ≥ 8) of `bandCholesky` for rows whose envelope lies within 8 of the diagonal, unrolled: the
+ * same operations in the same order as the generic loop (which only adds zero terms), so the same factor bit
+ * for bit. Row stride w = b + 1 ≥ 9. Returns false at a pivot that is not positive or not finite.
+ */
+function cholesky8(data: Float64Array, inv: Float64Array, w: number, i0: number, i1: number, shift: number): boolean {
+  for (let i = i0; i < i1; i++) {
+    const R = i * w;
+    const o8 = R - 8 * w;
+    const o7 = R - 7 * w;
+    const o6 = R - 6 * w;
+    const o5 = R - 5 * w;
+    const o4 = R - 4 * w;
+    const o3 = R - 3 * w;
+    const o2 = R - 2 * w;
+    const o1 = R - w;
+    const l8 = data[R + 8] * inv[i - 8];
     data[R + 8] = l8;
     const l7 = (data[R + 7] - l8 * data[o7 + 1]) * inv[i - 7];
     data[R + 7] = l7;
@@ -89,9 +121,9 @@ function cholesky8(data: Float64Array, inv: Float64Array, n: number, shift: numb
     data[R + 1] = l1;
     const s = data[R] + shift - l8 * l8 - l7 * l7 - l6 * l6 - l5 * l5 - l4 * l4 - l3 * l3 - l2 * l2 - l1 * l1;
     if (!(s > 0) || !Number.isFinite(s)) return false;
-    const ljj = Math.sqrt(s);
-    data[R] = ljj;
-    inv[i] = 1 / ljj;
+    const lii = Math.sqrt(s);
+    data[R] = lii;
+    inv[i] = 1 / lii;
   }
   return true;
 }
@@ -104,19 +136,20 @@ export function bandCholeskySolve(l: BandMatrix, rhs: Float64Array, x: Float64Ar
     return x;
   }
   const w = b + 1;
-  // Forward: L y = rhs.
+  const env = l.envelope && l.envelope.length === n ? l.envelope : null;
+  // Forward: L y = rhs, each row from its envelope on.
   for (let i = 0; i < n; i++) {
     let t = rhs[i];
-    const k0 = i - b > 0 ? i - b : 0;
+    const k0 = env ? (env[i] > 0 ? env[i] : 0) : i - b > 0 ? i - b : 0;
     for (let k = k0; k < i; k++) t -= data[i * w + (i - k)] * x[k];
     x[i] = t / data[i * w];
   }
-  // Backward: Lᵀ x = y.
+  // Backward: Lᵀ x = y, column by column: x_i = y_i / L_ii, then y_k −= L_ik x_i along row i's envelope.
   for (let i = n - 1; i >= 0; i--) {
-    let t = x[i];
-    const kMax = i + b < n - 1 ? i + b : n - 1;
-    for (let k = i + 1; k <= kMax; k++) t -= data[k * w + (k - i)] * x[k];
-    x[i] = t / data[i * w];
+    const xi = x[i] / data[i * w];
+    x[i] = xi;
+    const k0 = env ? (env[i] > 0 ? env[i] : 0) : i - b > 0 ? i - b : 0;
+    for (let k = k0; k < i; k++) x[k] -= data[i * w + (i - k)] * xi;
   }
   return x;
 }
