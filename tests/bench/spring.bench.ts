@@ -10,8 +10,14 @@
  * `gap` = energy_ck / min − 1, the largest |‖q‖ − 1| (`unit_err`), whether the key frames are the
  * prepared keys bit for bit (`keys_exact`), and Squad's and Slerp's eq. 6.23 energies on the same frame
  * count and key indices (`squad_energy`, `slerp_energy`, `same_key_indices`).
+ *
+ * `spring.api.cold.<frames>` and `spring.api.warm.<frames>` (issue 16; 550, 2000 and 5000 frames) time the public
+ * `spring()`, what the worker and a library user call (set-up, solve, unit frames, comparison energy): cold from
+ * the Slerp guess on table51, and warm after key 2 turns by 5° from the cold result (`warm: result.curve`), the
+ * two interleaved on wall time and on this process's CPU time, with the 1-minute load average at start and end.
  */
 import { readFileSync } from 'node:fs';
+import { loadavg } from 'node:os';
 import {
   CHAPTER7_PRESETS,
   computeCurve,
@@ -225,6 +231,61 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
       constraint_err: constraintErr,
       goal_under_10ms: ms < 10,
     });
+  }
+
+  // Issue 16: the public spring() cold and warm at 550, 2000 and 5000 frames (table51; key 2 turned by 5°).
+  {
+    const goals: Record<number, { warm?: number; cold?: number }> = { 550: { warm: 1 }, 2000: { cold: 10 }, 5000: { warm: 16 } };
+    for (const n of [550, 2000, 5000]) {
+      const load0 = loadavg()[0];
+      const base = spring(t51.keys, n, {});
+      const warmApi = { warm: base.curve };
+      for (let i = 0; i < (quick ? 2 : 10); i++) {
+        spring(t51.keys, n, {});
+        spring(moved, n, warmApi);
+      }
+      const r = quick ? 3 : n > 2000 ? 9 : 15;
+      const fns = { cold: () => spring(t51.keys, n, {}), warm: () => spring(moved, n, warmApi) };
+      const wallApi = timeInterleaved(fns, r);
+      const cpuApi = timeInterleaved(fns, r, cpuClock);
+      const load1 = loadavg()[0];
+      const c = spring(t51.keys, n, {});
+      const w = spring(moved, n, warmApi);
+      const wc = spring(moved, n, {});
+      const sameKeys = Array.from(wc.curve.keyIndices).join() === Array.from(w.curve.keyIndices).join();
+      const g = goals[n] ?? {};
+      const load = [Math.round(load0 * 100) / 100, Math.round(load1 * 100) / 100].join('/');
+      out.push({
+        name: `spring.api.cold.${n}`,
+        ms: wallApi.cold,
+        cpu_ms: cpuApi.cold,
+        iterations: c.iterations,
+        status: c.status ?? '',
+        energy: c.energy ?? NaN,
+        unit_err: normError(c.curve.frames),
+        keys_exact: keysExact(c.curve.frames, c.curve.keyIndices, prepareKeys(t51.keys)),
+        loadavg_1min: load,
+        ...(g.cold !== undefined ? { goal_ms: g.cold, goal_met: wallApi.cold < g.cold } : {}),
+      });
+      out.push({
+        name: `spring.api.warm.${n}`,
+        ms: wallApi.warm,
+        cpu_ms: cpuApi.warm,
+        iterations: w.iterations,
+        status: w.status ?? '',
+        energy: w.energy ?? NaN,
+        // A cold solve of the moved keys: with the same key indices the warm re-solve must reach its minimum.
+        energy_cold_moved: wc.energy ?? NaN,
+        same_key_indices: sameKeys,
+        rel_gap_vs_cold_moved: sameKeys ? (w.energy ?? NaN) / (wc.energy ?? NaN) - 1 : null,
+        unit_err: normError(w.curve.frames),
+        keys_exact: keysExact(w.curve.frames, w.curve.keyIndices, prepareKeys(moved)),
+        cold_ms: wallApi.cold,
+        ratio_cold_over_warm: wallApi.cold / wallApi.warm,
+        loadavg_1min: load,
+        ...(g.warm !== undefined ? { goal_ms: g.warm, goal_met: wallApi.warm < g.warm } : {}),
+      });
+    }
   }
 
   // The goals of issue 4, each read off the entries above (true = met in this run).

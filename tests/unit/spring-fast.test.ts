@@ -100,6 +100,54 @@ describe('createFastSolver', () => {
     expectKeysExact(warm.frames, warm.keyIndices, prepareKeys(keys));
   });
 
+  it('re-solves warm through spring() from a previous result (its kept Hessian factor) to the cold minimum of the moved keys, at 550 and 2000 frames', () => {
+    const p = getPreset('table51');
+    for (const n of [550, 2000]) {
+      const base = spring(p.keys, n, {});
+      const keys = [...p.keys];
+      keys[2] = normalize(mul(fromAxisAngle([0, 0, 1], (5 * Math.PI) / 180), keys[2]));
+      const warm = spring(keys, n, { warm: base.curve });
+      // The same frames in a new array: no kept factor, Newton from the warm guess.
+      const plain = spring(keys, n, { warm: { frames: Float64Array.from(base.curve.frames), keyIndices: base.curve.keyIndices } });
+      const solverEnergy = (f: Float64Array) => springEnergy(createSpringProblem(n, warm.curve.keyIndices, {}), f);
+      expect(warm.status).toBe('converged');
+      expect(warm.iterations).toBeLessThanOrEqual(3);
+      expect(Math.abs(solverEnergy(warm.curve.frames) / solverEnergy(plain.curve.frames) - 1), `${n} frames`).toBeLessThan(1e-9);
+      const cold = spring(keys, n, { keyIndices: warm.curve.keyIndices });
+      expect(Math.abs(warm.energy! / cold.energy! - 1), `${n} frames vs cold`).toBeLessThan(1e-9);
+      expect(normError(warm.curve.frames)).toBeLessThan(1e-15);
+      expectKeysExact(warm.curve.frames, warm.curve.keyIndices, prepareKeys(keys));
+    }
+  });
+
+  it('follows a drag of 12 warm re-solves, each from the last result, at the cold minimum of every step (1e-9)', () => {
+    const p = getPreset('global');
+    const n = 550;
+    let last = spring(p.keys, n, { ck: p.ck });
+    const keys = [...p.keys];
+    for (let s = 1; s <= 12; s++) {
+      keys[1] = normalize(mul(fromAxisAngle([0.3, 1, 0], (2 * Math.PI) / 180), keys[1]));
+      const warm = spring(keys, n, { ck: p.ck, warm: last.curve });
+      const cold = spring(keys, n, { ck: p.ck, keyIndices: warm.curve.keyIndices });
+      // F as the solver minimizes it (the preset's c_k), not the comparison energy (c_k = 1).
+      const F = (f: Float64Array) => springEnergy(createSpringProblem(n, warm.curve.keyIndices, { ck: p.ck }), f);
+      expect(warm.status, `step ${s}`).toBe('converged');
+      expect(Math.abs(F(warm.curve.frames) / F(cold.curve.frames) - 1), `step ${s}`).toBeLessThan(1e-9);
+      expectKeysExact(warm.curve.frames, warm.curve.keyIndices, prepareKeys(keys));
+      last = warm;
+    }
+  });
+
+  it('does not reuse a kept factor for other energy options: a warm start with another c_k reaches that c_k\'s minimum', () => {
+    const p = getPreset('table51');
+    const base = spring(p.keys, 550, { ck: 1 });
+    const warm = spring(p.keys, 550, { ck: 3, warm: base.curve });
+    const cold = spring(p.keys, 550, { ck: 3 });
+    const F = (f: Float64Array) => springEnergy(createSpringProblem(550, cold.curve.keyIndices, { ck: 3 }), f);
+    expect(warm.status).toBe('converged');
+    expect(Math.abs(F(warm.curve.frames) / F(cold.curve.frames) - 1)).toBeLessThan(1e-9);
+  });
+
   it('never raises the energy from one Newton step to the next', () => {
     const p = getPreset('global');
     const s = createFastSolver(p.keys, 550, { ck: p.ck });
