@@ -11,7 +11,10 @@
  * accepted only if F does not rise, so the energy never increases and no NaN is ever kept. Close to the
  * minimum, where a full Newton step was predicted well, the next steps reuse its Hessian factor with the
  * new gradient (chord steps: a gradient and two triangular solves), which also tells when F is within the
- * tolerance of the minimum without assembling the Hessian again: a warm re-solve factors it once.
+ * tolerance of the minimum without assembling the Hessian again. A solve that converged keeps its last
+ * factor with its frames (weakly, by the frames array), and a warm re-solve from those frames — a key
+ * dragged a little — starts with chord steps on it: no assembly and no factorization unless those steps
+ * stall, in which case Newton takes over as from any warm guess.
  * Unit norm holds by construction (each step ends in a normalization) and key frames are never written.
  */
 import { InputError } from '../quat/errors.ts';
@@ -41,7 +44,10 @@ export interface FastOptions extends SpringSolverOptions {
   /**
    * Warm start: a previous solution with the same frame count and key count (e.g. before one key was
    * dragged). Its frames are the initial guess, its key indices are kept, and the new keys are written
-   * at them; the initial-guess options are then ignored.
+   * at them; the initial-guess options are then ignored. When `frames` is the very array a converged fast
+   * solve ended with (`spring(...).curve.frames`, or a finished solver's `state.frames`) and the problem
+   * has the same shape and energy options, the re-solve also reuses that solve's Hessian factor (chord
+   * steps; typically three steps and no Hessian assembly at all). The minimum reached is the same either way.
    */
   readonly warm?: Curve;
 }
