@@ -166,7 +166,7 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   const bandwidth = constraints ? constraints.bandwidth : TANGENT_BANDWIDTH;
 
   const m = 3 * n;
-  /** The assembled Hessian, kept for the damping tries; allocated by the first Newton iteration. */
+  /** A copy of the assembled Hessian for damping tries after the first; allocated when one is needed. */
   let hess: BandMatrix | null = null;
   /** The Cholesky factor in use (shared, read-only, while it is a kept one: see `ownWork`). */
   let work: BandMatrix | null = null;
@@ -317,23 +317,36 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   /** One Newton iteration; returns true if it took a step, and sets `status` when the solver is done. */
   function newton(): boolean {
     if (!spend()) return false;
-    hess ??= createBandMatrix(m, bandwidth);
-    const E = tangentNewtonSystem(problem, state.frames, grad, hess, ambient);
+    if (!ownWork) {
+      work = createBandMatrix(m, bandwidth);
+      ownWork = true;
+    }
+    // Assembled straight into `work`, which the first factorization overwrites; only when a damping try
+    // follows is the Hessian assembled again into `hess`, a copy for the further tries.
+    const E = tangentNewtonSystem(problem, state.frames, grad, work!, ambient);
+    haveFactor = false;
     gradReady = true;
     state.gradientNorm = maxAbs(grad);
     if (!Number.isFinite(E) || !Number.isFinite(state.gradientNorm)) {
       throw new Error('Spring fast solver: the energy or its gradient became non-finite (this is a bug: frames are unit)');
     }
     let scale = 0;
-    for (let r = 0; r < m; r++) scale = Math.max(scale, Math.abs(hess.data[r * (bandwidth + 1)]));
+    for (let r = 0; r < m; r++) scale = Math.max(scale, Math.abs(work!.data[r * (bandwidth + 1)]));
     const muMin = 1e-12 * (scale || 1);
+    let pristine = true;
+    let saved = false;
     for (let tries = 0; tries < MAX_TRIES; tries++) {
       if (!spend()) return false;
-      if (!ownWork) {
-        work = createBandMatrix(m, bandwidth);
-        ownWork = true;
+      if (!pristine) {
+        if (!saved) {
+          if (!spend()) return false;
+          hess ??= createBandMatrix(m, bandwidth);
+          tangentNewtonSystem(problem, state.frames, grad, hess, ambient);
+          saved = true;
+        }
+        work!.data.set(hess!.data);
       }
-      work!.data.set(hess.data);
+      pristine = false;
       if (!bandCholesky(work!, mu)) {
         haveFactor = false;
         mu = Math.max(10 * mu, muMin);
