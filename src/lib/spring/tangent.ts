@@ -29,7 +29,6 @@ const kh = new Float64Array(9); // B̂ᵀ∇K
 const h1 = new Float64Array(9); // B̂ᵀ(−e1, e1, 0)
 const h2 = new Float64Array(9); // B̂ᵀ(0, e2, −e2)
 const H = new Float64Array(81);
-const amb = new Float64Array(12); // ambient gradient of the term at (q_{i−1}, q_i, q_{i+1})
 
 /** Writes Bᵀv (3 numbers) at out[o..o+2] for the frame q = f[qo..qo+3] and the 4-vector v. */
 function project(f: Float64Array, qo: number, vw: number, vx: number, vy: number, vz: number, out: Float64Array, o: number): void {
@@ -60,6 +59,17 @@ function addSym(s: number, u: Float64Array, v: Float64Array): void {
     const row = r * 9;
     for (let c = 0; c <= r; c++) H[row + c] += ur * v[c] + vr * u[c];
   }
+}
+
+/** Writes the lower triangle of diagonal block (bj, bj) of the local block: α I − 2wl·(B_jᵀγ_j)(B_jᵀγ_j)ᵀ. */
+function diagonalBlock(bj: number, alpha: number, g2: number): void {
+  const o = bj * 3;
+  const m0 = o * 9 + o, m1 = m0 + 9, m2 = m0 + 18;
+  const x = gh[o], y = gh[o + 1], z = gh[o + 2];
+  const gx = g2 * x, gy = g2 * y, gz = g2 * z;
+  H[m0] = gx * x + alpha;
+  H[m1] = gy * x; H[m1 + 1] = gy * y + alpha;
+  H[m2] = gz * x; H[m2 + 1] = gz * y; H[m2 + 2] = gz * z + alpha;
 }
 
 /**
@@ -141,19 +151,18 @@ export function tangentNewtonSystem(
     const Gqy = -4 * dy - 2 * a * (dy - 2 * qy), Gqz = -4 * dz - 2 * a * (dz - 2 * qz);
     // ∇l = ½(h1 + h2), h1 = (−e1, e1, 0), h2 = (0, e2, −e2); ∇w = h1 − h2.
     const cl = W * K * dL * 0.5, cww = 2 * cw * w;
-    amb[0] = W * L * Gpw - cl * e1w - cww * e1w;
-    amb[1] = W * L * Gpx - cl * e1x - cww * e1x;
-    amb[2] = W * L * Gpy - cl * e1y - cww * e1y;
-    amb[3] = W * L * Gpz - cl * e1z - cww * e1z;
-    amb[4] = W * L * Gqw + cl * (e1w + e2w) + cww * (e1w - e2w);
-    amb[5] = W * L * Gqx + cl * (e1x + e2x) + cww * (e1x - e2x);
-    amb[6] = W * L * Gqy + cl * (e1y + e2y) + cww * (e1y - e2y);
-    amb[7] = W * L * Gqz + cl * (e1z + e2z) + cww * (e1z - e2z);
-    amb[8] = W * L * Gpw - cl * e2w + cww * e2w;
-    amb[9] = W * L * Gpx - cl * e2x + cww * e2x;
-    amb[10] = W * L * Gpy - cl * e2y + cww * e2y;
-    amb[11] = W * L * Gpz - cl * e2z + cww * e2z;
-    for (let t = 0; t < 12; t++) ambient[a0 + t] += amb[t];
+    ambient[a0 + 0] += W * L * Gpw - cl * e1w - cww * e1w;
+    ambient[a0 + 1] += W * L * Gpx - cl * e1x - cww * e1x;
+    ambient[a0 + 2] += W * L * Gpy - cl * e1y - cww * e1y;
+    ambient[a0 + 3] += W * L * Gpz - cl * e1z - cww * e1z;
+    ambient[a0 + 4] += W * L * Gqw + cl * (e1w + e2w) + cww * (e1w - e2w);
+    ambient[a0 + 5] += W * L * Gqx + cl * (e1x + e2x) + cww * (e1x - e2x);
+    ambient[a0 + 6] += W * L * Gqy + cl * (e1y + e2y) + cww * (e1y - e2y);
+    ambient[a0 + 7] += W * L * Gqz + cl * (e1z + e2z) + cww * (e1z - e2z);
+    ambient[a0 + 8] += W * L * Gpw - cl * e2w + cww * e2w;
+    ambient[a0 + 9] += W * L * Gpx - cl * e2x + cww * e2x;
+    ambient[a0 + 10] += W * L * Gpy - cl * e2y + cww * e2y;
+    ambient[a0 + 11] += W * L * Gpz - cl * e2z + cww * e2z;
 
     // Skip the Hessian of terms that touch no free frame.
     if (vars ? vars[i - 1]! < 0 && vars[i]! < 0 && vars[i + 1]! < 0 : isKey[i - 1] && isKey[i] && isKey[i + 1]) continue;
@@ -190,14 +199,9 @@ export function tangentNewtonSystem(
     // The local 9×9 block (lower triangle): block (j, k) = α_jk B_jᵀB_k − 2wl (B_jᵀγ_j)(B_kᵀγ_k)ᵀ, where
     // B_jᵀB_k = (B_kᵀB_j)ᵀ = s I − [w]× for j > k.
     const g2 = -2 * wl;
-    for (let bj = 0; bj < 3; bj++) {
-      const ajj = bj === 0 ? a00 : bj === 1 ? a11 : a22;
-      for (let r = 0; r < 3; r++) {
-        const row = (bj * 3 + r) * 9 + bj * 3;
-        const gr = g2 * gh[bj * 3 + r];
-        for (let c = 0; c <= r; c++) H[row + c] = gr * gh[bj * 3 + c] + (r === c ? ajj : 0);
-      }
-    }
+    diagonalBlock(0, a00, g2);
+    diagonalBlock(1, a11, g2);
+    diagonalBlock(2, a22, g2);
     offDiagonalBlock(1, 0, a10, s01, u01, v01, t01, g2);
     offDiagonalBlock(2, 1, a21, s12, u12, v12, t12, g2);
     offDiagonalBlock(2, 0, a20, s02, u02, v02, t02, g2);
