@@ -255,35 +255,28 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
       const sameKeys = Array.from(wc.curve.keyIndices).join() === Array.from(w.curve.keyIndices).join();
       const g = goals[n] ?? {};
       const load = [Math.round(load0 * 100) / 100, Math.round(load1 * 100) / 100].join('/');
-      out.push({
-        name: `spring.api.cold.${n}`,
-        ms: wallApi.cold,
-        cpu_ms: cpuApi.cold,
-        iterations: c.iterations,
-        status: c.status ?? '',
-        energy: c.energy ?? NaN,
-        unit_err: normError(c.curve.frames),
-        keys_exact: keysExact(c.curve.frames, c.curve.keyIndices, prepareKeys(t51.keys)),
+      /** The fields both entries share: timing, solver outcome, unit norm and key frames, load, goal. */
+      const entry = (kind: 'cold' | 'warm', res: ReturnType<typeof spring>, keys: typeof t51.keys): BenchResult => ({
+        name: `spring.api.${kind}.${n}`,
+        ms: wallApi[kind],
+        cpu_ms: cpuApi[kind],
+        iterations: res.iterations,
+        status: res.status ?? '',
+        energy: res.energy ?? NaN,
+        unit_err: normError(res.curve.frames),
+        keys_exact: keysExact(res.curve.frames, res.curve.keyIndices, prepareKeys(keys)),
         loadavg_1min: load,
-        ...(g.cold !== undefined ? { goal_ms: g.cold, goal_met: wallApi.cold < g.cold } : {}),
+        ...(g[kind] !== undefined ? { goal_ms: g[kind]!, goal_met: wallApi[kind] < g[kind]! } : {}),
       });
+      out.push(entry('cold', c, t51.keys));
       out.push({
-        name: `spring.api.warm.${n}`,
-        ms: wallApi.warm,
-        cpu_ms: cpuApi.warm,
-        iterations: w.iterations,
-        status: w.status ?? '',
-        energy: w.energy ?? NaN,
+        ...entry('warm', w, moved),
         // A cold solve of the moved keys: with the same key indices the warm re-solve must reach its minimum.
         energy_cold_moved: wc.energy ?? NaN,
         same_key_indices: sameKeys,
         rel_gap_vs_cold_moved: sameKeys ? (w.energy ?? NaN) / (wc.energy ?? NaN) - 1 : null,
-        unit_err: normError(w.curve.frames),
-        keys_exact: keysExact(w.curve.frames, w.curve.keyIndices, prepareKeys(moved)),
         cold_ms: wallApi.cold,
         ratio_cold_over_warm: wallApi.cold / wallApi.warm,
-        loadavg_1min: load,
-        ...(g.warm !== undefined ? { goal_ms: g.warm, goal_met: wallApi.warm < g.warm } : {}),
       });
     }
   }
