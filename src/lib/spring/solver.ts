@@ -23,7 +23,8 @@ export interface SpringSolverOptions extends SpringEnergyOptions {
   readonly maxIterations?: number;
   /**
    * Stop tolerance. `fast`: stop when the Newton model predicts a decrease below tolerance·F (default
-   * 1e-10, i.e. F within about that fraction of the local minimum). `paper`: see PaperOptions.
+   * 1e-10, i.e. F within about that fraction of the local minimum), or when two successive chord steps'
+   * linear rate puts what remains below a tenth of that. `paper`: see PaperOptions.
    */
   readonly tolerance?: number;
   /**
