@@ -62,6 +62,17 @@ describe('Spring with angular velocity at keys reaches the constrained optimum',
       const free = spring(c.keys, c.frames, { keyIndices: c.keyIndices, ck: c.ck });
       expect(springEnergy(createSpringProblem(c.frames, c.keyIndices, { ck: c.ck }), free.curve.frames)).toBeLessThan(E * (1 - 1e-6));
     });
+    it(`case ${n}: a warm re-solve after ω changes by 10 % (the kept factor of the constrained band) reaches the cold constrained minimum (1e-9), constraints to 1e-13`, () => {
+      const base = spring(c.keys, c.frames, { keyIndices: c.keyIndices, omega: c.omega, ck: c.ck });
+      const omega = c.omega.map((w) => (w ? ([1.1 * w[0] + 1e-3, 1.1 * w[1], 1.1 * w[2]] as Vec3) : null));
+      const warm = spring(c.keys, c.frames, { omega, ck: c.ck, warm: base.curve });
+      const cold = spring(c.keys, c.frames, { keyIndices: c.keyIndices, omega, ck: c.ck });
+      const F = (f: Float64Array) => springEnergy(createSpringProblem(c.frames, c.keyIndices, { ck: c.ck }), f);
+      expect(warm.status).toBe('converged');
+      expect(Math.abs(F(warm.curve.frames) / F(cold.curve.frames) - 1)).toBeLessThan(1e-9);
+      expect(constraintError(warm.curve.frames, c.keyIndices, omega, 1)).toBeLessThan(1e-13);
+      prepareKeys(c.keys).forEach((q, k) => expect(frame(warm.curve.frames, c.keyIndices[k]!)).toEqual(q));
+    });
     it(`case ${n}: the paper solver keeps the constraints exactly and descends toward the same optimum`, () => {
       const r = spring(c.keys, c.frames, { keyIndices: c.keyIndices, omega: c.omega, ck: c.ck, solver: 'paper', schedule: [{ frames: c.frames, iterations: 3000 }] });
       expect(constraintError(r.curve.frames, c.keyIndices, c.omega, 1)).toBeLessThan(1e-13);
