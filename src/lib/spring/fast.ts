@@ -100,7 +100,7 @@ function warmFrames(warm: Curve, keys: readonly Quat[], n: number): Float64Array
     if (ow * qw + ox * qx + oy * qy + oz * qz < 0) return null;
     if (ow === qw && ox === qx && oy === qy && oz === qz) continue;
     // The move r = Q_new·Q_old⁻¹ = [cos φ, sin φ·u] (φ ≤ π/2: same hemisphere), and r^w = [cos wφ, sin wφ·u]
-    // (report def. 15 / eq. 4.9: r^w = exp(w log r)).
+    // (report def. 16: r^w = exp(w log r), with log and exp of defs. 14 and 15).
     let mw = qw * ow + qx * ox + qy * oy + qz * oz;
     let mx = -qw * ox + qx * ow - qy * oz + qz * oy;
     let my = -qw * oy + qy * ow - qz * ox + qx * oz;
