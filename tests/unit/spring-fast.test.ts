@@ -106,9 +106,14 @@ describe('createFastSolver', () => {
       const base = spring(p.keys, n, {});
       const keys = [...p.keys];
       keys[2] = normalize(mul(fromAxisAngle([0, 0, 1], (5 * Math.PI) / 180), keys[2]));
+      // A copy of the last converged solve's frames (as the worker's reply comes back) finds its factor too:
+      // the very same steps as from the array itself.
+      const copy = spring(keys, n, { warm: { frames: Float64Array.from(base.curve.frames), keyIndices: base.curve.keyIndices } });
       const warm = spring(keys, n, { warm: base.curve });
-      // The same frames in a new array: no kept factor, Newton from the warm guess.
-      const plain = spring(keys, n, { warm: { frames: Float64Array.from(base.curve.frames), keyIndices: base.curve.keyIndices } });
+      expect(Array.from(copy.curve.frames)).toEqual(Array.from(warm.curve.frames));
+      // The same frames moved by 1e-9 in a new array: no kept factor, Newton from the warm guess.
+      const plain = spring(keys, n, { warm: { frames: base.curve.frames.map((v) => v + 1e-9), keyIndices: base.curve.keyIndices } });
+      expect(Array.from(plain.curve.frames)).not.toEqual(Array.from(warm.curve.frames));
       const solverEnergy = (f: Float64Array) => springEnergy(createSpringProblem(n, warm.curve.keyIndices, {}), f);
       expect(warm.status).toBe('converged');
       expect(warm.iterations).toBeLessThanOrEqual(3);

@@ -45,9 +45,10 @@ export interface FastOptions extends SpringSolverOptions {
    * Warm start: a previous solution with the same frame count and key count (e.g. before one key was
    * dragged). Its frames are the initial guess, its key indices are kept, and the new keys are written
    * at them; the initial-guess options are then ignored. When `frames` is the very array a converged fast
-   * solve ended with (`spring(...).curve.frames`, or a finished solver's `state.frames`) and the problem
-   * has the same shape and energy options, the re-solve also reuses that solve's Hessian factor (chord
-   * steps; typically three steps and no Hessian assembly at all). The minimum reached is the same either way.
+   * solve ended with (`spring(...).curve.frames`, or a finished solver's `state.frames`), or a copy of the
+   * most recent such array (to 1e-12, as the worker's replies come back), and the problem has the same
+   * shape and energy options, the re-solve also reuses that solve's Hessian factor (chord steps; typically
+   * three steps and no Hessian assembly at all). The minimum reached is the same either way.
    */
   readonly warm?: Curve;
 }
@@ -65,6 +66,23 @@ interface KeptFactor {
   readonly cw: number;
 }
 const keptFactors = new WeakMap<Float64Array, KeptFactor>();
+/**
+ * The most recent kept factor and its frames, held strongly (one entry: at most one factor, ~27 numbers a
+ * frame): a warm start whose frames are a copy of those — the Spring worker's reply comes back as a
+ * structured clone, normalized — finds it too.
+ */
+let lastKept: { readonly frames: Float64Array; readonly kept: KeptFactor } | null = null;
+/** Largest component difference at which a copy of kept frames still counts as those frames. */
+const SAME_FRAMES = 1e-12;
+
+/** The factor kept for these warm frames: by the array itself, or by a copy of the last kept frames. */
+function keptFor(frames: Float64Array): KeptFactor | undefined {
+  const k = keptFactors.get(frames);
+  if (k || !lastKept || lastKept.frames.length !== frames.length) return k;
+  const f = lastKept.frames;
+  for (let i = 0; i < f.length; i++) if (!(Math.abs(f[i] - frames[i]) <= SAME_FRAMES)) return undefined;
+  return lastKept.kept;
+}
 
 /** Largest tangent step per frame and Newton iteration (|δ| = 0.5 is a rotation of the frame by ~27°). */
 const MAX_STEP = 0.5;
@@ -203,7 +221,7 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
     return true;
   }
 
-  const kept = opts.warm ? keptFactors.get(opts.warm.frames) : undefined;
+  const kept = opts.warm ? keptFor(opts.warm.frames) : undefined;
   const useKept = kept !== undefined && kept.factor.b === bandwidth && kept.factor.n === m && kept.l === (opts.l ?? 'one') && kept.ck === problem.ck && kept.cw === problem.cw && sameBytes(kept.isKey, problem.isKey);
   const state: SolverState = {
     frames,
@@ -399,7 +417,11 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
         if (iterate()) state.iteration++;
         if (state.status !== 'running') {
           state.done = true;
-          if (haveFactor && state.status === 'converged') keptFactors.set(state.frames, { factor: work!, isKey: problem.isKey, l: opts.l ?? 'one', ck: problem.ck, cw: problem.cw });
+          if (haveFactor && state.status === 'converged') {
+            const k: KeptFactor = { factor: work!, isKey: problem.isKey, l: opts.l ?? 'one', ck: problem.ck, cw: problem.cw };
+            keptFactors.set(state.frames, k);
+            lastKept = { frames: state.frames, kept: k };
+          }
           break;
         }
       }
