@@ -192,6 +192,66 @@ describe('bandCholesky', () => {
     for (let i = 0; i < n; i++) expect(Math.abs(sol[i] - x[i])).toBeLessThan(1e-12);
   });
 
+  /** Dense Cholesky row by row, every sum over k = 0 … j − 1 ascending (zeros included), 1/L_jj as a reciprocal. */
+  function denseCholesky(A: number[][], shift: number): number[][] {
+    const n = A.length;
+    const L = A.map((r) => r.map(() => 0));
+    const inv: number[] = [];
+    for (let i = 0; i < n; i++) {
+      for (let j = 0; j < i; j++) {
+        let t = A[i][j];
+        for (let k = 0; k < j; k++) t -= L[i][k] * L[j][k];
+        L[i][j] = t * inv[j];
+      }
+      let s = A[i][i] + shift;
+      for (let k = 0; k < i; k++) s -= L[i][k] * L[i][k];
+      L[i][i] = Math.sqrt(s);
+      inv[i] = 1 / L[i][i];
+    }
+    return L;
+  }
+  /** A random symmetric positive definite band matrix, with entries at distance > 8 only in rows `wide`. */
+  function randomBand(n: number, b: number, wide: (r: number) => boolean, seed: number): { band: ReturnType<typeof createBandMatrix>; dense: number[][] } {
+    const rand = mulberry32(seed);
+    const band = createBandMatrix(n, b);
+    const dense = Array.from({ length: n }, () => new Array<number>(n).fill(0));
+    for (let r = 0; r < n; r++) {
+      for (let c = Math.max(0, r - b); c <= r; c++) {
+        if (r - c > 8 && !wide(r)) continue;
+        const v = r === c ? 3 * b + rand() : rand() - 0.5;
+        band.data[r * (b + 1) + r - c] = v;
+        dense[r][c] = v;
+        dense[c][r] = v;
+      }
+    }
+    return { band, dense };
+  }
+
+  for (const [b, label] of [[8, 'half-bandwidth 8 (unrolled rows)'], [14, 'half-bandwidth 14 with a few wide rows (envelope rows and unrolled ones)']] as const) {
+    it(`at ${label}: the dense row-by-row factor bit for bit, and solutions to 1e-12`, () => {
+      const n = 61;
+      const { band, dense } = randomBand(n, b, (r) => r === 20 || r === 21 || r === 45, 5 + b);
+      const L = denseCholesky(dense, 0.25);
+      const F = { ...band, data: Float64Array.from(band.data) };
+      expect(bandCholesky(F, 0.25)).toBe(true);
+      for (let r = 0; r < n; r++) for (let c = Math.max(0, r - b); c <= r; c++) expect(Object.is(F.data[r * (b + 1) + r - c], L[r][c]), `L(${r}, ${c})`).toBe(true);
+      // Unshifted: the solution of A x = y.
+      const x = Float64Array.from({ length: n }, (_, i) => Math.sin(3 * i + 1));
+      const y = bandMultiply(band, x, new Float64Array(n));
+      expect(bandCholesky(band)).toBe(true);
+      const sol = bandCholeskySolve(band, y, new Float64Array(n));
+      for (let i = 0; i < n; i++) expect(Math.abs(sol[i] - x[i])).toBeLessThan(1e-12);
+    });
+  }
+
+  it('at half-bandwidth 8 reports a pivot that fails past the first eight rows', () => {
+    const n = 30, b = 8;
+    const A = createBandMatrix(n, b);
+    for (let r = 0; r < n; r++) A.data[r * (b + 1)] = r === 20 ? -1 : 2;
+    expect(bandCholesky({ ...A, data: Float64Array.from(A.data) })).toBe(false);
+    expect(bandCholesky({ ...A, data: Float64Array.from(A.data) }, 2)).toBe(true);
+  });
+
   it('reports an indefinite matrix, and succeeds once the shift makes it definite', () => {
     const A = createBandMatrix(3, 1);
     A.data.set([1, 0, -1, 2, 1, 2]); // A00 = 1; A11 = −1, A10 = 2; A22 = 1, A21 = 2

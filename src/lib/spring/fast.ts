@@ -11,15 +11,16 @@
  * accepted only if F does not rise, so the energy never increases and no NaN is ever kept. Close to the
  * minimum, where a full Newton step was predicted well, the next steps reuse its Hessian factor with the
  * new gradient (chord steps: a gradient and two triangular solves), which also tells when F is within the
- * tolerance of the minimum without assembling the Hessian again: a warm re-solve factors it once.
+ * tolerance of the minimum without assembling the Hessian again. A solve that converged keeps its last
+ * factor with its frames (weakly, by the frames array), and a warm re-solve from those frames — a key
+ * dragged a little — starts with chord steps on it: no assembly and no factorization unless those steps
+ * stall, in which case Newton takes over as from any warm guess.
  * Unit norm holds by construction (each step ends in a normalization) and key frames are never written.
  */
-import { conj, dot, mul, normalize } from '../quat/algebra.ts';
 import { InputError } from '../quat/errors.ts';
-import { pow } from '../quat/explog.ts';
 import type { Quat } from '../quat/types.ts';
 import type { Curve } from '../interp/curve.ts';
-import { bandCholesky, bandCholeskySolve, createBandMatrix } from './banded.ts';
+import { bandCholesky, bandCholeskySolve, createBandMatrix, type BandMatrix } from './banded.ts';
 import { springEnergy, springGradient } from './energy.ts';
 import { createSpringProblem } from './problem.ts';
 import { enforceConstraints, springConstraints } from './constraints.ts';
@@ -43,9 +44,44 @@ export interface FastOptions extends SpringSolverOptions {
   /**
    * Warm start: a previous solution with the same frame count and key count (e.g. before one key was
    * dragged). Its frames are the initial guess, its key indices are kept, and the new keys are written
-   * at them; the initial-guess options are then ignored.
+   * at them; the initial-guess options are then ignored. When `frames` is the very array a converged fast
+   * solve ended with (`spring(...).curve.frames`, or a finished solver's `state.frames`), or a copy of the
+   * most recent such array (to 1e-12, as the worker's replies come back), and the problem has the same
+   * shape and energy options, the re-solve also reuses that solve's Hessian factor (chord steps; typically
+   * three steps and no Hessian assembly at all). The minimum reached is the same either way.
    */
   readonly warm?: Curve;
+}
+
+/**
+ * The Hessian factor a fast solve ended with, kept for a warm re-solve from its frames: `frames` of a
+ * finished solver (the array `spring()` returns, or `state.frames`) → the Cholesky factor of the tangent
+ * Hessian last assembled on the way there, with what it was a factor of. Weak: it lives as long as the frames.
+ */
+interface KeptFactor {
+  readonly factor: BandMatrix;
+  readonly isKey: Uint8Array;
+  readonly l: 'one' | 'average';
+  readonly ck: number;
+  readonly cw: number;
+}
+const keptFactors = new WeakMap<Float64Array, KeptFactor>();
+/**
+ * The most recent kept factor and its frames, held strongly (one entry: at most one factor, ~27 numbers a
+ * frame): a warm start whose frames are a copy of those — the Spring worker's reply comes back as a
+ * structured clone, normalized — finds it too.
+ */
+let lastKept: { readonly frames: Float64Array; readonly kept: KeptFactor } | null = null;
+/** Largest component difference at which a copy of kept frames still counts as those frames. */
+const SAME_FRAMES = 1e-12;
+
+/** The factor kept for these warm frames: by the array itself, or by a copy of the last kept frames. */
+function keptFor(frames: Float64Array): KeptFactor | undefined {
+  const k = keptFactors.get(frames);
+  if (k || !lastKept || lastKept.frames.length !== frames.length) return k;
+  const f = lastKept.frames;
+  for (let i = 0; i < f.length; i++) if (!(Math.abs(f[i] - frames[i]) <= SAME_FRAMES)) return undefined;
+  return lastKept.kept;
 }
 
 /** Largest tangent step per frame and Newton iteration (|δ| = 0.5 is a rotation of the frame by ~27°). */
@@ -69,24 +105,46 @@ function warmFrames(warm: Curve, keys: readonly Quat[], n: number): Float64Array
     throw new InputError(`Spring warm start has ${ki.length} keys, expected ${keys.length}`);
   }
   const f = Float64Array.from(warm.frames);
-  for (let i = 0; i < n; i++) {
-    const o = 4 * i;
-    const r = Math.hypot(f[o], f[o + 1], f[o + 2], f[o + 3]);
-    if (!(r > 0) || !Number.isFinite(r)) throw new InputError(`Spring warm start frame ${i} is zero or not finite`);
-    f[o] /= r; f[o + 1] /= r; f[o + 2] /= r; f[o + 3] /= r;
+  for (let o = 0; o < 4 * n; o += 4) {
+    const w = f[o], x = f[o + 1], y = f[o + 2], z = f[o + 3];
+    const r = Math.sqrt(w * w + x * x + y * y + z * z);
+    if (!(r > 0) || !Number.isFinite(r)) throw new InputError(`Spring warm start frame ${o >> 2} is zero or not finite`);
+    if (r !== 1) { f[o] = w / r; f[o + 1] = x / r; f[o + 2] = y / r; f[o + 3] = z / r; }
   }
   for (let k = 0; k < keys.length; k++) {
     const o = 4 * ki[k];
-    const old: Quat = [f[o], f[o + 1], f[o + 2], f[o + 3]];
-    const q = keys[k];
-    if (dot(old, q) < 0) return null;
-    if (old[0] === q[0] && old[1] === q[1] && old[2] === q[2] && old[3] === q[3]) continue;
-    const move = normalize(mul(q, conj(old)));
-    for (const [a, b] of [[k > 0 ? ki[k - 1] : ki[k], ki[k]], [ki[k], k + 1 < keys.length ? ki[k + 1] : ki[k]]]) {
+    const ow = f[o], ox = f[o + 1], oy = f[o + 2], oz = f[o + 3];
+    const [qw, qx, qy, qz] = keys[k];
+    if (ow * qw + ox * qx + oy * qy + oz * qz < 0) return null;
+    if (ow === qw && ox === qx && oy === qy && oz === qz) continue;
+    // The move r = Q_new·Q_old⁻¹ = [cos φ, sin φ·u] (φ ≤ π/2: same hemisphere), and r^w = [cos wφ, sin wφ·u]
+    // (report def. 16: r^w = exp(w log r), with log and exp of defs. 14 and 15).
+    let mw = qw * ow + qx * ox + qy * oy + qz * oz;
+    let mx = -qw * ox + qx * ow - qy * oz + qz * oy;
+    let my = -qw * oy + qy * ow - qz * ox + qx * oz;
+    let mz = -qw * oz + qz * ow - qx * oy + qy * ox;
+    const mr = Math.sqrt(mw * mw + mx * mx + my * my + mz * mz);
+    mw /= mr; mx /= mr; my /= mr; mz /= mr;
+    const sv = Math.sqrt(mx * mx + my * my + mz * mz);
+    if (!(sv > 0)) continue;
+    const phi = Math.atan2(sv, mw);
+    const ux = mx / sv, uy = my / sv, uz = mz / sv;
+    for (let side = 0; side < 2; side++) {
+      const a = side === 0 ? (k > 0 ? ki[k - 1] : ki[k]) : ki[k];
+      const b = side === 0 ? ki[k] : k + 1 < keys.length ? ki[k + 1] : ki[k];
       for (let j = a + 1; j < b; j++) {
-        const w = a === ki[k] ? (b - j) / (b - a) : (j - a) / (b - a);
-        const p = normalize(mul(pow(move, w), [f[4 * j], f[4 * j + 1], f[4 * j + 2], f[4 * j + 3]]));
-        f.set(p, 4 * j);
+        const wgt = side === 1 ? (b - j) / (b - a) : (j - a) / (b - a);
+        const c = Math.cos(wgt * phi), sn = Math.sin(wgt * phi);
+        const rx = sn * ux, ry = sn * uy, rz = sn * uz;
+        const p = 4 * j;
+        const pw = f[p], px = f[p + 1], py = f[p + 2], pz = f[p + 3];
+        // r^w · q_j, normalized.
+        const nw = c * pw - rx * px - ry * py - rz * pz;
+        const nx = c * px + rx * pw + ry * pz - rz * py;
+        const ny = c * py - rx * pz + ry * pw + rz * px;
+        const nz = c * pz + rx * py - ry * px + rz * pw;
+        const nr = Math.sqrt(nw * nw + nx * nx + ny * ny + nz * nz);
+        f[p] = nw / nr; f[p + 1] = nx / nr; f[p + 2] = ny / nr; f[p + 3] = nz / nr;
       }
     }
   }
@@ -126,14 +184,22 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   const bandwidth = constraints ? constraints.bandwidth : TANGENT_BANDWIDTH;
 
   const m = 3 * n;
-  const hess = createBandMatrix(m, bandwidth);
-  const work = createBandMatrix(m, bandwidth);
+  /** A copy of the assembled Hessian for damping tries after the first; allocated when one is needed. */
+  let hess: BandMatrix | null = null;
+  /** The Cholesky factor in use (shared, read-only, while it is a kept one: see `ownWork`). */
+  let work: BandMatrix | null = null;
+  /** True once `work` is this solver's own, which Newton iterations overwrite. */
+  let ownWork = false;
   const grad = new Float64Array(m);
-  const rhs = new Float64Array(m);
   const delta = new Float64Array(m);
-  const ambient = new Float64Array(4 * n);
+  /** Euclidean gradient of F at the current frames, valid while `gradReady`; `candAmbient` the candidate's. */
+  let ambient = new Float64Array(4 * n);
+  let candAmbient = new Float64Array(4 * n);
+  let gradReady = false;
   let cand: Float64Array = new Float64Array(4 * n);
   let mu = 0;
+  /** True while `work` holds a positive definite Cholesky factor (of H + μI at some earlier iterate). */
+  let haveFactor = false;
   /**
    * True while `work` holds the Cholesky factor of an undamped Hessian whose quadratic model just
    * predicted an accepted full step to 10%: the next iterations try that factor again (see `chord`).
@@ -141,6 +207,8 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   let factorFresh = false;
   /** The predicted decrease of the last chord step, to see that chord steps still shrink fast. */
   let lastChordPred = Infinity;
+  /** The ratio pred/lastChordPred of the chord step before the last (Infinity when there was none). */
+  let lastChordRate = Infinity;
   /** Work so far in frames: n per Hessian assembly, per Cholesky factorization and per chord step; at most MAX_FAST_WORK. */
   let work_ = 0;
   /** Books n frames of work; false (and status `max-iterations`) when that would pass MAX_FAST_WORK. */
@@ -153,11 +221,14 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
     return true;
   }
 
+  const kept = opts.warm ? keptFor(opts.warm.frames) : undefined;
+  const useKept = kept !== undefined && kept.factor.b === bandwidth && kept.factor.n === m && kept.l === (opts.l ?? 'one') && kept.ck === problem.ck && kept.cw === problem.cw && sameBytes(kept.isKey, problem.isKey);
   const state: SolverState = {
     frames,
     keyIndices,
     iteration: 0,
-    energy: springEnergy(problem, frames),
+    // With a kept factor the first iteration is a chord step, which needs this gradient.
+    energy: useKept ? springGradient(problem, frames, ambient) : springEnergy(problem, frames),
     gradientNorm: Infinity,
     stage: 0,
     stages: 1,
@@ -165,14 +236,37 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
     status: 'running',
   };
   if (!Number.isFinite(state.energy)) throw new InputError('Spring: the initial guess has a non-finite energy');
+  if (useKept) {
+    // Warm re-solve from the frames of a finished solve: start with chord steps on its last factor.
+    work = kept.factor;
+    haveFactor = true;
+    factorFresh = true;
+    gradReady = true;
+  }
+
+  /** Evaluates F and its gradient at `cand` into `candAmbient`; on acceptance they become the current ones. */
+  function evaluateCandidate(): number {
+    return springGradient(problem, cand, candAmbient);
+  }
+  /** Makes `cand` (evaluated by {@link evaluateCandidate}, energy Ec) the current frames. */
+  function accept(Ec: number): void {
+    const old = state.frames;
+    state.frames = cand;
+    cand = old;
+    const g = ambient;
+    ambient = candAmbient;
+    candAmbient = g;
+    gradReady = true;
+    state.energy = Ec;
+  }
 
   /** The step δ = −(factored H)⁻¹ grad into `delta`; returns gᵀδ, ‖δ‖² and the largest per-frame |δ_j|. */
   function solveStep(): { gd: number; dd: number; big: number } {
-    for (let r = 0; r < m; r++) rhs[r] = -grad[r];
-    bandCholeskySolve(work, rhs, delta);
+    bandCholeskySolve(work!, grad, delta);
     let gd = 0, dd = 0, big = 0;
     for (let j = 0; j < n; j++) {
-      const a = delta[3 * j], b = delta[3 * j + 1], c = delta[3 * j + 2];
+      const a = -delta[3 * j], b = -delta[3 * j + 1], c = -delta[3 * j + 2];
+      delta[3 * j] = a; delta[3 * j + 1] = b; delta[3 * j + 2] = c;
       gd += grad[3 * j] * a + grad[3 * j + 1] * b + grad[3 * j + 2] * c;
       const s = a * a + b * b + c * c;
       dd += s;
@@ -187,15 +281,15 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
    * costs a gradient and two triangular solves instead of a Hessian assembly and factorization. The
    * factor is positive definite, so δ is a descent direction, and its decrement ½gᵀH⁻¹g estimates how far
    * F is above the minimum. Returns 'done' (status set) when that is below tolerance·F or the work cap is
-   * reached, 'step' when it took an
-   * accepted step, or 'newton' when a full Newton iteration must follow (the step failed, or chord steps
-   * shrink too slowly to be worth it).
+   * reached, 'step' when it took an accepted step (after which a Newton iteration follows if chord steps
+   * shrink too slowly to be worth going on), or 'newton' when a full Newton iteration must follow instead
+   * (the step was too long or did not descend).
    */
   function chord(): 'done' | 'step' | 'newton' {
     factorFresh = false;
     if (!spend()) return 'done';
     const E = state.energy;
-    springGradient(problem, state.frames, ambient);
+    if (!gradReady) springGradient(problem, state.frames, ambient);
     tangentGradient(problem, state.frames, ambient, grad);
     state.gradientNorm = maxAbs(grad);
     if (!Number.isFinite(state.gradientNorm)) return 'newton';
@@ -206,17 +300,22 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
       state.status = 'converged';
       return 'done';
     }
-    // Linear convergence at a rate below 1e-2 per step, or back to Newton.
-    if (big > MAX_STEP || pred > 1e-2 * lastChordPred) return 'newton';
+    if (big > MAX_STEP) return 'newton';
+    // Linear convergence at a rate below 1e-2 per step, or back to Newton after this step: the step is
+    // paid for and still descends, and the Newton iteration then starts closer to the minimum.
+    const slow = pred > 1e-2 * lastChordPred;
     retract(problem, state.frames, delta, 1, cand);
-    const Ec = springEnergy(problem, cand);
+    const Ec = evaluateCandidate();
     if (!(Number.isFinite(Ec) && Ec <= E)) return 'newton';
     const rho = (E - Ec) / pred;
-    const old = state.frames;
-    state.frames = cand;
-    cand = old;
-    state.energy = Ec;
-    if (Math.abs(rho - 1) < 0.1) {
+    accept(Ec);
+    if (!slow && Math.abs(rho - 1) < 0.1) {
+      // Chord steps converge linearly: with each decrease θ times the one before, what remains after this
+      // step is about θ·pred/(1 − θ). Once two successive rates agree that this is below a tenth of the
+      // tolerance, F is within tolerance·F of the minimum without another gradient and solve to see it.
+      const theta = Math.max(pred / lastChordPred, lastChordRate);
+      if (theta < 1 && (theta * pred) / (1 - theta) <= 0.1 * tolerance * Ec) state.status = 'converged';
+      lastChordRate = lastChordPred === Infinity ? Infinity : pred / lastChordPred;
       factorFresh = true;
       lastChordPred = pred;
     }
@@ -236,21 +335,42 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
   /** One Newton iteration; returns true if it took a step, and sets `status` when the solver is done. */
   function newton(): boolean {
     if (!spend()) return false;
-    const E = tangentNewtonSystem(problem, state.frames, grad, hess, ambient);
+    if (!ownWork) {
+      work = createBandMatrix(m, bandwidth);
+      ownWork = true;
+    }
+    // Assembled straight into `work`, which the first factorization overwrites; only when a damping try
+    // follows is the Hessian assembled again into `hess`, a copy for the further tries.
+    const E = tangentNewtonSystem(problem, state.frames, grad, work!, ambient);
+    haveFactor = false;
+    gradReady = true;
     state.gradientNorm = maxAbs(grad);
     if (!Number.isFinite(E) || !Number.isFinite(state.gradientNorm)) {
       throw new Error('Spring fast solver: the energy or its gradient became non-finite (this is a bug: frames are unit)');
     }
     let scale = 0;
-    for (let r = 0; r < m; r++) scale = Math.max(scale, Math.abs(hess.data[r * (bandwidth + 1)]));
+    for (let r = 0; r < m; r++) scale = Math.max(scale, Math.abs(work!.data[r * (bandwidth + 1)]));
     const muMin = 1e-12 * (scale || 1);
+    let pristine = true;
+    let saved = false;
     for (let tries = 0; tries < MAX_TRIES; tries++) {
       if (!spend()) return false;
-      work.data.set(hess.data);
-      if (!bandCholesky(work, mu)) {
+      if (!pristine) {
+        if (!saved) {
+          if (!spend()) return false;
+          hess ??= createBandMatrix(m, bandwidth);
+          tangentNewtonSystem(problem, state.frames, grad, hess, ambient);
+          saved = true;
+        }
+        work!.data.set(hess!.data);
+      }
+      pristine = false;
+      if (!bandCholesky(work!, mu)) {
+        haveFactor = false;
         mu = Math.max(10 * mu, muMin);
         continue;
       }
+      haveFactor = true;
       const { gd, dd, big } = solveStep();
       const t = big > MAX_STEP ? MAX_STEP / big : 1;
       // Model decrease for the step tδ: −t gᵀδ − ½t² δᵀHδ, where δᵀHδ = −gᵀδ − μ‖δ‖².
@@ -262,12 +382,9 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
         return false;
       }
       retract(problem, state.frames, delta, t, cand);
-      const Ec = springEnergy(problem, cand);
+      const Ec = evaluateCandidate();
       if (Number.isFinite(Ec) && Ec <= E) {
-        const old = state.frames;
-        state.frames = cand;
-        cand = old;
-        state.energy = Ec;
+        accept(Ec);
         const rho = (E - Ec) / pred;
         // An undamped Newton step whose quadratic model was exact to 1% and whose decrease was below
         // √tolerance·F: Newton converges quadratically, so the next decrease would be below tolerance·F.
@@ -278,6 +395,7 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
         // A full undamped step the model predicted well: the next iteration tries this factor again.
         factorFresh = mu === 0 && t === 1 && Math.abs(rho - 1) < 0.1;
         lastChordPred = Infinity;
+        lastChordRate = Infinity;
         mu = rho > 0.75 ? (mu / 10 < muMin ? 0 : mu / 10) : rho < 0.25 ? Math.max(4 * mu, muMin) : mu;
         return true;
       }
@@ -299,12 +417,23 @@ export function createFastSolver(keys: readonly Quat[], n: number, opts: FastOpt
         if (iterate()) state.iteration++;
         if (state.status !== 'running') {
           state.done = true;
+          if (haveFactor && state.status === 'converged') {
+            const k: KeptFactor = { factor: work!, isKey: problem.isKey, l: opts.l ?? 'one', ck: problem.ck, cw: problem.cw };
+            keptFactors.set(state.frames, k);
+            lastKept = { frames: state.frames, kept: k };
+          }
           break;
         }
       }
       return state;
     },
   };
+}
+
+function sameBytes(a: Uint8Array, b: Uint8Array): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
 }
 
 /** Runs the fast solver to the end and returns its final state. */
