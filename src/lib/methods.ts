@@ -6,13 +6,12 @@
 import { energy } from './analysis/curvature.ts';
 import type { Curve } from './interp/curve.ts';
 import {
+  createCurveSampler,
   createInterpCurve,
   INTERP_METHODS,
   intervalOf,
   isInterpMethod,
   rotationSplineRates,
-  sampleCurve,
-  sampleCurveTimed,
   timeTolerance,
   type InterpMethod,
   type SampleOptions,
@@ -118,20 +117,52 @@ export function computeCurve(method: Method, keys: readonly Quat[], n: number, o
     return { ...r, times: springFrameTimes(opts.times, n).times };
   }
   if (!isInterpMethod(method)) throw new InputError(`method: unknown method "${String(method)}" (one of ${METHODS.join(', ')})`);
-  const t0 = now();
-  let result: MethodResult;
-  if (opts.times !== undefined || opts.at !== undefined) {
-    const s = sampleCurveTimed(method, keys, n, opts);
-    result = { curve: s.curve, energy: 0, iterations: 0, ms: 0, times: s.times };
-    if (method === 'rotation-spline' && opts.derivatives) Object.assign(result, rotationSplineRates(keys, opts, { keyIndices: s.curve.keyIndices, times: s.times, interval: s.interval }));
-  } else {
-    const curve = sampleCurve(method, keys, n, opts);
-    result = { curve, energy: 0, iterations: 0, ms: 0 };
-    if (method === 'rotation-spline' && opts.derivatives) Object.assign(result, rotationSplineRates(keys, opts, { keyIndices: curve.keyIndices }));
-  }
-  result.ms = now() - t0;
-  result.energy = comparisonEnergy(result.curve.frames);
-  return result;
+  return computeCurveInSteps(method, keys, n, opts).step(Infinity)!;
+}
+
+/** A closed-form {@link computeCurve} done a run of frames at a time (see {@link computeCurveInSteps}). */
+export interface CurveSteps {
+  /** Frames in the curve. */
+  readonly frames: number;
+  /**
+   * Samples at least `count` more frames (see {@link CurveSampler.fill}); returns the result once every frame
+   * is sampled (energy and derivatives computed then), null before.
+   */
+  step(count: number): MethodResult | null;
+}
+
+/**
+ * {@link computeCurve} of a closed-form method split into steps, so a caller on a thread that must stay
+ * responsive (the widgets: 5000 frames × every method) samples a bounded run of frames per task. The keys
+ * are checked and the method's segments built here (InputError as from computeCurve); the frames, energy
+ * and `ms` (sampling time summed over the steps) are exactly computeCurve's.
+ */
+export function computeCurveInSteps(method: Method, keys: readonly Quat[], n: number, opts: MethodOptions = {}): CurveSteps {
+  if (method === 'spring' || !isInterpMethod(method)) throw new InputError(`method: unknown closed-form method "${String(method)}" (one of ${INTERP_METHODS.join(', ')})`);
+  let t0 = now();
+  const timed = opts.times !== undefined || opts.at !== undefined;
+  const s = createCurveSampler(method, keys, n, opts);
+  let ms = now() - t0;
+  let result: MethodResult | null = null;
+  return {
+    frames: s.curve.frames.length >> 2,
+    step(count) {
+      if (result) return result;
+      t0 = now();
+      if (!s.fill(count)) {
+        ms += now() - t0;
+        return null;
+      }
+      const r: MethodResult = { curve: s.curve, energy: 0, iterations: 0, ms: 0, ...(timed ? { times: s.times } : {}) };
+      if (method === 'rotation-spline' && opts.derivatives) {
+        Object.assign(r, rotationSplineRates(keys, opts, timed ? { keyIndices: s.curve.keyIndices, times: s.times, interval: s.interval } : { keyIndices: s.curve.keyIndices }));
+      }
+      r.ms = ms + now() - t0;
+      r.energy = comparisonEnergy(r.curve.frames);
+      result = r;
+      return r;
+    },
+  };
 }
 
 /**

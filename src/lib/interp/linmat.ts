@@ -1,5 +1,5 @@
 /** Linear interpolation of rotation matrices, report section 6.1.2 (eq. 6.2): the raw matrix and its rotational part. */
-import { determinant, matrixToQuat, nearestRotation, rotationError } from '../quat/matrix.ts';
+import { determinant, nearestRotationQuat, rotationError } from '../quat/matrix.ts';
 import type { Mat3, Quat } from '../quat/types.ts';
 import { signNearChord } from './lineuler.ts';
 
@@ -31,10 +31,13 @@ export function linMatDefect(m: Mat3): LinMatDefect {
 /**
  * The rotational part of the LinMat matrix (report 6.1.2: "by converting matrices to quaternions we
  * preserve only the rotational part"): the nearest rotation in the Frobenius norm (polar decomposition,
- * Shoemake & Duff, via the foundation's `nearestRotation`) as a unit quaternion, its sign on the side of
- * the chord between the keys q_0 and q_1 (see `signNearChord`). Where the matrix is singular the
- * nearest rotation is not unique and one of them is returned.
+ * Shoemake & Duff) as a unit quaternion, its sign on the side of the chord between the keys q_0 and q_1
+ * (see `signNearChord`). Where the matrix is singular the nearest rotation is not unique and one of them
+ * is returned. The quaternion is the foundation's `nearestRotationQuat` (Horn's top eigenvector) taken
+ * directly: the round trip through a matrix and its re-validation (`matrixToQuat(nearestRotation(m))`)
+ * gave the same rotation to rounding at three times the cost, per frame (issue 13). The raw matrix needs
+ * no scaling: its entries are convex combinations of rotation entries, within [−1, 1].
  */
 export function linMatQuat(m0: Mat3, m1: Mat3, q0: Quat, q1: Quat, h: number): Quat {
-  return signNearChord(matrixToQuat(nearestRotation(linMatRaw(m0, m1, h))), q0, q1, h);
+  return signNearChord(nearestRotationQuat(linMatRaw(m0, m1, h)), q0, q1, h);
 }

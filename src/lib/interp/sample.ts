@@ -254,12 +254,38 @@ export function prepareKeys(keys: readonly Quat[], opts: SampleOptions = {}): Qu
  * (aligned) key, so every method meets its key frames. Raw Lerp is returned as computed (not unit).
  */
 export function sampleCurve(method: InterpMethod, keys: readonly Quat[], n: number, opts: SampleOptions = {}): Curve {
-  if (opts.times !== undefined || opts.at !== undefined) return sampleCurveTimed(method, keys, n, opts).curve;
+  const s = createCurveSampler(method, keys, n, opts);
+  s.fill(Infinity);
+  return s.curve;
+}
+
+/**
+ * {@link sampleCurve} (or, with `times` or `at`, {@link sampleCurveTimed}) a run of frames at a time, for
+ * callers that must not hold a thread for the whole curve (the widgets: 5000 frames of LinMat). Keys are
+ * validated, aligned and placed, and the method's segments built, when the sampler is created; `fill(count)`
+ * then writes at least `count` more frames (a method's `range` run of one interval is never split, every
+ * other method is evaluated frame by frame, so the frames are exactly those of one call) and returns true
+ * once every frame is written, the keys exactly as in {@link sampleCurve}.
+ */
+export interface CurveSampler {
+  /** The curve being filled: `frames` is complete once `fill` returned true; `keyIndices` is final from the start. */
+  readonly curve: Curve;
+  /** With key times: the time of each frame (see {@link sampleCurveTimed}). */
+  readonly times?: Float64Array;
+  /** With key times: each sample's interval. */
+  readonly interval?: Int32Array;
+  /** Frames written so far, of `curve.frames.length / 4`. */
+  readonly written: number;
+  fill(count: number): boolean;
+}
+
+export function createCurveSampler(method: InterpMethod, keys: readonly Quat[], n: number, opts: SampleOptions = {}): CurveSampler {
+  if (opts.times !== undefined || opts.at !== undefined) return timedSampler(method, keys, n, opts);
   const prepare = preparer(method);
   const q = prepareKeys(keys, opts);
   validateFrameCount(n, q.length);
   const keyIndices = distributeFrames(q, n, opts.distribute ?? 'angle');
-  return sampleAtKeyIndices(prepare(q, opts, knotGrid(method, q, keyIndices, opts)), q, keyIndices);
+  return samplerAtKeyIndices(prepare(q, opts, knotGrid(method, q, keyIndices, opts)), q, keyIndices);
 }
 
 function preparer(method: InterpMethod): PrepareFn {
@@ -270,18 +296,73 @@ function preparer(method: InterpMethod): PrepareFn {
   return prepare;
 }
 
-/** Fills a curve with frames at h = j / steps_i of each interval (keyIndices given) and writes the keys exactly. */
-function sampleAtKeyIndices(seg: SegmentFn, q: readonly Quat[], keyIndices: Int32Array): Curve {
+/**
+ * A sampler over runs of frames: run r covers frames start(r) … start(r) + count(r) − 1 of one interval;
+ * `write(r, j0, j1)` writes its frames j0 … j1 − 1 (all of them, j0 = 0, when `whole(r)`: a `range` run).
+ * `finish` writes what must be exact at the end (the keys).
+ */
+function runSampler(
+  frames: Float64Array,
+  runs: number,
+  count: (r: number) => number,
+  whole: (r: number) => boolean,
+  write: (r: number, j0: number, j1: number) => void,
+  finish: () => void,
+): Pick<CurveSampler, 'written' | 'fill'> {
+  let r = 0, j = 0, written = 0, complete = false;
+  return {
+    get written() {
+      return written;
+    },
+    fill(budget) {
+      let left = budget;
+      while (r < runs && left > 0) {
+        const c = count(r);
+        const j1 = whole(r) ? c : Math.min(c, j + Math.max(1, Math.ceil(Math.min(left, c))));
+        if (j1 > j) write(r, j, j1);
+        written += j1 - j;
+        left -= j1 - j;
+        j = j1;
+        if (j >= c) {
+          r++;
+          j = 0;
+        }
+      }
+      if (r >= runs && !complete) {
+        complete = true;
+        finish();
+        written = frames.length >> 2;
+      }
+      return complete;
+    },
+  };
+}
+
+/** Frames at h = j / steps_i of each interval (keyIndices given), then the keys written exactly. */
+function samplerAtKeyIndices(seg: SegmentFn, q: readonly Quat[], keyIndices: Int32Array): CurveSampler {
   const n = keyIndices[keyIndices.length - 1]! + 1;
   const frames = new Float64Array(4 * n);
-  for (let i = 0; i + 1 < q.length; i++) {
-    const start = keyIndices[i]!;
-    const steps = keyIndices[i + 1]! - start;
-    if (seg.range) seg.range(frames, 4 * start, i, 0, 1 / steps, steps);
-    else for (let j = 0; j < steps; j++) seg(frames, 4 * (start + j), i, j / steps);
-  }
-  q.forEach((key, k) => frames.set(key, 4 * keyIndices[k]!));
-  return { frames, keyIndices };
+  const steps = (i: number): number => keyIndices[i + 1]! - keyIndices[i]!;
+  const run = runSampler(
+    frames,
+    q.length - 1,
+    steps,
+    () => seg.range !== undefined,
+    (i, j0, j1) => {
+      const start = keyIndices[i]!, st = steps(i);
+      if (seg.range) seg.range(frames, 4 * start, i, 0, 1 / st, st);
+      else for (let j = j0; j < j1; j++) seg(frames, 4 * (start + j), i, j / st);
+    },
+    () => q.forEach((key, k) => frames.set(key, 4 * keyIndices[k]!)),
+  );
+  return { curve: { frames, keyIndices }, get written() { return run.written; }, fill: run.fill };
+}
+
+/** Fills a curve with frames at h = j / steps_i of each interval (keyIndices given) and writes the keys exactly. */
+function sampleAtKeyIndices(seg: SegmentFn, q: readonly Quat[], keyIndices: Int32Array): Curve {
+  const s = samplerAtKeyIndices(seg, q, keyIndices);
+  s.fill(Infinity);
+  return s.curve;
 }
 
 /**
@@ -385,6 +466,13 @@ export interface TimedCurveSample {
  * sample falls on t_k. `at` without key times is an InputError.
  */
 export function sampleCurveTimed(method: InterpMethod, keys: readonly Quat[], n: number, opts: SampleOptions = {}): TimedCurveSample {
+  const s = timedSampler(method, keys, n, opts);
+  s.fill(Infinity);
+  return { curve: s.curve, times: s.times!, interval: s.interval! };
+}
+
+/** {@link sampleCurveTimed} as a {@link CurveSampler}: one run per interval's samples. */
+function timedSampler(method: InterpMethod, keys: readonly Quat[], n: number, opts: SampleOptions): CurveSampler {
   if (typeof opts !== 'object' || opts === null) throw new InputError(`options: expected an object with "times", got ${String(opts)}`);
   if (opts.times === undefined) throw new InputError('at: sampling at given times needs key times ("t" on every key)');
   const prepare = preparer(method);
@@ -410,23 +498,30 @@ export function sampleCurveTimed(method: InterpMethod, keys: readonly Quat[], n:
     i = intervalOf(grid, t, i);
     interval[j] = i;
   }
-  for (let j = 0; j < m; ) {
-    const i = interval[j]!;
-    const span = grid[i + 1]! - grid[i]!;
-    let e = j + 1;
-    while (e < m && interval[e] === i) e++;
-    if (seg.range && opts.at === undefined && e - j > 1) {
-      // Equally spaced times: one run per interval.
-      seg.range(frames, 4 * j, i, (times[j]! - grid[i]!) / span, (times[j + 1]! - times[j]!) / span, e - j);
-    } else {
-      for (let s = j; s < e; s++) seg(frames, 4 * s, i, (times[s]! - grid[i]!) / span);
-    }
-    j = e;
-  }
-  q.forEach((key, k) => {
-    if (keyIndices[k]! >= 0) frames.set(key, 4 * keyIndices[k]!);
-  });
-  return { curve: { frames, keyIndices }, times, interval };
+  // Runs: the samples of one interval, consecutive in the sample order.
+  const runStart: number[] = [];
+  for (let j = 0; j < m; j++) if (j === 0 || interval[j] !== interval[j - 1]) runStart.push(j);
+  runStart.push(m);
+  // Equally spaced times: one `range` call per run.
+  const ranged = (r: number): boolean => seg.range !== undefined && opts.at === undefined && runStart[r + 1]! - runStart[r]! > 1;
+  const run = runSampler(
+    frames,
+    runStart.length - 1,
+    (r) => runStart[r + 1]! - runStart[r]!,
+    ranged,
+    (r, j0, j1) => {
+      const j = runStart[r]!, e = runStart[r + 1]!;
+      const iv = interval[j]!;
+      const span = grid[iv + 1]! - grid[iv]!;
+      if (ranged(r)) seg.range!(frames, 4 * j, iv, (times[j]! - grid[iv]!) / span, (times[j + 1]! - times[j]!) / span, e - j);
+      else for (let s = j + j0; s < j + j1; s++) seg(frames, 4 * s, iv, (times[s]! - grid[iv]!) / span);
+    },
+    () =>
+      q.forEach((key, k) => {
+        if (keyIndices[k]! >= 0) frames.set(key, 4 * keyIndices[k]!);
+      }),
+  );
+  return { curve: { frames, keyIndices }, times, interval, get written() { return run.written; }, fill: run.fill };
 }
 
 /** A method as a function of time (issue 15): evaluate at any t in [t0, t1]. */
