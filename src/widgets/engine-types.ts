@@ -48,6 +48,11 @@ export interface Engine {
   /** A closed-form method, synchronously. Throws InputError/RangeError on keys it cannot interpolate. */
   compute(method: string, keys: readonly Quat[], frames: number, opts: CurveOptions): ComputedCurve;
   /**
+   * `compute` in steps: `step(count)` samples at least `count` more frames and returns the curve after the
+   * last one (null before), the same curve as `compute`'s. Throws as `compute` does, when created or in a step.
+   */
+  computeSteps(method: string, keys: readonly Quat[], frames: number, opts: CurveOptions): { step(count: number): ComputedCurve | null };
+  /**
    * An iterative method in the background. A newer call supersedes older ones: a superseded call
    * resolves to `null` and its progress stops.
    */

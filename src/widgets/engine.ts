@@ -5,7 +5,7 @@
  */
 import { velocity } from '../lib/analysis/index.ts';
 import { distributeFrames } from '../lib/interp/distribute.ts';
-import { comparisonEnergy, computeCurve, isMethod, METHODS, type MethodOptions } from '../lib/methods.ts';
+import { comparisonEnergy, computeCurveInSteps, isMethod, METHODS, type MethodOptions, type MethodResult } from '../lib/methods.ts';
 import { keyFramesToJson, parseKeyFrameText, parseKeyFrameTextWithFields } from '../lib/quat/keyframes.ts';
 import { InputError } from '../lib/quat/errors.ts';
 import { createSpringClient, type SpringClient } from '../worker/client.ts';
@@ -26,6 +26,11 @@ function methodOptions(opts: CurveOptions): MethodOptions {
   };
 }
 
+/** A closed-form result as the store keeps it: energy is null only for a frame at the origin (raw Lerp through antipodes), shown as missing. */
+function computed(r: MethodResult): ComputedCurve {
+  return { curve: r.curve, energy: r.energy ?? NaN, iterations: r.iterations, ms: r.ms };
+}
+
 /** One engine per store, so each widget has its own worker and its requests never cross another's. */
 export function createEngine(): Engine {
   let client: SpringClient | undefined;
@@ -33,10 +38,17 @@ export function createEngine(): Engine {
     methods: METHODS,
     iterative: ['spring'],
     compute(method, keys, frames, opts): ComputedCurve {
+      return this.computeSteps(method, keys, frames, opts).step(Infinity)!;
+    },
+    computeSteps(method, keys, frames, opts) {
       if (!isMethod(method) || method === 'spring') throw new InputError(`method: "${method}" is not a closed-form method`);
-      const r = computeCurve(method, keys, frames, methodOptions(opts));
-      // Energy is null only for a frame at the origin (raw Lerp through antipodes): show it as missing.
-      return { curve: r.curve, energy: r.energy ?? NaN, iterations: r.iterations, ms: r.ms };
+      const steps = computeCurveInSteps(method, keys, frames, methodOptions(opts));
+      return {
+        step(count) {
+          const r = steps.step(count);
+          return r && computed(r);
+        },
+      };
     },
     async solve(method, keys, frames, opts, onProgress) {
       if (method !== 'spring') throw new InputError(`method: "${method}" is not solved iteratively`);

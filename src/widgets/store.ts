@@ -67,8 +67,34 @@ export interface SolveTrace {
   ms: number;
 }
 
-/** Above this many frames × closed-form methods, the store computes one method per task. */
+/** Above this many frames × closed-form methods, the store computes them in tasks of about SLICE_MS each. */
 export const SLICE_FRAME_METHODS = 4000;
+
+/**
+ * A task of a sliced computation samples closed-form curves for about this long (ms), then yields to the
+ * page: 200 keys × 5000 frames × every method is over a second of work (LinMat alone a quarter of it).
+ */
+export const SLICE_MS = 12;
+
+/** Frames sampled between two looks at the clock in a sliced computation. */
+const SLICE_STEP = 64;
+
+const clock = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());
+
+/**
+ * Runs fn in a new task soon: through a MessageChannel in a page (not clamped to 4 ms as nested
+ * setTimeouts are, and the page can still render between tasks), setTimeout elsewhere.
+ */
+const nextTask: (fn: () => void) => void = (() => {
+  if (typeof MessageChannel !== 'function' || typeof document === 'undefined') return (fn: () => void) => void setTimeout(fn, 0);
+  const channel = new MessageChannel();
+  const queue: (() => void)[] = [];
+  channel.port1.onmessage = () => queue.shift()?.();
+  return (fn: () => void) => {
+    queue.push(fn);
+    channel.port2.postMessage(null);
+  };
+})();
 
 export type StoreEvent = 'state' | 'curves' | 'progress' | 'cursor' | 'selection' | 'error';
 
@@ -270,9 +296,9 @@ export class WidgetStore extends EventTarget {
     const s = this.#state;
     const opts = { distribution: s.distribution, ck: s.ck, solver: s.solver, fields: s.fields, alpha: s.alpha };
     const closed = s.methods.filter((m) => !this.engine.iterative.includes(m));
-    // A heavy state (many frames, many methods) is computed one method per task, so no single task
-    // holds the page for all of them: up to 200 keys × 5000 frames × 8 methods took seconds in one.
-    const sliced = closed.length > 1 && s.frames * closed.length > SLICE_FRAME_METHODS;
+    // A heavy state (many frames, many methods) is computed in later tasks of about SLICE_MS each, so no
+    // task holds the page: 200 keys × 5000 frames × 11 methods took seconds in one.
+    const sliced = s.frames * closed.length > SLICE_FRAME_METHODS;
     this.#slicing = new Set(sliced ? closed : []);
     const fresh = new Map<string, CurveEntry>();
     const failures: string[] = [];
@@ -307,29 +333,41 @@ export class WidgetStore extends EventTarget {
     if (sliced) this.computeSliced(closed, gen, opts);
   }
 
-  /** Computes the closed-form methods of generation `gen` one per task, then tells the listeners once. */
+  /**
+   * Computes the closed-form methods of generation `gen` in tasks of about SLICE_MS (a method's curve may
+   * span several tasks: it is sampled SLICE_STEP frames at a time), then tells the listeners once.
+   */
   private computeSliced(queue: string[], gen: number, opts: { distribution: WidgetState['distribution']; ck: number; solver: WidgetState['solver'] }): void {
     const s = this.#state;
+    let steps: { step(count: number): ComputedCurve | null } | undefined;
     const next = (): void => {
       if (gen !== this.#generation) return;
-      const m = queue.shift()!;
-      try {
-        this.curves.set(m, this.entry(m, this.engine.compute(m, s.keys, s.frames, opts), false, gen));
-      } catch (e) {
-        this.curves.delete(m);
-        this.#failed.add(m);
-        this.reportError(`${methodLabel(m)}: ${e instanceof Error ? e.message : String(e)}`);
+      const t0 = clock();
+      while (queue.length > 0 && clock() - t0 < SLICE_MS) {
+        const m = queue[0]!;
+        try {
+          steps ??= this.engine.computeSteps(m, s.keys, s.frames, opts);
+          const r = steps.step(SLICE_STEP);
+          if (r === null) continue;
+          this.curves.set(m, this.entry(m, r, false, gen));
+        } catch (e) {
+          this.curves.delete(m);
+          this.#failed.add(m);
+          this.reportError(`${methodLabel(m)}: ${e instanceof Error ? e.message : String(e)}`);
+        }
+        steps = undefined;
+        queue.shift();
+        this.#slicing.delete(m);
       }
-      this.#slicing.delete(m);
       if (queue.length > 0) {
-        setTimeout(next, 0);
+        nextTask(next);
         return;
       }
       this.sortCurves();
       this.updates++;
       this.emit('curves');
     };
-    setTimeout(next, 0);
+    nextTask(next);
   }
 
   /** True when `m` has its final curve for the current state, or failed for it (nothing more will come). */

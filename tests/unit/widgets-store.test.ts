@@ -8,7 +8,7 @@ import { energy } from '../../src/lib/analysis/curvature.ts';
 import { getPreset } from '../../src/lib/presets/index.ts';
 import { createSpringSolver } from '../../src/lib/spring/create.ts';
 import { createEngine } from '../../src/widgets/engine.ts';
-import { WidgetStore, type SolveTrace } from '../../src/widgets/store.ts';
+import { SLICE_FRAME_METHODS, WidgetStore, type SolveTrace } from '../../src/widgets/store.ts';
 import { defaultState, type SpringSolver, type WidgetState } from '../../src/widgets/url-state.ts';
 
 interface Sample {
@@ -147,6 +147,83 @@ describe('WidgetStore.holdSolves', () => {
     store.holdSolves(false);
     store.flush();
     expect(store.updates).toBe(n);
+    store.dispose();
+  });
+});
+
+describe('WidgetStore: a heavy state is computed in slices (issue 13)', () => {
+  /** The real engine, counting the steps of each closed-form curve and the frames asked for in each. */
+  function countingEngine() {
+    const engine = createEngine();
+    const calls: { method: string; count: number; keys: unknown }[] = [];
+    const counted = {
+      ...engine,
+      computeSteps(method: string, ...rest: Parameters<typeof engine.computeSteps> extends [string, ...infer R] ? R : never) {
+        const steps = engine.computeSteps(method, ...rest);
+        return {
+          step(count: number) {
+            calls.push({ method, count, keys: rest[0] });
+            return steps.step(count);
+          },
+        };
+      },
+    };
+    return { engine: counted, calls };
+  }
+
+  it('samples SLICE_STEP frames at a time in later tasks and ends with exactly the curves of one computation', async () => {
+    const keys = getPreset('table51').keys.slice(0, 5);
+    const methods = ['linmat', 'slerp', 'catmull-rom'];
+    const { engine, calls } = countingEngine();
+    const store = new WidgetStore(engine, { ...defaultState(), keys, preset: undefined, frames: 3000, methods });
+    let curvesEvents = 0;
+    store.on('curves', () => curvesEvents++);
+    store.flush();
+    // 3000 frames × 3 methods is over SLICE_FRAME_METHODS: nothing is computed in the flush itself.
+    expect(3000 * methods.length).toBeGreaterThan(SLICE_FRAME_METHODS);
+    expect(store.curves.size).toBe(0);
+    expect(store.changeDetail().pending).toEqual(methods);
+    await store.whenSettled();
+    const opts = { distribution: 'angle' as const, ck: 1, solver: 'fast' as const };
+    for (const m of methods) {
+      const ref = createEngine().compute(m, keys, 3000, opts);
+      const c = store.curves.get(m)!;
+      expect(c.pending).toBe(false);
+      expect(c.curve.frames).toEqual(ref.curve.frames);
+      expect(c.curve.keyIndices).toEqual(ref.curve.keyIndices);
+      expect(c.energy).toBe(ref.energy);
+    }
+    expect([...store.curves.keys()]).toEqual(methods);
+    // LinMat (frame by frame) took 3000 / 64 → 47 steps of 64 frames; Catmull–Rom's range runs are per interval.
+    const linmat = calls.filter((c) => c.method === 'linmat');
+    expect(linmat.length).toBe(Math.ceil(3000 / 64));
+    expect(calls.every((c) => c.count === 64)).toBe(true);
+    // One `curves` event at the start (no curves yet) and one when all are done.
+    expect(curvesEvents).toBe(2);
+    expect(store.changeDetail().final).toEqual(methods);
+    store.dispose();
+  });
+
+  it('abandons a slice of older keys: the curves are those of the newest keys only', async () => {
+    const p = getPreset('table51');
+    const { engine, calls } = countingEngine();
+    const keys1 = p.keys.slice();
+    const store = new WidgetStore(engine, { ...defaultState(), keys: keys1, frames: 5000, methods: ['linmat', 'lineuler'] });
+    store.flush();
+    await new Promise((r) => setTimeout(r, 0));
+    expect(calls.length).toBeGreaterThan(0);
+    const keys2 = p.keys.slice();
+    keys2[2] = [keys2[2][0], keys2[2][2], keys2[2][1], keys2[2][3]];
+    store.set({ keys: keys2, preset: undefined });
+    await store.whenSettled();
+    // Once the new keys' slices began, no step of the old keys ran (the old computation stopped).
+    const first = calls.findIndex((c) => c.keys === store.state.keys);
+    expect(first).toBeGreaterThan(0);
+    expect(calls.slice(first).every((c) => c.keys === store.state.keys)).toBe(true);
+    expect(calls.filter((c) => c.keys === keys1).length).toBeLessThan(2 * Math.ceil(5000 / 64));
+    const ref = createEngine().compute('linmat', keys2, 5000, { distribution: 'angle', ck: 1, solver: 'fast' });
+    expect(store.curves.get('linmat')!.curve.frames).toEqual(ref.curve.frames);
+    expect(store.curvesSnapshot().linmat.frames[ref.curve.keyIndices[2]]).toEqual(Array.from(ref.curve.frames.subarray(4 * ref.curve.keyIndices[2], 4 * ref.curve.keyIndices[2] + 4)));
     store.dispose();
   });
 });
