@@ -44,6 +44,33 @@ const MARGIN = { top: 30, right: 18, bottom: 34, left: 18 };
 const HEIGHT = 100;
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
+/** What a key's mark shows, as last written to it. */
+interface MarkState {
+  transform: string;
+  fill: string;
+  label: string;
+  omega: boolean;
+  tcb: boolean;
+}
+type MarkElement = SVGGElement & { __mark?: MarkState };
+
+/** A key's mark: the diamond, its number, and the ω and tcb notes above it (hidden until a key has them). */
+function makeMark(): MarkElement {
+  const g = document.createElementNS(SVG_NS, 'g') as MarkElement;
+  g.setAttribute('class', 'key');
+  const add = (tag: string, attrs: Record<string, string>, text?: string): void => {
+    const e = document.createElementNS(SVG_NS, tag);
+    for (const [a, v] of Object.entries(attrs)) e.setAttribute(a, v);
+    if (text !== undefined) e.textContent = text;
+    g.appendChild(e);
+  };
+  add('path', { d: 'M0,-11L9,0L0,11L-9,0Z', stroke: '#23262d', 'stroke-width': '1.5' });
+  add('text', { class: 'num', 'text-anchor': 'middle', dy: '0.35em', 'font-size': '11' });
+  add('text', { class: 'omega', 'text-anchor': 'middle', y: '-15', 'font-size': '12' }, 'ω');
+  add('text', { class: 'tcb', 'text-anchor': 'middle', 'font-size': '11' }, 'tcb');
+  return g;
+}
+
 /** Draws the timeline into `target`, following its width. */
 export function createTimelineChart(target: HTMLElement): TimelineChart {
   const svgEl = document.createElementNS(SVG_NS, 'svg') as SVGSVGElement;
@@ -60,8 +87,11 @@ export function createTimelineChart(target: HTMLElement): TimelineChart {
   let width = 0;
   const trackY = (HEIGHT - MARGIN.top - MARGIN.bottom) / 2;
 
+  /** The container's width, read again only after the ResizeObserver reported a change (a read forces a layout). */
+  let knownWidth = -1;
   function draw(): void {
-    width = Math.max(160, Math.round(target.clientWidth) || 480);
+    if (knownWidth <= 0 || !ro) knownWidth = Math.round(target.clientWidth);
+    width = Math.max(160, knownWidth || 480);
     svg.attr('width', width).attr('viewBox', `0 0 ${width} ${HEIGHT}`);
     const w = width - MARGIN.left - MARGIN.right;
     const ts = data.keys.map((k) => k.t);
@@ -72,22 +102,36 @@ export function createTimelineChart(target: HTMLElement): TimelineChart {
     gx.attr('transform', `translate(0,${axisY})`).call(axisBottom(x).ticks(Math.max(2, Math.floor(w / 70))).tickFormat((d) => formatNumber(+d)));
     label.attr('x', w / 2).attr('y', axisY + 30).text(data.axisLabel);
     track.attr('x1', 0).attr('x2', w).attr('y1', trackY).attr('y2', trackY);
-    const g = marks
-      .selectAll<SVGGElement, TimelineKey>('g.key')
-      .data(data.keys)
-      .join((enter) => {
-        const e = enter.append('g').attr('class', 'key');
-        e.append('path').attr('d', 'M0,-11L9,0L0,11L-9,0Z').attr('stroke', '#23262d').attr('stroke-width', 1.5);
-        e.append('text').attr('class', 'num').attr('text-anchor', 'middle').attr('dy', '0.35em').attr('font-size', 11);
-        e.append('text').attr('class', 'omega').attr('text-anchor', 'middle').attr('y', -15).attr('font-size', 12).text('ω');
-        e.append('text').attr('class', 'tcb').attr('text-anchor', 'middle').attr('font-size', 11).text('tcb');
-        return e;
-      });
-    g.attr('transform', (k) => `translate(${x(k.t).toFixed(1)},${trackY})`).attr('data-key', (_, i) => i);
-    g.select('path').attr('fill', (_, i) => (i === data.selected ? '#ffb000' : '#ffffff'));
-    g.select('text.num').text((k) => k.label);
-    g.select('text.omega').attr('display', (k) => (k.omega ? null : 'none'));
-    g.select('text.tcb').attr('display', (k) => (k.tcb ? null : 'none')).attr('y', (k) => (k.omega ? -28 : -15));
+    // One mark per key, each attribute written only when it changed: a drag redraws the timeline every
+    // frame, and with 200 keys rewriting every mark's six attributes was most of a frame.
+    const list = marks.node()!.children as HTMLCollectionOf<MarkElement>;
+    data.keys.forEach((k, i) => {
+      let el = list[i];
+      if (!el) {
+        el = makeMark();
+        marks.node()!.appendChild(el);
+      }
+      const was = el.__mark;
+      const now: MarkState = {
+        transform: `translate(${x(k.t).toFixed(1)},${trackY})`,
+        fill: i === data.selected ? '#ffb000' : '#ffffff',
+        label: k.label,
+        omega: k.omega,
+        tcb: k.tcb,
+      };
+      const [path, num, omega, tcb] = el.children as unknown as SVGElement[];
+      if (was?.transform !== now.transform) el.setAttribute('transform', now.transform);
+      if (!was) el.setAttribute('data-key', String(i));
+      if (was?.fill !== now.fill) path!.setAttribute('fill', now.fill);
+      if (was?.label !== now.label) num!.textContent = now.label;
+      if (was?.omega !== now.omega) omega!.setAttribute('display', now.omega ? 'inline' : 'none');
+      if (was?.tcb !== now.tcb || was?.omega !== now.omega) {
+        tcb!.setAttribute('display', now.tcb ? 'inline' : 'none');
+        tcb!.setAttribute('y', now.omega ? '-28' : '-15');
+      }
+      el.__mark = now;
+    });
+    while (list.length > data.keys.length) list[list.length - 1]!.remove();
     placeCursor();
   }
 
@@ -101,7 +145,10 @@ export function createTimelineChart(target: HTMLElement): TimelineChart {
     cursor.attr('display', null).attr('x1', px).attr('x2', px).attr('y1', trackY - 16).attr('y2', trackY + 16);
   }
 
-  const ro = typeof ResizeObserver !== 'undefined' ? new ResizeObserver(() => draw()) : undefined;
+  const ro = typeof ResizeObserver !== 'undefined' ? new ResizeObserver(() => {
+        knownWidth = -1;
+        draw();
+      }) : undefined;
   ro?.observe(target);
   draw();
 

@@ -1,6 +1,7 @@
 /** The angular-velocity graph of report section 5.2: V(q_i) of eq. 5.1 against the frame index, one line per method. */
 import { axisBottom, axisLeft, line, max, pointer, scaleLinear, select, symbol, symbolAsterisk } from 'd3';
 import type { Selection } from 'd3';
+import { decimateToPixels } from './decimate.ts';
 import { formatNumber } from './format.ts';
 
 /** One method's velocity graph. */
@@ -56,6 +57,7 @@ export interface VelocityChart {
 
 const MARGIN = { top: 14, right: 16, bottom: 40, left: 58 };
 const SVG_NS = 'http://www.w3.org/2000/svg';
+const star = symbol(symbolAsterisk, 48)() ?? '';
 
 /** Draws the velocity graph into `target` (an `<svg>`, or a container that receives one). */
 export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: VelocityChartOptions = {}): VelocityChart {
@@ -153,40 +155,52 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
     }
     overlay.attr('width', w).attr('height', h);
 
-    const path = line<number>()
-      .digits(1)
-      .defined((v) => Number.isFinite(v))
-      .x((_, j) => x(j + 1))
-      .y((v) => y(v));
+    // Each line at pixel resolution (decimate.ts): a few points per pixel column, however many frames.
+    // A line's path is rebuilt only when its values or the scales changed (a Spring iterate changes one).
     linesG
-      .selectAll('path')
+      .selectAll<SVGPathElement, VelocitySeries>('path')
       .data(data.series, (s) => (s as VelocitySeries).name)
-      .join('path')
-      .attr('fill', 'none')
-      .attr('stroke', (s) => s.color)
-      .attr('stroke-width', 1.75)
-      .attr('data-method', (s) => s.name)
-      .attr('d', (s) => path(s.values) ?? '');
+      .join((enter) => enter.append('path').attr('fill', 'none').attr('stroke-width', 1.75))
+      .each(function (s) {
+        const el = this as SVGPathElement & { __drawn?: { values: unknown; scales: string; color: string } };
+        const last = el.__drawn;
+        if (last?.color !== s.color) el.setAttribute('stroke', s.color);
+        if (el.getAttribute('data-method') !== s.name) el.setAttribute('data-method', s.name);
+        if (last && last.values === s.values && last.scales === axesKey) return;
+        const v = s.values;
+        const path = line<number>()
+          .digits(1)
+          .defined((j) => j >= 0)
+          .x((j) => x(j + 1))
+          .y((j) => y(v[j]));
+        el.setAttribute('d', path(decimateToPixels(v, (j) => x(j + 1))) ?? '');
+        el.__drawn = { values: v, scales: axesKey, color: s.color };
+      });
 
     // Interior key frames get an asterisk on each line (report 5.2); the ends are not in the graph.
-    const marks: { color: string; frame: number; v: number; name: string }[] = [];
+    // Written only where a mark moved or changed colour: 200 keys on 12 lines are 2376 marks.
+    let m = 0;
+    const markEls = marksG.node()!.children as HTMLCollectionOf<SVGPathElement & { __at?: string; __color?: string }>;
     for (const s of data.series) {
       for (let k = 1; k < s.keyIndices.length - 1; k++) {
         const f = s.keyIndices[k];
         const v = s.values[f - 1];
-        if (Number.isFinite(v)) marks.push({ color: s.color, frame: f, v, name: s.name });
+        if (!Number.isFinite(v)) continue;
+        let el = markEls[m];
+        if (!el) {
+          el = document.createElementNS(SVG_NS, 'path') as SVGPathElement;
+          el.setAttribute('d', star);
+          el.setAttribute('fill', 'none');
+          el.setAttribute('stroke-width', '1.5');
+          marksG.node()!.appendChild(el);
+        }
+        const at = `translate(${x(f)},${y(v)})`;
+        if (el.__at !== at) el.setAttribute('transform', (el.__at = at));
+        if (el.__color !== s.color) el.setAttribute('stroke', (el.__color = s.color));
+        m++;
       }
     }
-    const star = symbol(symbolAsterisk, 48)() ?? '';
-    marksG
-      .selectAll('path')
-      .data(marks)
-      .join('path')
-      .attr('d', star)
-      .attr('fill', 'none')
-      .attr('stroke', (m) => m.color)
-      .attr('stroke-width', 1.5)
-      .attr('transform', (m) => `translate(${x(m.frame)},${y(m.v)})`);
+    while (markEls.length > m) markEls[markEls.length - 1]!.remove();
 
     const rings = constraintsG
       .selectAll<SVGGElement, SpeedConstraint>('g.constraint')

@@ -38,6 +38,7 @@ export interface CurveData {
   readonly name: string;
   /** CSS colour of the line and dots. */
   readonly color: string;
+  /** Not changed in place once drawn: a new curve is a new array (a layer showing this array is not refilled). */
   readonly frames: Float64Array;
   readonly keyIndices: Int32Array;
 }
@@ -141,6 +142,9 @@ interface CurveLayer {
   dotRadius: number;
   points: Float32Array;
   frameCount: number;
+  /** The frames this layer was last filled from, and the placement they were placed with (see `setData`). */
+  source?: Float64Array;
+  placement: number;
 }
 
 /** Builds the core; the caller adds its backdrop to `content` and extends the returned API. */
@@ -304,7 +308,7 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     const cursor = new Mesh(keyGeometry, new MeshPhongMaterial({ color: c, emissive: c.clone().multiplyScalar(0.35), shininess: 80 }));
     cursor.visible = false;
     cursor.renderOrder = 4;
-    const layer: CurveLayer = { color, line, dots, drops, cursor, capacity, dotRadius: 0, points: new Float32Array(3 * capacity), frameCount: 0 };
+    const layer: CurveLayer = { color, line, dots, drops, cursor, capacity, dotRadius: 0, points: new Float32Array(3 * capacity), frameCount: 0, placement: -1 };
     if (overlay) {
       const dot = document.createElement('div');
       dot.className = 'cursor-dot';
@@ -330,6 +334,8 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
   const segScratch: { buf: Float32Array } = { buf: new Float32Array(0) };
   function fillLayer(l: CurveLayer, curve: CurveData, index: number): void {
     const frames = curve.frames;
+    l.source = frames;
+    l.placement = placement;
     const n = frames.length / 4;
     const p = l.points;
     for (let i = 0; i < n; i++) config.place(frames, i, p, i);
@@ -445,6 +451,9 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     });
   }
 
+  /** Bumped when `config.place` changes its mapping (the sphere's dropped coordinate): every layer is placed again. */
+  let placement = 0;
+
   /** Redraws keys and curves from new data. Throws RangeError naming a bad curve or key. */
   function setData(data: { keys: readonly Quat[]; curves: readonly CurveData[]; cursorFrame?: number }): void {
     validate(data);
@@ -469,7 +478,9 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     cursorFrame = data.cursorFrame;
     refreshKeys();
 
-    // Keep layers whose colour is unchanged and that are large enough; rebuild the rest.
+    // Keep layers whose colour is unchanged and that are large enough; rebuild the rest. A layer already
+    // showing these very frames, placed the same way, is left as it is (curves are never changed in place:
+    // a new curve is a new array), so a Spring iterate redraws Spring's layer, not all twelve.
     data.curves.forEach((curve, index) => {
       const n = curve.frames.length / 4;
       let l = layers[index];
@@ -478,7 +489,8 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
         l = makeLayer(curve.color, Math.max(16, Math.ceil(n * 1.25)));
         layers[index] = l;
       }
-      fillLayer(l, curve, index);
+      if (l.source === curve.frames && l.placement === placement) placeCursor(l);
+      else fillLayer(l, curve, index);
     });
     for (const l of layers.splice(data.curves.length)) disposeLayer(l);
     host.invalidate();
@@ -601,5 +613,5 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     return toClient(world.set(x, y, z).applyQuaternion(content.quaternion));
   }
 
-  return { view, content, setData, setCursor, rayAt, clientOf, invalidate: () => host.invalidate(), host };
+  return { view, content, setData, setCursor, rayAt, clientOf, invalidate: () => host.invalidate(), replace: () => void placement++, host };
 }

@@ -128,10 +128,13 @@ export function createSphereView(canvas: HTMLCanvasElement, opts: PlotViewOption
       if (k < 0) throw new RangeError(`sphere view: dropped must be one of w, x, y, z, not ${String(data?.dropped)}`);
       const previous = d;
       d = k;
+      // Another coordinate left out: every curve is projected anew.
+      if (k !== previous) plot.replace();
       try {
         plot.setData(data);
       } catch (e) {
         d = previous; // keep the last good picture
+        if (k !== previous) plot.replace();
         throw e;
       }
       dropped = data.dropped;

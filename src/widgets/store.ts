@@ -335,11 +335,13 @@ export class WidgetStore extends EventTarget {
 
   /**
    * Computes the closed-form methods of generation `gen` in tasks of about SLICE_MS (a method's curve may
-   * span several tasks: it is sampled SLICE_STEP frames at a time), then tells the listeners once.
+   * span several tasks: it is sampled SLICE_STEP frames at a time), telling the listeners after each task
+   * that finished one.
    */
   private computeSliced(queue: string[], gen: number, opts: { distribution: WidgetState['distribution']; ck: number; solver: WidgetState['solver'] }): void {
     const s = this.#state;
     let steps: { step(count: number): ComputedCurve | null } | undefined;
+    let finished = false;
     const next = (): void => {
       if (gen !== this.#generation) return;
       const t0 = clock();
@@ -358,14 +360,17 @@ export class WidgetStore extends EventTarget {
         steps = undefined;
         queue.shift();
         this.#slicing.delete(m);
+        finished = true;
       }
-      if (queue.length > 0) {
-        nextTask(next);
-        return;
+      // Each task that finished a curve tells the listeners, so the views draw the curves as they come
+      // (one or two per picture) rather than all of them in one long task at the end.
+      if (finished) {
+        finished = false;
+        this.sortCurves();
+        this.updates++;
+        this.emit('curves');
       }
-      this.sortCurves();
-      this.updates++;
-      this.emit('curves');
+      if (queue.length > 0) nextTask(next);
     };
     nextTask(next);
   }

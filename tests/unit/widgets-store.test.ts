@@ -198,8 +198,9 @@ describe('WidgetStore: a heavy state is computed in slices (issue 13)', () => {
     const linmat = calls.filter((c) => c.method === 'linmat');
     expect(linmat.length).toBe(Math.ceil(3000 / 64));
     expect(calls.every((c) => c.count === 64)).toBe(true);
-    // One `curves` event at the start (no curves yet) and one when all are done.
-    expect(curvesEvents).toBe(2);
+    // One `curves` event at the start (no curves yet), then one per task that finished a curve.
+    expect(curvesEvents).toBeGreaterThanOrEqual(2);
+    expect(curvesEvents).toBeLessThanOrEqual(1 + methods.length);
     expect(store.changeDetail().final).toEqual(methods);
     store.dispose();
   });
