@@ -89,6 +89,7 @@ export function createTimelineChart(target: HTMLElement): TimelineChart {
 
   /** The container's width, read again only after the ResizeObserver reported a change (a read forces a layout). */
   let knownWidth = -1;
+  let lastAxis = '';
   function draw(): void {
     if (knownWidth <= 0 || !ro) knownWidth = Math.round(target.clientWidth);
     width = Math.max(160, knownWidth || 480);
@@ -99,9 +100,14 @@ export function createTimelineChart(target: HTMLElement): TimelineChart {
     const hi = ts.length > 1 ? ts[ts.length - 1] : lo + 1;
     x.domain([lo, hi > lo ? hi : lo + 1]).range([0, w]);
     const axisY = HEIGHT - MARGIN.top - MARGIN.bottom;
-    gx.attr('transform', `translate(0,${axisY})`).call(axisBottom(x).ticks(Math.max(2, Math.floor(w / 70))).tickFormat((d) => formatNumber(+d)));
-    label.attr('x', w / 2).attr('y', axisY + 30).text(data.axisLabel);
-    track.attr('x1', 0).attr('x2', w).attr('y1', trackY).attr('y2', trackY);
+    // The axis only when its scale or label changed: the marks move every frame of a drag, the axis rarely.
+    const axisKey = `${w}|${x.domain().join(',')}|${data.axisLabel}`;
+    if (axisKey !== lastAxis) {
+      lastAxis = axisKey;
+      gx.attr('transform', `translate(0,${axisY})`).call(axisBottom(x).ticks(Math.max(2, Math.floor(w / 70))).tickFormat((d) => formatNumber(+d)));
+      label.attr('x', w / 2).attr('y', axisY + 30).text(data.axisLabel);
+      track.attr('x1', 0).attr('x2', w).attr('y1', trackY).attr('y2', trackY);
+    }
     // One mark per key, each attribute written only when it changed: a drag redraws the timeline every
     // frame, and with 200 keys rewriting every mark's six attributes was most of a frame.
     const list = marks.node()!.children as HTMLCollectionOf<MarkElement>;

@@ -1,5 +1,5 @@
 /** The angular-velocity graph of report section 5.2: V(q_i) of eq. 5.1 against the frame index, one line per method. */
-import { axisBottom, axisLeft, line, max, pointer, scaleLinear, select, symbol, symbolAsterisk } from 'd3';
+import { axisBottom, axisLeft, line, max, pointer, scaleLinear, select, symbolAsterisk } from 'd3';
 import type { Selection } from 'd3';
 import { decimateToPixels } from './decimate.ts';
 import { formatNumber } from './format.ts';
@@ -57,7 +57,30 @@ export interface VelocityChart {
 
 const MARGIN = { top: 14, right: 16, bottom: 40, left: 58 };
 const SVG_NS = 'http://www.w3.org/2000/svg';
-const star = symbol(symbolAsterisk, 48)() ?? '';
+/** d3's asterisk symbol (area 48) as line segments about the origin, to draw many in one path. */
+const ASTERISK: [number, number, number, number][] = (() => {
+  const segs: [number, number, number, number][] = [];
+  let at: [number, number] = [0, 0];
+  symbolAsterisk.draw(
+    {
+      moveTo: (px: number, py: number) => void (at = [px, py]),
+      lineTo: (px: number, py: number) => {
+        segs.push([at[0], at[1], px, py]);
+        at = [px, py];
+      },
+      closePath: () => {},
+    } as unknown as Parameters<typeof symbolAsterisk.draw>[0],
+    48,
+  );
+  return segs;
+})();
+
+/** Path data of one asterisk centred at (cx, cy), to a tenth of a pixel. */
+function asteriskAt(cx: number, cy: number): string {
+  let d = '';
+  for (const [x0, y0, x1, y1] of ASTERISK) d += `M${(cx + x0).toFixed(1)},${(cy + y0).toFixed(1)}L${(cx + x1).toFixed(1)},${(cy + y1).toFixed(1)}`;
+  return d;
+}
 
 /** Draws the velocity graph into `target` (an `<svg>`, or a container that receives one). */
 export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: VelocityChartOptions = {}): VelocityChart {
@@ -177,30 +200,32 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
         el.__drawn = { values: v, scales: axesKey, color: s.color };
       });
 
-    // Interior key frames get an asterisk on each line (report 5.2); the ends are not in the graph.
-    // Written only where a mark moved or changed colour: 200 keys on 12 lines are 2376 marks.
-    let m = 0;
-    const markEls = marksG.node()!.children as HTMLCollectionOf<SVGPathElement & { __at?: string; __color?: string }>;
-    for (const s of data.series) {
-      for (let k = 1; k < s.keyIndices.length - 1; k++) {
-        const f = s.keyIndices[k];
-        const v = s.values[f - 1];
-        if (!Number.isFinite(v)) continue;
-        let el = markEls[m];
-        if (!el) {
-          el = document.createElementNS(SVG_NS, 'path') as SVGPathElement;
-          el.setAttribute('d', star);
-          el.setAttribute('fill', 'none');
-          el.setAttribute('stroke-width', '1.5');
-          marksG.node()!.appendChild(el);
+    // Interior key frames get an asterisk on each line (report 5.2); the ends are not in the graph. One
+    // path per line holds all its asterisks (200 keys on 12 lines would be 2376 elements to lay out and
+    // paint), rewritten only when a mark moved; `data-marks` says how many it holds.
+    marksG
+      .selectAll<SVGPathElement, VelocitySeries>('path')
+      .data(data.series, (s) => (s as VelocitySeries).name)
+      .join((enter) => enter.append('path').attr('fill', 'none').attr('stroke-width', 1.5))
+      .each(function (s) {
+        const el = this as SVGPathElement & { __marks?: string; __color?: string };
+        let d = '';
+        let count = 0;
+        for (let k = 1; k < s.keyIndices.length - 1; k++) {
+          const f = s.keyIndices[k];
+          const v = s.values[f - 1];
+          if (!Number.isFinite(v)) continue;
+          d += asteriskAt(x(f), y(v));
+          count++;
         }
-        const at = `translate(${x(f)},${y(v)})`;
-        if (el.__at !== at) el.setAttribute('transform', (el.__at = at));
+        if (el.__marks !== d) {
+          el.__marks = d;
+          el.setAttribute('d', d);
+          el.setAttribute('data-marks', String(count));
+          el.setAttribute('data-method', s.name);
+        }
         if (el.__color !== s.color) el.setAttribute('stroke', (el.__color = s.color));
-        m++;
-      }
-    }
-    while (markEls.length > m) markEls[markEls.length - 1]!.remove();
+      });
 
     const rings = constraintsG
       .selectAll<SVGGElement, SpeedConstraint>('g.constraint')

@@ -330,6 +330,13 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     l.cursorDot?.remove();
   }
 
+  /** Sends only the first `count` numbers of a layer's buffer to the GPU (the rest is past its draw range). */
+  function uploadRange(a: BufferAttribute, count: number): void {
+    if (count === 0) return; // nothing of it is drawn
+    a.clearUpdateRanges();
+    a.addUpdateRange(0, count);
+    a.needsUpdate = true;
+  }
   const surface = new Vector3();
   const segScratch: { buf: Float32Array } = { buf: new Float32Array(0) };
   function fillLayer(l: CurveLayer, curve: CurveData, index: number): void {
@@ -357,7 +364,7 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     }
     const linePos = l.line.geometry.getAttribute('position') as BufferAttribute;
     (linePos.array as Float32Array).set(seg.subarray(0, 6 * k));
-    linePos.needsUpdate = true;
+    uploadRange(linePos, 6 * k);
     l.line.geometry.setDrawRange(0, 2 * k);
 
     // Dots: sized from the mean spacing so that dense curves read as beads, sparse ones as points.
@@ -371,23 +378,34 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     const dotCol = l.dots.geometry.getAttribute('color').array as Float32Array;
     let d = 0;
     const dropStride = Math.max(1, Math.ceil(n / 50));
+    // Where the frames are closer than a dot's radius (thousands of them) the dots overlap into a bead
+    // line; every `dotStride`-th dot, still at most a radius apart, draws the same line with fewer points,
+    // which software WebGL rasterizes one by one. The last frame always gets its dot.
+    const dotStride = Math.max(1, Math.floor(r / Math.max(mean, 1e-12)));
+    let dots = 0;
     for (let i = 0; i < n; i++) {
       const x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
+      const dotted = i % dotStride === 0 || i === n - 1;
+      const dropped = i % dropStride === 0;
+      if (!dotted && !dropped) continue;
       const inside = config.surfaceAbove?.(p, i, surface) ?? false;
-      dotPos[3 * i] = x; dotPos[3 * i + 1] = y; dotPos[3 * i + 2] = z;
-      (inside ? pale : base).toArray(dotCol, 3 * i);
+      if (dotted) {
+        dotPos[3 * dots] = x; dotPos[3 * dots + 1] = y; dotPos[3 * dots + 2] = z;
+        (inside ? pale : base).toArray(dotCol, 3 * dots);
+        dots++;
+      }
       // Drop lines on a stride, so a dense curve reads as hanging below the surface, not as a sheet.
-      if (inside && i % dropStride === 0) {
+      if (inside && dropped) {
         drop[6 * d] = x; drop[6 * d + 1] = y; drop[6 * d + 2] = z;
         drop[6 * d + 3] = surface.x; drop[6 * d + 4] = surface.y; drop[6 * d + 5] = surface.z;
         d++;
       }
     }
-    l.dots.geometry.setDrawRange(0, n);
-    l.dots.geometry.getAttribute('position').needsUpdate = true;
-    l.dots.geometry.getAttribute('color').needsUpdate = true;
+    l.dots.geometry.setDrawRange(0, dots);
+    uploadRange(l.dots.geometry.getAttribute('position') as BufferAttribute, 3 * dots);
+    uploadRange(l.dots.geometry.getAttribute('color') as BufferAttribute, 3 * dots);
     l.dotRadius = r;
-    dropPos.needsUpdate = true;
+    uploadRange(dropPos, 6 * d);
     l.drops.geometry.setDrawRange(0, 2 * d);
     placeCursor(l);
   }

@@ -1,7 +1,9 @@
 /**
  * Browser performance of the explorer (issue 5), measured in headless Chromium with WebGL in software:
  * time to interactive, curve updates per second and main-thread long tasks while a key is dragged with
- * Spring at 550 frames, and playback frame rate with three methods. Prints JSON: `{ "results": [...] }`.
+ * Spring at 550 frames and at 5000 (issue 16: ≥ 30 sphere pictures/s, Spring never more than one curve
+ * behind the pointer: its requests counted as delivered or superseded), and playback frame rate with three
+ * methods. Prints JSON: `{ "machine", "results": [...] }`.
  *
  *   npm run bench:browser            (about 20 s)
  */
@@ -32,7 +34,28 @@ const INIT = `
   }, true);
 `;
 
-type W = Window & { __longtasks: { start: number; ms: number }[]; __firstChange?: number; __springUpdates?: number[] };
+/** Spring requests of a drag: how many the store asked for, got, and saw superseded (latest wins). */
+interface SolveCount {
+  requested: number;
+  delivered: number;
+  superseded: number;
+  /** Superseded requests since the last delivered one, and the most of them in a row: curves behind the pointer. */
+  run: number;
+  maxRun: number;
+  /** ms from each delivered request to its curve. */
+  latency: number[];
+}
+
+type W = Window & { __longtasks: { start: number; ms: number }[]; __firstChange?: number; __springUpdates?: number[]; __solves?: SolveCount };
+
+/**
+ * In the page: the explorer is upgraded and its 3-D views are up (a key has a place on screen). Before
+ * its module has run, the element has no methods yet: that is "not yet", not an error.
+ */
+function viewsUp(): boolean {
+  const el = document.querySelector('quat-explorer') as unknown as { screenPositionOfKey?(i: number): unknown } | null;
+  return typeof el?.screenPositionOfKey === 'function' && el.screenPositionOfKey(0) != null;
+}
 
 async function measureLoad(page: Page, url: string): Promise<Result> {
   const t0 = Date.now();
@@ -105,7 +128,7 @@ function chromiumChild(): number | undefined {
   return undefined;
 }
 
-async function measureDrag(page: Page, seconds: number): Promise<Result> {
+async function measureDrag(page: Page, seconds: number, frames = 550): Promise<Result> {
   await page.evaluate(() => {
     const el = document.querySelector('quat-explorer') as unknown as { parts: { object: { pausePlayback(): void } } };
     el.parts.object.pausePlayback();
@@ -119,6 +142,31 @@ async function measureDrag(page: Page, seconds: number): Promise<Result> {
     };
     const w = window as unknown as W;
     w.__springUpdates = [];
+    // Count the store's Spring requests and what became of each: delivered, or superseded by a newer one.
+    const engine = (el.store as unknown as { engine: { solve(...a: unknown[]): Promise<unknown>; __counted?: true } }).engine;
+    const counts: SolveCount = { requested: 0, delivered: 0, superseded: 0, run: 0, maxRun: 0, latency: [] };
+    w.__solves = counts;
+    if (!engine.__counted) {
+      engine.__counted = true;
+      const solve = engine.solve;
+      engine.solve = function (this: unknown, ...a: unknown[]) {
+        const c = (window as unknown as W).__solves!;
+        const t = performance.now();
+        c.requested++;
+        return solve.apply(this, a).then((r) => {
+          if (r === null) {
+            c.superseded++;
+            c.run++;
+            c.maxRun = Math.max(c.maxRun, c.run);
+          } else {
+            c.delivered++;
+            c.run = 0;
+            c.latency.push(performance.now() - t);
+          }
+          return r;
+        });
+      };
+    }
     // A new curve is new frames: the store also re-emits the previous curve, marked pending, when a
     // solve starts, and that is not an update.
     let last = el.store.curves.get('spring')?.curve.frames;
@@ -148,6 +196,13 @@ async function measureDrag(page: Page, seconds: number): Promise<Result> {
   const cpu = browserCpuMs(browserPid) - cpu0;
   // The last pictures of the drag reach the page a frame or two after the last pointer step.
   await page.waitForTimeout(150);
+  // Until the last request is answered (how far behind the pointer Spring ends).
+  const upAt = await page.evaluate(() => performance.now());
+  await page.waitForFunction(() => {
+    const c = (window as unknown as W).__solves!;
+    return c.requested === c.delivered + c.superseded;
+  }, undefined, { timeout: 30_000 });
+  const solves = await page.evaluate((up) => ({ ...(window as unknown as W).__solves!, settledAfterUpMs: performance.now() - up }), upAt);
   const r = await page.evaluate(([t, draws0, shown0]) => {
     const w = window as unknown as W;
     const ups = (w.__springUpdates ?? []).filter((u) => u >= t);
@@ -158,8 +213,9 @@ async function measureDrag(page: Page, seconds: number): Promise<Result> {
   // Rates over the drag itself (the pointer steps), not the wait after it.
   const dragS = Math.max(0.001, dragMs / 1000);
   const rate = (n: number) => Math.round((n / dragS) * 10) / 10;
+  const lat = [...solves.latency].sort((a, b) => a - b);
   return {
-    name: 'explorer.drag.spring.550',
+    name: `explorer.drag.spring.${frames}`,
     ms: dragMs,
     // New Spring curves from the worker.
     spring_updates_per_s: rate(r.updates),
@@ -172,6 +228,15 @@ async function measureDrag(page: Page, seconds: number): Promise<Result> {
     browser_cpu_ms_per_step: Math.round(cpu / Math.max(1, moves)),
     longtasks: r.longtasks,
     max_longtask_ms: Math.round(r.maxLongtask),
+    // Spring requests (one per new key state), answered ones, and ones superseded before their answer
+    // (latest wins); the most superseded in a row is how many curves the worker fell behind the pointer.
+    spring_requested: solves.requested,
+    spring_delivered: solves.delivered,
+    spring_superseded: solves.superseded,
+    spring_max_behind: solves.maxRun,
+    spring_latency_median_ms: Math.round(lat[Math.floor(lat.length / 2)] ?? NaN),
+    spring_latency_max_ms: Math.round(lat[lat.length - 1] ?? NaN),
+    spring_settled_after_release_ms: Math.round(solves.settledAfterUpMs),
   };
 }
 
@@ -338,14 +403,14 @@ async function main(): Promise<void> {
     const warm = await browser.newPage();
     await warm.goto(`${site.url}#preset=table51&methods=slerp,squad,spring`);
     // Until the lazily loaded 3-D views are up (their modules are transformed on first request).
-    await warm.waitForFunction(() => (document.querySelector('quat-explorer') as unknown as { screenPositionOfKey(i: number): unknown } | null)?.screenPositionOfKey(0) != null, undefined, { timeout: 90_000 });
+    await warm.waitForFunction(viewsUp, undefined, { timeout: 90_000 });
     await warm.close();
 
     const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
     await page.addInitScript(INIT);
     // The dev server (unbundled modules, transformed on request), for reference.
     results.push({ ...(await measureLoad(page, `${site.url}#preset=table51&methods=slerp,squad,spring`)), name: 'explorer.interactive.devserver' });
-    await page.waitForFunction(() => (document.querySelector('quat-explorer') as unknown as { screenPositionOfKey(i: number): unknown }).screenPositionOfKey(0) != null, undefined, { timeout: 90_000 });
+    await page.waitForFunction(viewsUp, undefined, { timeout: 90_000 });
     await page.waitForTimeout(1000);
     results.push(await measurePipeline(page, 4));
     await page.waitForTimeout(500);
@@ -357,6 +422,20 @@ async function main(): Promise<void> {
     await page.waitForTimeout(500);
     results.push(await measurePlayback(page, 3));
     await page.close();
+
+    // Issue 16: the same drag at 5000 frames (ten times the report's), Spring on.
+    const big = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+    await big.addInitScript(INIT);
+    await big.goto(`${site.url}#preset=table51&methods=slerp,squad,spring&frames=5000`);
+    await big.waitForFunction(viewsUp, undefined, { timeout: 90_000 });
+    await big.evaluate(() => (document.querySelector('quat-explorer') as unknown as { ready: Promise<unknown> }).ready);
+    await big.waitForTimeout(1000);
+    const drag5000 = await measureDrag(big, 4, 5000);
+    drag5000.pictures_per_blank_page_move = Math.round(((drag5000.sphere_pictures_per_s as number) / blank) * 100) / 100;
+    drag5000.goal_30_pictures_per_s = (drag5000.sphere_pictures_per_s as number) >= 30 ? 'held' : 'missed';
+    drag5000.goal_at_most_one_curve_behind = (drag5000.spring_max_behind as number) <= 1 ? 'held' : 'missed';
+    results.push(drag5000);
+    await big.close();
   } finally {
     await browser.close();
     await site.close();

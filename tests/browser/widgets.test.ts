@@ -50,8 +50,9 @@ describe.skipIf(!hasChromium)('the widgets on their own', () => {
       return { methods: Object.keys(c), frames: c.squad.frames.length, keys: c.squad.keyIndices.length };
     });
     expect(r).toEqual({ methods: ['squad', 'slerp'], frames: 200, keys: 5 });
-    // Three interior keys on each of two lines: six asterisks.
-    expect(await page.locator('#v svg .key-marks path').count()).toBe(6);
+    // Three interior keys on each of two lines: six asterisks (one path of marks per line).
+    const marks = await page.locator('#v svg .key-marks path').evaluateAll((ps) => ps.map((p) => Number(p.getAttribute('data-marks'))));
+    expect(marks).toEqual([3, 3]);
   });
 
   it('quat-sphere reads key-frame JSON from its keys attribute and places key handles on screen', async () => {
