@@ -222,7 +222,6 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
           el.__marks = d;
           el.setAttribute('d', d);
           el.setAttribute('data-marks', String(count));
-          el.setAttribute('data-method', s.name);
         }
         if (el.__color !== s.color) el.setAttribute('stroke', (el.__color = s.color));
       });
