@@ -127,6 +127,10 @@ export class WidgetStore extends EventTarget {
   #releaseWanted = false;
   /** Closed-form methods of the current generation still waiting for their task (see `compute`). */
   #slicing = new Set<string>();
+  /** Iterative solves running: method → the generation, frame count and key count they solve for. */
+  #inFlight = new Map<string, { gen: number; frames: number; keys: number }>();
+  /** Methods whose next solve waits for the one in flight, then starts warm from its answer (see `compute`). */
+  #queued = new Set<string>();
 
   constructor(engine: Engine, initial: WidgetState = defaultState()) {
     super();
@@ -310,7 +314,18 @@ export class WidgetStore extends EventTarget {
       if (this.engine.iterative.includes(m)) {
         if (keep) fresh.set(m, { ...old, pending: true });
         if (this.#holdSolves) this.#heldSolve = true;
-        else this.startSolve(m, gen);
+        else {
+          // Keys moved with the frame and key counts unchanged (a drag step): the running solve finishes
+          // and the newest state is solved next, warm from its answer, so Spring is never more than one
+          // curve behind the pointer. Superseding it instead restarts Spring at every step, and a solve
+          // longer than a step would never finish while the key moves. Any other change starts at once.
+          const running = this.#inFlight.get(m);
+          if (running && running.frames === s.frames && running.keys === s.keys.length) this.#queued.add(m);
+          else {
+            this.#queued.delete(m);
+            this.startSolve(m, gen);
+          }
+        }
         continue;
       }
       if (sliced) {
@@ -447,6 +462,7 @@ export class WidgetStore extends EventTarget {
       if (ki.every((v, i) => v === prev.curve.keyIndices[i])) warm = prev.curve;
     }
     const opts = { distribution: s.distribution, ck: s.ck, solver: s.solver, warm, fields: s.fields };
+    this.#inFlight.set(method, { gen, frames: s.frames, keys: s.keys.length });
     this.emit('progress');
     this.engine
       .solve(method, s.keys, s.frames, opts, (p) => {
@@ -466,7 +482,19 @@ export class WidgetStore extends EventTarget {
       })
       .then(
         (r) => {
-          if (r === null || gen !== this.#generation) return;
+          if (this.#inFlight.get(method)?.gen === gen) this.#inFlight.delete(method);
+          if (r === null) return;
+          if (gen !== this.#generation) {
+            // An earlier state's answer while a newer one waits (see `compute`): drawn, marked pending
+            // and left out of `curvesSnapshot`, and the start of the next solve.
+            trace.running = false;
+            this.curves.set(method, this.entry(method, r, true, gen));
+            this.sortCurves();
+            this.updates++;
+            this.emit('curves');
+            this.startQueued(method);
+            return;
+          }
           trace.running = false;
           trace.ms = r.ms;
           // The last point is the solver's final F, so the line ends where it was heading; r.energy
@@ -487,7 +515,12 @@ export class WidgetStore extends EventTarget {
           this.emit('progress');
         },
         (e: unknown) => {
-          if (gen !== this.#generation) return;
+          if (this.#inFlight.get(method)?.gen === gen) this.#inFlight.delete(method);
+          if (gen !== this.#generation) {
+            trace.running = false;
+            this.startQueued(method);
+            return;
+          }
           trace.running = false;
           this.curves.delete(method);
           this.#failed.add(method);
@@ -497,6 +530,13 @@ export class WidgetStore extends EventTarget {
           this.emit('progress');
         },
       );
+  }
+
+  /** Starts the solve that waited for the one in flight (see `compute`), for the state as it is now. */
+  private startQueued(method: string): void {
+    if (!this.#queued.delete(method) || !this.#state.methods.includes(method)) return;
+    if (this.#holdSolves) this.#heldSolve = true;
+    else this.startSolve(method, this.#generation);
   }
 
   /** Keeps the curve map in the order of `state.methods` after an asynchronous insert. */

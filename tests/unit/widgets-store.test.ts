@@ -228,3 +228,72 @@ describe('WidgetStore: a heavy state is computed in slices (issue 13)', () => {
     store.dispose();
   });
 });
+
+describe('WidgetStore: Spring during a drag (issue 16)', () => {
+  /** The real engine, recording each Spring request and whether it was answered or superseded. */
+  function recordingEngine() {
+    const engine = createEngine();
+    const solves: { keys: unknown; answered?: boolean }[] = [];
+    return {
+      solves,
+      engine: {
+        ...engine,
+        solve(...a: Parameters<typeof engine.solve>) {
+          const rec: { keys: unknown; answered?: boolean } = { keys: a[1] };
+          solves.push(rec);
+          return engine.solve(...a).then((r) => {
+            rec.answered = r !== null;
+            return r;
+          });
+        },
+      },
+    };
+  }
+
+  it('key moves while a solve runs wait for it, then one solve of the newest keys starts warm: never more than one behind', async () => {
+    const p = getPreset('table51');
+    const { engine, solves } = recordingEngine();
+    const store = new WidgetStore(engine, { ...defaultState(), keys: p.keys.slice(), frames: 550, methods: ['slerp', 'spring'] });
+    store.flush();
+    expect(solves).toHaveLength(1);
+    // Three drag steps of key 2 while the first solve runs: no request until it answers.
+    const turn = (a: number) => {
+      const k = p.keys[2];
+      return [k[0], Math.cos(a) * k[1] - Math.sin(a) * k[2], Math.sin(a) * k[1] + Math.cos(a) * k[2], k[3]] as const;
+    };
+    for (const a of [0.05, 0.1, 0.15]) {
+      store.setKey(2, turn(a) as never);
+      store.flush();
+    }
+    expect(solves).toHaveLength(1);
+    expect(store.changeDetail().pending).toEqual(['spring']);
+    await store.whenSettled();
+    // The first answer (the old keys, drawn as pending) and then exactly one solve of the newest keys.
+    expect(solves).toHaveLength(2);
+    expect(solves.map((s) => s.answered)).toEqual([true, true]);
+    expect(solves[1].keys).toBe(store.state.keys);
+    const c = store.curves.get('spring')!;
+    expect(c.pending).toBe(false);
+    // Its key frame 2 is the newest key 2, to rounding.
+    const f = c.curve.frames.subarray(4 * c.curve.keyIndices[2], 4 * c.curve.keyIndices[2] + 4);
+    const k = store.state.keys[2];
+    const dot = f[0] * k[0] + f[1] * k[1] + f[2] * k[2] + f[3] * k[3];
+    expect(Math.abs(Math.abs(dot) - 1)).toBeLessThan(1e-12);
+    expect(Object.keys(store.curvesSnapshot())).toEqual(['slerp', 'spring']);
+    store.dispose();
+  });
+
+  it('a change of frame count supersedes the running solve at once', async () => {
+    const p = getPreset('table51');
+    const { engine, solves } = recordingEngine();
+    const store = new WidgetStore(engine, { ...defaultState(), keys: p.keys.slice(), frames: 550, methods: ['spring'] });
+    store.flush();
+    store.set({ frames: 300 });
+    store.flush();
+    expect(solves).toHaveLength(2);
+    await store.whenSettled();
+    expect(solves.map((s) => s.answered)).toEqual([false, true]);
+    expect(store.curves.get('spring')!.curve.frames.length).toBe(4 * 300);
+    store.dispose();
+  });
+});
