@@ -44,6 +44,9 @@ interface SolveCount {
   maxRun: number;
   /** ms from each delivered request to its curve. */
   latency: number[];
+  /** Key changes (store `state` events) so far, and the most that came while one delivered curve was solved. */
+  states: number;
+  maxStatesDuring: number;
 }
 
 type W = Window & { __longtasks: { start: number; ms: number }[]; __firstChange?: number; __springUpdates?: number[]; __solves?: SolveCount };
@@ -144,14 +147,16 @@ async function measureDrag(page: Page, seconds: number, frames = 550): Promise<R
     w.__springUpdates = [];
     // Count the store's Spring requests and what became of each: delivered, or superseded by a newer one.
     const engine = (el.store as unknown as { engine: { solve(...a: unknown[]): Promise<unknown>; __counted?: true } }).engine;
-    const counts: SolveCount = { requested: 0, delivered: 0, superseded: 0, run: 0, maxRun: 0, latency: [] };
+    const counts: SolveCount = { requested: 0, delivered: 0, superseded: 0, run: 0, maxRun: 0, latency: [], states: 0, maxStatesDuring: 0 };
     w.__solves = counts;
+    el.store.on('state', () => (window as unknown as W).__solves!.states++);
     if (!engine.__counted) {
       engine.__counted = true;
       const solve = engine.solve;
       engine.solve = function (this: unknown, ...a: unknown[]) {
         const c = (window as unknown as W).__solves!;
         const t = performance.now();
+        const states = c.states;
         c.requested++;
         return solve.apply(this, a).then((r) => {
           if (r === null) {
@@ -162,6 +167,7 @@ async function measureDrag(page: Page, seconds: number, frames = 550): Promise<R
             c.delivered++;
             c.run = 0;
             c.latency.push(performance.now() - t);
+            c.maxStatesDuring = Math.max(c.maxStatesDuring, c.states - states);
           }
           return r;
         });
@@ -234,6 +240,8 @@ async function measureDrag(page: Page, seconds: number, frames = 550): Promise<R
     spring_delivered: solves.delivered,
     spring_superseded: solves.superseded,
     spring_max_behind: solves.maxRun,
+    // Key changes of the drag that came while one delivered curve was being solved (they wait for it).
+    key_changes_during_one_solve_max: solves.maxStatesDuring,
     spring_latency_median_ms: Math.round(lat[Math.floor(lat.length / 2)] ?? NaN),
     spring_latency_max_ms: Math.round(lat[lat.length - 1] ?? NaN),
     spring_settled_after_release_ms: Math.round(solves.settledAfterUpMs),
