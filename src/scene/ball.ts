@@ -43,7 +43,8 @@ export function createBallView(canvas: HTMLCanvasElement, opts: PlotViewOptions 
       },
       // Consecutive frames of a smooth curve are close; a jump of more than π is the chart's seam.
       breakBetween(p, i, j) {
-        return Math.hypot(p[3 * j] - p[3 * i], p[3 * j + 1] - p[3 * i + 1], p[3 * j + 2] - p[3 * i + 2]) > R;
+        const dx = p[3 * j] - p[3 * i], dy = p[3 * j + 1] - p[3 * i + 1], dz = p[3 * j + 2] - p[3 * i + 2];
+        return dx * dx + dy * dy + dz * dz > R * R;
       },
     },
     opts,

@@ -359,7 +359,9 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
         seg[6 * k + c] = p[3 * i + c];
         seg[6 * k + 3 + c] = p[3 * i + 3 + c];
       }
-      spacing += Math.hypot(p[3 * i + 3] - p[3 * i], p[3 * i + 4] - p[3 * i + 1], p[3 * i + 5] - p[3 * i + 2]);
+      // sqrt of the sum, not Math.hypot (several times slower): this runs for every frame of every new curve.
+      const dx = p[3 * i + 3] - p[3 * i], dy = p[3 * i + 4] - p[3 * i + 1], dz = p[3 * i + 5] - p[3 * i + 2];
+      spacing += Math.sqrt(dx * dx + dy * dy + dz * dz);
       k++;
     }
     const linePos = l.line.geometry.getAttribute('position') as BufferAttribute;

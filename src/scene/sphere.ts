@@ -79,7 +79,8 @@ export function createSphereView(canvas: HTMLCanvasElement, opts: PlotViewOption
         for (let k = 0, o = 3 * j; k < 4; k++) if (k !== d) out[o++] = frames[4 * i + k];
       },
       surfaceAbove(p, i, out) {
-        const r = Math.hypot(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
+        const x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
+        const r = Math.sqrt(x * x + y * y + z * z);
         if (!(r < 1 - INSIDE) || r < 1e-9) return false;
         out.set(p[3 * i] / r, p[3 * i + 1] / r, p[3 * i + 2] / r);
         return true;

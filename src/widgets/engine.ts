@@ -58,13 +58,19 @@ export function createEngine(): Engine {
     },
     velocity,
     energy(frames) {
-      // A paper iterate is off the sphere: measure it as the finished solve will be, on unit frames.
-      const unit = Float64Array.from(frames);
-      for (let i = 0; i < unit.length; i += 4) {
-        const r = Math.hypot(unit[i], unit[i + 1], unit[i + 2], unit[i + 3]);
-        if (r !== 1 && r > 0) for (let c = 0; c < 4; c++) unit[i + c] /= r;
+      // A paper iterate is off the sphere: measure it as the finished solve will be, on unit frames. A
+      // `fast` iterate is unit already (to rounding) and is measured as it is, without a copy: this runs
+      // for every live iterate of a drag, 5000 frames each. (Math.hypot is several times slower than sqrt.)
+      let unit: Float64Array | undefined;
+      for (let i = 0; i < frames.length; i += 4) {
+        const a = frames[i], b = frames[i + 1], c = frames[i + 2], d = frames[i + 3];
+        const r2 = a * a + b * b + c * c + d * d;
+        if (Math.abs(r2 - 1) <= 4e-16 || !(r2 > 0)) continue;
+        unit ??= Float64Array.from(frames);
+        const r = Math.sqrt(r2);
+        for (let k = 0; k < 4; k++) unit[i + k] /= r;
       }
-      return comparisonEnergy(unit) ?? NaN;
+      return comparisonEnergy(unit ?? frames) ?? NaN;
     },
     keyIndices: (keys, frames, distribution) => distributeFrames(keys, frames, distribution),
     parseKeyText: parseKeyFrameText,
