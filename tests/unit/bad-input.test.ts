@@ -111,6 +111,7 @@ const SPECS: Record<string, Spec> = {
   getPreset: { args: t(fc.constantFrom(...lib.PRESET_NAMES)) }, isMethod: { args: t(method) }, parseMethodList: { args: t(method) },
   computeCurve: { args: t(method, keys, fc.integer({ min: 4, max: 12 })) }, spring: { args: t(keys, fc.integer({ min: 4, max: 12 })) },
   createSpringSolver: { args: t(keys, fc.integer({ min: 4, max: 12 })) },
+  computeCurveInSteps: { args: t(method, keys, fc.integer({ min: 4, max: 12 })) },
   // Key times, key fields and curves as functions of time (issue 15).
   frameSteps: { args: t(frames) },
   sampleCurveTimed: { args: t(method, keys, fc.integer({ min: 4, max: 20 })).map(([m, k, n]) => [m, k, n, { times: (k as unknown[]).map((_, i) => 0.5 * i) }]) },

@@ -25,7 +25,9 @@ const INTERNAL = [
   // Building blocks of the key-time samplers and the beyond-the-report splines (issue 15).
   'CUBIC_RANGE_WORK', 'alphaGrid', 'cubicSlerpRange', 'equallySpacedTimes', 'fitRotationSpline', 'hermiteKeyTangents', 'intervalOf',
   'kbControlPoints', 'kbControlQuaternions', 'knotGrid', 'matchKeyTimes', 'rotationSplineAt', 'rotationSplineDerivatives', 'rotationSplineRates',
-  'sampleCurveAtKeyIndices', 'springFrameTimes', 'timeTolerance', 'validateOmega', 'validateTcb',
+  'sampleCurveAtKeyIndices', 'springFrameTimes',
+  // The stepwise sampler under computeCurveInSteps (issue 13: the widgets sample heavy curves in slices).
+  'createCurveSampler', 'timeTolerance', 'validateOmega', 'validateTcb',
 ];
 
 describe('the root export and quatlab/internals', () => {
