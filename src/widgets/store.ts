@@ -101,6 +101,11 @@ export type StoreEvent = 'state' | 'curves' | 'progress' | 'cursor' | 'selection
 const raf: (cb: () => void) => unknown =
   typeof requestAnimationFrame === 'function' ? (cb) => requestAnimationFrame(cb) : (cb) => setTimeout(cb, 0);
 
+/** What a Spring solve is besides the key values: a drag step keeps it, any other edit changes it. */
+function solveShape(s: WidgetState): string {
+  return JSON.stringify([s.frames, s.keys.length, s.solver, s.ck, s.distribution, s.fields ?? null]);
+}
+
 export class WidgetStore extends EventTarget {
   #state: WidgetState;
   readonly engine: Engine;
@@ -127,8 +132,8 @@ export class WidgetStore extends EventTarget {
   #releaseWanted = false;
   /** Closed-form methods of the current generation still waiting for their task (see `compute`). */
   #slicing = new Set<string>();
-  /** Iterative solves running: method → the generation, frame count and key count they solve for. */
-  #inFlight = new Map<string, { gen: number; frames: number; keys: number }>();
+  /** Iterative solves running: method → the generation they solve for and its shape (`solveShape`). */
+  #inFlight = new Map<string, { gen: number; shape: string }>();
   /** Methods whose next solve waits for the one in flight, then starts warm from its answer (see `compute`). */
   #queued = new Set<string>();
 
@@ -315,12 +320,12 @@ export class WidgetStore extends EventTarget {
         if (keep) fresh.set(m, { ...old, pending: true });
         if (this.#holdSolves) this.#heldSolve = true;
         else {
-          // Keys moved with the frame and key counts unchanged (a drag step): the running solve finishes
+          // Keys moved, nothing else (a drag step: same frame and key counts and options): the running solve finishes
           // and the newest state is solved next, warm from its answer, so Spring is never more than one
           // curve behind the pointer. Superseding it instead restarts Spring at every step, and a solve
           // longer than a step would never finish while the key moves. Any other change starts at once.
           const running = this.#inFlight.get(m);
-          if (running && running.frames === s.frames && running.keys === s.keys.length) this.#queued.add(m);
+          if (running && running.shape === solveShape(s)) this.#queued.add(m);
           else {
             this.#queued.delete(m);
             this.startSolve(m, gen);
@@ -462,7 +467,7 @@ export class WidgetStore extends EventTarget {
       if (ki.every((v, i) => v === prev.curve.keyIndices[i])) warm = prev.curve;
     }
     const opts = { distribution: s.distribution, ck: s.ck, solver: s.solver, warm, fields: s.fields };
-    this.#inFlight.set(method, { gen, frames: s.frames, keys: s.keys.length });
+    this.#inFlight.set(method, { gen, shape: solveShape(s) });
     this.emit('progress');
     this.engine
       .solve(method, s.keys, s.frames, opts, (p) => {

@@ -283,17 +283,19 @@ describe('WidgetStore: Spring during a drag (issue 16)', () => {
     store.dispose();
   });
 
-  it('a change of frame count supersedes the running solve at once', async () => {
+  it('a change of frame count or of an option supersedes the running solve at once', async () => {
     const p = getPreset('table51');
-    const { engine, solves } = recordingEngine();
-    const store = new WidgetStore(engine, { ...defaultState(), keys: p.keys.slice(), frames: 550, methods: ['spring'] });
-    store.flush();
-    store.set({ frames: 300 });
-    store.flush();
-    expect(solves).toHaveLength(2);
-    await store.whenSettled();
-    expect(solves.map((s) => s.answered)).toEqual([false, true]);
-    expect(store.curves.get('spring')!.curve.frames.length).toBe(4 * 300);
-    store.dispose();
+    for (const patch of [{ frames: 300 }, { ck: 2 }] as const) {
+      const { engine, solves } = recordingEngine();
+      const store = new WidgetStore(engine, { ...defaultState(), keys: p.keys.slice(), frames: 550, methods: ['spring'] });
+      store.flush();
+      store.set(patch);
+      store.flush();
+      expect(solves).toHaveLength(2);
+      await store.whenSettled();
+      expect(solves.map((s) => s.answered)).toEqual([false, true]);
+      expect(store.curves.get('spring')!.curve.frames.length).toBe(4 * store.state.frames);
+      store.dispose();
+    }
   });
 });
