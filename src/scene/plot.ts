@@ -38,6 +38,7 @@ export interface CurveData {
   readonly name: string;
   /** CSS colour of the line and dots. */
   readonly color: string;
+  /** Not changed in place once drawn: a new curve is a new array (a layer showing this array is not refilled). */
   readonly frames: Float64Array;
   readonly keyIndices: Int32Array;
 }
@@ -141,6 +142,9 @@ interface CurveLayer {
   dotRadius: number;
   points: Float32Array;
   frameCount: number;
+  /** The frames this layer was last filled from, and the placement they were placed with (see `setData`). */
+  source?: Float64Array;
+  placement: number;
 }
 
 /** Builds the core; the caller adds its backdrop to `content` and extends the returned API. */
@@ -304,7 +308,7 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     const cursor = new Mesh(keyGeometry, new MeshPhongMaterial({ color: c, emissive: c.clone().multiplyScalar(0.35), shininess: 80 }));
     cursor.visible = false;
     cursor.renderOrder = 4;
-    const layer: CurveLayer = { color, line, dots, drops, cursor, capacity, dotRadius: 0, points: new Float32Array(3 * capacity), frameCount: 0 };
+    const layer: CurveLayer = { color, line, dots, drops, cursor, capacity, dotRadius: 0, points: new Float32Array(3 * capacity), frameCount: 0, placement: -1 };
     if (overlay) {
       const dot = document.createElement('div');
       dot.className = 'cursor-dot';
@@ -326,10 +330,19 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     l.cursorDot?.remove();
   }
 
+  /** Sends only the first `count` numbers of a layer's buffer to the GPU (the rest is past its draw range). */
+  function uploadRange(a: BufferAttribute, count: number): void {
+    if (count === 0) return; // nothing of it is drawn
+    a.clearUpdateRanges();
+    a.addUpdateRange(0, count);
+    a.needsUpdate = true;
+  }
   const surface = new Vector3();
   const segScratch: { buf: Float32Array } = { buf: new Float32Array(0) };
   function fillLayer(l: CurveLayer, curve: CurveData, index: number): void {
     const frames = curve.frames;
+    l.source = frames;
+    l.placement = placement;
     const n = frames.length / 4;
     const p = l.points;
     for (let i = 0; i < n; i++) config.place(frames, i, p, i);
@@ -346,12 +359,14 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
         seg[6 * k + c] = p[3 * i + c];
         seg[6 * k + 3 + c] = p[3 * i + 3 + c];
       }
-      spacing += Math.hypot(p[3 * i + 3] - p[3 * i], p[3 * i + 4] - p[3 * i + 1], p[3 * i + 5] - p[3 * i + 2]);
+      // sqrt of the sum, not Math.hypot (several times slower): this runs for every frame of every new curve.
+      const dx = p[3 * i + 3] - p[3 * i], dy = p[3 * i + 4] - p[3 * i + 1], dz = p[3 * i + 5] - p[3 * i + 2];
+      spacing += Math.sqrt(dx * dx + dy * dy + dz * dz);
       k++;
     }
     const linePos = l.line.geometry.getAttribute('position') as BufferAttribute;
     (linePos.array as Float32Array).set(seg.subarray(0, 6 * k));
-    linePos.needsUpdate = true;
+    uploadRange(linePos, 6 * k);
     l.line.geometry.setDrawRange(0, 2 * k);
 
     // Dots: sized from the mean spacing so that dense curves read as beads, sparse ones as points.
@@ -365,23 +380,34 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     const dotCol = l.dots.geometry.getAttribute('color').array as Float32Array;
     let d = 0;
     const dropStride = Math.max(1, Math.ceil(n / 50));
+    // Where the frames are closer than a dot's radius (thousands of them) the dots overlap into a bead
+    // line; every `dotStride`-th dot, still at most a radius apart, draws the same line with fewer points,
+    // which software WebGL rasterizes one by one. The last frame always gets its dot.
+    const dotStride = Math.max(1, Math.floor(r / Math.max(mean, 1e-12)));
+    let dots = 0;
     for (let i = 0; i < n; i++) {
       const x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
+      const dotted = i % dotStride === 0 || i === n - 1;
+      const dropped = i % dropStride === 0;
+      if (!dotted && !dropped) continue;
       const inside = config.surfaceAbove?.(p, i, surface) ?? false;
-      dotPos[3 * i] = x; dotPos[3 * i + 1] = y; dotPos[3 * i + 2] = z;
-      (inside ? pale : base).toArray(dotCol, 3 * i);
+      if (dotted) {
+        dotPos[3 * dots] = x; dotPos[3 * dots + 1] = y; dotPos[3 * dots + 2] = z;
+        (inside ? pale : base).toArray(dotCol, 3 * dots);
+        dots++;
+      }
       // Drop lines on a stride, so a dense curve reads as hanging below the surface, not as a sheet.
-      if (inside && i % dropStride === 0) {
+      if (inside && dropped) {
         drop[6 * d] = x; drop[6 * d + 1] = y; drop[6 * d + 2] = z;
         drop[6 * d + 3] = surface.x; drop[6 * d + 4] = surface.y; drop[6 * d + 5] = surface.z;
         d++;
       }
     }
-    l.dots.geometry.setDrawRange(0, n);
-    l.dots.geometry.getAttribute('position').needsUpdate = true;
-    l.dots.geometry.getAttribute('color').needsUpdate = true;
+    l.dots.geometry.setDrawRange(0, dots);
+    uploadRange(l.dots.geometry.getAttribute('position') as BufferAttribute, 3 * dots);
+    uploadRange(l.dots.geometry.getAttribute('color') as BufferAttribute, 3 * dots);
     l.dotRadius = r;
-    dropPos.needsUpdate = true;
+    uploadRange(dropPos, 6 * d);
     l.drops.geometry.setDrawRange(0, 2 * d);
     placeCursor(l);
   }
@@ -445,6 +471,9 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     });
   }
 
+  /** Bumped when `config.place` changes its mapping (the sphere's dropped coordinate): every layer is placed again. */
+  let placement = 0;
+
   /** Redraws keys and curves from new data. Throws RangeError naming a bad curve or key. */
   function setData(data: { keys: readonly Quat[]; curves: readonly CurveData[]; cursorFrame?: number }): void {
     validate(data);
@@ -469,7 +498,9 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     cursorFrame = data.cursorFrame;
     refreshKeys();
 
-    // Keep layers whose colour is unchanged and that are large enough; rebuild the rest.
+    // Keep layers whose colour is unchanged and that are large enough; rebuild the rest. A layer already
+    // showing these very frames, placed the same way, is left as it is (curves are never changed in place:
+    // a new curve is a new array), so a Spring iterate redraws Spring's layer, not all twelve.
     data.curves.forEach((curve, index) => {
       const n = curve.frames.length / 4;
       let l = layers[index];
@@ -478,7 +509,8 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
         l = makeLayer(curve.color, Math.max(16, Math.ceil(n * 1.25)));
         layers[index] = l;
       }
-      fillLayer(l, curve, index);
+      if (l.source === curve.frames && l.placement === placement) placeCursor(l);
+      else fillLayer(l, curve, index);
     });
     for (const l of layers.splice(data.curves.length)) disposeLayer(l);
     host.invalidate();
@@ -601,5 +633,5 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     return toClient(world.set(x, y, z).applyQuaternion(content.quaternion));
   }
 
-  return { view, content, setData, setCursor, rayAt, clientOf, invalidate: () => host.invalidate(), host };
+  return { view, content, setData, setCursor, rayAt, clientOf, invalidate: () => host.invalidate(), replace: () => void placement++, host };
 }

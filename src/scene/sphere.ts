@@ -79,7 +79,8 @@ export function createSphereView(canvas: HTMLCanvasElement, opts: PlotViewOption
         for (let k = 0, o = 3 * j; k < 4; k++) if (k !== d) out[o++] = frames[4 * i + k];
       },
       surfaceAbove(p, i, out) {
-        const r = Math.hypot(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
+        const x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
+        const r = Math.sqrt(x * x + y * y + z * z);
         if (!(r < 1 - INSIDE) || r < 1e-9) return false;
         out.set(p[3 * i] / r, p[3 * i + 1] / r, p[3 * i + 2] / r);
         return true;
@@ -128,10 +129,13 @@ export function createSphereView(canvas: HTMLCanvasElement, opts: PlotViewOption
       if (k < 0) throw new RangeError(`sphere view: dropped must be one of w, x, y, z, not ${String(data?.dropped)}`);
       const previous = d;
       d = k;
+      // Another coordinate left out: every curve is projected anew.
+      if (k !== previous) plot.replace();
       try {
         plot.setData(data);
       } catch (e) {
         d = previous; // keep the last good picture
+        if (k !== previous) plot.replace();
         throw e;
       }
       dropped = data.dropped;

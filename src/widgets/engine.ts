@@ -5,7 +5,7 @@
  */
 import { velocity } from '../lib/analysis/index.ts';
 import { distributeFrames } from '../lib/interp/distribute.ts';
-import { comparisonEnergy, computeCurve, isMethod, METHODS, type MethodOptions } from '../lib/methods.ts';
+import { comparisonEnergy, computeCurveInSteps, isMethod, METHODS, type MethodOptions, type MethodResult } from '../lib/methods.ts';
 import { keyFramesToJson, parseKeyFrameText, parseKeyFrameTextWithFields } from '../lib/quat/keyframes.ts';
 import { InputError } from '../lib/quat/errors.ts';
 import { createSpringClient, type SpringClient } from '../worker/client.ts';
@@ -26,6 +26,11 @@ function methodOptions(opts: CurveOptions): MethodOptions {
   };
 }
 
+/** A closed-form result as the store keeps it: energy is null only for a frame at the origin (raw Lerp through antipodes), shown as missing. */
+function computed(r: MethodResult): ComputedCurve {
+  return { curve: r.curve, energy: r.energy ?? NaN, iterations: r.iterations, ms: r.ms };
+}
+
 /** One engine per store, so each widget has its own worker and its requests never cross another's. */
 export function createEngine(): Engine {
   let client: SpringClient | undefined;
@@ -33,10 +38,17 @@ export function createEngine(): Engine {
     methods: METHODS,
     iterative: ['spring'],
     compute(method, keys, frames, opts): ComputedCurve {
+      return this.computeSteps(method, keys, frames, opts).step(Infinity)!;
+    },
+    computeSteps(method, keys, frames, opts) {
       if (!isMethod(method) || method === 'spring') throw new InputError(`method: "${method}" is not a closed-form method`);
-      const r = computeCurve(method, keys, frames, methodOptions(opts));
-      // Energy is null only for a frame at the origin (raw Lerp through antipodes): show it as missing.
-      return { curve: r.curve, energy: r.energy ?? NaN, iterations: r.iterations, ms: r.ms };
+      const steps = computeCurveInSteps(method, keys, frames, methodOptions(opts));
+      return {
+        step(count) {
+          const r = steps.step(count);
+          return r && computed(r);
+        },
+      };
     },
     async solve(method, keys, frames, opts, onProgress) {
       if (method !== 'spring') throw new InputError(`method: "${method}" is not solved iteratively`);
@@ -46,13 +58,19 @@ export function createEngine(): Engine {
     },
     velocity,
     energy(frames) {
-      // A paper iterate is off the sphere: measure it as the finished solve will be, on unit frames.
-      const unit = Float64Array.from(frames);
-      for (let i = 0; i < unit.length; i += 4) {
-        const r = Math.hypot(unit[i], unit[i + 1], unit[i + 2], unit[i + 3]);
-        if (r !== 1 && r > 0) for (let c = 0; c < 4; c++) unit[i + c] /= r;
+      // A paper iterate is off the sphere: measure it as the finished solve will be, on unit frames. A
+      // `fast` iterate is unit already (to rounding) and is measured as it is, without a copy: this runs
+      // for every live iterate of a drag, 5000 frames each. (Math.hypot is several times slower than sqrt.)
+      let unit: Float64Array | undefined;
+      for (let i = 0; i < frames.length; i += 4) {
+        const a = frames[i], b = frames[i + 1], c = frames[i + 2], d = frames[i + 3];
+        const r2 = a * a + b * b + c * c + d * d;
+        if (Math.abs(r2 - 1) <= 4e-16 || !(r2 > 0)) continue;
+        unit ??= Float64Array.from(frames);
+        const r = Math.sqrt(r2);
+        for (let k = 0; k < 4; k++) unit[i + k] /= r;
       }
-      return comparisonEnergy(unit) ?? NaN;
+      return comparisonEnergy(unit ?? frames) ?? NaN;
     },
     keyIndices: (keys, frames, distribution) => distributeFrames(keys, frames, distribution),
     parseKeyText: parseKeyFrameText,

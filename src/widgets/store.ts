@@ -67,13 +67,44 @@ export interface SolveTrace {
   ms: number;
 }
 
-/** Above this many frames × closed-form methods, the store computes one method per task. */
+/** Above this many frames × closed-form methods, the store computes them in tasks of about SLICE_MS each. */
 export const SLICE_FRAME_METHODS = 4000;
+
+/**
+ * A task of a sliced computation samples closed-form curves for about this long (ms), then yields to the
+ * page: 200 keys × 5000 frames × every method is over a second of work (LinMat alone a quarter of it).
+ */
+export const SLICE_MS = 12;
+
+/** Frames sampled between two looks at the clock in a sliced computation. */
+const SLICE_STEP = 64;
+
+const clock = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());
+
+/**
+ * Runs fn in a new task soon: through a MessageChannel in a page (not clamped to 4 ms as nested
+ * setTimeouts are, and the page can still render between tasks), setTimeout elsewhere.
+ */
+const nextTask: (fn: () => void) => void = (() => {
+  if (typeof MessageChannel !== 'function' || typeof document === 'undefined') return (fn: () => void) => void setTimeout(fn, 0);
+  const channel = new MessageChannel();
+  const queue: (() => void)[] = [];
+  channel.port1.onmessage = () => queue.shift()?.();
+  return (fn: () => void) => {
+    queue.push(fn);
+    channel.port2.postMessage(null);
+  };
+})();
 
 export type StoreEvent = 'state' | 'curves' | 'progress' | 'cursor' | 'selection' | 'error';
 
 const raf: (cb: () => void) => unknown =
   typeof requestAnimationFrame === 'function' ? (cb) => requestAnimationFrame(cb) : (cb) => setTimeout(cb, 0);
+
+/** What a Spring solve is besides the key values: a drag step keeps it, any other edit changes it. */
+function solveShape(s: WidgetState): string {
+  return JSON.stringify([s.frames, s.keys.length, s.solver, s.ck, s.distribution, s.fields ?? null]);
+}
 
 export class WidgetStore extends EventTarget {
   #state: WidgetState;
@@ -101,6 +132,10 @@ export class WidgetStore extends EventTarget {
   #releaseWanted = false;
   /** Closed-form methods of the current generation still waiting for their task (see `compute`). */
   #slicing = new Set<string>();
+  /** Iterative solves running: method → the generation they solve for and its shape (`solveShape`). */
+  #inFlight = new Map<string, { gen: number; shape: string }>();
+  /** Methods whose next solve waits for the one in flight, then starts warm from its answer (see `compute`). */
+  #queued = new Set<string>();
 
   constructor(engine: Engine, initial: WidgetState = defaultState()) {
     super();
@@ -270,9 +305,9 @@ export class WidgetStore extends EventTarget {
     const s = this.#state;
     const opts = { distribution: s.distribution, ck: s.ck, solver: s.solver, fields: s.fields, alpha: s.alpha };
     const closed = s.methods.filter((m) => !this.engine.iterative.includes(m));
-    // A heavy state (many frames, many methods) is computed one method per task, so no single task
-    // holds the page for all of them: up to 200 keys × 5000 frames × 8 methods took seconds in one.
-    const sliced = closed.length > 1 && s.frames * closed.length > SLICE_FRAME_METHODS;
+    // A heavy state (many frames, many methods) is computed in later tasks of about SLICE_MS each, so no
+    // task holds the page: 200 keys × 5000 frames × 11 methods took seconds in one.
+    const sliced = s.frames * closed.length > SLICE_FRAME_METHODS;
     this.#slicing = new Set(sliced ? closed : []);
     const fresh = new Map<string, CurveEntry>();
     const failures: string[] = [];
@@ -284,7 +319,18 @@ export class WidgetStore extends EventTarget {
       if (this.engine.iterative.includes(m)) {
         if (keep) fresh.set(m, { ...old, pending: true });
         if (this.#holdSolves) this.#heldSolve = true;
-        else this.startSolve(m, gen);
+        else {
+          // Keys moved, nothing else (a drag step: same frame and key counts and options): the running solve finishes
+          // and the newest state is solved next, warm from its answer, so Spring is never more than one
+          // curve behind the pointer. Superseding it instead restarts Spring at every step, and a solve
+          // longer than a step would never finish while the key moves. Any other change starts at once.
+          const running = this.#inFlight.get(m);
+          if (running && running.shape === solveShape(s)) this.#queued.add(m);
+          else {
+            this.#queued.delete(m);
+            this.startSolve(m, gen);
+          }
+        }
         continue;
       }
       if (sliced) {
@@ -307,29 +353,46 @@ export class WidgetStore extends EventTarget {
     if (sliced) this.computeSliced(closed, gen, opts);
   }
 
-  /** Computes the closed-form methods of generation `gen` one per task, then tells the listeners once. */
+  /**
+   * Computes the closed-form methods of generation `gen` in tasks of about SLICE_MS (a method's curve may
+   * span several tasks: it is sampled SLICE_STEP frames at a time), telling the listeners after each task
+   * that finished one.
+   */
   private computeSliced(queue: string[], gen: number, opts: { distribution: WidgetState['distribution']; ck: number; solver: WidgetState['solver'] }): void {
     const s = this.#state;
+    let steps: { step(count: number): ComputedCurve | null } | undefined;
+    let finished = false;
     const next = (): void => {
       if (gen !== this.#generation) return;
-      const m = queue.shift()!;
-      try {
-        this.curves.set(m, this.entry(m, this.engine.compute(m, s.keys, s.frames, opts), false, gen));
-      } catch (e) {
-        this.curves.delete(m);
-        this.#failed.add(m);
-        this.reportError(`${methodLabel(m)}: ${e instanceof Error ? e.message : String(e)}`);
+      const t0 = clock();
+      while (queue.length > 0 && clock() - t0 < SLICE_MS) {
+        const m = queue[0]!;
+        try {
+          steps ??= this.engine.computeSteps(m, s.keys, s.frames, opts);
+          const r = steps.step(SLICE_STEP);
+          if (r === null) continue;
+          this.curves.set(m, this.entry(m, r, false, gen));
+        } catch (e) {
+          this.curves.delete(m);
+          this.#failed.add(m);
+          this.reportError(`${methodLabel(m)}: ${e instanceof Error ? e.message : String(e)}`);
+        }
+        steps = undefined;
+        queue.shift();
+        this.#slicing.delete(m);
+        finished = true;
       }
-      this.#slicing.delete(m);
-      if (queue.length > 0) {
-        setTimeout(next, 0);
-        return;
+      // Each task that finished a curve tells the listeners, so the views draw the curves as they come
+      // (one or two per picture) rather than all of them in one long task at the end.
+      if (finished) {
+        finished = false;
+        this.sortCurves();
+        this.updates++;
+        this.emit('curves');
       }
-      this.sortCurves();
-      this.updates++;
-      this.emit('curves');
+      if (queue.length > 0) nextTask(next);
     };
-    setTimeout(next, 0);
+    nextTask(next);
   }
 
   /** True when `m` has its final curve for the current state, or failed for it (nothing more will come). */
@@ -404,6 +467,7 @@ export class WidgetStore extends EventTarget {
       if (ki.every((v, i) => v === prev.curve.keyIndices[i])) warm = prev.curve;
     }
     const opts = { distribution: s.distribution, ck: s.ck, solver: s.solver, warm, fields: s.fields };
+    this.#inFlight.set(method, { gen, shape: solveShape(s) });
     this.emit('progress');
     this.engine
       .solve(method, s.keys, s.frames, opts, (p) => {
@@ -423,7 +487,19 @@ export class WidgetStore extends EventTarget {
       })
       .then(
         (r) => {
-          if (r === null || gen !== this.#generation) return;
+          if (this.#inFlight.get(method)?.gen === gen) this.#inFlight.delete(method);
+          if (r === null) return;
+          if (gen !== this.#generation) {
+            // An earlier state's answer while a newer one waits (see `compute`): drawn, marked pending
+            // and left out of `curvesSnapshot`, and the start of the next solve.
+            trace.running = false;
+            this.curves.set(method, this.entry(method, r, true, gen));
+            this.sortCurves();
+            this.updates++;
+            this.emit('curves');
+            this.startQueued(method);
+            return;
+          }
           trace.running = false;
           trace.ms = r.ms;
           // The last point is the solver's final F, so the line ends where it was heading; r.energy
@@ -444,7 +520,12 @@ export class WidgetStore extends EventTarget {
           this.emit('progress');
         },
         (e: unknown) => {
-          if (gen !== this.#generation) return;
+          if (this.#inFlight.get(method)?.gen === gen) this.#inFlight.delete(method);
+          if (gen !== this.#generation) {
+            trace.running = false;
+            this.startQueued(method);
+            return;
+          }
           trace.running = false;
           this.curves.delete(method);
           this.#failed.add(method);
@@ -454,6 +535,13 @@ export class WidgetStore extends EventTarget {
           this.emit('progress');
         },
       );
+  }
+
+  /** Starts the solve that waited for the one in flight (see `compute`), for the state as it is now. */
+  private startQueued(method: string): void {
+    if (!this.#queued.delete(method) || !this.#state.methods.includes(method)) return;
+    if (this.#holdSolves) this.#heldSolve = true;
+    else this.startSolve(method, this.#generation);
   }
 
   /** Keeps the curve map in the order of `state.methods` after an asynchronous insert. */
