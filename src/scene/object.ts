@@ -28,7 +28,7 @@ import { fromThree, toThree } from './convert.ts';
 import { createLetterRGeometry } from './letter-r-geometry.ts';
 import type { LetterColors } from './letter-r.ts';
 import { disposeObject, makeLabel, releaseGpu } from './parts.ts';
-import { createRenderHost, type RenderHostOptions } from './renderer.ts';
+import { createRenderHost, warmTextures, type RenderHostOptions } from './renderer.ts';
 
 /** Options of {@link createObjectView}. */
 export interface ObjectViewOptions extends RenderHostOptions {
@@ -156,6 +156,7 @@ export function createObjectView(canvas: HTMLCanvasElement, opts: ObjectViewOpti
         return false;
       },
       compile: (renderer) => renderer.compileAsync(scene, camera),
+      warm: (renderer, later) => warmTextures(scene, renderer, later),
       release: () => releaseGpu(scene),
     },
     opts,

@@ -28,7 +28,7 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { Quat } from '../lib/quat/types.ts';
-import { createRenderHost, type RenderHostOptions } from './renderer.ts';
+import { createRenderHost, warmTextures, type RenderHostOptions } from './renderer.ts';
 import { disposeObject, makeBallSprite, parseColor, releaseGpu } from './parts.ts';
 import { nearestScreenPoint } from './pick.ts';
 
@@ -182,7 +182,11 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
   /** The canvas's CSS size, as last passed to resize (read by the overlay without forcing a layout). */
   let cssWidth = 0;
   let cssHeight = 0;
-  const host = createRenderHost(canvas, { draw, compile: (r) => r.compileAsync(scene, camera), release: () => releaseGpu(scene) }, opts);
+  const host = createRenderHost(
+    canvas,
+    { draw, compile: (r) => r.compileAsync(scene, camera), warm: (r, later) => warmTextures(scene, r, later), release: () => releaseGpu(scene) },
+    opts,
+  );
   const controls = new OrbitControls(camera, canvas);
   controls.enablePan = false;
   controls.enableDamping = true;

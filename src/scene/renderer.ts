@@ -7,7 +7,7 @@
  * WEBGL_lose_context (the browser then stops counting it) and asks for it back on resume; three.js
  * re-uploads geometries, materials and textures after `webglcontextrestored` by itself.
  */
-import { WebGLRenderer } from 'three';
+import { Texture, WebGLRenderer, type Material, type Object3D } from 'three';
 
 import { createReadback, type Readback } from './readback.ts';
 import { isSoftwareWebGL } from './webgl.ts';
@@ -54,6 +54,11 @@ export interface RenderHostHooks {
    * happen off the main thread (KHR_parallel_shader_compile) instead of blocking the first frame.
    */
   compile?(renderer: WebGLRenderer): Promise<unknown>;
+  /**
+   * After compiling, before the first frame: hands `later` the view's one-off GPU uploads (e.g.
+   * `() => renderer.initTexture(texture)` for each label), which the host runs one per task.
+   */
+  warm?(renderer: WebGLRenderer, later: (upload: () => void) => void): void;
   /** Frees the view's GPU objects (not the objects themselves) just before the context is given up. */
   release?(): void;
 }
@@ -141,21 +146,46 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
   let compiling = false;
 
   /**
-   * Starts compiling the view's shaders on a fresh context and draws when they are ready. Where the
-   * browser cannot report a program's status without blocking (no KHR_parallel_shader_compile, e.g.
-   * SwiftShader), the GPU process still compiles on its own thread: the first frame then waits for an
-   * idle moment of the page (at most 400 ms) to give it the time.
+   * Starts compiling the view's shaders on a fresh context and draws when they are ready, so that no
+   * single task of the page waits for the GPU process. Where the browser cannot report a program's
+   * status without blocking (no KHR_parallel_shader_compile, e.g. SwiftShader), the GPU process still
+   * compiles on its own thread: a fence after the compile commands says when it has got through them
+   * (`gpuCaughtUp`). The scene is compiled twice, since the view's data (curves, keys) arrives just
+   * after the view is created. Then each program's first use (three.js reads its status, uniforms and
+   * attributes, one round trip to the GPU process each) gets a task of its own, as does each texture's
+   * upload, and only then is the first frame drawn: a few short tasks instead of one long one (under
+   * SwiftShader the first frame of a sphere view was one task of about 250 ms; the longest is now the
+   * view's creation).
    */
   function compileFirst(): void {
     if (!hooks.compile || !renderer) return;
     const r = renderer;
+    const compile = hooks.compile;
     compiling = true;
     const parallel = r.extensions.has('KHR_parallel_shader_compile');
-    void hooks
-      .compile(r)
-      .then(() => (parallel ? undefined : idle(400)))
+    const stale = () => disposed || renderer !== r || r.getContext().isContextLost();
+    const step = async (): Promise<void> => {
+      await nextTask(); // the view's creation (geometry, the context) was one task; compiling is the next
+      for (let pass = 0; pass < 2 && !stale(); pass++) {
+        await compile(r);
+        if (!parallel && !stale()) await gpuCaughtUp(r.getContext() as WebGL2RenderingContext);
+      }
+      for (const program of r.info.programs ?? []) {
+        if (stale()) return;
+        program.getUniforms();
+        await nextTask();
+      }
+      hooks.warm?.(r, (fn) => pendingUploads.push(fn));
+      while (pendingUploads.length && !stale()) {
+        pendingUploads.shift()?.();
+        await nextTask();
+      }
+    };
+    const pendingUploads: (() => void)[] = [];
+    void step()
       .catch(() => undefined) // a failed compile shows in the first render, as without this step
       .then(() => {
+        if (renderer !== r) return;
         compiling = false;
         invalidate();
       });
@@ -233,11 +263,28 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
     return !disposed && !suspended && !lost && renderer !== null;
   }
 
-  /** Resolves at the page's next idle moment, or after `timeout` ms at the latest. */
-  function idle(timeout: number): Promise<void> {
+  /** Resolves in a fresh task, after the browser has had the chance to render and handle input. */
+  function nextTask(): Promise<void> {
+    return new Promise((done) => setTimeout(done, 0));
+  }
+
+  /**
+   * Resolves once the GPU process has executed every command issued so far (a WebGL 2 fence, polled
+   * between tasks: reading a fence's status never blocks), or after `timeout` ms at the latest.
+   */
+  function gpuCaughtUp(gl: WebGL2RenderingContext, timeout = 3000): Promise<void> {
+    const sync = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    if (!sync) return nextTask();
+    gl.flush();
+    const until = performance.now() + timeout;
     return new Promise((done) => {
-      if (typeof requestIdleCallback === 'function') requestIdleCallback(() => done(), { timeout });
-      else setTimeout(done, Math.min(timeout, 50));
+      const poll = () => {
+        if (gl.isContextLost() || disposed || performance.now() > until || gl.getSyncParameter(sync, gl.SYNC_STATUS) === gl.SIGNALED) {
+          if (!gl.isContextLost()) gl.deleteSync(sync);
+          done();
+        } else setTimeout(poll, 16);
+      };
+      setTimeout(poll, 16);
     });
   }
 
@@ -418,4 +465,24 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       }
     },
   };
+}
+
+/**
+ * The texture uploads of everything in `scene` (labels' canvases, a ball's map), for a view's
+ * `warm` hook: each `renderer.initTexture` is one task of the host's warm-up instead of part of the
+ * first frame.
+ */
+export function warmTextures(scene: Object3D, renderer: WebGLRenderer, later: (upload: () => void) => void): void {
+  const seen = new Set<Texture>();
+  scene.traverse((o) => {
+    const m = (o as Object3D & { material?: Material | Material[] }).material;
+    for (const mat of Array.isArray(m) ? m : m ? [m] : []) {
+      for (const v of Object.values(mat)) {
+        if (v instanceof Texture && !seen.has(v)) {
+          seen.add(v);
+          later(() => renderer.initTexture(v));
+        }
+      }
+    }
+  });
 }
