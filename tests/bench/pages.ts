@@ -12,6 +12,18 @@
  *   npm run bench:pages -- --runs 3          (medians of three Lighthouse runs per page)
  *   npm run bench:pages -- --only chapter6   (one page; --form mobile: one form factor)
  *   npm run bench:pages -- --no-build --dist /tmp/old-dist   (another build, e.g. of an older commit)
+ *   npm run bench:pages -- --tasks-only      (only the long-task pass below, on every page)
+ *   npm run bench:pages -- --no-tasks        (only Lighthouse)
+ *
+ * The long-task pass (issue 12: no main-thread task over 200 ms at load or when a figure scrolls into
+ * view) opens every HTML page of the build (the explorer, every chapter, the embed page) at 390 × 844
+ * CSS px in the same Chromium (SwiftShader, no CPU throttling unless `--cpu N`), lets it load for 3 s,
+ * then scrolls it down one screen at a time, 900 ms a step, so that every figure mounts, and collects
+ * the page's long tasks (PerformanceObserver `longtask`, every task over 50 ms). Per page it writes the
+ * longest task, the count over 50 ms and each task over 200 ms with the scroll position it came at, to
+ * `long_tasks` in the same JSON; `tasks_over_200ms` sums them over the pages.
+ *
+ * `loadavg_1min` is the machine's load average at the start, after Lighthouse and at the end.
  *
  * Lighthouse's simulated throttling scales the tasks it observes, so a machine busy with other work
  * reports more blocking time than an idle one: compare figures from one run, and read `max_task_ms`
@@ -24,6 +36,8 @@ import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import * as chromeLauncher from 'chrome-launcher';
 import lighthouse, { desktopConfig, type Result as LhResult } from 'lighthouse';
+import { chromium } from 'playwright-core';
+import { readdirSync } from 'node:fs';
 import { CHROMIUM, CHROMIUM_ARGS } from '../browser/harness.ts';
 import { median } from './harness.ts';
 import { serveStatic } from './serve.ts';
@@ -113,6 +127,68 @@ function figures(page: string, form: 'mobile' | 'desktop', lhr: LhResult): PageF
   };
 }
 
+/** The long tasks of one page at 390 px wide (see the header). */
+export interface PageTasks {
+  /** The page's path under dist/. */
+  path: string;
+  /** The longest main-thread task, ms. */
+  max_task_ms: number;
+  /** How many tasks took over 50 ms. */
+  over_50ms: number;
+  /** Every task over 200 ms: its length, when it started (ms after navigation) and the scroll position then. */
+  over_200ms: { ms: number; at_ms: number; scroll_y: number }[];
+  /** The page's height, CSS px (how far the pass scrolled). */
+  height: number;
+}
+
+/** Every HTML page of the built site, as paths under `dir` (top level and chapters/). */
+export function sitePages(dir: string): string[] {
+  const html = (sub: string) => readdirSync(join(dir, sub)).filter((f) => f.endsWith('.html')).sort().map((f) => (sub ? `${sub}/${f}` : f));
+  return [...html(''), ...html('chapters')];
+}
+
+/** The long-task pass over `paths` (see the header), in a browser of its own. */
+async function longTasks(siteUrl: string, paths: readonly string[], cpu: number): Promise<PageTasks[]> {
+  const browser = await chromium.launch({ executablePath: CHROMIUM, args: [...CHROMIUM_ARGS] });
+  const out: PageTasks[] = [];
+  try {
+    for (const path of paths) {
+      process.stderr.write(`long tasks at 390 px: ${path} ...\n`);
+      const ctx = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 1, isMobile: true, hasTouch: true });
+      const page = await ctx.newPage();
+      await page.addInitScript(() => {
+        const w = window as unknown as { __longTasks: [number, number, number][] };
+        w.__longTasks = [];
+        new PerformanceObserver((list) => {
+          for (const e of list.getEntries()) w.__longTasks.push([e.duration, e.startTime, scrollY]);
+        }).observe({ type: 'longtask', buffered: true });
+      });
+      if (cpu > 1) await (await ctx.newCDPSession(page)).send('Emulation.setCPUThrottlingRate', { rate: cpu });
+      await page.goto(siteUrl + path, { waitUntil: 'load', timeout: 90_000 });
+      await page.waitForTimeout(3000);
+      const height = await page.evaluate(() => document.documentElement.scrollHeight);
+      for (let y = 0; y < height - 844; ) {
+        y = Math.min(height - 844, y + 844);
+        await page.evaluate((top) => scrollTo(0, top), y);
+        await page.waitForTimeout(900);
+      }
+      await page.waitForTimeout(1500);
+      const tasks = await page.evaluate(() => (window as unknown as { __longTasks: [number, number, number][] }).__longTasks);
+      out.push({
+        path,
+        max_task_ms: Math.round(tasks.reduce((m, [d]) => Math.max(m, d), 0)),
+        over_50ms: tasks.length,
+        over_200ms: tasks.filter(([d]) => d > 200).map(([d, t, y]) => ({ ms: Math.round(d), at_ms: Math.round(t), scroll_y: Math.round(y) })),
+        height,
+      });
+      await ctx.close();
+    }
+  } finally {
+    await browser.close();
+  }
+  return out;
+}
+
 /** Medians of the numeric figures of several runs of one page (the failing audits of the first). */
 function medianFigures(runs: PageFigures[]): PageFigures {
   const out = { ...runs[0] } as unknown as Record<string, unknown>;
@@ -154,20 +230,23 @@ async function main(): Promise<void> {
   }
   const distAt = args.indexOf('--dist');
   const site = await serveStatic(distAt >= 0 ? resolve(args[distAt + 1]) : resolve(ROOT, 'dist'));
-  const chrome = await chromeLauncher.launch({ chromePath: CHROMIUM, chromeFlags: [...CHROMIUM_ARGS, '--headless=new'], logLevel: 'silent' });
   const results: PageFigures[] = [];
   const failed: string[] = [];
   const load0 = loadavg()[0];
+  const lighthouseToo = !args.includes('--tasks-only');
+  const chrome = lighthouseToo ? await chromeLauncher.launch({ chromePath: CHROMIUM, chromeFlags: [...CHROMIUM_ARGS, '--headless=new'], logLevel: 'silent' }) : undefined;
+  let tasks: PageTasks[] = [];
+  let loadAfterLighthouse = 0;
   try {
     const formAt = args.indexOf('--form');
     const forms = formAt >= 0 ? [args[formAt + 1] as 'mobile' | 'desktop'] : (['mobile', 'desktop'] as const);
-    for (const form of forms) {
+    for (const form of chrome ? forms : []) {
       for (const page of only) {
         const all: PageFigures[] = [];
         for (let r = 0; r < runs; r++) {
           process.stderr.write(`lighthouse ${form} ${page} (${r + 1}/${runs}) ...\n`);
           try {
-            all.push(figures(page, form, await audit(chrome.port, site.url + PAGES[page], form)));
+            all.push(figures(page, form, await audit(chrome!.port, site.url + PAGES[page], form)));
           } catch (e) {
             // One page's failure (a crowded machine) does not cost the figures of the others.
             process.stderr.write(`  ${e instanceof Error ? e.message : String(e)}\n`);
@@ -177,11 +256,28 @@ async function main(): Promise<void> {
         else failed.push(`${page} (${form})`);
       }
     }
+    chrome?.kill();
+    loadAfterLighthouse = loadavg()[0];
+    if (!args.includes('--no-tasks')) {
+      const cpuAt = args.indexOf('--cpu');
+      const dir = distAt >= 0 ? resolve(args[distAt + 1]) : resolve(ROOT, 'dist');
+      tasks = await longTasks(site.url, onlyAt >= 0 ? only.map((p) => PAGES[p]) : sitePages(dir), cpuAt >= 0 ? Number(args[cpuAt + 1]) || 1 : 1);
+    }
   } finally {
-    chrome.kill();
+    chrome?.kill();
     await site.close();
   }
-  const out = { lighthouse: '12.2.3', chromium: CHROMIUM, runs, loadavg_1min: [Math.round(load0 * 100) / 100, Math.round(loadavg()[0] * 100) / 100], results, failed };
+  const r2 = (x: number) => Math.round(x * 100) / 100;
+  const out = {
+    lighthouse: '12.2.3',
+    chromium: CHROMIUM,
+    runs,
+    loadavg_1min: [r2(load0), r2(loadAfterLighthouse), r2(loadavg()[0])],
+    results,
+    failed,
+    long_tasks: tasks,
+    tasks_over_200ms: tasks.reduce((n, t) => n + t.over_200ms.length, 0),
+  };
   mkdirSync(join(ROOT, 'tests/bench/out'), { recursive: true });
   const text = JSON.stringify(out, null, 2) + '\n';
   writeFileSync(OUT, text);
