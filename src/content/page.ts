@@ -113,16 +113,56 @@ async function mount(figure: HTMLElement): Promise<void> {
   }
 }
 
+/** Figures waiting to mount, nearest the viewport first when their turn comes. */
+const queue = new Set<HTMLElement>();
+let draining = false;
+
+/** Resolves in a fresh task, once the browser has had a chance to paint and to handle input. */
+function yieldToMain(): Promise<void> {
+  const s = (globalThis as { scheduler?: { yield?: () => Promise<void> } }).scheduler;
+  return s?.yield ? s.yield() : new Promise((done) => setTimeout(done, 0));
+}
+
+/**
+ * Mounts the queued figures one per task: several figures entering the margin together (a page opening
+ * on three of them, a fast scroll) would otherwise build all their widgets in one long task.
+ */
+async function drain(): Promise<void> {
+  if (draining) return;
+  draining = true;
+  try {
+    while (queue.size) {
+      await yieldToMain();
+      const next = [...queue].sort((a, b) => distance(a) - distance(b))[0];
+      queue.delete(next);
+      await mount(next);
+    }
+  } finally {
+    draining = false;
+  }
+}
+
+function enqueue(figure: HTMLElement): void {
+  if (live.has(figure)) return;
+  queue.add(figure);
+  // The code downloads at once, in parallel with the figures ahead in the queue (mount() waits for it).
+  defineWidget(figure.dataset.widget ?? '').catch(() => undefined);
+  void drain();
+}
+
 function start(): void {
   const figures = [...document.querySelectorAll<HTMLElement>('figure.widget')];
   if (!figures.length) return;
   if (!('IntersectionObserver' in window)) {
-    figures.slice(0, MAX_EAGER).forEach((f) => void mount(f));
+    figures.slice(0, MAX_EAGER).forEach(enqueue);
     return;
   }
   const io = new IntersectionObserver(
     (entries) => {
-      for (const e of entries) if (e.isIntersecting) void mount(e.target as HTMLElement);
+      for (const e of entries) {
+        if (e.isIntersecting) enqueue(e.target as HTMLElement);
+        else queue.delete(e.target as HTMLElement); // scrolled past before its turn
+      }
     },
     { rootMargin: ROOT_MARGIN },
   );
