@@ -211,6 +211,55 @@ export function drawFrame(view: View3d, q: Quat, length = 1, opts: { opacity?: n
 
 export const unit = (q: Quat) => normalize(q);
 
+/**
+ * Keeps a picture's labels inside it and from covering one another: a label sticking out of the view
+ * box moves in; then, in drawing order, a label whose box meets one
+ * already placed moves by a line (down, up, two lines down, two up; the first place that is free and
+ * inside the picture), else it stays. Its point (a vector's tip, a key) is still beside it, a line away.
+ */
+export function declutterLabels(svg: SVGSVGElement): void {
+  const vb = svg.viewBox.baseVal;
+  const placed: DOMRect[] = [];
+  const meets = (a: DOMRect, b: DOMRect) => a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+  for (const t of svg.querySelectorAll<SVGTextElement>('text')) {
+    if (!(t.textContent ?? '').trim()) continue;
+    let box: DOMRect;
+    try {
+      box = t.getBBox();
+    } catch {
+      continue; // not rendered
+    }
+    if (!(box.width > 0)) continue;
+    // A label sticking out of the picture (an axis label at its edge) is cut off there: move it in.
+    if (vb && vb.width > 0 && vb.height > 0) {
+      const dx = Math.max(0, vb.x - box.x) + Math.min(0, vb.x + vb.width - (box.x + box.width));
+      const dy = Math.max(0, vb.y - box.y) + Math.min(0, vb.y + vb.height - (box.y + box.height));
+      const x = Number(t.getAttribute('x'));
+      const y = Number(t.getAttribute('y'));
+      if ((dx || dy) && Number.isFinite(x) && Number.isFinite(y) && t.hasAttribute('x') && t.hasAttribute('y')) {
+        t.setAttribute('x', String(Math.round((x + dx) * 100) / 100));
+        t.setAttribute('y', String(Math.round((y + dy) * 100) / 100));
+        box = new DOMRect(box.x + dx, box.y + dy, box.width, box.height);
+      }
+    }
+    const free = (b: DOMRect) => !placed.some((p) => meets(p, b));
+    if (!free(box)) {
+      const y = Number(t.getAttribute('y'));
+      const line = box.height + 1;
+      for (const k of [1, -1, 2, -2]) {
+        const moved = new DOMRect(box.x, box.y + k * line, box.width, box.height);
+        const inside = !vb || vb.height === 0 || (moved.y >= vb.y && moved.y + moved.height <= vb.y + vb.height);
+        if (inside && free(moved) && Number.isFinite(y)) {
+          t.setAttribute('y', String(Math.round((y + k * line) * 100) / 100));
+          box = moved;
+          break;
+        }
+      }
+    }
+    placed.push(box);
+  }
+}
+
 /** Common frame of a chapter figure; subclasses set `attrs` and implement `build` and `render`. */
 export abstract class FigureElement extends HTMLElement {
   protected readonly shadow: ShadowRoot;
@@ -221,6 +270,9 @@ export abstract class FigureElement extends HTMLElement {
   #visible = false;
   /** The attributes' rejections: kept in the box beside whatever the figure's own computation reports. */
   #attributeErrors: readonly string[] = [];
+  #textScale: ResizeObserver | undefined;
+  #redraws: MutationObserver | undefined;
+  #declutterPending = false;
 
   constructor() {
     super();
@@ -246,11 +298,21 @@ export abstract class FigureElement extends HTMLElement {
       this.render();
     }
     this.#unwatch = watchVisibility(this, '200px', (v) => this.setVisible(v));
+    this.#textScale ??= new ResizeObserver(() => {
+      this.updateTextScale();
+      this.declutterSoon();
+    });
+    this.#textScale.observe(this.frame);
+    // Every redraw puts new labels in: they are kept apart once the redraw's task is over.
+    this.#redraws ??= new MutationObserver(() => this.declutterSoon());
+    this.#redraws.observe(this.shadow, { childList: true, subtree: true });
   }
 
   disconnectedCallback(): void {
     this.#unwatch?.();
     this.#unwatch = undefined;
+    this.#textScale?.disconnect();
+    this.#redraws?.disconnect();
     this.setVisible(false);
   }
 
@@ -260,6 +322,30 @@ export abstract class FigureElement extends HTMLElement {
     this.showErrors([]);
     this.onAttributes();
     this.render();
+  }
+
+  /**
+   * Sets `--u` on each picture (SVG user units per CSS px, as drawn) so that figures.css keeps its text
+   * at least 11.5 CSS px however small the picture is drawn (two or three side by side on a phone).
+   */
+  private updateTextScale(): void {
+    for (const svg of this.shadow.querySelectorAll<SVGSVGElement>('svg.view3d, svg.plane')) {
+      const vb = svg.viewBox.baseVal;
+      const r = svg.getBoundingClientRect();
+      if (!vb || !(vb.width > 0) || !(vb.height > 0) || !(r.width > 0) || !(r.height > 0)) continue;
+      // The drawing fits the box keeping its aspect ratio: the scale of the tighter side.
+      const u = Math.max(vb.width / r.width, vb.height / r.height);
+      svg.style.setProperty('--u', u.toFixed(3));
+    }
+  }
+
+  private declutterSoon(): void {
+    if (this.#declutterPending) return;
+    this.#declutterPending = true;
+    queueMicrotask(() => {
+      this.#declutterPending = false;
+      for (const svg of this.shadow.querySelectorAll<SVGSVGElement>('svg.view3d, svg.plane')) declutterLabels(svg);
+    });
   }
 
   private setVisible(v: boolean): void {
