@@ -14,7 +14,14 @@ export function loadViews(): Promise<Views> {
   return pending;
 }
 
-/** Loads the views and hands them to `use`; a failed download is reported through `report` in one wording. */
+/**
+ * Loads the views and hands them to `use`, in a task of its own: the widgets waiting for the same download
+ * (an explorer's sphere and letter) would otherwise create their views, contexts and geometry in one long
+ * task. A failed download is reported through `report` in one wording.
+ */
 export function withViews(use: (views: Views) => void, report: (message: string) => void): void {
-  loadViews().then(use, (e: unknown) => report(`3-D view: could not load (${e instanceof Error ? e.message : String(e)})`));
+  loadViews().then(
+    (views) => setTimeout(() => use(views), 0),
+    (e: unknown) => report(`3-D view: could not load (${e instanceof Error ? e.message : String(e)})`),
+  );
 }
