@@ -216,42 +216,44 @@ export const unit = (q: Quat) => normalize(q);
  * box moves in; then, in drawing order, a label whose box meets one
  * already placed moves by a line (down, up, two lines down, two up; the first place that is free and
  * inside the picture), else it stays. Its point (a vector's tip, a key) is still beside it, a line away.
+ * Each pass starts again from the positions the figure drew (kept in `data-x0`, `data-y0`), so a pass
+ * made before the picture had its final size (or at another width) leaves nothing behind.
  */
 export function declutterLabels(svg: SVGSVGElement): void {
-  const vb = svg.viewBox.baseVal;
+  // In screen pixels: the labels may sit in groups with transforms of their own.
+  const frame = svg.getBoundingClientRect();
+  if (!(frame.width > 0) || !(frame.height > 0)) return;
   const placed: DOMRect[] = [];
   const meets = (a: DOMRect, b: DOMRect) => a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+  const free = (b: DOMRect) => !placed.some((p) => meets(p, b));
   for (const t of svg.querySelectorAll<SVGTextElement>('text')) {
-    if (!(t.textContent ?? '').trim()) continue;
-    let box: DOMRect;
-    try {
-      box = t.getBBox();
-    } catch {
-      continue; // not rendered
-    }
-    if (!(box.width > 0)) continue;
+    if (!(t.textContent ?? '').trim() || !t.hasAttribute('x') || !t.hasAttribute('y')) continue;
+    // Each pass starts from where the figure drew the label: the layout may have changed since the last.
+    t.dataset.x0 ??= t.getAttribute('x') ?? '';
+    t.dataset.y0 ??= t.getAttribute('y') ?? '';
+    t.setAttribute('x', t.dataset.x0);
+    t.setAttribute('y', t.dataset.y0);
+    const x0 = Number(t.dataset.x0);
+    const y0 = Number(t.dataset.y0);
+    const m = t.getScreenCTM();
+    let box = t.getBoundingClientRect();
+    if (!m || !(m.a > 0) || !(m.d > 0) || m.b || m.c || !Number.isFinite(x0) || !Number.isFinite(y0) || !(box.width > 0)) continue;
+    /** Moves the label by (dx, dy) screen pixels. */
+    const shift = (dx: number, dy: number) => {
+      t.setAttribute('x', String(Math.round((Number(t.getAttribute('x')) + dx / m.a) * 100) / 100));
+      t.setAttribute('y', String(Math.round((Number(t.getAttribute('y')) + dy / m.d) * 100) / 100));
+      box = new DOMRect(box.x + dx, box.y + dy, box.width, box.height);
+    };
     // A label sticking out of the picture (an axis label at its edge) is cut off there: move it in.
-    if (vb && vb.width > 0 && vb.height > 0) {
-      const dx = Math.max(0, vb.x - box.x) + Math.min(0, vb.x + vb.width - (box.x + box.width));
-      const dy = Math.max(0, vb.y - box.y) + Math.min(0, vb.y + vb.height - (box.y + box.height));
-      const x = Number(t.getAttribute('x'));
-      const y = Number(t.getAttribute('y'));
-      if ((dx || dy) && Number.isFinite(x) && Number.isFinite(y) && t.hasAttribute('x') && t.hasAttribute('y')) {
-        t.setAttribute('x', String(Math.round((x + dx) * 100) / 100));
-        t.setAttribute('y', String(Math.round((y + dy) * 100) / 100));
-        box = new DOMRect(box.x + dx, box.y + dy, box.width, box.height);
-      }
-    }
-    const free = (b: DOMRect) => !placed.some((p) => meets(p, b));
+    const dx = Math.max(0, frame.x - box.x) + Math.min(0, frame.right - box.right);
+    const dy = Math.max(0, frame.y - box.y) + Math.min(0, frame.bottom - box.bottom);
+    if (dx || dy) shift(dx, dy);
     if (!free(box)) {
-      const y = Number(t.getAttribute('y'));
       const line = box.height + 1;
       for (const k of [1, -1, 2, -2]) {
         const moved = new DOMRect(box.x, box.y + k * line, box.width, box.height);
-        const inside = !vb || vb.height === 0 || (moved.y >= vb.y && moved.y + moved.height <= vb.y + vb.height);
-        if (inside && free(moved) && Number.isFinite(y)) {
-          t.setAttribute('y', String(Math.round((y + k * line) * 100) / 100));
-          box = moved;
+        if (moved.y >= frame.y && moved.bottom <= frame.bottom && free(moved)) {
+          shift(0, k * line);
           break;
         }
       }
