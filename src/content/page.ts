@@ -11,6 +11,7 @@ import { startGlossary, startPredicts } from './interactive.ts';
 // Each figure's widget is loaded on its own as the figure approaches the viewport (src/widgets/loaders.ts):
 // a page downloads the code of the widgets it shows, not the whole set.
 import { defineWidget } from '../widgets/loaders.ts';
+import { probeSoon } from '../widgets/views.ts';
 
 /** Start a figure this far before it scrolls into view (Distill's habit). */
 const ROOT_MARGIN = '600px 0px';
@@ -133,7 +134,9 @@ async function drain(): Promise<void> {
   try {
     while (queue.size) {
       await yieldToMain();
+      // The reader may have scrolled past every waiting figure meanwhile (they leave the queue then).
       const next = [...queue].sort((a, b) => distance(a) - distance(b))[0];
+      if (!next) break;
       queue.delete(next);
       await mount(next);
     }
@@ -145,8 +148,10 @@ async function drain(): Promise<void> {
 function enqueue(figure: HTMLElement): void {
   if (live.has(figure)) return;
   queue.add(figure);
-  // The code downloads at once, in parallel with the figures ahead in the queue (mount() waits for it).
+  // The code downloads at once, in parallel with the figures ahead in the queue (mount() waits for it);
+  // a 3-D figure's WebGL probe runs meanwhile, in a task of its own.
   defineWidget(figure.dataset.widget ?? '').catch(() => undefined);
+  if (contextsOf(figure) > 0) probeSoon();
   void drain();
 }
 
