@@ -39,3 +39,11 @@ export function isSoftwareWebGL(): boolean {
   probe();
   return softwareRenderer;
 }
+
+/**
+ * Runs the probe in a task of its own (it creates a context, a wait for the GPU process): called by a
+ * page while its 3-D widgets' code downloads, so that the widgets' set-up finds the answer ready.
+ */
+export function probeSoon(): void {
+  if (webglAvailable === undefined) setTimeout(probe, 0);
+}

@@ -4,6 +4,9 @@
  */
 export type Views = typeof import('../scene/views.ts');
 
+/** For pages: the WebGL probe in a task of its own, while the 3-D widgets' code downloads (scene/webgl.ts). */
+export { probeSoon } from '../scene/webgl.ts';
+
 let pending: Promise<Views> | undefined;
 
 export function loadViews(): Promise<Views> {
