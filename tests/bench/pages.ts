@@ -7,7 +7,7 @@
  * transferred (all, and JavaScript, gzipped as served; `js_before_three_bytes` leaves out the three.js
  * chunk) to tests/bench/out/pages.json and prints the same JSON.
  *
- *   npm run bench:pages                      (about 5 minutes on a 2-core machine)
+ *   npm run bench:pages                      (about 10 minutes on a 2-core machine, half of it the long-task pass)
  *   npm run bench:pages -- --no-build        (measure the dist/ already built)
  *   npm run bench:pages -- --runs 3          (medians of three Lighthouse runs per page)
  *   npm run bench:pages -- --only chapter6   (one page; --form mobile: one form factor)
@@ -237,6 +237,7 @@ async function main(): Promise<void> {
   const chrome = lighthouseToo ? await chromeLauncher.launch({ chromePath: CHROMIUM, chromeFlags: [...CHROMIUM_ARGS, '--headless=new'], logLevel: 'silent' }) : undefined;
   let tasks: PageTasks[] = [];
   let loadAfterLighthouse = 0;
+  let chromeKilled = false;
   try {
     const formAt = args.indexOf('--form');
     const forms = formAt >= 0 ? [args[formAt + 1] as 'mobile' | 'desktop'] : (['mobile', 'desktop'] as const);
@@ -257,6 +258,7 @@ async function main(): Promise<void> {
       }
     }
     chrome?.kill();
+    chromeKilled = true;
     loadAfterLighthouse = loadavg()[0];
     if (!args.includes('--no-tasks')) {
       const cpuAt = args.indexOf('--cpu');
@@ -264,7 +266,7 @@ async function main(): Promise<void> {
       tasks = await longTasks(site.url, onlyAt >= 0 ? only.map((p) => PAGES[p]) : sitePages(dir), cpuAt >= 0 ? Number(args[cpuAt + 1]) || 1 : 1);
     }
   } finally {
-    chrome?.kill();
+    if (!chromeKilled) chrome?.kill();
     await site.close();
   }
   const r2 = (x: number) => Math.round(x * 100) / 100;
