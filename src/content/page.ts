@@ -11,6 +11,7 @@ import { startGlossary, startPredicts } from './interactive.ts';
 // Each figure's widget is loaded on its own as the figure approaches the viewport (src/widgets/loaders.ts):
 // a page downloads the code of the widgets it shows, not the whole set.
 import { defineWidget } from '../widgets/loaders.ts';
+import { probeSoon } from '../widgets/views.ts';
 
 /** Start a figure this far before it scrolls into view (Distill's habit). */
 const ROOT_MARGIN = '600px 0px';
@@ -113,16 +114,60 @@ async function mount(figure: HTMLElement): Promise<void> {
   }
 }
 
+/** Figures waiting to mount, nearest the viewport first when their turn comes. */
+const queue = new Set<HTMLElement>();
+let draining = false;
+
+/** Resolves in a fresh task, once the browser has had a chance to paint and to handle input. */
+function yieldToMain(): Promise<void> {
+  const s = (globalThis as { scheduler?: { yield?: () => Promise<void> } }).scheduler;
+  return s?.yield ? s.yield() : new Promise((done) => setTimeout(done, 0));
+}
+
+/**
+ * Mounts the queued figures one per task: several figures entering the margin together (a page opening
+ * on three of them, a fast scroll) would otherwise build all their widgets in one long task.
+ */
+async function drain(): Promise<void> {
+  if (draining) return;
+  draining = true;
+  try {
+    while (queue.size) {
+      await yieldToMain();
+      // The reader may have scrolled past every waiting figure meanwhile (they leave the queue then).
+      const next = [...queue].sort((a, b) => distance(a) - distance(b))[0];
+      if (!next) break;
+      queue.delete(next);
+      await mount(next);
+    }
+  } finally {
+    draining = false;
+  }
+}
+
+function enqueue(figure: HTMLElement): void {
+  if (live.has(figure)) return;
+  queue.add(figure);
+  // The code downloads at once, in parallel with the figures ahead in the queue (mount() waits for it);
+  // a 3-D figure's WebGL probe runs meanwhile, in a task of its own.
+  defineWidget(figure.dataset.widget ?? '').catch(() => undefined);
+  if (contextsOf(figure) > 0) probeSoon();
+  void drain();
+}
+
 function start(): void {
   const figures = [...document.querySelectorAll<HTMLElement>('figure.widget')];
   if (!figures.length) return;
   if (!('IntersectionObserver' in window)) {
-    figures.slice(0, MAX_EAGER).forEach((f) => void mount(f));
+    figures.slice(0, MAX_EAGER).forEach(enqueue);
     return;
   }
   const io = new IntersectionObserver(
     (entries) => {
-      for (const e of entries) if (e.isIntersecting) void mount(e.target as HTMLElement);
+      for (const e of entries) {
+        if (e.isIntersecting) enqueue(e.target as HTMLElement);
+        else queue.delete(e.target as HTMLElement); // scrolled past before its turn
+      }
     },
     { rootMargin: ROOT_MARGIN },
   );

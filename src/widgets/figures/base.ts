@@ -211,6 +211,57 @@ export function drawFrame(view: View3d, q: Quat, length = 1, opts: { opacity?: n
 
 export const unit = (q: Quat) => normalize(q);
 
+/**
+ * Keeps a picture's labels inside it and from covering one another: a label sticking out of the view
+ * box moves in; then, in drawing order, a label whose box meets one
+ * already placed moves by a line (down, up, two lines down, two up; the first place that is free and
+ * inside the picture), else it stays. Its point (a vector's tip, a key) is still beside it, a line away.
+ * Each pass starts again from the positions the figure drew (kept in `data-x0`, `data-y0`), so a pass
+ * made before the picture had its final size (or at another width) leaves nothing behind.
+ */
+export function declutterLabels(svg: SVGSVGElement): void {
+  // In screen pixels: the labels may sit in groups with transforms of their own.
+  const frame = svg.getBoundingClientRect();
+  if (!(frame.width > 0) || !(frame.height > 0)) return;
+  const placed: DOMRect[] = [];
+  const meets = (a: DOMRect, b: DOMRect) => a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+  const free = (b: DOMRect) => !placed.some((p) => meets(p, b));
+  for (const t of svg.querySelectorAll<SVGTextElement>('text')) {
+    if (!(t.textContent ?? '').trim() || !t.hasAttribute('x') || !t.hasAttribute('y')) continue;
+    // Each pass starts from where the figure drew the label: the layout may have changed since the last.
+    t.dataset.x0 ??= t.getAttribute('x') ?? '';
+    t.dataset.y0 ??= t.getAttribute('y') ?? '';
+    t.setAttribute('x', t.dataset.x0);
+    t.setAttribute('y', t.dataset.y0);
+    const x0 = Number(t.dataset.x0);
+    const y0 = Number(t.dataset.y0);
+    const m = t.getScreenCTM();
+    let box = t.getBoundingClientRect();
+    if (!m || !(m.a > 0) || !(m.d > 0) || m.b || m.c || !Number.isFinite(x0) || !Number.isFinite(y0) || !(box.width > 0)) continue;
+    /** Moves the label by (dx, dy) screen pixels. */
+    const shift = (dx: number, dy: number) => {
+      t.setAttribute('x', String(Math.round((Number(t.getAttribute('x')) + dx / m.a) * 100) / 100));
+      t.setAttribute('y', String(Math.round((Number(t.getAttribute('y')) + dy / m.d) * 100) / 100));
+      box = new DOMRect(box.x + dx, box.y + dy, box.width, box.height);
+    };
+    // A label sticking out of the picture (an axis label at its edge) is cut off there: move it in.
+    const dx = Math.max(0, frame.x - box.x) + Math.min(0, frame.right - box.right);
+    const dy = Math.max(0, frame.y - box.y) + Math.min(0, frame.bottom - box.bottom);
+    if (dx || dy) shift(dx, dy);
+    if (!free(box)) {
+      const line = box.height + 1;
+      for (const k of [1, -1, 2, -2]) {
+        const moved = new DOMRect(box.x, box.y + k * line, box.width, box.height);
+        if (moved.y >= frame.y && moved.bottom <= frame.bottom && free(moved)) {
+          shift(0, k * line);
+          break;
+        }
+      }
+    }
+    placed.push(box);
+  }
+}
+
 /** Common frame of a chapter figure; subclasses set `attrs` and implement `build` and `render`. */
 export abstract class FigureElement extends HTMLElement {
   protected readonly shadow: ShadowRoot;
@@ -221,6 +272,9 @@ export abstract class FigureElement extends HTMLElement {
   #visible = false;
   /** The attributes' rejections: kept in the box beside whatever the figure's own computation reports. */
   #attributeErrors: readonly string[] = [];
+  #textScale: ResizeObserver | undefined;
+  #redraws: MutationObserver | undefined;
+  #declutterPending = false;
 
   constructor() {
     super();
@@ -246,11 +300,21 @@ export abstract class FigureElement extends HTMLElement {
       this.render();
     }
     this.#unwatch = watchVisibility(this, '200px', (v) => this.setVisible(v));
+    this.#textScale ??= new ResizeObserver(() => {
+      this.updateTextScale();
+      this.declutterSoon();
+    });
+    this.#textScale.observe(this.frame);
+    // Every redraw puts new labels in: they are kept apart once the redraw's task is over.
+    this.#redraws ??= new MutationObserver(() => this.declutterSoon());
+    this.#redraws.observe(this.shadow, { childList: true, subtree: true });
   }
 
   disconnectedCallback(): void {
     this.#unwatch?.();
     this.#unwatch = undefined;
+    this.#textScale?.disconnect();
+    this.#redraws?.disconnect();
     this.setVisible(false);
   }
 
@@ -260,6 +324,30 @@ export abstract class FigureElement extends HTMLElement {
     this.showErrors([]);
     this.onAttributes();
     this.render();
+  }
+
+  /**
+   * Sets `--u` on each picture (SVG user units per CSS px, as drawn) so that figures.css keeps its text
+   * at least 11.5 CSS px however small the picture is drawn (two or three side by side on a phone).
+   */
+  private updateTextScale(): void {
+    for (const svg of this.shadow.querySelectorAll<SVGSVGElement>('svg.view3d, svg.plane')) {
+      const vb = svg.viewBox.baseVal;
+      const r = svg.getBoundingClientRect();
+      if (!vb || !(vb.width > 0) || !(vb.height > 0) || !(r.width > 0) || !(r.height > 0)) continue;
+      // The drawing fits the box keeping its aspect ratio: the scale of the tighter side.
+      const u = Math.max(vb.width / r.width, vb.height / r.height);
+      svg.style.setProperty('--u', u.toFixed(3));
+    }
+  }
+
+  private declutterSoon(): void {
+    if (this.#declutterPending) return;
+    this.#declutterPending = true;
+    queueMicrotask(() => {
+      this.#declutterPending = false;
+      for (const svg of this.shadow.querySelectorAll<SVGSVGElement>('svg.view3d, svg.plane')) declutterLabels(svg);
+    });
   }
 
   private setVisible(v: boolean): void {
