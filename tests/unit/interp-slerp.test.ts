@@ -215,6 +215,21 @@ describe('slerp on the inputs that break other libraries', () => {
     }
   });
 
+  it('one Gram–Schmidt pass where ‖r‖ ≥ 1/2, two below: unit norm and the great circle hold on both sides of 30° and 150°', () => {
+    // ‖r‖ = sin Ω crosses 1/2 at Ω = 30° and 150°; just above it slerpFlat skips the second pass.
+    for (const deg of [29.9, 30, 30.1, 90, 149.9, 150, 150.1]) {
+      const theta = (deg * Math.PI) / 180;
+      fc.assert(
+        fc.property(pair, fc.double({ min: -2, max: 3, noNaN: true }), ({ p, u }, h) => {
+          const got = slerp(p, onCircle(p, u, theta), h);
+          expect(Math.abs(norm4(got) - 1)).toBeLessThan(8e-16 * (1 + Math.abs(h)));
+          expect(diff(got, onCircle(p, u, h * theta))).toBeLessThan(2e-15 * (1 + Math.abs(h)));
+        }),
+        { numRuns: 300, seed: 16 },
+      );
+    }
+  });
+
   it('sampled over random aligned key sequences it gives finite unit frames', () => {
     fc.assert(
       fc.property(keySequence(), (keys) => {

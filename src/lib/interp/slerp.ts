@@ -2,7 +2,19 @@
 import { checkNumber, checkQuat } from '../quat/check.ts';
 import { conj, mul } from '../quat/algebra.ts';
 import { pow } from '../quat/explog.ts';
+import { sinCos } from '../quat/trig.ts';
 import type { Quat } from '../quat/types.ts';
+
+/**
+ * Slerp's second Gram–Schmidt pass runs when ‖r‖² is below this (‖r‖ < 1/2, keys more than 150° or less
+ * than 30° apart). One pass leaves a part e·p in r with |e| a few ulps; the result cos(hΩ) p + sin(hΩ) r/‖r‖
+ * then carries e·sin(hΩ)/‖r‖, at most 2|e| when ‖r‖ ≥ 1/2: rounding-sized, so the pass is skipped. Below,
+ * 1/‖r‖ would amplify e without bound (equal and antipodal keys), and the pass makes r ⊥ p to rounding.
+ */
+const SECOND_PASS_BELOW = 0.25;
+
+/** sin and cos of the arc angle (sinCos's output), shared by the kernels below; they never run nested. */
+const sc = new Float64Array(2);
 
 /**
  * Allocation-free Slerp of unit quaternions p = a[ia..ia+3] and q = b[ib..ib+3] into out[o..o+3]
@@ -11,9 +23,10 @@ import type { Quat } from '../quat/types.ts';
  * since ‖r‖ = sin Ω. The right-hand form has no 0/0 as p → q (sin(hΩ)/‖r‖ → h with no cancellation),
  * Ω = atan2(‖r‖, p·q) never sees a dot product rounded above 1 (unlike acos), and r/‖r‖ is a unit vector
  * perpendicular to p, so the result has unit norm to rounding for every h. r is orthogonalized against p
- * twice (Gram–Schmidt, "twice is enough"): one pass leaves a rounding-sized part along p, harmless when
- * ‖r‖ ≈ 1 but as large as ‖r‖ itself for (nearly) equal or antipodal keys, which would throw the result
- * off the sphere or, when extrapolating far, off the circle. For p = −q every great circle through p is a
+ * once, and a second time (Gram–Schmidt, "twice is enough") when ‖r‖ < 1/2: one pass leaves a
+ * rounding-sized part along p, harmless when ‖r‖ is near 1 but as large as ‖r‖ itself for (nearly) equal
+ * or antipodal keys, which would throw the result off the sphere or, when extrapolating far, off the
+ * circle. cos(hΩ) and sin(hΩ) come from one {@link sinCos}. For p = −q every great circle through p is a
  * shortest path; when ‖r‖ ≤ 3e-16 (q is −p to rounding, so r's direction is noise) the one through p·i is
  * taken (r = p·[0, (1, 0, 0)]), the choice the power form 6.4 makes with the library's
  * log(−1) = [0, (π, 0, 0)]. That is the only branch on the angle: there is no small-angle switch to Lerp,
@@ -31,19 +44,23 @@ export function slerpFlat(out: Float64Array, o: number, a: Float64Array, ia: num
   const qw = b[ib]!, qx = b[ib + 1]!, qy = b[ib + 2]!, qz = b[ib + 3]!;
   const d = pw * qw + px * qx + py * qy + pz * qz;
   let rw = qw - d * pw, rx = qx - d * px, ry = qy - d * py, rz = qz - d * pz;
-  const e = pw * rw + px * rx + py * ry + pz * rz;
-  rw -= e * pw; rx -= e * px; ry -= e * py; rz -= e * pz;
-  const r2 = rw * rw + rx * rx + ry * ry + rz * rz;
+  let r2 = rw * rw + rx * rx + ry * ry + rz * rz;
+  if (r2 < SECOND_PASS_BELOW) {
+    const e = pw * rw + px * rx + py * ry + pz * rz;
+    rw -= e * pw; rx -= e * px; ry -= e * py; rz -= e * pz;
+    r2 = rw * rw + rx * rx + ry * ry + rz * rz;
+  }
   let c: number, k: number;
   if (d < 0 && r2 <= 1e-31) {
     rw = -px; rx = pw; ry = pz; rz = -py;
-    c = Math.cos(h * Math.PI);
-    k = Math.sin(h * Math.PI);
+    sinCos(sc, 0, h * Math.PI);
+    k = sc[0]!;
+    c = sc[1]!;
   } else if (r2 > 0) {
     const r = Math.sqrt(r2);
-    const t = h * Math.atan2(r, d);
-    c = Math.cos(t);
-    k = Math.sin(t) / r;
+    sinCos(sc, 0, h * Math.atan2(r, d));
+    k = sc[0]! / r;
+    c = sc[1]!;
   } else {
     c = 1; k = 0;
   }
@@ -66,9 +83,12 @@ export function slerpArc(arc: Float64Array, ao: number, a: Float64Array, ia: num
   const qw = b[ib]!, qx = b[ib + 1]!, qy = b[ib + 2]!, qz = b[ib + 3]!;
   const d = pw * qw + px * qx + py * qy + pz * qz;
   let rw = qw - d * pw, rx = qx - d * px, ry = qy - d * py, rz = qz - d * pz;
-  const e = pw * rw + px * rx + py * ry + pz * rz;
-  rw -= e * pw; rx -= e * px; ry -= e * py; rz -= e * pz;
-  const r2 = rw * rw + rx * rx + ry * ry + rz * rz;
+  let r2 = rw * rw + rx * rx + ry * ry + rz * rz;
+  if (r2 < SECOND_PASS_BELOW) {
+    const e = pw * rw + px * rx + py * ry + pz * rz;
+    rw -= e * pw; rx -= e * px; ry -= e * py; rz -= e * pz;
+    r2 = rw * rw + rx * rx + ry * ry + rz * rz;
+  }
   let omega = 0;
   if (d < 0 && r2 <= 1e-31) {
     rw = -px; rx = pw; ry = pz; rz = -py;
@@ -89,9 +109,9 @@ export function slerpArc(arc: Float64Array, ao: number, a: Float64Array, ia: num
  * interval and call this per frame, which saves the dot product, square root and atan2 of each frame.
  */
 export function slerpArcAt(out: Float64Array, o: number, arc: Float64Array, ao: number, h: number): void {
-  const t = h * arc[ao + 8]!;
-  const c = Math.cos(t);
-  const k = Math.sin(t);
+  sinCos(sc, 0, h * arc[ao + 8]!);
+  const k = sc[0]!;
+  const c = sc[1]!;
   out[o] = c * arc[ao]! + k * arc[ao + 4]!;
   out[o + 1] = c * arc[ao + 1]! + k * arc[ao + 5]!;
   out[o + 2] = c * arc[ao + 2]! + k * arc[ao + 6]!;

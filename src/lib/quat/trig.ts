@@ -67,3 +67,4 @@ export function sinCos(out: Float64Array, k: number, x: number): void {
       out[k + 1] = s;
   }
 }
+
