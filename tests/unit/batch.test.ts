@@ -2,6 +2,9 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
+  EULER_ORDERS,
+  eulerToQuat,
+  eulerToQuatBatch,
   exp,
   expBatch,
   log,
@@ -105,6 +108,39 @@ describe('batch == tuple', () => {
     const eo = new Float64Array(4 * us.length);
     expBatch(eo, flat(us), us.length);
     us.forEach((u, i) => expect(maxDiff(item(eo, i, 4), exp(u))).toBe(0));
+  });
+});
+
+describe('eulerToQuatBatch', () => {
+  it('equals eulerToQuat to 4e-16 in all 24 orders, same sign, angles over several turns and at gimbal lock', () => {
+    const angle = fc.oneof(fc.double({ min: -7, max: 7, noNaN: true }), fc.constantFrom(0, Math.PI / 2, -Math.PI / 2, Math.PI, -Math.PI));
+    for (const order of EULER_ORDERS) {
+      fc.assert(
+        fc.property(items(fc.tuple(angle, angle, angle)), (as) => {
+          const out = new Float64Array(4 * as.length);
+          eulerToQuatBatch(out, flat(as), as.length, order);
+          as.forEach((a, i) => expect(maxDiff(item(out, i, 4), eulerToQuat(a, order)), `${order} ${a}`).toBeLessThan(4e-16));
+        }),
+        { ...fcOptions, numRuns: 100 },
+      );
+    }
+  });
+
+  it("defaults to the report's xyz and writes nothing past count", () => {
+    const out = new Float64Array(8).fill(7);
+    eulerToQuatBatch(out, Float64Array.from([0.1, 0.2, 0.3, 9, 9, 9]), 1);
+    expect(maxDiff(item(out, 0, 4), eulerToQuat([0.1, 0.2, 0.3], 'xyz'))).toBeLessThan(4e-16);
+    expect(Array.from(out.subarray(4))).toEqual([7, 7, 7, 7]);
+  });
+
+  it('names the item with a non-finite angle, and rejects bad orders, arrays and counts', () => {
+    const a = Float64Array.from([0.1, 0.2, 0.3, 0, Number.POSITIVE_INFINITY, 0]);
+    expect(() => eulerToQuatBatch(new Float64Array(8), a, 2, 'ZYX')).toThrow(/eulerToQuatBatch: angles\[4\] \(item 1\) is Infinity, not a finite number/);
+    a[4] = Number.NaN;
+    expect(() => eulerToQuatBatch(new Float64Array(8), a, 2)).toThrow(/item 1/);
+    expect(() => eulerToQuatBatch(new Float64Array(8), new Float64Array(6), 2, 'xy' as never)).toThrow(/needs three axes/);
+    expect(() => eulerToQuatBatch(new Float64Array(4), new Float64Array(6), 2)).toThrow(/eulerToQuatBatch: out holds 4 numbers, fewer than 4 × 2 = 8/);
+    expect(() => eulerToQuatBatch(new Float64Array(8), new Float64Array(6), 2.5)).toThrow(/count must be a non-negative integer/);
   });
 });
 

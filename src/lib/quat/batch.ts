@@ -18,11 +18,13 @@ import { sinc, vectorLength } from './explog.ts';
 import { matrixToQuatFlat } from './matrix.ts';
 import { twoOverNormSq } from './rotation.ts';
 
-function checkCount(fn: string, count: number): void {
+/** InputError unless count is a non-negative integer. */
+export function checkCount(fn: string, count: number): void {
   if (!Number.isInteger(count) || count < 0) throw new InputError(`${fn}: count must be a non-negative integer, got ${count}`);
 }
 
-function checkLength(fn: string, name: string, a: ArrayLike<number>, stride: number, count: number): void {
+/** InputError unless a is a Float64Array holding at least stride × count numbers. */
+export function checkLength(fn: string, name: string, a: ArrayLike<number>, stride: number, count: number): void {
   if (!(a instanceof Float64Array)) throw new InputError(`${fn}: ${name} must be a Float64Array, got ${describeValue(a)}`);
   if (a.length < stride * count) {
     throw new InputError(`${fn}: ${name} holds ${a.length} numbers, fewer than ${stride} × ${count} = ${stride * count}`);

@@ -1,8 +1,10 @@
 /** Euler angles in all 12 axis orders, extrinsic and intrinsic, to and from matrices and quaternions (report B.1, B.2, B.5). */
 import { mul } from './algebra.ts';
 import { checkMat3, checkNumber, checkRotationQuat, describeValue } from './check.ts';
+import { checkCount, checkLength } from './batch.ts';
 import { InputError } from './errors.ts';
 import { elementaryRotation, matMul, quatToMatrix } from './matrix.ts';
+import { sinCos } from './trig.ts';
 import type { Mat3, Quat, Vec3 } from './types.ts';
 
 type Lower = 'xyz' | 'xzy' | 'yxz' | 'yzx' | 'zxy' | 'zyx' | 'xyx' | 'xzx' | 'yxy' | 'yzy' | 'zxz' | 'zyz';
@@ -208,4 +210,65 @@ export function eulerToQuat(angles: readonly number[], order: EulerSequence = 'x
 export function quatToEuler(q: Quat, order: EulerOrder = 'xyz'): Vec3 {
   parseOrder(order, 'quatToEuler');
   return matrixToEuler(quatToMatrix(checkRotationQuat(q, 'quatToEuler')), order);
+}
+
+const halfAngles = new Float64Array(6);
+
+/**
+ * Batch form of {@link eulerToQuat} for a three-axis order (report B.5 and cor. 4, prop. 22): out_i is the
+ * unit quaternion of the angles angles[3i..3i+2] (given in the order's sequence, first letter first, as
+ * `eulerToQuat` takes them), written as [w, x, y, z] at out[4i]. The product of the three elementary
+ * quaternions is expanded once: with the intrinsic factors q_A(θ1) q_B(θ2) q_C(θ3) (an extrinsic order
+ * `abc` is the intrinsic `cba` with the angles reversed), cᵢ = cos(θᵢ/2), sᵢ = sin(θᵢ/2) and e = ±1 the
+ * parity with A B = e C for the third axis C (i j = k),
+ *  - Tait–Bryan (A, B, C distinct): w = c1c2c3 − e s1s2s3, A: s1c2c3 + e c1s2s3, B: c1s2c3 − e s1c2s3,
+ *    C: c1c2s3 + e s1s2c3;
+ *  - proper Euler (A, B, A): w = c1c2c3 − s1c2s3, A: s1c2c3 + c1c2s3, B: c1s2c3 + s1s2s3,
+ *    C: e (s1s2c3 − c1s2s3).
+ * The sign is that of the product, as in `eulerToQuat`, which it equals to rounding (a unit test holds
+ * 4e-16). Each half-angle pair comes from one {@link sinCos}. The order and the arrays are checked up
+ * front; an item with a non-finite angle is an InputError naming it (found after the loop, from the NaN
+ * it leaves in its w: `out` then holds every item, that one as NaN).
+ */
+export function eulerToQuatBatch(out: Float64Array, angles: Float64Array, count: number, order: EulerOrder = 'xyz'): Float64Array {
+  const { axes, extrinsic } = parseOrder(order, 'eulerToQuatBatch');
+  checkCount('eulerToQuatBatch', count);
+  checkLength('eulerToQuatBatch', 'out', out, 4, count);
+  checkLength('eulerToQuatBatch', 'angles', angles, 3, count);
+  const [p, q, s] = axes;
+  const proper = s === p;
+  const r = 3 - p - q;
+  const e = (q - p + 3) % 3 === 1 ? 1 : -1;
+  // Where θ1 and θ3 of the intrinsic product sit among an item's three angles, and where A, B, C go.
+  const i1 = extrinsic ? 2 : 0;
+  const i3 = 2 - i1;
+  const oa = 1 + p, ob = 1 + q, oc = 1 + r;
+  const h = halfAngles;
+  let acc = 0;
+  for (let ao = 0, o = 0, end = 3 * count; ao < end; ao += 3, o += 4) {
+    sinCos(h, 0, 0.5 * angles[ao + i1]!);
+    sinCos(h, 2, 0.5 * angles[ao + 1]!);
+    sinCos(h, 4, 0.5 * angles[ao + i3]!);
+    const s1 = h[0]!, c1 = h[1]!, s2 = h[2]!, c2 = h[3]!, s3 = h[4]!, c3 = h[5]!;
+    let w: number;
+    if (proper) {
+      w = c1 * c2 * c3 - s1 * c2 * s3;
+      out[o + oa] = s1 * c2 * c3 + c1 * c2 * s3;
+      out[o + ob] = c1 * s2 * c3 + s1 * s2 * s3;
+      out[o + oc] = e * (s1 * s2 * c3 - c1 * s2 * s3);
+    } else {
+      w = c1 * c2 * c3 - e * (s1 * s2 * s3);
+      out[o + oa] = s1 * c2 * c3 + e * (c1 * s2 * s3);
+      out[o + ob] = c1 * s2 * c3 - e * (s1 * c2 * s3);
+      out[o + oc] = c1 * c2 * s3 + e * (s1 * s2 * c3);
+    }
+    out[o] = w;
+    acc += w;
+  }
+  if (acc !== acc) {
+    for (let i = 0; i < count; i++) {
+      for (let k = 0; k < 3; k++) checkNumber(angles[3 * i + k], 'eulerToQuatBatch', `angles[${3 * i + k}] (item ${i})`);
+    }
+  }
+  return out;
 }
