@@ -9,14 +9,16 @@
  * Each function computes what its tuple counterpart computes, term for term, so results agree bit for bit.
  * Every function checks that its arrays are Float64Arrays long enough for `count` items. log, exp and
  * matrix → quaternion throw an InputError naming the item for an item they cannot handle, and rotate for a
- * zero or non-finite quaternion; `out` then holds the items before it. Unchecked, unlike the tuple API:
+ * zero or non-finite quaternion; `out` then holds the items before it (matrix → quaternion, which finds a
+ * bad matrix after its loop, holds them all, the bad ones as NaN). Unchecked, unlike the tuple API:
  * mulBatch checks no item and rotateBatch no vector, so a NaN there comes out as NaN (the hot paths).
  */
 import { describeValue } from './check.ts';
 import { InputError } from './errors.ts';
-import { sinc, vectorLength } from './explog.ts';
+import { sincOf, vectorLength } from './explog.ts';
 import { matrixToQuatFlat } from './matrix.ts';
 import { twoOverNormSq } from './rotation.ts';
+import { sinCos } from './trig.ts';
 
 /** InputError unless count is a non-negative integer. */
 export function checkCount(fn: string, count: number): void {
@@ -61,9 +63,10 @@ export function rotateBatch(out: Float64Array, q: Float64Array, v: Float64Array,
   for (let i = 0, qo = 0, vo = 0; i < count; i++, qo += 4, vo += 3) {
     const w = q[qo], x = q[qo + 1], y = q[qo + 2], z = q[qo + 3];
     const a = v[vo], b = v[vo + 1], c = v[vo + 2];
+    // twoOverNormSq inlined, its unit-norm test doubling as the check: a zero, huge or non-finite q fails it.
     const n2 = w * w + x * x + y * y + z * z;
-    if (!(n2 > 0 && n2 < Infinity)) throw new InputError(`rotateBatch: quaternion ${i} is not a rotation (norm² = ${n2})`);
-    const s = twoOverNormSq(n2);
+    const d = n2 - 1;
+    const s = d < 2 ** -26 && d > -(2 ** -26) ? 2 * (1 - d) : rotateScale(n2, i);
     const tx = y * c - z * b;
     const ty = z * a - x * c;
     const tz = x * b - y * a;
@@ -72,6 +75,15 @@ export function rotateBatch(out: Float64Array, q: Float64Array, v: Float64Array,
     out[vo + 2] = c + s * (w * tz + (x * ty - y * tx));
   }
   return out;
+}
+
+/** expBatch's sin θ and cos θ (sinCos's output). */
+const expSinCos = new Float64Array(2);
+
+/** rotateBatch's 2/‖q‖² off the unit sphere, or its InputError for a q that is no rotation. */
+function rotateScale(n2: number, i: number): number {
+  if (!(n2 > 0 && n2 < Infinity)) throw new InputError(`rotateBatch: quaternion ${i} is not a rotation (norm² = ${n2})`);
+  return twoOverNormSq(n2);
 }
 
 /**
@@ -122,8 +134,9 @@ export function expBatch(out: Float64Array, u: Float64Array, count: number): Flo
     if (!(theta < Infinity && es < Infinity && Math.abs(s) < Infinity)) {
       throw new InputError(`expBatch: item ${i} ${Math.abs(s) < Infinity && theta < Infinity ? 'overflows (e^s = ∞)' : 'has a non-finite component'}`);
     }
-    const k = sinc(theta);
-    out[o] = es * Math.cos(theta);
+    sinCos(expSinCos, 0, theta);
+    const k = sincOf(theta, expSinCos[0]!);
+    out[o] = es * expSinCos[1]!;
     out[o + 1] = es * k * x;
     out[o + 2] = es * k * y;
     out[o + 3] = es * k * z;
@@ -135,17 +148,25 @@ export function expBatch(out: Float64Array, u: Float64Array, count: number): Flo
  * out_i = the unit quaternion (w ≥ 0) of the rotation matrix m_i, by `matrixToQuatFlat`, the largest-pivot
  * kernel that `matrixToQuat` uses (report B.4 made safe for 180° turns). Unlike `matrixToQuat` the matrices
  * are not checked for being rotations: check untrusted input with `checkRotation` first. A matrix with a
- * non-finite entry is an InputError (it would otherwise come out as NaN).
+ * non-finite entry is an InputError naming the first such matrix (found after the loop, from the NaN it
+ * leaves in its output: `out` then holds every item, those as NaN).
  */
 export function matrixToQuatBatch(out: Float64Array, m: Float64Array, count: number): Float64Array {
   checkCount('matrixToQuatBatch', count);
   checkLength('matrixToQuatBatch', 'out', out, 4, count);
   checkLength('matrixToQuatBatch', 'm', m, 9, count);
-  for (let i = 0, mo = 0, o = 0; i < count; i++, mo += 9, o += 4) {
+  // Any ±∞ or NaN entry reaches at least one output component as NaN (∞ · 0 or ∞ − ∞), and the output of a
+  // finite matrix is unit: the sum of all components is NaN exactly when some matrix had a non-finite entry.
+  let acc = 0;
+  for (let mo = 0, o = 0, end = 4 * count; o < end; mo += 9, o += 4) {
     matrixToQuatFlat(m, mo, out, o);
-    // Any ±∞ or NaN entry reaches at least one output component as NaN (∞ · 0 or ∞ − ∞), so one test suffices.
-    const sum = out[o] + out[o + 1] + out[o + 2] + out[o + 3];
-    if (sum !== sum) throw new InputError(`matrixToQuatBatch: matrix ${i} has a non-finite entry`);
+    acc += out[o] + out[o + 1] + out[o + 2] + out[o + 3];
+  }
+  if (acc !== acc) {
+    for (let i = 0; i < count; i++) {
+      const sum = out[4 * i] + out[4 * i + 1] + out[4 * i + 2] + out[4 * i + 3];
+      if (sum !== sum) throw new InputError(`matrixToQuatBatch: matrix ${i} has a non-finite entry`);
+    }
   }
   return out;
 }

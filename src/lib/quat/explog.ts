@@ -1,6 +1,7 @@
 /** The exponential, logarithm and power of report section 3.3.5 (defs. 14–16, props. 15–17). */
 import { InputError } from './errors.ts';
 import { checkNumber, checkQuat } from './check.ts';
+import { sinCos } from './trig.ts';
 import type { Quat } from './types.ts';
 
 /**
@@ -8,10 +9,18 @@ import type { Quat } from './types.ts';
  * 1 − θ²/6 + θ⁴/120 is used, whose truncation error θ⁶/5040 is far under one ulp.
  */
 export function sinc(theta: number): number {
+  return sincOf(theta, Math.sin(theta));
+}
+
+/** {@link sinc} for a caller that has sin θ already (`exp`'s one {@link sinCos} for sin θ and cos θ). */
+export function sincOf(theta: number, sinTheta: number): number {
   const t2 = theta * theta;
   if (Math.abs(theta) < 1e-4) return 1 - t2 / 6 + (t2 * t2) / 120;
-  return Math.sin(theta) / theta;
+  return sinTheta / theta;
 }
+
+/** exp's sin θ and cos θ (sinCos's output). */
+const expSinCos = new Float64Array(2);
 
 /**
  * Length √(x² + y² + z²) of a 3-vector. The plain square root is used while the sum of squares lies in
@@ -25,8 +34,8 @@ export function vectorLength(x: number, y: number, z: number): number {
 
 /**
  * Quaternion exponential (report def. 15): for a pure quaternion [0, θv] with |v| = 1,
- * exp = [cos θ, sin θ · v], a unit quaternion. Written as [cos θ, sinc(θ) · θv] so that it is smooth
- * and exact at θ = 0, and correct for any θ, including θ ≥ π (the result wraps around S³).
+ * exp = [cos θ, sin θ · v], a unit quaternion. Written as [cos θ, sinc(θ) · θv] (sin θ and cos θ from one
+ * {@link sinCos}) so that it is smooth and exact at θ = 0, and correct for any θ, including θ ≥ π (the result wraps around S³).
  * A non-zero scalar part s is honoured as exp([s, u]) = e^s · exp([0, u]), the series definition.
  * Throws an InputError for a non-finite component, or when e^s overflows, rather than return NaN or ∞.
  */
@@ -38,8 +47,9 @@ export function exp(q: Quat): Quat {
   if (!(theta < Infinity && es < Infinity && Math.abs(s) < Infinity)) {
     throw new InputError(`exp: [${q.join(', ')}] ${Math.abs(s) < Infinity && theta < Infinity ? 'overflows (e^s = ∞)' : 'has a non-finite component'}`);
   }
-  const k = sinc(theta);
-  return [es * Math.cos(theta), es * k * x, es * k * y, es * k * z];
+  sinCos(expSinCos, 0, theta);
+  const k = sincOf(theta, expSinCos[0]!);
+  return [es * expSinCos[1]!, es * k * x, es * k * y, es * k * z];
 }
 
 /**
