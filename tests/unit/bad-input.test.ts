@@ -90,6 +90,7 @@ const SPECS: Record<string, Spec> = {
   logBatch: { args: keys.map((k) => [new Float64Array(4 * k.length), Float64Array.from(k.flat()), k.length]) },
   expBatch: { args: keys.map((k) => [new Float64Array(4 * k.length), Float64Array.from(k.flatMap((q) => [0, q[1], q[2], q[3]])), k.length]) },
   matrixToQuatBatch: { args: keys.map((k) => [new Float64Array(4 * k.length), Float64Array.from(k.flatMap((q) => quatToMatrix(q).flat())), k.length]) },
+  quatToEulerBatch: { args: t(keys, order).map(([k, o]) => [new Float64Array(3 * (k as Quat[]).length), Float64Array.from((k as Quat[]).flat()), (k as Quat[]).length, o]) },
   eulerToQuatBatch: { args: t(fc.array(vec3, { minLength: 1, maxLength: 4 }), order).map(([v, o]) => [new Float64Array(4 * (v as Vec3[]).length), Float64Array.from((v as Vec3[]).flat()), (v as Vec3[]).length, o]) },
   // Interpolation.
   alignHemispheres: { args: t(keys) }, bezierControlPoints: { args: t(keys) }, deCasteljau: { args: t(keys, h), unit: true },

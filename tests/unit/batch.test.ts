@@ -6,6 +6,8 @@ import {
   eulerToQuat,
   eulerToQuatBatch,
   exp,
+  quatToEuler,
+  quatToEulerBatch,
   expBatch,
   log,
   logBatch,
@@ -141,6 +143,59 @@ describe('eulerToQuatBatch', () => {
     expect(() => eulerToQuatBatch(new Float64Array(8), new Float64Array(6), 2, 'xy' as never)).toThrow(/needs three axes/);
     expect(() => eulerToQuatBatch(new Float64Array(4), new Float64Array(6), 2)).toThrow(/eulerToQuatBatch: out holds 4 numbers, fewer than 4 × 2 = 8/);
     expect(() => eulerToQuatBatch(new Float64Array(8), new Float64Array(6), 2.5)).toThrow(/count must be a non-negative integer/);
+  });
+});
+
+describe('quatToEulerBatch', () => {
+  it('equals quatToEuler bit for bit in all 24 orders, near and at gimbal lock and for non-unit q', () => {
+    // Near lock: the middle angle within 1e-9 and 1e-14 of ±π/2 (Tait–Bryan) or 0, π (proper Euler).
+    const lockish = fc.tuple(fc.constantFrom(...EULER_ORDERS), fc.double({ min: -3, max: 3, noNaN: true }), fc.double({ min: -3, max: 3, noNaN: true }),
+      fc.constantFrom(0, 1e-14, -1e-9, 0.1, 0.2)).map(([o, a, c, eps]) => {
+      const proper = o[0]!.toLowerCase() === o[2]!.toLowerCase();
+      return eulerToQuat([a, (proper ? 0 : Math.PI / 2) + eps, c], o);
+    });
+    for (const order of EULER_ORDERS) {
+      fc.assert(
+        fc.property(items(fc.oneof(unitQuat, anyQuat, lockish)), (qs) => {
+          const out = new Float64Array(3 * qs.length);
+          quatToEulerBatch(out, flat(qs), qs.length, order);
+          qs.forEach((q, i) => expect(maxDiff(item(out, i, 3), quatToEuler(q, order)), `${order} ${q}`).toBe(0));
+        }),
+        { ...fcOptions, numRuns: 100 },
+      );
+    }
+  });
+
+  it('names a zero or non-finite quaternion, and rejects bad orders, arrays and counts', () => {
+    const q = Float64Array.from([1, 0, 0, 0, 0, 0, 0, 0]);
+    expect(() => quatToEulerBatch(new Float64Array(6), q, 2)).toThrow(/quatToEulerBatch: quaternion 1 is not a rotation/);
+    q[5] = Number.NaN;
+    expect(() => quatToEulerBatch(new Float64Array(6), q, 2, 'ZYX')).toThrow(/quaternion 1 is not a rotation/);
+    expect(() => quatToEulerBatch(new Float64Array(6), new Float64Array(8), 2, 'abc' as never)).toThrow(/unknown Euler order/);
+    expect(() => quatToEulerBatch(new Float64Array(5), new Float64Array(8), 2)).toThrow(/quatToEulerBatch: out holds 5 numbers, fewer than 3 × 2 = 6/);
+  });
+
+  it('round-trips through eulerToQuatBatch to 1e-12 in every order (the rotations, compared sign-free)', () => {
+    const n = 500;
+    const qs = new Float64Array(4 * n);
+    let seed = 7;
+    const r = () => ((seed = (seed * 16807) % 2147483647) / 2147483647) * 2 - 1;
+    for (let i = 0; i < n; i++) {
+      const v = [r(), r(), r(), r()];
+      const k = 1 / Math.hypot(...v);
+      qs.set(v.map((c) => c * k), 4 * i);
+    }
+    for (const order of EULER_ORDERS) {
+      const angles = quatToEulerBatch(new Float64Array(3 * n), qs, n, order);
+      const back = eulerToQuatBatch(new Float64Array(4 * n), angles, n, order);
+      for (let i = 0; i < n; i++) {
+        let d = 0;
+        for (let k = 0; k < 4; k++) d += qs[4 * i + k]! * back[4 * i + k]!;
+        let worst = 0;
+        for (let k = 0; k < 4; k++) worst = Math.max(worst, Math.abs(qs[4 * i + k]! - Math.sign(d) * back[4 * i + k]!));
+        expect(worst, order).toBeLessThan(1e-12);
+      }
+    }
   });
 });
 

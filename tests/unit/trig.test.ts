@@ -1,6 +1,6 @@
 /** sinCos (src/lib/quat/trig.ts) against Math.sin and Math.cos: within one ulp, signed zero kept, large and non-finite arguments handed over. */
 import { describe, expect, it } from 'vitest';
-import { sinCos } from '../../src/lib/quat/trig.ts';
+import { arcTan2, sinCos } from '../../src/lib/quat/trig.ts';
 import { mulberry32 } from '../../src/lib/quat/random.ts';
 
 const out = new Float64Array(2);
@@ -60,5 +60,36 @@ describe('sinCos', () => {
     expect([a[0], a[1], a[4]]).toEqual([7, 7, 7]);
     expect(Math.abs(a[2]! - Math.sin(1))).toBeLessThanOrEqual(2 ** -52);
     expect(Math.abs(a[3]! - Math.cos(1))).toBeLessThanOrEqual(2 ** -52);
+  });
+});
+
+describe('arcTan2', () => {
+  const ulp = (v: number) => Math.max(Math.abs(v) * 2 ** -52, 5e-324);
+  it('is within 2^-52 of Math.atan2 over the four quadrants and every breakpoint of the reduction', () => {
+    const r = mulberry32(4);
+    let worst = 0;
+    for (let i = 0; i < 200_000; i++) {
+      const y = (r() - 0.5) * 10 ** (6 * r() - 3), x = (r() - 0.5) * 10 ** (6 * r() - 3);
+      worst = Math.max(worst, Math.abs(arcTan2(y, x) - Math.atan2(y, x)));
+    }
+    for (const t of [0.4375, 0.6875, 1.1875, 2.4375, 2 ** 66]) {
+      for (const f of [1 - 2 ** -52, 1, 1 + 2 ** -52]) {
+        for (const [sy, sx] of [[1, 1], [1, -1], [-1, 1], [-1, -1]]) worst = Math.max(worst, Math.abs(arcTan2(sy! * t * f, sx!) - Math.atan2(sy! * t * f, sx!)));
+      }
+    }
+    expect(worst).toBeLessThanOrEqual(2 ** -52);
+  });
+
+  it('keeps relative accuracy for tiny and huge ratios (angles near 0, ±π/2 and ±π)', () => {
+    for (const [y, x] of [[1e-300, 1], [1e-20, 3], [1, 1e-300], [3, 1e-20], [1e-20, -1], [-1e-300, -1], [1e300, 1e-300], [5e-324, 1]]) {
+      const got = arcTan2(y!, x!), want = Math.atan2(y!, x!);
+      expect(Math.abs(got - want), `atan2(${y}, ${x})`).toBeLessThanOrEqual(ulp(want));
+    }
+  });
+
+  it('hands zero, infinite and NaN arguments to Math.atan2 (signed zeros and infinities as IEEE says)', () => {
+    for (const y of [0, -0, Infinity, -Infinity, Number.NaN, 1]) {
+      for (const x of [0, -0, Infinity, -Infinity, Number.NaN, -1]) expect(Object.is(arcTan2(y, x), Math.atan2(y, x)), `atan2(${y}, ${x})`).toBe(true);
+    }
   });
 });

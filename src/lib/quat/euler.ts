@@ -3,8 +3,9 @@ import { mul } from './algebra.ts';
 import { checkMat3, checkNumber, checkRotationQuat, describeValue } from './check.ts';
 import { checkCount, checkLength } from './batch.ts';
 import { InputError } from './errors.ts';
-import { elementaryRotation, matMul, quatToMatrix } from './matrix.ts';
-import { sinCos } from './trig.ts';
+import { elementaryRotation, matMul, quatToMatrix, quatToMatrixFlat } from './matrix.ts';
+import { arcTan2, sinCos } from './trig.ts';
+import { vectorLength } from './explog.ts';
 import type { Mat3, Quat, Vec3 } from './types.ts';
 
 type Lower = 'xyz' | 'xzy' | 'yxz' | 'yzx' | 'zxy' | 'zyx' | 'xyx' | 'xzx' | 'yxy' | 'yzy' | 'zxz' | 'zyz';
@@ -120,47 +121,74 @@ export function eulerToMatrix(angles: readonly number[], order: EulerSequence = 
 
 /** atan2 mapped into ]−π, π] and with −0 turned into 0. */
 function angle(y: number, x: number): number {
-  const a = Math.atan2(y, x);
+  const a = arcTan2(y, x);
   return a === -Math.PI ? Math.PI : a + 0;
 }
 
 /**
- * Angles (θ1, θ2, θ3) with m = R_p(θ1) R_q(θ2) R_s(θ3), (p, q, s) = axes. At gimbal lock θ1 is zeroed
+ * Below this cos θ2 (Tait–Bryan) or sin θ2 (proper Euler) {@link decompose} solves θ3 from M′ = R_p(θ1)ᵀ m;
+ * above it, directly from row p of m, whose two entries then carry a factor of at least 1/8 and lose at most
+ * three bits to it.
+ */
+const DIRECT_THETA3_ABOVE = 0.125;
+
+/**
+ * Angles (θ1, θ2, θ3) with m = R_p(θ1) R_q(θ2) R_s(θ3), (p, q, s) = axes, for the row-major matrix m[0..8];
+ * θ1 is written to out[oo + i1], θ2 to out[oo + 1], θ3 to out[oo + i3]. At gimbal lock θ1 is zeroed
  * when `zeroFirst`, θ3 otherwise. Derivation, with r the axis other than p and q, and e = ±1 the parity
  * of (p, q, r) so that e_p × e_q = e·e_r:
- *  - Tait–Bryan (s = r): m_pr = e sin θ2 and (m_qr, m_rr) = cos θ2 (−e sin θ1, cos θ1);
- *  - proper Euler (s = p): m_pp = cos θ2 and (m_qp, m_rp) = sin θ2 (sin θ1, −e cos θ1);
- *  - then M′ = R_p(θ1)ᵀ m = R_q(θ2) R_s(θ3) has row q = e_qᵀ R_s(θ3), whose entries give θ3 by atan2.
- *    Solving θ3 from M′ rather than from m directly keeps the rotation exact even where θ1 is inaccurate.
+ *  - Tait–Bryan (s = r): m_pr = e sin θ2 and (m_qr, m_rr) = cos θ2 (−e sin θ1, cos θ1); by the same
+ *    rule for mᵀ = R_r(−θ3) R_q(−θ2) R_p(−θ1), (m_pq, m_pp) = cos θ2 (−e sin θ3, cos θ3);
+ *  - proper Euler (s = p): m_pp = cos θ2 and (m_qp, m_rp) = sin θ2 (sin θ1, −e cos θ1); for mᵀ,
+ *    (m_pq, m_pr) = sin θ2 (sin θ3, e cos θ3);
+ *  - near the lock (cos θ2, resp. sin θ2, below 1/8) those entries of row p lose their digits, and θ3 is
+ *    solved instead from M′ = R_p(θ1)ᵀ m = R_q(θ2) R_s(θ3), whose row q = e_qᵀ R_s(θ3) gives θ3 by atan2:
+ *    this keeps the rotation exact even where θ1 is inaccurate;
  *  - at lock (θ3 := 0) column q of m = R_p(θ1) e_q = (cos θ1) e_q + e (sin θ1) e_r gives θ1.
  */
-function decompose(m: Mat3, axes: readonly [number, number, number], zeroFirst: boolean): [number, number, number] {
-  const [p, q, s] = axes;
+function decompose(
+  m: Float64Array, p: number, q: number, s: number, zeroFirst: boolean, out: Float64Array, oo: number, i1: number, i3: number,
+): void {
   const proper = s === p;
   const r = 3 - p - q;
   const e = (q - p + 3) % 3 === 1 ? 1 : -1;
-  let t1: number, t2: number, locked: boolean;
+  const P = 3 * p, Q = 3 * q, R = 3 * r;
+  let t1: number, t2: number, t3: number, locked: boolean, direct: boolean;
   if (proper) {
-    const sin2 = Math.hypot(m[q][p], m[r][p]);
-    t2 = Math.atan2(sin2, m[p][p]);
+    const sin2 = vectorLength(m[Q + p]!, m[R + p]!, 0);
+    t2 = Math.atan2(sin2, m[P + p]!);
     locked = sin2 < GIMBAL_LOCK_EPS;
-    t1 = locked ? 0 : angle(m[q][p], -e * m[r][p]);
+    direct = sin2 >= DIRECT_THETA3_ABOVE;
+    t1 = locked ? 0 : angle(m[Q + p]!, -e * m[R + p]!);
+    t3 = direct ? angle(m[P + q]!, e * m[P + r]!) : 0;
   } else {
-    const cos2 = Math.hypot(m[q][r], m[r][r]);
-    t2 = Math.atan2(e * m[p][r], cos2);
+    const cos2 = vectorLength(m[Q + r]!, m[R + r]!, 0);
+    t2 = Math.atan2(e * m[P + r]!, cos2);
     locked = cos2 < GIMBAL_LOCK_EPS;
-    t1 = locked ? 0 : angle(-e * m[q][r], m[r][r]);
+    direct = cos2 >= DIRECT_THETA3_ABOVE;
+    t1 = locked ? 0 : angle(-e * m[Q + r]!, m[R + r]!);
+    t3 = direct ? angle(-e * m[P + q]!, m[P + p]!) : 0;
   }
-  if (locked && !zeroFirst) return [angle(e * m[r][q], m[q][q]), t2 + 0, 0];
-  const c1 = Math.cos(t1);
-  const s1 = Math.sin(t1);
-  // Row q of M′ = R_p(θ1)ᵀ m is cos θ1 · (row q of m) + e sin θ1 · (row r of m).
-  const mqq = c1 * m[q][q] + e * s1 * m[r][q];
-  const t3 = proper
-    ? angle(-e * (c1 * m[q][r] + e * s1 * m[r][r]), mqq)
-    : angle(e * (c1 * m[q][p] + e * s1 * m[r][p]), mqq);
-  return [t1, t2 + 0, t3];
+  if (locked && !zeroFirst) {
+    t1 = angle(e * m[R + q]!, m[Q + q]!);
+    t3 = 0;
+  } else if (!direct) {
+    const c1 = Math.cos(t1);
+    const s1 = Math.sin(t1);
+    // Row q of M′ = R_p(θ1)ᵀ m is cos θ1 · (row q of m) + e sin θ1 · (row r of m).
+    const mqq = c1 * m[Q + q]! + e * s1 * m[R + q]!;
+    t3 = proper
+      ? angle(-e * (c1 * m[Q + r]! + e * s1 * m[R + r]!), mqq)
+      : angle(e * (c1 * m[Q + p]! + e * s1 * m[R + p]!), mqq);
+  }
+  out[oo + i1] = t1;
+  out[oo + 1] = t2 + 0;
+  out[oo + i3] = t3;
 }
+
+/** matrixToEuler's matrix (row-major) and angles. */
+const flatM = new Float64Array(9);
+const flatAngles = new Float64Array(3);
 
 /**
  * Report B.2 generalized to every order: Euler angles [a1, a2, a3] of the rotation matrix m, so that
@@ -177,9 +205,10 @@ function decompose(m: Mat3, axes: readonly [number, number, number], zeroFirst: 
 export function matrixToEuler(m: Mat3, order: EulerOrder = 'xyz'): Vec3 {
   const { axes, extrinsic } = parseOrder(order, 'matrixToEuler');
   checkMat3(m, 'matrixToEuler');
+  for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) flatM[3 * i + j] = m[i]![j]!;
   // For an extrinsic order a3 is the leftmost factor θ1 of the intrinsic product, for an intrinsic one θ3.
-  const [t1, t2, t3] = decompose(m, axes, extrinsic);
-  return extrinsic ? [t3, t2, t1] : [t1, t2, t3];
+  decompose(flatM, axes[0], axes[1], axes[2], extrinsic, flatAngles, 0, extrinsic ? 2 : 0, extrinsic ? 0 : 2);
+  return [flatAngles[0]!, flatAngles[1]!, flatAngles[2]!];
 }
 
 function elementaryQuat(axis: number, a: number): Quat {
@@ -208,8 +237,11 @@ export function eulerToQuat(angles: readonly number[], order: EulerSequence = 'x
  * as the report does; the ranges and the gimbal-lock rule of {@link matrixToEuler} apply.
  */
 export function quatToEuler(q: Quat, order: EulerOrder = 'xyz'): Vec3 {
-  parseOrder(order, 'quatToEuler');
-  return matrixToEuler(quatToMatrix(checkRotationQuat(q, 'quatToEuler')), order);
+  const { axes, extrinsic } = parseOrder(order, 'quatToEuler');
+  const [w, x, y, z] = checkRotationQuat(q, 'quatToEuler');
+  quatToMatrixFlat(w, x, y, z, flatM, 0);
+  decompose(flatM, axes[0], axes[1], axes[2], extrinsic, flatAngles, 0, extrinsic ? 2 : 0, extrinsic ? 0 : 2);
+  return [flatAngles[0]!, flatAngles[1]!, flatAngles[2]!];
 }
 
 const halfAngles = new Float64Array(6);
@@ -269,6 +301,33 @@ export function eulerToQuatBatch(out: Float64Array, angles: Float64Array, count:
     for (let i = 0; i < count; i++) {
       for (let k = 0; k < 3; k++) checkNumber(angles[3 * i + k], 'eulerToQuatBatch', `angles[${3 * i + k}] (item ${i})`);
     }
+  }
+  return out;
+}
+
+/** quatToEulerBatch's matrix of the current item (row-major). */
+const itemM = new Float64Array(9);
+
+/**
+ * Batch form of {@link quatToEuler} (report B.5): angles[3i..3i+2] are the Euler angles in `order` of the
+ * rotation of q_i = q[4i..4i+3] (any non-zero q, as `quatToEuler`), by the same steps, so the results agree
+ * bit for bit: the matrix of report B.3 ({@link quatToMatrixFlat}), then the decomposition of
+ * {@link matrixToEuler} with its ranges and gimbal-lock rule. The order and the arrays are checked up front;
+ * a zero or non-finite q_i is an InputError naming it (`out` then holds the items before it).
+ */
+export function quatToEulerBatch(out: Float64Array, q: Float64Array, count: number, order: EulerOrder = 'xyz'): Float64Array {
+  const { axes, extrinsic } = parseOrder(order, 'quatToEulerBatch');
+  checkCount('quatToEulerBatch', count);
+  checkLength('quatToEulerBatch', 'out', out, 3, count);
+  checkLength('quatToEulerBatch', 'q', q, 4, count);
+  const [p, a2, s] = axes;
+  const i1 = extrinsic ? 2 : 0;
+  const i3 = 2 - i1;
+  for (let i = 0, qo = 0, o = 0; i < count; i++, qo += 4, o += 3) {
+    if (!quatToMatrixFlat(q[qo]!, q[qo + 1]!, q[qo + 2]!, q[qo + 3]!, itemM, 0)) {
+      throw new InputError(`quatToEulerBatch: quaternion ${i} is not a rotation (norm ${Math.hypot(q[qo]!, q[qo + 1]!, q[qo + 2]!, q[qo + 3]!)})`);
+    }
+    decompose(itemM, p, a2, s, extrinsic, out, o, i1, i3);
   }
   return out;
 }

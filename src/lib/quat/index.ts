@@ -15,7 +15,7 @@ export {
   checkRotation, determinant, elementaryRotation, matMul, matrixToQuat, matVec, nearestRotation, quatToMatrix, rotationError, transpose,
 } from './matrix.ts';
 export {
-  EULER_ORDERS, eulerToMatrix, eulerToQuat, eulerToQuatBatch, GIMBAL_LOCK_EPS, isEulerOrder, matrixToEuler, quatToEuler, type EulerOrder, type EulerSequence,
+  EULER_ORDERS, eulerToMatrix, eulerToQuat, eulerToQuatBatch, GIMBAL_LOCK_EPS, isEulerOrder, matrixToEuler, quatToEuler, quatToEulerBatch, type EulerOrder, type EulerSequence,
 } from './euler.ts';
 export {
   keyFramesToJson, parseAxisAngleEntry, parseEulerAngles, parseJsonText, parseKeyFrame, parseKeyFrames, parseKeyFrameText, parseQuatEntry,

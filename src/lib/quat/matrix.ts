@@ -84,16 +84,36 @@ export function elementaryRotation(axis: 'x' | 'y' | 'z', angle: number): Mat3 {
  */
 export function quatToMatrix(q: Quat): Mat3 {
   const [w, x, y, z] = checkRotationQuat(q, 'quatToMatrix');
-  const n2 = w * w + x * x + y * y + z * z;
-  const s = 2 / n2;
+  quatToMatrixFlat(w, x, y, z, flat, 0);
+  return [
+    [flat[0]!, flat[1]!, flat[2]!],
+    [flat[3]!, flat[4]!, flat[5]!],
+    [flat[6]!, flat[7]!, flat[8]!],
+  ];
+}
+
+const flat = new Float64Array(9);
+
+/**
+ * The kernel of {@link quatToMatrix} (report B.3 with 2/‖q‖² for the report's 2): the matrix of q = [w, x, y, z]
+ * written row-major to m[mo..mo+8]. A q so small or large that 2/‖q‖² under- or overflows is divided by its
+ * norm first. Returns false, writing nothing, for a zero or non-finite q.
+ */
+export function quatToMatrixFlat(w: number, x: number, y: number, z: number, m: Float64Array, mo: number): boolean {
+  let s = 2 / (w * w + x * x + y * y + z * z);
+  if (!(s > 0 && s < Infinity)) {
+    const n = Math.hypot(w, x, y, z);
+    if (!(n > 0 && n < Infinity)) return false;
+    w /= n; x /= n; y /= n; z /= n;
+    s = 2 / (w * w + x * x + y * y + z * z);
+  }
   const xx = s * x * x, yy = s * y * y, zz = s * z * z;
   const xy = s * x * y, xz = s * x * z, yz = s * y * z;
   const wx = s * w * x, wy = s * w * y, wz = s * w * z;
-  return [
-    [1 - (yy + zz), xy - wz, xz + wy],
-    [xy + wz, 1 - (xx + zz), yz - wx],
-    [xz - wy, yz + wx, 1 - (xx + yy)],
-  ];
+  m[mo] = 1 - (yy + zz); m[mo + 1] = xy - wz; m[mo + 2] = xz + wy;
+  m[mo + 3] = xy + wz; m[mo + 4] = 1 - (xx + zz); m[mo + 5] = yz - wx;
+  m[mo + 6] = xz - wy; m[mo + 7] = yz + wx; m[mo + 8] = 1 - (xx + yy);
+  return true;
 }
 
 /**

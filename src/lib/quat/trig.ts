@@ -68,3 +68,66 @@ export function sinCos(out: Float64Array, k: number, x: number): void {
   }
 }
 
+
+// fdlibm's s_atan.c: atan on [0, 7/16] by an odd polynomial of degree 23 (error below 2^-57 relative),
+// larger arguments reduced to it around the breakpoints atan(1/2), atan(1), atan(3/2) and π/2, whose
+// values are stored in two pieces (hi + lo).
+const AT0 = 3.33333333333329318027e-1;
+const AT1 = -1.99999999998764832476e-1;
+const AT2 = 1.42857142725034663711e-1;
+const AT3 = -1.11111104054623557880e-1;
+const AT4 = 9.09088713343650656196e-2;
+const AT5 = -7.69187620504482999495e-2;
+const AT6 = 6.66107313738753120669e-2;
+const AT7 = -5.83357013379057348645e-2;
+const AT8 = 4.97687799461593236017e-2;
+const AT9 = -3.65315727442169155270e-2;
+const AT10 = 1.62858201153657823623e-2;
+const ATAN_HALF_HI = 4.63647609000806093515e-1;
+const ATAN_HALF_LO = 2.26987774529616870924e-17;
+const ATAN_ONE_HI = 7.85398163397448278999e-1;
+const ATAN_ONE_LO = 3.06161699786838301793e-17;
+const ATAN_3HALF_HI = 9.82793723247329054082e-1;
+const ATAN_3HALF_LO = 1.39033110312309984516e-17;
+const PIO2_HI = 1.57079632679489655800;
+const PIO2_LO = 6.12323399573676603587e-17;
+const PI_LO = 1.2246467991473531772e-16;
+
+/** atan t for 0 ≤ t ≤ ∞ (fdlibm's reduction and polynomial; within one ulp). */
+function atanNonNegative(t: number): number {
+  let hi: number, lo: number, u: number;
+  if (t < 0.4375) {
+    hi = 0; lo = 0; u = t;
+  } else if (t < 0.6875) {
+    hi = ATAN_HALF_HI; lo = ATAN_HALF_LO; u = (2 * t - 1) / (2 + t);
+  } else if (t < 1.1875) {
+    hi = ATAN_ONE_HI; lo = ATAN_ONE_LO; u = (t - 1) / (t + 1);
+  } else if (t < 2.4375) {
+    hi = ATAN_3HALF_HI; lo = ATAN_3HALF_LO; u = (t - 1.5) / (1 + 1.5 * t);
+  } else if (t < 2 ** 66) {
+    hi = PIO2_HI; lo = PIO2_LO; u = -1 / t;
+  } else {
+    return PIO2_HI + PIO2_LO;
+  }
+  const z = u * u;
+  const w = z * z;
+  const s1 = z * (AT0 + w * (AT2 + w * (AT4 + w * (AT6 + w * (AT8 + w * AT10)))));
+  const s2 = w * (AT1 + w * (AT3 + w * (AT5 + w * (AT7 + w * AT9))));
+  if (hi === 0) return u - u * (s1 + s2);
+  return hi - (u * (s1 + s2) - lo - u);
+}
+
+/**
+ * atan2(y, x), the angle of the point (x, y) in [−π, π], computed as fdlibm's e_atan2.c does (atan of
+ * |y/x|, then the quadrant, π taken in two pieces) but inlined into the caller's loop: within one ulp of
+ * `Math.atan2` (a unit test holds 2^-52 absolute, and relative accuracy for tiny angles). Zero, infinite
+ * and NaN arguments go to `Math.atan2`, which has the IEEE rules for signed zeros and infinities.
+ */
+export function arcTan2(y: number, x: number): number {
+  const ay = Math.abs(y);
+  const ax = Math.abs(x);
+  if (!(ay > 0 && ay < Infinity && ax > 0 && ax < Infinity)) return Math.atan2(y, x);
+  let a = atanNonNegative(ay / ax);
+  if (x < 0) a = Math.PI - (a - PI_LO);
+  return y < 0 ? -a : a;
+}
