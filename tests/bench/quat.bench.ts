@@ -1,5 +1,6 @@
 /**
- * Throughput of the quaternion core — mul, rotate, log, exp and matrix → quaternion on 1e6 seeded inputs
+ * Throughput of the quaternion core — mul, rotate, log, exp, matrix → quaternion and Euler angles ↔ quaternion
+ * on 1e6 seeded inputs
  * (1e5 with --quick) — for quatlab's tuple and batch APIs against three.js and gl-matrix doing the same work
  * in the same run, interleaved, median of several runs.
  *
@@ -8,7 +9,8 @@
  * - quatlab tuple: arrays of `Quat` tuples in, a new tuple per result kept in an output array.
  * - three.js: flat Float64Arrays in its own order (xyzw), read and written through scratch objects with
  *   `fromArray`/`toArray` (its documented buffer interface); `multiplyQuaternions`, `Vector3.applyQuaternion`,
- *   `Quaternion.setFromRotationMatrix` (via `Matrix4.set`). three.js has no quaternion log or exp.
+ *   `Quaternion.setFromRotationMatrix` (via `Matrix4.set`), `Quaternion.setFromEuler` (via `Euler.set`) and
+ *   `Euler.setFromQuaternion` (angles read from the Euler's x, y, z). three.js has no quaternion log or exp.
  * - gl-matrix (`quat.multiply`, `vec3.transformQuat`, `quat.ln`, `quat.exp`, `quat.fromMat3`), with
  *   `glMatrix.setMatrixArrayType(Float64Array)` so it computes in float64 like the others, driven two ways on
  *   data in its own order (xyzw quaternions, column-major mat3): `glmatrix`, every item its own Float64Array
@@ -22,8 +24,10 @@
  * matrix → quaternion) so that all of them do the same work.
  */
 import { glMatrix, quat as glQuat, vec3 as glVec3 } from 'gl-matrix';
-import { Matrix4, Quaternion, Vector3 } from 'three';
+import { Euler, Matrix4, Quaternion, Vector3 } from 'three';
 import {
+  eulerToQuat,
+  eulerToQuatBatch,
   exp,
   expBatch,
   log,
@@ -32,6 +36,8 @@ import {
   matrixToQuatBatch,
   mul,
   mulBatch,
+  quatToEuler,
+  quatToEulerBatch,
   quatToMatrix,
   rotate,
   rotateBatch,
@@ -156,30 +162,29 @@ function assertAgree(what: string, diff: number, tol = 1e-12): void {
 type Competitors = {
   batch: () => number;
   tuple: () => number;
-  glmatrix: () => number;
-  glmatrix_scratch: () => number;
+  glmatrix?: () => number;
+  glmatrix_scratch?: () => number;
   three?: () => number;
 };
 
 function entries(op: string, times: Record<string, number>, n: number, runs: number, extra: Record<string, string>): BenchResult[] {
-  const gl = Math.min(times.glmatrix, times.glmatrix_scratch);
+  const gl = times.glmatrix === undefined ? undefined : Math.min(times.glmatrix, times.glmatrix_scratch!);
   const three = times.three;
   const ours = (api: 'batch' | 'tuple'): BenchResult => ({
     name: `quat.${op}.${api}`,
     ms: times[api],
     n,
     runs,
-    ratio_vs_glmatrix: gl / times[api],
+    ratio_vs_glmatrix: gl === undefined ? null : gl / times[api],
     ratio_vs_three: three === undefined ? null : three / times[api],
     ratio_meaning: RATIO_MEANING,
     ...extra,
   });
-  const out: BenchResult[] = [
-    ours('batch'),
-    ours('tuple'),
-    { name: `quat.${op}.glmatrix`, ms: times.glmatrix, n, runs, ...extra },
-    { name: `quat.${op}.glmatrix_scratch`, ms: times.glmatrix_scratch, n, runs, ...extra },
-  ];
+  const out: BenchResult[] = [ours('batch'), ours('tuple')];
+  if (gl !== undefined) {
+    out.push({ name: `quat.${op}.glmatrix`, ms: times.glmatrix!, n, runs, ...extra });
+    out.push({ name: `quat.${op}.glmatrix_scratch`, ms: times.glmatrix_scratch!, n, runs, ...extra });
+  }
   if (three !== undefined) out.push({ name: `quat.${op}.three`, ms: three, n, runs, ...extra });
   return out;
 }
@@ -196,7 +201,8 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
   };
 
   const time = (op: string, c: Competitors, extra: Record<string, string> = {}) => {
-    const fns: Record<string, () => number> = { batch: c.batch, tuple: c.tuple, glmatrix: c.glmatrix, glmatrix_scratch: c.glmatrix_scratch };
+    const fns: Record<string, () => number> = { batch: c.batch, tuple: c.tuple };
+    if (c.glmatrix && c.glmatrix_scratch) Object.assign(fns, { glmatrix: c.glmatrix, glmatrix_scratch: c.glmatrix_scratch });
     if (c.three) fns.three = c.three;
     results.push(...entries(op, timeInterleaved(fns, runs, cpuClock), n, runs, { ...note, ...extra }));
   };
@@ -235,7 +241,7 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
         return outGlS[4 * n - 1];
       },
     };
-    c.batch(); c.three!(); c.glmatrix(); c.glmatrix_scratch();
+    c.batch(); c.three!(); c.glmatrix!(); c.glmatrix_scratch!();
     assertAgree('three.js multiplyQuaternions', diffXyzw(out, outThree, n, false));
     assertAgree('gl-matrix quat.multiply', diffXyzw(out, outGl, n, false));
     assertAgree('gl-matrix quat.multiply (scratch)', diffXyzw(out, outGlS, n, false));
@@ -276,7 +282,7 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
         return outGlS[3 * n - 1];
       },
     };
-    c.batch(); c.three!(); c.glmatrix(); c.glmatrix_scratch();
+    c.batch(); c.three!(); c.glmatrix!(); c.glmatrix_scratch!();
     assertAgree('three.js applyQuaternion', maxDiffFlat(out, outThree));
     assertAgree('gl-matrix vec3.transformQuat', maxDiffFlat(out, outGl));
     assertAgree('gl-matrix vec3.transformQuat (scratch)', maxDiffFlat(out, outGlS));
@@ -310,7 +316,7 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
         return outGlS[4 * n - 2];
       },
     };
-    c.batch(); c.glmatrix(); c.glmatrix_scratch();
+    c.batch(); c.glmatrix!(); c.glmatrix_scratch!();
     assertAgree('gl-matrix quat.ln', diffXyzw(out, outGl, n, false));
     assertAgree('gl-matrix quat.ln (scratch)', diffXyzw(out, outGlS, n, false));
     time('log', c, { three: 'three.js has no quaternion log' });
@@ -343,7 +349,7 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
         return outGlS[4 * n - 2];
       },
     };
-    c.batch(); c.glmatrix(); c.glmatrix_scratch();
+    c.batch(); c.glmatrix!(); c.glmatrix_scratch!();
     assertAgree('gl-matrix quat.exp', diffXyzw(out, outGl, n, false));
     assertAgree('gl-matrix quat.exp (scratch)', diffXyzw(out, outGlS, n, false));
     time('exp', c, { three: 'three.js has no quaternion exp' });
@@ -394,11 +400,72 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
         return outGlS[4 * n - 1];
       },
     };
-    c.batch(); c.three!(); c.glmatrix(); c.glmatrix_scratch();
+    c.batch(); c.three!(); c.glmatrix!(); c.glmatrix_scratch!();
     assertAgree('three.js setFromRotationMatrix', diffXyzw(out, outThree, n, true));
     assertAgree('gl-matrix quat.fromMat3', diffXyzw(out, outGl, n, true));
     assertAgree('gl-matrix quat.fromMat3 (scratch)', diffXyzw(out, outGlS, n, true));
     time('fromMatrix', c, { tuple_note: 'tuple matrixToQuat also checks that each matrix is a rotation (1e-6)' });
+  }
+
+  // Euler angles → quaternion, three.js's default order XYZ (intrinsic, quatlab's 'XYZ'); gl-matrix's
+  // quat.fromEuler takes degrees and is left out.
+  {
+    const angles = new Float64Array(3 * n);
+    const r = rng(0xe1e7);
+    // The middle angle stays 0.01 rad away from ±π/2, so that three.js's quaternion → Euler (asin, and a
+    // gimbal-lock branch at |sin a2| > 0.9999999 that is off by up to 3e-4 rad next to the lock) computes the
+    // same rotations as quatlab's to 1e-12 on the same data.
+    for (let i = 0; i < n; i++) angles.set([Math.PI * (2 * r() - 1), (Math.PI / 2 - 0.01) * (2 * r() - 1), Math.PI * (2 * r() - 1)], 3 * i);
+    const out = new Float64Array(4 * n);
+    const outTuple: Quat[] = new Array(n);
+    const outThree = new Float64Array(4 * n);
+    const ta = vecs(angles, n);
+    const e = new Euler(), q = new Quaternion();
+    const c: Competitors = {
+      batch: () => eulerToQuatBatch(out, angles, n, 'XYZ')[4 * n - 1],
+      tuple: () => {
+        for (let i = 0; i < n; i++) outTuple[i] = eulerToQuat(ta[i], 'XYZ');
+        return outTuple[n - 1][0];
+      },
+      three: () => {
+        for (let i = 0, o = 0; i < n; i++, o += 3) q.setFromEuler(e.set(angles[o], angles[o + 1], angles[o + 2], 'XYZ')).toArray(outThree, 4 * i);
+        return outThree[4 * n - 1];
+      },
+    };
+    c.batch(); c.three!();
+    assertAgree('three.js Quaternion.setFromEuler', diffXyzw(out, outThree, n, false), 1e-15);
+    time('eulerToQuat', c, { glmatrix: 'gl-matrix quat.fromEuler takes degrees: not compared', order: 'XYZ' });
+
+    // Quaternion → Euler angles (three.js: Euler.setFromQuaternion, via its rotation matrix; gl-matrix has none).
+    const back = new Float64Array(3 * n);
+    const backTuple: Vec3[] = new Array(n);
+    const backThree = new Float64Array(3 * n);
+    const tq = quats(out, n);
+    const qOutX = new Float64Array(4 * n);
+    for (let i = 0; i < n; i++) qOutX.set([out[4 * i + 1], out[4 * i + 2], out[4 * i + 3], out[4 * i]], 4 * i);
+    const c2: Competitors = {
+      batch: () => quatToEulerBatch(back, out, n, 'XYZ')[3 * n - 1],
+      tuple: () => {
+        for (let i = 0; i < n; i++) backTuple[i] = quatToEuler(tq[i], 'XYZ');
+        return backTuple[n - 1][0];
+      },
+      three: () => {
+        for (let i = 0, o = 0; i < n; i++, o += 3) {
+          e.setFromQuaternion(q.fromArray(qOutX, 4 * i), 'XYZ');
+          backThree[o] = e.x; backThree[o + 1] = e.y; backThree[o + 2] = e.z;
+        }
+        return backThree[3 * n - 1];
+      },
+    };
+    c2.batch(); c2.three!();
+    // The same rotations: both angle sets back to quaternions.
+    const qa = eulerToQuatBatch(new Float64Array(4 * n), back, n, 'XYZ');
+    const qb = eulerToQuatBatch(new Float64Array(4 * n), backThree, n, 'XYZ');
+    const qbX = new Float64Array(4 * n);
+    for (let i = 0; i < n; i++) qbX.set([qb[4 * i + 1], qb[4 * i + 2], qb[4 * i + 3], qb[4 * i]], 4 * i);
+    assertAgree('three.js Euler.setFromQuaternion (as rotations)', diffXyzw(qa, qbX, n, true), 1e-12);
+    assertAgree('quatToEulerBatch round trip', diffXyzw(qa, qOutX, n, true), 1e-12);
+    time('quatToEuler', c2, { glmatrix: 'gl-matrix has no quaternion → Euler', order: 'XYZ' });
   }
 
   return results;

@@ -18,7 +18,7 @@ import { InputError } from './errors.ts';
 import { sincOf, vectorLength } from './explog.ts';
 import { matrixToQuatFlat } from './matrix.ts';
 import { twoOverNormSq } from './rotation.ts';
-import { sinCos } from './trig.ts';
+import { arcTan2, sinCos } from './trig.ts';
 
 /** InputError unless count is a non-negative integer. */
 export function checkCount(fn: string, count: number): void {
@@ -63,10 +63,9 @@ export function rotateBatch(out: Float64Array, q: Float64Array, v: Float64Array,
   for (let i = 0, qo = 0, vo = 0; i < count; i++, qo += 4, vo += 3) {
     const w = q[qo], x = q[qo + 1], y = q[qo + 2], z = q[qo + 3];
     const a = v[vo], b = v[vo + 1], c = v[vo + 2];
-    // twoOverNormSq inlined, its unit-norm test doubling as the check: a zero, huge or non-finite q fails it.
     const n2 = w * w + x * x + y * y + z * z;
-    const d = n2 - 1;
-    const s = d < 2 ** -26 && d > -(2 ** -26) ? 2 * (1 - d) : rotateScale(n2, i);
+    if (!(n2 > 0 && n2 < Infinity)) throw new InputError(`rotateBatch: quaternion ${i} is not a rotation (norm² = ${n2})`);
+    const s = twoOverNormSq(n2);
     const tx = y * c - z * b;
     const ty = z * a - x * c;
     const tz = x * b - y * a;
@@ -79,12 +78,6 @@ export function rotateBatch(out: Float64Array, q: Float64Array, v: Float64Array,
 
 /** expBatch's sin θ and cos θ (sinCos's output). */
 const expSinCos = new Float64Array(2);
-
-/** rotateBatch's 2/‖q‖² off the unit sphere, or its InputError for a q that is no rotation. */
-function rotateScale(n2: number, i: number): number {
-  if (!(n2 > 0 && n2 < Infinity)) throw new InputError(`rotateBatch: quaternion ${i} is not a rotation (norm² = ${n2})`);
-  return twoOverNormSq(n2);
-}
 
 /**
  * out_i = log q_i (report def. 14), as `log`: [ln‖q‖, θ n] with θ = atan2(|v|, w) ∈ [0, π], accurate near the
@@ -111,7 +104,7 @@ export function logBatch(out: Float64Array, q: Float64Array, count: number): Flo
     // As in `log`: a vector part below 2^-600 is scaled up by 2^600 (exactly) before dividing by its length.
     const up = s < 2 ** -600 ? 2 ** 600 : 1;
     const su = up === 1 ? s : Math.hypot(x * up, y * up, z * up);
-    const k = Math.atan2(s, w) / su;
+    const k = arcTan2(s, w) / su;
     out[o + 1] = k * (x * up);
     out[o + 2] = k * (y * up);
     out[o + 3] = k * (z * up);

@@ -1,7 +1,7 @@
 /** The exponential, logarithm and power of report section 3.3.5 (defs. 14–16, props. 15–17). */
 import { InputError } from './errors.ts';
 import { checkNumber, checkQuat } from './check.ts';
-import { sinCos } from './trig.ts';
+import { arcTan2, sinCos } from './trig.ts';
 import type { Quat } from './types.ts';
 
 /**
@@ -54,7 +54,8 @@ export function exp(q: Quat): Quat {
 
 /**
  * Quaternion logarithm (report def. 14): for unit q = [cos θ, sin θ · v] with θ ∈ [0, π],
- * log q = [0, θv]. θ = atan2(|v|, w) is used instead of acos(w): it stays accurate near the identity
+ * log q = [0, θv]. θ = atan2(|v|, w) ({@link arcTan2}) is used instead of acos(w): it stays accurate near
+ * the identity
  * (where acos loses half the digits) and near w = −1, and it never sees |w| > 1 from rounding.
  * At exactly q = −1 the axis is undefined; by convention the x axis is chosen, log(−1) = [0, (π, 0, 0)].
  * A non-unit q gets the scalar part ln‖q‖, so that exp(log q) = q for every non-zero q.
@@ -74,7 +75,7 @@ export function log(q: Quat): Quat {
   // lose digits of the direction, and near w = −1 the factor π/|v| would overflow to ∞.
   const up = s < 2 ** -600 ? 2 ** 600 : 1;
   const su = up === 1 ? s : Math.hypot(x * up, y * up, z * up);
-  const k = Math.atan2(s, w) / su;
+  const k = arcTan2(s, w) / su;
   return up === 1 ? [scalar, k * x, k * y, k * z] : [scalar, k * (x * up), k * (y * up), k * (z * up)];
 }
 

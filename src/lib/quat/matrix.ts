@@ -140,17 +140,10 @@ export function matrixToQuatFlat(m: ArrayLike<number>, mo: number, out: Float64A
   const tr = m00 + m11 + m22;
   let w: number, x: number, y: number, z: number;
   if (tr >= m00 && tr >= m11 && tr >= m22) {
-    // tr ≥ every diagonal entry gives tr ≥ tr/3, so tr ≥ 0 and w = 1 + tr ≥ 1: already canonical.
     w = 1 + tr;
     x = m21 - m12;
     y = m02 - m20;
     z = m10 - m01;
-    const g = 1 / Math.sqrt(w * w + x * x + y * y + z * z);
-    out[oo] = w * g;
-    out[oo + 1] = x * g;
-    out[oo + 2] = y * g;
-    out[oo + 3] = z * g;
-    return;
   } else if (m00 >= m11 && m00 >= m22) {
     w = m21 - m12;
     x = 1 + m00 - m11 - m22;
