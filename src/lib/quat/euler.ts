@@ -247,6 +247,20 @@ export function quatToEuler(q: Quat, order: EulerOrder = 'xyz'): Vec3 {
 const halfAngles = new Float64Array(6);
 
 /**
+ * The order of an Euler batch kernel, parsed, once count and the two arrays are checked, with the places
+ * i1, i3 of θ1 and θ3 of the intrinsic product among an item's three angles (reversed for an extrinsic order).
+ */
+function batchOrder(
+  fn: string, order: EulerOrder, count: number, out: Float64Array, outStride: number, input: Float64Array, inputName: string, inputStride: number,
+): Parsed & { i1: number; i3: number } {
+  const parsed = parseOrder(order, fn);
+  checkCount(fn, count);
+  checkLength(fn, 'out', out, outStride, count);
+  checkLength(fn, inputName, input, inputStride, count);
+  return { ...parsed, i1: parsed.extrinsic ? 2 : 0, i3: parsed.extrinsic ? 0 : 2 };
+}
+
+/**
  * Batch form of {@link eulerToQuat} for a three-axis order (report B.5 and cor. 4, prop. 22): out_i is the
  * unit quaternion of the angles angles[3i..3i+2] (given in the order's sequence, first letter first, as
  * `eulerToQuat` takes them), written as [w, x, y, z] at out[4i]. The product of the three elementary
@@ -263,17 +277,11 @@ const halfAngles = new Float64Array(6);
  * it leaves in its w: `out` then holds every item, that one as NaN).
  */
 export function eulerToQuatBatch(out: Float64Array, angles: Float64Array, count: number, order: EulerOrder = 'xyz'): Float64Array {
-  const { axes, extrinsic } = parseOrder(order, 'eulerToQuatBatch');
-  checkCount('eulerToQuatBatch', count);
-  checkLength('eulerToQuatBatch', 'out', out, 4, count);
-  checkLength('eulerToQuatBatch', 'angles', angles, 3, count);
-  const [p, q, s] = axes;
+  const { axes: [p, q, s], i1, i3 } = batchOrder('eulerToQuatBatch', order, count, out, 4, angles, 'angles', 3);
   const proper = s === p;
   const r = 3 - p - q;
   const e = (q - p + 3) % 3 === 1 ? 1 : -1;
-  // Where θ1 and θ3 of the intrinsic product sit among an item's three angles, and where A, B, C go.
-  const i1 = extrinsic ? 2 : 0;
-  const i3 = 2 - i1;
+  // Where A, B, C go among an item's four numbers.
   const oa = 1 + p, ob = 1 + q, oc = 1 + r;
   const h = halfAngles;
   let acc = 0;
@@ -316,13 +324,7 @@ const itemM = new Float64Array(9);
  * a zero or non-finite q_i is an InputError naming it (`out` then holds the items before it).
  */
 export function quatToEulerBatch(out: Float64Array, q: Float64Array, count: number, order: EulerOrder = 'xyz'): Float64Array {
-  const { axes, extrinsic } = parseOrder(order, 'quatToEulerBatch');
-  checkCount('quatToEulerBatch', count);
-  checkLength('quatToEulerBatch', 'out', out, 3, count);
-  checkLength('quatToEulerBatch', 'q', q, 4, count);
-  const [p, a2, s] = axes;
-  const i1 = extrinsic ? 2 : 0;
-  const i3 = 2 - i1;
+  const { axes: [p, a2, s], extrinsic, i1, i3 } = batchOrder('quatToEulerBatch', order, count, out, 3, q, 'q', 4);
   for (let i = 0, qo = 0, o = 0; i < count; i++, qo += 4, o += 3) {
     if (!quatToMatrixFlat(q[qo]!, q[qo + 1]!, q[qo + 2]!, q[qo + 3]!, itemM, 0)) {
       throw new InputError(`quatToEulerBatch: quaternion ${i} is not a rotation (norm ${Math.hypot(q[qo]!, q[qo + 1]!, q[qo + 2]!, q[qo + 3]!)})`);

@@ -1,8 +1,10 @@
 /**
- * sin and cos of one angle together, for the hot loops that need both (Slerp's cos(hΩ) p + sin(hΩ) u,
- * exp's [cos θ, sin θ n], the half-angle factors of Euler angles → quaternion). `Math.sin` and `Math.cos`
- * each reduce the argument and each are a call out of the compiled loop; here one reduction serves both
- * and the polynomials are inlined, about twice as fast for the pair (tests/bench/quat.bench.ts).
+ * Trigonometry for the hot loops, inlined instead of called: {@link sinCos}, sin and cos of one angle
+ * together (Slerp's cos(hΩ) p + sin(hΩ) u, exp's [cos θ, sin θ n], the half angles of Euler angles →
+ * quaternion), one argument reduction for both instead of one in each of `Math.sin` and `Math.cos`; and
+ * {@link arcTan2} (log's θ, Euler angles from a matrix). Both are fdlibm's algorithms, the ones V8's own
+ * `Math` functions use, so they agree with those to an ulp; what they save is the call out of the compiled
+ * loop and, for sinCos, the second reduction (tests/bench/quat.bench.ts: exp and log about 1.2× faster).
  */
 
 // fdlibm's minimax polynomials on [−π/4, π/4] (k_sin.c, k_cos.c): sin r = r + r³ S(r²), error below
