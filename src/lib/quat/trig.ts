@@ -4,7 +4,8 @@
  * quaternion), one argument reduction for both instead of one in each of `Math.sin` and `Math.cos`; and
  * {@link arcTan2} (log's θ, Euler angles from a matrix). Both are fdlibm's algorithms, the ones V8's own
  * `Math` functions use, so they agree with those to an ulp; what they save is the call out of the compiled
- * loop and, for sinCos, the second reduction (tests/bench/quat.bench.ts: exp and log about 1.2× faster).
+ * loop and, for sinCos, the second reduction (expBatch and logBatch ran about 1.2× faster with them than
+ * with the `Math` calls, in interleaved runs on the same inputs).
  */
 
 // fdlibm's minimax polynomials on [−π/4, π/4] (k_sin.c, k_cos.c): sin r = r + r³ S(r²), error below
