@@ -38,8 +38,8 @@ const REDUCTION_LIMIT = 2 ** 19;
  * Writes sin x to out[k] and cos x to out[k + 1]. For |x| ≤ 2^19: x = n·π/2 + r with |r| ≤ π/4 (Cody–Waite
  * reduction with the three-piece π/2 above), the fdlibm polynomials for sin r and cos r, and the quadrant
  * n mod 4 to place them; each result is within one ulp of `Math.sin(x)` / `Math.cos(x)` (a unit test holds
- * 2^-52 absolute over [−2^19, 2^19]); sin 0 = 0 and cos 0 = 1 exactly (the sign of a zero x is not kept). Larger |x|, ±∞ and NaN go to
- * `Math.sin`/`Math.cos` (so ±∞ and NaN give NaN).
+ * 2^-52 absolute over [−2^19, 2^19]); sin 0 = 0 and cos 0 = 1 exactly (the sign of a zero x is not kept).
+ * Larger |x|, ±∞ and NaN go to `Math.sin`/`Math.cos` (so ±∞ and NaN give NaN).
  */
 export function sinCos(out: Float64Array, k: number, x: number): void {
   if (!(Math.abs(x) <= REDUCTION_LIMIT)) {
@@ -52,23 +52,13 @@ export function sinCos(out: Float64Array, k: number, x: number): void {
   const z = r * r;
   const s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
   const c = 1 - 0.5 * z + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
-  switch (n & 3) {
-    case 0:
-      out[k] = s;
-      out[k + 1] = c;
-      return;
-    case 1:
-      out[k] = c;
-      out[k + 1] = -s;
-      return;
-    case 2:
-      out[k] = -s;
-      out[k + 1] = -c;
-      return;
-    default:
-      out[k] = -c;
-      out[k + 1] = s;
-  }
+  // Place s and c by the quadrant n mod 4 without a branch (the quadrant of random angles is random, and a
+  // mispredicted branch costs as much as the polynomials): sin x = ±(s or c), cos x = ±(c or s), the choice
+  // made by multiplying with 0 and 1, which is exact.
+  const swap = n & 1;
+  const keep = 1 - swap;
+  out[k] = (1 - (n & 2)) * (keep * s + swap * c);
+  out[k + 1] = (1 - ((n + 1) & 2)) * (keep * c + swap * s);
 }
 
 
