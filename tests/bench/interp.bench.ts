@@ -1,6 +1,7 @@
 /**
  * Slerp and Squad sampling throughput on 1e6 samples against three.js's `Quaternion.slerpFlat` on the same
- * inputs in the same run (`ratio_vs_three` = three.js ms / ours ms; above 1 means ours is faster).
+ * inputs in the same run, interleaved, process CPU time (`ratio_vs_three` = three.js ms / ours ms; above 1
+ * means ours is faster).
  */
 import { Quaternion } from 'three';
 import { alignHemispheres, sampleCurve, slerpFlat, squadControlPoints, squadFlat, type Quat } from '../../src/lib/internals.ts';
@@ -67,9 +68,10 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
     'rotation-spline': () => sampleCurve('rotation-spline', k, samples, { distribute: 'uniform' }).frames[7],
     sampleSquad: () => sampleCurve('squad', k, samples, { distribute: 'uniform' }).frames[7],
   };
-  const t = timeInterleaved(fns, quick ? 3 : 7);
-  // The issue-15 methods and the Slerp kernel once more on this process's CPU time, which other processes
-  // on a crowded machine disturb far less than wall time.
+  // This process's CPU time, which other processes on a crowded machine disturb far less than wall time.
+  const t = timeInterleaved(fns, quick ? 3 : 7, cpuClock);
+  // The issue-15 methods and the Slerp kernel once more, in a run of their own (their goal is a ratio to
+  // the Slerp kernel, measured here without the other competitors in between).
   const beyond = ['catmull-rom', 'kochanek-bartels', 'rotation-spline'] as const;
   const tc = timeInterleaved({ slerp: fns.slerp, ...Object.fromEntries(beyond.map((m) => [m, fns[m]])) }, quick ? 3 : 7, cpuClock);
   // The two kernels must agree on the numbers they are timed on (after the w-first / w-last swap).
