@@ -1,4 +1,4 @@
-/** sinCos (src/lib/quat/trig.ts) against Math.sin and Math.cos: within one ulp, signed zero kept, large and non-finite arguments handed over. */
+/** sinCos and arcTan2 (src/lib/quat/trig.ts) against Math.sin, Math.cos and Math.atan2: within 2^-52, zeros exact, large and non-finite arguments handed over. */
 import { describe, expect, it } from 'vitest';
 import { arcTan2, sinCos } from '../../src/lib/quat/trig.ts';
 import { mulberry32 } from '../../src/lib/quat/random.ts';
@@ -30,7 +30,7 @@ describe('sinCos', () => {
       for (const y of [x, -x, x * (1 + 2 ** -52), x * (1 - 2 ** -52)]) {
         sinCos(out, 0, y);
         const s = Math.sin(y), c = Math.cos(y);
-        // One ulp of the value itself, not of 1: near a zero of sin or cos the small one must be accurate too.
+        // A bound relative to the value itself, not to 1: near a zero of sin or cos the small one must be accurate too.
         const ulp = (v: number) => Math.max(Math.abs(v) * 2 ** -52, 5e-324);
         expect(Math.abs(out[0]! - s), `sin ${y}`).toBeLessThanOrEqual(2 * ulp(s));
         expect(Math.abs(out[1]! - c), `cos ${y}`).toBeLessThanOrEqual(2 * ulp(c));

@@ -3,7 +3,7 @@
  * together (Slerp's cos(hΩ) p + sin(hΩ) u, exp's [cos θ, sin θ n], the half angles of Euler angles →
  * quaternion), one argument reduction for both instead of one in each of `Math.sin` and `Math.cos`; and
  * {@link arcTan2} (log's θ, Euler angles from a matrix). Both are fdlibm's algorithms, the ones V8's own
- * `Math` functions use, so they agree with those to an ulp; what they save is the call out of the compiled
+ * `Math` functions use, so they agree with those to 2^-52; what they save is the call out of the compiled
  * loop and, for sinCos, the second reduction (expBatch and logBatch ran about 1.2× faster with them than
  * with the `Math` calls, in interleaved runs on the same inputs).
  */
@@ -37,8 +37,9 @@ const REDUCTION_LIMIT = 2 ** 19;
 /**
  * Writes sin x to out[k] and cos x to out[k + 1]. For |x| ≤ 2^19: x = n·π/2 + r with |r| ≤ π/4 (Cody–Waite
  * reduction with the three-piece π/2 above), the fdlibm polynomials for sin r and cos r, and the quadrant
- * n mod 4 to place them; each result is within one ulp of `Math.sin(x)` / `Math.cos(x)` (a unit test holds
- * 2^-52 absolute over [−2^19, 2^19]); sin 0 = 0 and cos 0 = 1 exactly (the sign of a zero x is not kept).
+ * n mod 4 to place them; each result is within 2^-52 of `Math.sin(x)` / `Math.cos(x)` (a unit test holds
+ * this over [−2^19, 2^19], and two ulps of the value near the zeros of sin and cos); sin 0 = 0 and
+ * cos 0 = 1 exactly (the sign of a zero x is not kept).
  * Larger |x|, ±∞ and NaN go to `Math.sin`/`Math.cos` (so ±∞ and NaN give NaN).
  */
 export function sinCos(out: Float64Array, k: number, x: number): void {
@@ -86,7 +87,7 @@ const PIO2_HI = 1.57079632679489655800;
 const PIO2_LO = 6.12323399573676603587e-17;
 const PI_LO = 1.2246467991473531772e-16;
 
-/** atan t for 0 ≤ t ≤ ∞ (fdlibm's reduction and polynomial; within one ulp). */
+/** atan t for 0 ≤ t ≤ ∞ (fdlibm's reduction and polynomial). */
 function atanNonNegative(t: number): number {
   let hi: number, lo: number, u: number;
   if (t < 0.4375) {
@@ -112,8 +113,8 @@ function atanNonNegative(t: number): number {
 
 /**
  * atan2(y, x), the angle of the point (x, y) in [−π, π], computed as fdlibm's e_atan2.c does (atan of
- * |y/x|, then the quadrant, π taken in two pieces) but inlined into the caller's loop: within one ulp of
- * `Math.atan2` (a unit test holds 2^-52 absolute, and relative accuracy for tiny angles). Zero, infinite
+ * |y/x|, then the quadrant, π taken in two pieces) but inlined into the caller's loop: within 2^-52 of
+ * `Math.atan2` (a unit test holds this, and one ulp of the value for tiny and huge ratios). Zero, infinite
  * and NaN arguments go to `Math.atan2`, which has the IEEE rules for signed zeros and infinities.
  */
 export function arcTan2(y: number, x: number): number {
