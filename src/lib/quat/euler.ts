@@ -4,7 +4,7 @@ import { checkMat3, checkNumber, checkRotationQuat, describeValue } from './chec
 import { checkCount, checkLength } from './batch.ts';
 import { InputError } from './errors.ts';
 import { elementaryRotation, matMul, quatToMatrix, quatToMatrixFlat } from './matrix.ts';
-import { arcTan2, sinCos } from './trig.ts';
+import { sinCos } from './trig.ts';
 import { vectorLength } from './explog.ts';
 import type { Mat3, Quat, Vec3 } from './types.ts';
 
@@ -121,7 +121,7 @@ export function eulerToMatrix(angles: readonly number[], order: EulerSequence = 
 
 /** atan2 mapped into ]−π, π] and with −0 turned into 0. */
 function angle(y: number, x: number): number {
-  const a = arcTan2(y, x);
+  const a = Math.atan2(y, x);
   return a === -Math.PI ? Math.PI : a + 0;
 }
 

@@ -2,7 +2,8 @@
  * Trigonometry for the hot loops, inlined instead of called: {@link sinCos}, sin and cos of one angle
  * together (Slerp's cos(hΩ) p + sin(hΩ) u, exp's [cos θ, sin θ n], the half angles of Euler angles →
  * quaternion), one argument reduction for both instead of one in each of `Math.sin` and `Math.cos`; and
- * {@link arcTan2} (log's θ, Euler angles from a matrix). Both are fdlibm's algorithms, the ones V8's own
+ * {@link arcTan2} (log's θ; inside larger kernels, Slerp's and the Euler decomposition, it measured slower
+ * than `Math.atan2` and is not used there). Both are fdlibm's algorithms, the ones V8's own
  * `Math` functions use, so they agree with those to 2^-52; what they save is the call out of the compiled
  * loop and, for sinCos, the second reduction (expBatch and logBatch ran about 1.2× faster with them than
  * with the `Math` calls, in interleaved runs on the same inputs).
