@@ -9,20 +9,24 @@
  * Each function computes what its tuple counterpart computes, term for term, so results agree bit for bit.
  * Every function checks that its arrays are Float64Arrays long enough for `count` items. log, exp and
  * matrix → quaternion throw an InputError naming the item for an item they cannot handle, and rotate for a
- * zero or non-finite quaternion; `out` then holds the items before it. Unchecked, unlike the tuple API:
+ * zero or non-finite quaternion; `out` then holds the items before it (matrix → quaternion, which finds a
+ * bad matrix after its loop, holds them all, the bad ones as NaN). Unchecked, unlike the tuple API:
  * mulBatch checks no item and rotateBatch no vector, so a NaN there comes out as NaN (the hot paths).
  */
 import { describeValue } from './check.ts';
 import { InputError } from './errors.ts';
-import { sinc, vectorLength } from './explog.ts';
+import { sincOf, vectorLength } from './explog.ts';
 import { matrixToQuatFlat } from './matrix.ts';
 import { twoOverNormSq } from './rotation.ts';
+import { arcTan2, sinCos } from './trig.ts';
 
-function checkCount(fn: string, count: number): void {
+/** InputError unless count is a non-negative integer. */
+export function checkCount(fn: string, count: number): void {
   if (!Number.isInteger(count) || count < 0) throw new InputError(`${fn}: count must be a non-negative integer, got ${count}`);
 }
 
-function checkLength(fn: string, name: string, a: ArrayLike<number>, stride: number, count: number): void {
+/** InputError unless a is a Float64Array holding at least stride × count numbers. */
+export function checkLength(fn: string, name: string, a: ArrayLike<number>, stride: number, count: number): void {
   if (!(a instanceof Float64Array)) throw new InputError(`${fn}: ${name} must be a Float64Array, got ${describeValue(a)}`);
   if (a.length < stride * count) {
     throw new InputError(`${fn}: ${name} holds ${a.length} numbers, fewer than ${stride} × ${count} = ${stride * count}`);
@@ -72,6 +76,9 @@ export function rotateBatch(out: Float64Array, q: Float64Array, v: Float64Array,
   return out;
 }
 
+/** expBatch's sin θ and cos θ (sinCos's output). */
+const expSinCos = new Float64Array(2);
+
 /**
  * out_i = log q_i (report def. 14), as `log`: [ln‖q‖, θ n] with θ = atan2(|v|, w) ∈ [0, π], accurate near the
  * identity and near w = −1; log(−1) = [0, (π, 0, 0)] by convention. A zero or non-finite q_i is an InputError.
@@ -97,7 +104,7 @@ export function logBatch(out: Float64Array, q: Float64Array, count: number): Flo
     // As in `log`: a vector part below 2^-600 is scaled up by 2^600 (exactly) before dividing by its length.
     const up = s < 2 ** -600 ? 2 ** 600 : 1;
     const su = up === 1 ? s : Math.hypot(x * up, y * up, z * up);
-    const k = Math.atan2(s, w) / su;
+    const k = arcTan2(s, w) / su;
     out[o + 1] = k * (x * up);
     out[o + 2] = k * (y * up);
     out[o + 3] = k * (z * up);
@@ -120,8 +127,9 @@ export function expBatch(out: Float64Array, u: Float64Array, count: number): Flo
     if (!(theta < Infinity && es < Infinity && Math.abs(s) < Infinity)) {
       throw new InputError(`expBatch: item ${i} ${Math.abs(s) < Infinity && theta < Infinity ? 'overflows (e^s = ∞)' : 'has a non-finite component'}`);
     }
-    const k = sinc(theta);
-    out[o] = es * Math.cos(theta);
+    sinCos(expSinCos, 0, theta);
+    const k = sincOf(theta, expSinCos[0]!);
+    out[o] = es * expSinCos[1]!;
     out[o + 1] = es * k * x;
     out[o + 2] = es * k * y;
     out[o + 3] = es * k * z;
@@ -133,17 +141,25 @@ export function expBatch(out: Float64Array, u: Float64Array, count: number): Flo
  * out_i = the unit quaternion (w ≥ 0) of the rotation matrix m_i, by `matrixToQuatFlat`, the largest-pivot
  * kernel that `matrixToQuat` uses (report B.4 made safe for 180° turns). Unlike `matrixToQuat` the matrices
  * are not checked for being rotations: check untrusted input with `checkRotation` first. A matrix with a
- * non-finite entry is an InputError (it would otherwise come out as NaN).
+ * non-finite entry is an InputError naming the first such matrix (found after the loop, from the NaN it
+ * leaves in its output: `out` then holds every item, those as NaN).
  */
 export function matrixToQuatBatch(out: Float64Array, m: Float64Array, count: number): Float64Array {
   checkCount('matrixToQuatBatch', count);
   checkLength('matrixToQuatBatch', 'out', out, 4, count);
   checkLength('matrixToQuatBatch', 'm', m, 9, count);
-  for (let i = 0, mo = 0, o = 0; i < count; i++, mo += 9, o += 4) {
+  // Any ±∞ or NaN entry reaches at least one output component as NaN (∞ · 0 or ∞ − ∞), and the output of a
+  // finite matrix is unit: the sum of all components is NaN exactly when some matrix had a non-finite entry.
+  let acc = 0;
+  for (let mo = 0, o = 0, end = 4 * count; o < end; mo += 9, o += 4) {
     matrixToQuatFlat(m, mo, out, o);
-    // Any ±∞ or NaN entry reaches at least one output component as NaN (∞ · 0 or ∞ − ∞), so one test suffices.
-    const sum = out[o] + out[o + 1] + out[o + 2] + out[o + 3];
-    if (sum !== sum) throw new InputError(`matrixToQuatBatch: matrix ${i} has a non-finite entry`);
+    acc += out[o] + out[o + 1] + out[o + 2] + out[o + 3];
+  }
+  if (acc !== acc) {
+    for (let i = 0; i < count; i++) {
+      const sum = out[4 * i] + out[4 * i + 1] + out[4 * i + 2] + out[4 * i + 3];
+      if (sum !== sum) throw new InputError(`matrixToQuatBatch: matrix ${i} has a non-finite entry`);
+    }
   }
   return out;
 }

@@ -1,6 +1,7 @@
 /** The exponential, logarithm and power of report section 3.3.5 (defs. 14–16, props. 15–17). */
 import { InputError } from './errors.ts';
 import { checkNumber, checkQuat } from './check.ts';
+import { arcTan2, sinCos } from './trig.ts';
 import type { Quat } from './types.ts';
 
 /**
@@ -8,10 +9,18 @@ import type { Quat } from './types.ts';
  * 1 − θ²/6 + θ⁴/120 is used, whose truncation error θ⁶/5040 is far under one ulp.
  */
 export function sinc(theta: number): number {
+  return sincOf(theta, Math.sin(theta));
+}
+
+/** {@link sinc} for a caller that has sin θ already (`exp`'s one {@link sinCos} for sin θ and cos θ). */
+export function sincOf(theta: number, sinTheta: number): number {
   const t2 = theta * theta;
   if (Math.abs(theta) < 1e-4) return 1 - t2 / 6 + (t2 * t2) / 120;
-  return Math.sin(theta) / theta;
+  return sinTheta / theta;
 }
+
+/** exp's sin θ and cos θ (sinCos's output). */
+const expSinCos = new Float64Array(2);
 
 /**
  * Length √(x² + y² + z²) of a 3-vector. The plain square root is used while the sum of squares lies in
@@ -25,8 +34,8 @@ export function vectorLength(x: number, y: number, z: number): number {
 
 /**
  * Quaternion exponential (report def. 15): for a pure quaternion [0, θv] with |v| = 1,
- * exp = [cos θ, sin θ · v], a unit quaternion. Written as [cos θ, sinc(θ) · θv] so that it is smooth
- * and exact at θ = 0, and correct for any θ, including θ ≥ π (the result wraps around S³).
+ * exp = [cos θ, sin θ · v], a unit quaternion. Written as [cos θ, sinc(θ) · θv] (sin θ and cos θ from one
+ * {@link sinCos}) so that it is smooth and exact at θ = 0, and correct for any θ, including θ ≥ π (the result wraps around S³).
  * A non-zero scalar part s is honoured as exp([s, u]) = e^s · exp([0, u]), the series definition.
  * Throws an InputError for a non-finite component, or when e^s overflows, rather than return NaN or ∞.
  */
@@ -38,13 +47,15 @@ export function exp(q: Quat): Quat {
   if (!(theta < Infinity && es < Infinity && Math.abs(s) < Infinity)) {
     throw new InputError(`exp: [${q.join(', ')}] ${Math.abs(s) < Infinity && theta < Infinity ? 'overflows (e^s = ∞)' : 'has a non-finite component'}`);
   }
-  const k = sinc(theta);
-  return [es * Math.cos(theta), es * k * x, es * k * y, es * k * z];
+  sinCos(expSinCos, 0, theta);
+  const k = sincOf(theta, expSinCos[0]!);
+  return [es * expSinCos[1]!, es * k * x, es * k * y, es * k * z];
 }
 
 /**
  * Quaternion logarithm (report def. 14): for unit q = [cos θ, sin θ · v] with θ ∈ [0, π],
- * log q = [0, θv]. θ = atan2(|v|, w) is used instead of acos(w): it stays accurate near the identity
+ * log q = [0, θv]. θ = atan2(|v|, w) ({@link arcTan2}) is used instead of acos(w): it stays accurate near
+ * the identity
  * (where acos loses half the digits) and near w = −1, and it never sees |w| > 1 from rounding.
  * At exactly q = −1 the axis is undefined; by convention the x axis is chosen, log(−1) = [0, (π, 0, 0)].
  * A non-unit q gets the scalar part ln‖q‖, so that exp(log q) = q for every non-zero q.
@@ -64,7 +75,7 @@ export function log(q: Quat): Quat {
   // lose digits of the direction, and near w = −1 the factor π/|v| would overflow to ∞.
   const up = s < 2 ** -600 ? 2 ** 600 : 1;
   const su = up === 1 ? s : Math.hypot(x * up, y * up, z * up);
-  const k = Math.atan2(s, w) / su;
+  const k = arcTan2(s, w) / su;
   return up === 1 ? [scalar, k * x, k * y, k * z] : [scalar, k * (x * up), k * (y * up), k * (z * up)];
 }
 
