@@ -9,7 +9,7 @@ export {
   alignHemispheres, bezierControlPoints, curveFromQuats, curveToQuats, deCasteljau, distributeFrames, DISTRIBUTIONS, frameAt, frameCount,
   HERMITE_VARIANTS, INTERP_METHODS, intervalAngle, isInterpMethod, lerp, linEuler, MAX_FRAMES, nlerp, prepareKeys, sampleCurve, sampleLinMat,
   slerp, slerpFlat, SLERP_FORMS, slerpPow64, slerpPow65, slerpPow66, slerpPow67, squad, squadControlPoints, SQUAD_ENDS, squadInnerPoint,
-  validateKeys, sampleCurveTimed, createInterpCurve,
+  validateKeys, sampleCurveTimed, sampleCurveInto, createInterpCurve,
   type Curve, type Tcb, type TimedCurve, type TimedCurveSample, type Distribution, type HermiteVariant, type InterpMethod, type LinMatSample, type SampleOptions, type SquadEnds,
 } from './interp/index.ts';
 export * from './analysis/index.ts';

@@ -4,7 +4,7 @@
  * means ours is faster).
  */
 import { Quaternion } from 'three';
-import { alignHemispheres, sampleCurve, slerpFlat, squadControlPoints, squadFlat, type Quat } from '../../src/lib/internals.ts';
+import { alignHemispheres, sampleCurve, sampleCurveInto, slerpFlat, squadControlPoints, squadFlat, type Quat } from '../../src/lib/internals.ts';
 import { cpuClock, rng, timeInterleaved, type BenchResult } from './harness.ts';
 
 /** Aligned random unit keys, consecutive ones 0.1…1.5 rad apart on S³ (seeded). */
@@ -34,6 +34,7 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
   squadControlPoints(k).forEach((q, i) => s.set(q, 4 * i));
   const out = new Float64Array(4 * samples);
   const outThree = new Float64Array(4 * samples);
+  const outBeyond = new Float64Array(4 * samples);
   // three.js types slerpFlat's arrays as number[]; it only indexes them, so typed arrays work as well.
   const dst = outThree as unknown as number[];
   const src = xyzw as unknown as number[];
@@ -62,10 +63,11 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
       return out[o - 1];
     },
     sampleSlerp: () => sampleCurve('slerp', k, samples, { distribute: 'uniform' }).frames[7],
-    // Issue 15's methods, sampling the same 1e6 frames over the same keys.
-    'catmull-rom': () => sampleCurve('catmull-rom', k, samples, { distribute: 'uniform' }).frames[7],
-    'kochanek-bartels': () => sampleCurve('kochanek-bartels', k, samples, { distribute: 'uniform', tcb: tcbs }).frames[7],
-    'rotation-spline': () => sampleCurve('rotation-spline', k, samples, { distribute: 'uniform' }).frames[7],
+    // Issue 15's methods, sampling the same 1e6 frames over the same keys into one reused array, as the
+    // Slerp kernel writes into its `out` (sampleCurve would allocate, and page in, 32 MB per call).
+    'catmull-rom': () => sampleCurveInto(outBeyond, 'catmull-rom', k, samples, { distribute: 'uniform' }).frames[7],
+    'kochanek-bartels': () => sampleCurveInto(outBeyond, 'kochanek-bartels', k, samples, { distribute: 'uniform', tcb: tcbs }).frames[7],
+    'rotation-spline': () => sampleCurveInto(outBeyond, 'rotation-spline', k, samples, { distribute: 'uniform' }).frames[7],
     sampleSquad: () => sampleCurve('squad', k, samples, { distribute: 'uniform' }).frames[7],
   };
   // This process's CPU time, which other processes on a crowded machine disturb far less than wall time.
@@ -99,7 +101,9 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
       cpu_ms: tc[m]!,
       ratio_vs_slerp_cpu: tc.slerp! / tc[m]!,
       goal_ratio_vs_slerp: 0.5,
-      goal_met: t.slerp! / t[m]! >= 0.5,
+      // Read on the run of their own (tc): in the mixed run the garbage of the allocating competitors
+      // (sampleCurve's 32 MB per call) is collected in whichever competitor runs next.
+      goal_met: tc.slerp! / tc[m]! >= 0.5,
     })),
   ];
 }

@@ -12,6 +12,7 @@ import {
   normalize,
   prepareKeys,
   sampleCurve,
+  sampleCurveInto,
   type InterpMethod,
   type Quat,
 } from '../../src/lib/index.ts';
@@ -98,6 +99,30 @@ describe.each(INTERP_METHODS.map((m) => [m]))('sampleCurve("%s")', (method) => {
     expect(() => sampleCurve(method, [keys[0]!, [0, 0, 0, 0]], 10)).toThrow(/keys\[1\]: the zero quaternion/);
     expect(() => sampleCurve(method, [keys[0]!, [1, NaN, 0, 0]], 10)).toThrow(/keys\[1\].*non-finite/);
     expect(() => sampleCurve(method, [keys[0]!, [1, Infinity, 0, 0]], 10)).toThrow(InputError);
+  });
+});
+
+describe('sampleCurveInto', () => {
+  const keys = getPreset('table51').keys;
+  it.each(INTERP_METHODS.map((m) => [m]))('%s: writes exactly sampleCurve\'s frames into the given array, reused call after call', (method) => {
+    const out = new Float64Array(4 * 61).fill(7);
+    for (const distribute of ['angle', 'uniform'] as const) {
+      const want = sampleCurve(method, keys, 61, { distribute });
+      const got = sampleCurveInto(out, method, keys, 61, { distribute });
+      expect(got.frames).toBe(out);
+      expect(Array.from(got.frames)).toEqual(Array.from(want.frames));
+      expect(Array.from(got.keyIndices)).toEqual(Array.from(want.keyIndices));
+    }
+    // With key times, at equally spaced times.
+    const times = keys.map((_, k) => k * k + k);
+    const timed = sampleCurve(method, keys, 61, { times });
+    expect(Array.from(sampleCurveInto(out, method, keys, 61, { times }).frames)).toEqual(Array.from(timed.frames));
+  });
+  it('refuses an array of the wrong length or type, writing nothing', () => {
+    const out = new Float64Array(4 * 60).fill(7);
+    expect(() => sampleCurveInto(out, 'squad', keys, 61)).toThrow(/out: has 240 numbers; 61 frames need 244/);
+    expect(out.every((v) => v === 7)).toBe(true);
+    expect(() => sampleCurveInto(new Float32Array(244) as unknown as Float64Array, 'squad', keys, 61)).toThrow(InputError);
   });
 });
 

@@ -260,6 +260,27 @@ export function sampleCurve(method: InterpMethod, keys: readonly Quat[], n: numb
 }
 
 /**
+ * {@link sampleCurve} (with `times` or `at`, {@link sampleCurveTimed}'s frames) written into the caller's
+ * `out`, a Float64Array of exactly 4 numbers per frame, which becomes the result's `frames`: for loops that
+ * sample the same number of frames again and again without a new array each time (what `slerpFlat` and the
+ * batch kernels do with their `out`). The frames are bit for bit those of a `sampleCurve` call. Throws
+ * InputError when `out` is not a Float64Array of that length (nothing is written then).
+ */
+export function sampleCurveInto(out: Float64Array, method: InterpMethod, keys: readonly Quat[], n: number, opts: SampleOptions = {}): Curve {
+  if (!(out instanceof Float64Array)) throw new InputError(`out: expected a Float64Array, got ${out === null ? 'null' : typeof out}`);
+  const s = createCurveSampler(method, keys, n, opts, out);
+  s.fill(Infinity);
+  return s.curve;
+}
+
+/** The frames array of a sampler: a new one, or the caller's `into` after checking it holds exactly m frames. */
+function frameBuffer(m: number, into: Float64Array | undefined): Float64Array {
+  if (into === undefined) return new Float64Array(4 * m);
+  if (into.length !== 4 * m) throw new InputError(`out: has ${into.length} numbers; ${m} frames need ${4 * m}`);
+  return into;
+}
+
+/**
  * {@link sampleCurve} (or, with `times` or `at`, {@link sampleCurveTimed}) a run of frames at a time, for
  * callers that must not hold a thread for the whole curve (the widgets: 5000 frames of LinMat). Keys are
  * validated, aligned and placed, and the method's segments built, when the sampler is created; `fill(count)`
@@ -279,13 +300,13 @@ export interface CurveSampler {
   fill(count: number): boolean;
 }
 
-export function createCurveSampler(method: InterpMethod, keys: readonly Quat[], n: number, opts: SampleOptions = {}): CurveSampler {
-  if (opts.times !== undefined || opts.at !== undefined) return timedSampler(method, keys, n, opts);
+export function createCurveSampler(method: InterpMethod, keys: readonly Quat[], n: number, opts: SampleOptions = {}, into?: Float64Array): CurveSampler {
+  if (opts.times !== undefined || opts.at !== undefined) return timedSampler(method, keys, n, opts, into);
   const prepare = preparer(method);
   const q = prepareKeys(keys, opts);
   validateFrameCount(n, q.length);
   const keyIndices = distributeFrames(q, n, opts.distribute ?? 'angle');
-  return samplerAtKeyIndices(prepare(q, opts, knotGrid(method, q, keyIndices, opts)), q, keyIndices);
+  return samplerAtKeyIndices(prepare(q, opts, knotGrid(method, q, keyIndices, opts)), q, keyIndices, into);
 }
 
 function preparer(method: InterpMethod): PrepareFn {
@@ -339,9 +360,8 @@ function runSampler(
 }
 
 /** Frames at h = j / steps_i of each interval (keyIndices given), then the keys written exactly. */
-function samplerAtKeyIndices(seg: SegmentFn, q: readonly Quat[], keyIndices: Int32Array): CurveSampler {
-  const n = keyIndices[keyIndices.length - 1]! + 1;
-  const frames = new Float64Array(4 * n);
+function samplerAtKeyIndices(seg: SegmentFn, q: readonly Quat[], keyIndices: Int32Array, into?: Float64Array): CurveSampler {
+  const frames = frameBuffer(keyIndices[keyIndices.length - 1]! + 1, into);
   const steps = (i: number): number => keyIndices[i + 1]! - keyIndices[i]!;
   const run = runSampler(
     frames,
@@ -472,7 +492,7 @@ export function sampleCurveTimed(method: InterpMethod, keys: readonly Quat[], n:
 }
 
 /** {@link sampleCurveTimed} as a {@link CurveSampler}: one run per interval's samples. */
-function timedSampler(method: InterpMethod, keys: readonly Quat[], n: number, opts: SampleOptions): CurveSampler {
+function timedSampler(method: InterpMethod, keys: readonly Quat[], n: number, opts: SampleOptions, into?: Float64Array): CurveSampler {
   if (typeof opts !== 'object' || opts === null) throw new InputError(`options: expected an object with "times", got ${String(opts)}`);
   if (opts.times === undefined) throw new InputError('at: sampling at given times needs key times ("t" on every key)');
   const prepare = preparer(method);
@@ -490,7 +510,7 @@ function timedSampler(method: InterpMethod, keys: readonly Quat[], n: number, op
   const keyIndices = matchKeyTimes(grid, times);
   const seg = prepare(q, opts, grid);
   const m = times.length;
-  const frames = new Float64Array(4 * m);
+  const frames = frameBuffer(m, into);
   const interval = new Int32Array(m);
   let i = 0;
   for (let j = 0; j < m; j++) {
