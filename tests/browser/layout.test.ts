@@ -125,6 +125,15 @@ describe.skipIf(!hasChromium)('the explorer’s labels and charts', () => {
         expect(r.overView).toEqual([]);
       });
 
+      it('the method choice comes before the charts it colours (on a phone: right after the 3-D views)', async () => {
+        const top = (sel: string) => page.evaluate((q) => document.querySelector('quat-explorer')!.shadowRoot!.querySelector(q)!.getBoundingClientRect().top, sel);
+        const [methods, charts, views] = await Promise.all([top('.methods-set'), top('.stage-charts'), top('.stage-views')]);
+        if (width < 660) {
+          expect(methods).toBeGreaterThan(views);
+          expect(methods).toBeLessThan(charts);
+        } else expect(methods).toBeLessThan(charts);
+      });
+
       it('no text in the explorer is smaller than 11 CSS px', async () => {
         const small = await page.evaluate(() => {
           const out: string[] = [];
