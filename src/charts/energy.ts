@@ -210,9 +210,18 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
     for (const e of ends) segments.push([x(e.last[0]) - 4, y(e.last[1]), x(e.last[0]) + 4, y(e.last[1])]);
     const anyPoints = pts.some((p) => p.length > 0);
     const note = anyPoints ? [] : data.emptyNote ?? ['Add Spring to the methods', 'to watch its energy fall.'];
-    // The note is placed first, in the middle; the labels keep clear of it.
+    // The note is placed first, at the height (middle, upper or lower quarter) farthest from every dashed
+    // line, since each line's label goes just above or below it; the labels keep clear of the note.
     const noteW = Math.min(w, Math.max(0, ...note.map(textWidth)));
-    const placed: Box[] = note.length > 0 ? [[(w - noteW) / 2, h / 2 - 16, (w + noteW) / 2, h / 2 + 20]] : [];
+    const refYs = refs.map((r) => y(r.value));
+    const noteY = [h / 2, h / 4, (3 * h) / 4].reduce(
+      (best, c) => {
+        const d = Math.min(Infinity, ...refYs.map((ry) => Math.abs(ry - c)));
+        return d > best.d + 0.5 ? { c, d } : best;
+      },
+      { c: h / 2, d: -1 },
+    ).c;
+    const placed: Box[] = note.length > 0 ? [[(w - noteW) / 2, noteY - 16, (w + noteW) / 2, noteY + 20]] : [];
     const labels: { text: string; color: string; cls: string; at: Box }[] = [];
     const place = (text: string, color: string, cls: string, candidates: [number, number, 'start' | 'end'][]) => {
       const tw = textWidth(text);
@@ -266,7 +275,7 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
       .attr('fill', (d) => d.color)
       .text((d) => d.text);
     // Two short lines, so the note fits a narrow chart without running over the axes.
-    empty.attr('x', w / 2).attr('y', h / 2).selectAll('tspan')
+    empty.attr('x', w / 2).attr('y', noteY).selectAll('tspan')
       .data(note)
       .join('tspan').attr('x', w / 2).attr('dy', (_, i) => (i === 0 ? '-0.2em' : '1.3em')).text((d) => d);
   }

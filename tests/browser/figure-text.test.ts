@@ -10,8 +10,9 @@
  * than 1.5 px both ways: line boxes of text set solid may touch by a pixel, labels that collide share far more.
  * The sweep runs without WebGL (the 3-D views draw their labels into the canvas, not as text).
  *
- * The overlap check leaves out the explorer's family (the explorer, its charts and views used alone):
- * their d3 charts are src/charts' and tests/browser/layout.test.ts holds their labels apart in the explorer.
+ * The overlap check leaves out the explorer's family (the explorer, its velocity chart and views used
+ * alone): tests/browser/layout.test.ts holds their labels apart in the explorer. The energy chart used
+ * alone (chapters 5 and 7), whose empty-chart note and dashed lines' labels share the plot, is checked here.
  */
 import { readdirSync } from 'node:fs';
 import { resolve } from 'node:path';
@@ -21,7 +22,7 @@ import { collectErrors, hasChromium, launch, startSite, type Site } from './harn
 
 const root = resolve(__dirname, '../..');
 /** Widgets whose text overlaps are tested elsewhere (see the header); their text size is tested here. */
-const CHART_WIDGETS = ['quat-explorer', 'quat-energy', 'quat-velocity', 'quat-sphere', 'quat-object', 'quat-timeline'];
+const CHART_WIDGETS = ['quat-explorer', 'quat-velocity', 'quat-sphere', 'quat-object', 'quat-timeline'];
 const CHAPTERS = readdirSync(resolve(root, 'content'))
   .filter((f) => f.endsWith('.md') && !f.startsWith('_'))
   .map((f) => `chapters/${f.replace(/\.md$/, '.html')}`);
