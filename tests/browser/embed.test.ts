@@ -300,11 +300,14 @@ describe.skipIf(!hasChromium)('embedding: script and iframe on a page of another
         });
       const before = await size();
       await page.evaluate(() => (document.getElementById('c-sp')!.style.width = '600px'));
-      await expect.poll(async () => (await size()).css).toBeGreaterThan(before.css + 150);
+      // Polled for up to 5 s: the view redraws at its new size in a task of its own, which a loaded
+      // machine (the test suite's own browsers on 2 cores) can put off past the default second.
+      const within = { timeout: 5_000 };
+      await expect.poll(async () => (await size()).css, within).toBeGreaterThan(before.css + 150);
       // The drawing buffer follows the new size too (not just a stretched picture).
-      await expect.poll(async () => (await size()).buffer).toBeGreaterThan(before.buffer * 1.3);
+      await expect.poll(async () => (await size()).buffer, within).toBeGreaterThan(before.buffer * 1.3);
       await page.evaluate(() => (document.getElementById('c-sp')!.style.width = '380px'));
-      await expect.poll(async () => (await size()).css).toBe(before.css);
+      await expect.poll(async () => (await size()).css, within).toBe(before.css);
     });
 
     it('the keyboard moves a key of the script-embedded sphere and of the explorer: their curves change', async () => {
