@@ -56,6 +56,8 @@ export interface VelocityChart {
 }
 
 const MARGIN = { top: 14, right: 16, bottom: 40, left: 58 };
+/** Height of each further legend row (when the legend is wider than the plot). */
+const LEGEND_ROW = 16;
 const SVG_NS = 'http://www.w3.org/2000/svg';
 /** d3's asterisk symbol (area 48) as line segments about the origin, to draw many in one path. */
 const ASTERISK: [number, number, number, number][] = (() => {
@@ -125,6 +127,7 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
   let hoverFrame: number | undefined;
   let lastAxes = '';
   let lastLegend = '';
+  let legendRows = 1;
   /** Label widths by text: measuring forces a layout, so each label is measured once. */
   const labelWidth = new Map<string, number>();
 
@@ -149,9 +152,12 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
   function draw(): void {
     width = Math.max(200, measuredWidth() || 480);
     svg.attr('width', width).attr('height', height).attr('viewBox', `0 0 ${width} ${height}`);
-    root.attr('transform', `translate(${MARGIN.left},${MARGIN.top})`);
     const w = width - MARGIN.left - MARGIN.right;
-    const h = height - MARGIN.top - MARGIN.bottom;
+    // The legend first: a legend wider than the plot wraps into rows, and each further row takes
+    // LEGEND_ROW of the plot's height (the rows stay above the plot, clear of the y axis's labels).
+    const top = MARGIN.top + LEGEND_ROW * (drawLegend(w) - 1);
+    root.attr('transform', `translate(${MARGIN.left},${top})`);
+    const h = height - top - MARGIN.bottom;
     const n = frameCount();
     let vmax = 0;
     let vmin = 0;
@@ -238,7 +244,6 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
     rings.attr('transform', (c) => `translate(${x(c.frame)},${y(c.v)})`).attr('data-frame', (c) => c.frame).attr('data-v', (c) => c.v);
     rings.select('text').text((c) => c.label);
 
-    drawLegend(w);
     if (cursorDiv) {
       // The SVG is the container's first block child: its origin is the container's padding corner.
       // (Padding read with the width: once per resize, not per draw.)
@@ -247,7 +252,7 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
         knownPadding = [parseFloat(cs.paddingLeft) || 0, parseFloat(cs.paddingTop) || 0];
       }
       originX = knownPadding[0] + MARGIN.left;
-      originY = knownPadding[1] + MARGIN.top;
+      originY = knownPadding[1] + top;
       cursorDiv.style.top = `${originY}px`;
       cursorDiv.style.height = `${h}px`;
     }
@@ -256,9 +261,10 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
     drawReadout();
   }
 
-  function drawLegend(w: number): void {
+  /** Lays the legend out in right-aligned rows no wider than the plot (w); returns the number of rows. */
+  function drawLegend(w: number): number {
     const legendKey = `${w}|${data.series.map((s) => `${s.name}:${s.color}:${s.label ?? ''}`).join('|')}`;
-    if (legendKey === lastLegend) return;
+    if (legendKey === lastLegend) return legendRows;
     lastLegend = legendKey;
     const items = legendG
       .selectAll<SVGGElement, VelocitySeries>('g.item')
@@ -271,8 +277,7 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
       });
     items.select('line').attr('stroke', (s) => s.color);
     items.select('text').text((s) => s.label ?? s.name);
-    // Lay out right-aligned in one row, measuring each label.
-    let cursor = 0;
+    // Lay out right-aligned in rows, measuring each label.
     const widths: number[] = [];
     items.each(function () {
       const t = (this as SVGGElement).querySelector('text') as SVGTextElement;
@@ -289,12 +294,24 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
       }
       widths.push(tw + 23 + 14);
     });
-    const total = widths.reduce((a, b) => a + b, 0);
+    // Greedy rows: an item starts a new row when it would run past the plot's left edge.
+    const rowOf: number[] = [];
+    const rowWidth: number[] = [0];
+    for (const wi of widths) {
+      const r = rowWidth.length - 1;
+      if (rowWidth[r] > 0 && rowWidth[r] + wi > w) rowWidth.push(0);
+      rowOf.push(rowWidth.length - 1);
+      rowWidth[rowWidth.length - 1] += wi;
+    }
+    legendRows = rowWidth.length;
+    const cursor = rowWidth.map(() => 0);
     items.attr('transform', (_, i) => {
-      const xPos = w - total + cursor;
-      cursor += widths[i];
-      return `translate(${xPos},${-2})`;
+      const r = rowOf[i]!;
+      const xPos = Math.max(0, w - rowWidth[r]!) + cursor[r]!;
+      cursor[r] += widths[i]!;
+      return `translate(${xPos},${-2 - LEGEND_ROW * (legendRows - 1 - r)})`;
     });
+    return legendRows;
   }
 
   function placeCursor(el: Selection<SVGLineElement, unknown, null, undefined>, frame: number | undefined, h: number): void {

@@ -22,7 +22,7 @@ import { collectErrors, hasChromium, launch, startSite, type Site } from './harn
 
 const root = resolve(__dirname, '../..');
 /** Widgets whose text overlaps are tested elsewhere (see the header); their text size is tested here. */
-const CHART_WIDGETS = ['quat-explorer', 'quat-velocity', 'quat-sphere', 'quat-object', 'quat-timeline'];
+const CHART_WIDGETS = ['quat-explorer', 'quat-sphere', 'quat-object', 'quat-timeline'];
 const CHAPTERS = readdirSync(resolve(root, 'content'))
   .filter((f) => f.endsWith('.md') && !f.startsWith('_'))
   .map((f) => `chapters/${f.replace(/\.md$/, '.html')}`);

@@ -55,6 +55,36 @@ describe.skipIf(!hasChromium)('the widgets on their own', () => {
     expect(marks).toEqual([3, 3]);
   });
 
+  it('quat-velocity in a narrow box wraps its legend into rows above the plot, clear of the axis labels and of each other', async () => {
+    const r = await page.evaluate(async () => {
+      const host = document.createElement('div');
+      host.style.width = '320px';
+      host.innerHTML = '<quat-velocity id="narrow" preset="table51" methods="lineuler,linmat,lerp,slerp,squad,bezier"></quat-velocity>';
+      document.body.append(host);
+      const el = document.getElementById('narrow')!;
+      const svg = () => (el.shadowRoot ?? el).querySelector('svg');
+      for (let i = 0; i < 100 && !svg()?.querySelector('.legend .item text'); i++) await new Promise((res) => setTimeout(res, 50));
+      await new Promise((res) => requestAnimationFrame(() => res(null)));
+      const box = (e: Element) => e.getBoundingClientRect();
+      const items = [...svg()!.querySelectorAll('.legend .item')].map(box);
+      const ticks = [...svg()!.querySelectorAll('.tick text')].map(box).filter((b) => b.width > 0);
+      const plot = box(svg()!.querySelector('.overlay')!);
+      const hit = (a: DOMRect, b: DOMRect) => Math.min(a.right, b.right) - Math.max(a.left, b.left) > 1 && Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top) > 1;
+      const out = {
+        items: items.length,
+        rows: new Set(items.map((b) => Math.round(b.top))).size,
+        overTicks: items.filter((a) => ticks.some((t) => hit(a, t))).length,
+        overEachOther: items.filter((a, i) => items.some((b, j) => j !== i && hit(a, b))).length,
+        abovePlot: items.every((b) => b.bottom <= plot.top + 6),
+        insidePlotWidth: items.every((b) => b.left >= plot.left - 1 && b.right <= plot.right + 1),
+      };
+      host.remove();
+      return out;
+    });
+    expect(r).toEqual({ items: 6, rows: r.rows, overTicks: 0, overEachOther: 0, abovePlot: true, insidePlotWidth: true });
+    expect(r.rows).toBeGreaterThan(1);
+  });
+
   it('quat-sphere reads key-frame JSON from its keys attribute and places key handles on screen', async () => {
     const r = await page.evaluate(() => {
       const el = document.getElementById('s') as El;

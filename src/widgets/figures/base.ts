@@ -105,6 +105,18 @@ export interface SliderOptions {
   readonly onInput: (v: number) => void;
 }
 
+/**
+ * The box a figure's table scrolls sideways in on a narrow screen: focusable, so that a keyboard can
+ * scroll it too (axe's scrollable-region-focusable), and named for what it holds.
+ */
+export function tableWrap(label: string): HTMLDivElement {
+  const wrap = h('div', 'table-wrap');
+  wrap.tabIndex = 0;
+  wrap.setAttribute('role', 'group');
+  wrap.setAttribute('aria-label', `${label} (scrolls sideways on a narrow screen)`);
+  return wrap;
+}
+
 /** A labelled range input with its value read out beside it. */
 export function slider(o: SliderOptions): { root: HTMLLabelElement; input: HTMLInputElement; set(v: number): void } {
   const root = h('label', 'slider');

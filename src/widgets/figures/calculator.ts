@@ -1,7 +1,7 @@
 /** `<quat-calculator>`: edit p and q; pq against qp (their difference is 2[0, v_p × v_q], report 3.3.1), conjugates, inverses and norms. */
 import { conj, inverse, mul, norm, sub } from '../../lib/quat/algebra.ts';
 import type { Quat } from '../../lib/quat/types.ts';
-import { FigureElement, fixed, h, numberRow, parseQuat, quatText } from './base.ts';
+import { FigureElement, fixed, h, numberRow, parseQuat, quatText, tableWrap } from './base.ts';
 
 const WXYZ = ['w', 'x', 'y', 'z'];
 
@@ -36,11 +36,7 @@ export class QuatCalculatorElement extends FigureElement {
       this.render();
     };
     this.#rows = [numberRow('p', WXYZ, this.#p, set(0)), numberRow('q', WXYZ, this.#q, set(1))];
-    const wrap = h('div', 'table-wrap');
-    // On a phone the table scrolls sideways inside this box, which a keyboard can then reach too.
-    wrap.tabIndex = 0;
-    wrap.setAttribute('role', 'group');
-    wrap.setAttribute('aria-label', 'Calculator table (scrolls sideways on a narrow screen)');
+    const wrap = tableWrap('Calculator table');
     const table = h('table', 'fig-table');
     const head = h('thead');
     const tr = h('tr');

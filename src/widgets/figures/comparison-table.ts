@@ -10,7 +10,7 @@ import { getPreset } from '../../lib/presets/index.ts';
 import { methodColor, methodLabel } from '../../charts/palette.ts';
 import { formatNumber } from '../../charts/format.ts';
 import { METHODS } from '../../lib/methods.ts';
-import { FigureElement, fixed, h } from './base.ts';
+import { FigureElement, fixed, h, tableWrap } from './base.ts';
 import { parseMethods, parsePresetName } from '../url-state.ts';
 import { createSpringClient, type SpringClient } from '../../worker/client.ts';
 
@@ -46,7 +46,7 @@ export class QuatComparisonTableElement extends FigureElement {
 
   protected build(): void {
     const panel = h('div', 'fig-panel');
-    const wrap = h('div', 'table-wrap');
+    const wrap = tableWrap('Comparison table');
     const table = h('table', 'fig-table');
     table.setAttribute('aria-label', 'Energy of each method on each chapter 7 example');
     this.#head = h('thead');
@@ -119,8 +119,9 @@ export class QuatComparisonTableElement extends FigureElement {
     const hr = h('tr');
     hr.append(h('th', undefined, 'example (frames, c_k)'));
     for (const m of ms) {
+      // The method's colour as a bar under its name: several method colours are too light for text.
       const th = h('th', undefined, `${methodLabel(m)} E`);
-      th.style.color = methodColor(m);
+      th.style.borderBottom = `3px solid ${methodColor(m)}`;
       hr.append(th);
     }
     if (ms.length > 1) hr.append(h('th', undefined, `${methodLabel(ms[ms.length - 1])} / ${methodLabel(ms[0])}`));
