@@ -4,23 +4,11 @@
  * with one stderr line naming the key and field, nothing on stdout.
  */
 import { describe, expect, it } from 'vitest';
-import { runCli, type CliIO } from '../../src/cli/main.ts';
+import { cli as run } from './cli-run.ts';
 import { computeCurve, parseKeyFrameTextWithFields } from '../../src/lib/index.ts';
 
-async function cli(argv: string[], files: Record<string, string> = {}): Promise<{ code: number; stdout: string; stderr: string }> {
-  let stdout = '';
-  let stderr = '';
-  const io: CliIO = {
-    readStdin: async () => '',
-    readFile: async (p) => {
-      if (!(p in files)) throw Object.assign(new Error(`ENOENT: ${p}`), { code: 'ENOENT' });
-      return files[p]!;
-    },
-    stdout: (s) => void (stdout += s),
-    stderr: (s) => void (stderr += s),
-  };
-  return { code: await runCli(argv, io), stdout, stderr };
-}
+/** The CLI with `files` as its file system and empty standard input. */
+const cli = (argv: string[], files: Record<string, string> = {}) => run(argv, '', files);
 
 const keyFile = (entries: object[]) => JSON.stringify({ keys: entries });
 const base = [

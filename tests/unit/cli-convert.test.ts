@@ -2,33 +2,11 @@
 import { spawnSync } from 'node:child_process';
 import { describe, expect, it } from 'vitest';
 import { runCli, type CliIO } from '../../src/cli/main.ts';
+import { cli } from './cli-run.ts';
 import { EULER_ORDERS, rotate, type Quat, type Vec3 } from '../../src/lib/index.ts';
 import { rng } from '../bench/harness.ts';
 
 const TOL = 1e-12;
-
-interface Run {
-  code: number;
-  stdout: string;
-  stderr: string;
-}
-
-/** Runs the CLI in-process with `stdin` as standard input and `files` as the file system. */
-async function cli(argv: string[], stdin = '', files: Record<string, string> = {}): Promise<Run> {
-  let stdout = '';
-  let stderr = '';
-  const io: CliIO = {
-    readStdin: async () => stdin,
-    readFile: async (p) => {
-      if (!(p in files)) throw Object.assign(new Error(`ENOENT: ${p}`), { code: 'ENOENT' });
-      return files[p];
-    },
-    stdout: (s) => void (stdout += s),
-    stderr: (s) => void (stderr += s),
-  };
-  const code = await runCli(argv, io);
-  return { code, stdout, stderr };
-}
 
 async function convert(from: string, to: string, input: unknown, extra: string[] = []): Promise<unknown[]> {
   const r = await cli(['convert', '--from', from, '--to', to, ...extra], JSON.stringify(input));

@@ -7,7 +7,7 @@
 import { spawnSync } from 'node:child_process';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { runCli, type CliIO } from '../../src/cli/main.ts';
+import { cli, type Run } from './cli-run.ts';
 import { MAX_INPUT_BYTES } from '../../src/cli/args.ts';
 import {
   apportion,
@@ -25,27 +25,6 @@ import {
   spring,
   type Quat,
 } from '../../src/lib/internals.ts';
-
-interface Run {
-  code: number;
-  stdout: string;
-  stderr: string;
-}
-
-async function cli(argv: string[], stdin = ''): Promise<Run> {
-  let stdout = '';
-  let stderr = '';
-  const io: CliIO = {
-    readStdin: async () => stdin,
-    readFile: async (p) => {
-      throw Object.assign(new Error(`ENOENT: ${p}`), { code: 'ENOENT' });
-    },
-    stdout: (s) => void (stdout += s),
-    stderr: (s) => void (stderr += s),
-  };
-  const code = await runCli(argv, io);
-  return { code, stdout, stderr };
-}
 
 /** Exit 2, exactly one line on stderr, nothing on stdout. */
 function expectBadInput(r: Run, message?: RegExp): void {

@@ -2,30 +2,8 @@
 import { spawnSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { runCli, type CliIO } from '../../src/cli/main.ts';
+import { cli } from './cli-run.ts';
 import { INTERP_METHODS, MAX_FRAMES, energy, getPreset, sampleCurve } from '../../src/lib/index.ts';
-
-interface Run {
-  code: number;
-  stdout: string;
-  stderr: string;
-}
-
-async function cli(argv: string[], stdin = '', files: Record<string, string> = {}): Promise<Run> {
-  let stdout = '';
-  let stderr = '';
-  const io: CliIO = {
-    readStdin: async () => stdin,
-    readFile: async (p) => {
-      if (!(p in files)) throw Object.assign(new Error(`ENOENT: ${p}`), { code: 'ENOENT' });
-      return files[p]!;
-    },
-    stdout: (s) => void (stdout += s),
-    stderr: (s) => void (stderr += s),
-  };
-  const code = await runCli(argv, io);
-  return { code, stdout, stderr };
-}
 
 interface Output {
   method: string;

@@ -1,22 +1,7 @@
 /** `interpolate --method spring` (issue 4): both solvers, their options, the JSON fields, and bad options. */
 import { describe, expect, it } from 'vitest';
-import { runCli, type CliIO } from '../../src/cli/main.ts';
+import { cli } from './cli-run.ts';
 import { energy, getPreset, spring } from '../../src/lib/index.ts';
-
-async function cli(argv: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
-  let stdout = '';
-  let stderr = '';
-  const io: CliIO = {
-    readStdin: async () => '',
-    readFile: async (p) => {
-      throw Object.assign(new Error(`ENOENT: ${p}`), { code: 'ENOENT' });
-    },
-    stdout: (s) => void (stdout += s),
-    stderr: (s) => void (stderr += s),
-  };
-  const code = await runCli(argv, io);
-  return { code, stdout, stderr };
-}
 
 describe('interpolate --method spring', () => {
   it('prints the fast solver\u2019s unit frames with energy = eq. 6.23 (l = 1, c_k = 1) on them, iterations and ms', async () => {
