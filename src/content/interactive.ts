@@ -58,9 +58,12 @@ export function startPredicts(root: ParentNode = document): void {
   }
 }
 
+/** A formula (`<math class="katex">`) or a symbol's mark in it: MathML elements, focusable like HTML's. */
+type Mark = HTMLElement | MathMLElement;
+
 /** Wires the glossary tooltip for every `[data-glossary]` symbol of the page; returns the tooltip element. */
 export function startGlossary(): HTMLElement | null {
-  const marks = [...document.querySelectorAll<HTMLElement>('[data-glossary]')];
+  const marks = [...document.querySelectorAll<Mark>('[data-glossary]')];
   if (!marks.length) return null;
   const tip = document.createElement('div');
   tip.className = 'glossary-tip';
@@ -69,16 +72,16 @@ export function startGlossary(): HTMLElement | null {
   tip.hidden = true;
   // Inside the main landmark, so all of the page's content is in a landmark (axe's `region` rule).
   (document.querySelector('main') ?? document.body).append(tip);
-  let owner: HTMLElement | null = null;
-  let shown: readonly HTMLElement[] = [];
+  let owner: Mark | null = null;
+  let shown: readonly Mark[] = [];
 
-  const formulas = new Set(marks.map((m) => m.closest<HTMLElement>('.katex')).filter((f): f is HTMLElement => !!f));
+  const formulas = new Set(marks.map((m) => m.closest<Mark>('.katex')).filter((f): f is Mark => !!f));
   for (const f of formulas) {
     f.tabIndex = 0;
     f.classList.add('has-symbols');
   }
 
-  const show = (anchor: HTMLElement, symbols: readonly HTMLElement[]) => {
+  const show = (anchor: Mark, symbols: readonly Mark[]) => {
     const seen = new Set<string>();
     tip.replaceChildren();
     for (const s of symbols) {
@@ -109,11 +112,11 @@ export function startGlossary(): HTMLElement | null {
     owner?.removeAttribute('aria-describedby');
     owner = null;
   };
-  const markOf = (t: EventTarget | null) => (t instanceof Element ? t.closest<HTMLElement>('[data-glossary]') : null);
+  const markOf = (t: EventTarget | null) => (t instanceof Element ? t.closest<Mark>('[data-glossary]') : null);
 
   document.addEventListener('mouseover', (e) => {
     const m = markOf(e.target);
-    if (m) show(m.closest<HTMLElement>('.katex') ?? m, [m]);
+    if (m) show(m.closest<Mark>('.katex') ?? m, [m]);
   });
   document.addEventListener('mouseout', (e) => {
     if (markOf(e.target) && !markOf(e.relatedTarget)) hide();
@@ -121,12 +124,12 @@ export function startGlossary(): HTMLElement | null {
   // A tap on a touch screen: show the tapped symbol (a tap elsewhere hides it, via focusout or this).
   document.addEventListener('click', (e) => {
     const m = markOf(e.target);
-    if (m) show(m.closest<HTMLElement>('.katex') ?? m, [m]);
+    if (m) show(m.closest<Mark>('.katex') ?? m, [m]);
     else if (!tip.hidden) hide();
   });
   document.addEventListener('focusin', (e) => {
-    const f = e.target instanceof HTMLElement && formulas.has(e.target) ? e.target : null;
-    if (f) show(f, [...f.querySelectorAll<HTMLElement>('[data-glossary]')]);
+    const f = e.target instanceof Element && formulas.has(e.target as Mark) ? (e.target as Mark) : null;
+    if (f) show(f, [...f.querySelectorAll<Mark>('[data-glossary]')]);
   });
   document.addEventListener('focusout', (e) => {
     if (e.target === owner) hide();

@@ -19,6 +19,9 @@
  *   around `\big(` (an opening bracket in TeX).
  * - KaTeX's thin and thick spaces (`\,` `\;`) are Unicode space characters in `<mtext>`, whose width
  *   depends on the font (and math fonts lack them): they become `<mspace>` of TeX's 3 mu and 5 mu.
+ * - Element count (a long chapter has about 700 formulas): KaTeX's `<span class="katex">` around each
+ *   `<math>` goes (the class moves onto `<math>`), and a row of a single token (`<mrow><mi>x</mi></mrow>`)
+ *   becomes the token.
  * - A prime is a superscript in KaTeX's MathML, which sets the font's prime (already a raised glyph) at
  *   script size, small and high: `q'` and `q'_1` become the letter followed by its prime.
  */
@@ -151,8 +154,12 @@ export function coreMathml(katexHtml: string, display: boolean): string {
   s = s.replace(/(<mrow>|<math[^>]*>|<mo(?: [^>]*)?>([^<]*)<\/mo>)<mo>([+−±∓])<\/mo>/g, (whole, before: string, prev: string | undefined, sign: string) =>
     prev !== undefined && CLOSERS.has(unescape(prev)) ? whole : `${before}<mo lspace="0em" rspace="0em">${sign}</mo>`,
   );
+  // A row of one token is the token (MathML Core lays both out alike); not for <mo>, whose form and
+  // spacing depend on its place among its siblings, nor a row with attributes (\sym's mark).
+  s = s.replace(/<mrow>(<(mi|mn|mtext)(?: [^>]*)?>[^<]*<\/\2>)<\/mrow>/g, '$1');
   if (!display) s = s.replace(/<math[\s\S]*<\/math>/, (math) => splitInline(math));
-  return s;
+  // KaTeX's wrapper <span class="katex"> goes: its class moves onto <math> (one element less per formula).
+  return s.replace(/^<span class="katex">(<math)([\s\S]*<\/math>)<\/span>$/, '$1 class="katex"$2');
 }
 
 /** How many boxes an inline formula can break into (its top-level rows after coreMathml). */

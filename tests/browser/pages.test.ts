@@ -3,8 +3,9 @@
  * server every module is its own request, so the requests show the import graph the build splits by:
  * a page of flat SVG figures must not reach three.js, the Spring solver, the curve engine, the
  * explorer or the GIF encoder; the explorer page fetches the GIF encoder only on export. Chapter 6 stays
- * under 12,000 elements (formulas as MathML only). The lazy loaders and the eager registry (the script
- * embed's) list the same classes.
+ * under 12,000 elements, counted as Lighthouse does (shadow roots included, once the first figures have
+ * mounted; formulas as MathML only). The lazy loaders and the eager registry (the script embed's) list
+ * the same classes.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
@@ -95,12 +96,24 @@ describe.skipIf(!hasChromium)('page loading', () => {
 
   it('chapter 6 has fewer than 12,000 elements at load, and its formulas are MathML only', async () => {
     const { page, errors } = await open('chapters/interpolation.html');
+    // As Lighthouse's dom-size counts them: every element, those in the widgets' shadow roots too, once
+    // the figures near the first screen have mounted (the count has stopped changing for a second).
+    const count = () =>
+      page.evaluate(() => {
+        const all = (root: Document | ShadowRoot): number =>
+          [...root.querySelectorAll('*')].reduce((n, e) => n + 1 + (e.shadowRoot ? all(e.shadowRoot) : 0), 0);
+        return all(document);
+      });
+    let elements = await count();
+    for (let i = 0, last = -1; i < 16 && elements !== last; i++) {
+      await page.waitForTimeout(1000);
+      [last, elements] = [elements, await count()];
+    }
     const r = await page.evaluate(() => ({
-      elements: document.getElementsByTagName('*').length,
       math: document.getElementsByTagName('math').length,
       katexHtml: document.querySelectorAll('.katex-html').length,
     }));
-    expect(r.elements).toBeLessThan(12_000);
+    expect(elements).toBeLessThan(12_000);
     expect(r.math).toBeGreaterThan(400);
     expect(r.katexHtml).toBe(0);
     expect(errors).toEqual([]);

@@ -84,7 +84,7 @@ describe('computed numbers {{ID}}', () => {
 describe('::: proof', () => {
   it('renders a collapsed details block whose summary starts with "Proof", Markdown and math inside', () => {
     const { html } = renderBody('::: proof\nLet $x$ be **real**.\n\n$$\na = b \\tag{6.1}\n$$\n:::\n\nAfter.');
-    expect(html).toMatch(/^<details class="proof">\n<summary>Proof<\/summary>\n<div class="proof-body">\n<p>Let <span class="katex">/);
+    expect(html).toMatch(/^<details class="proof">\n<summary>Proof<\/summary>\n<div class="proof-body">\n<p>Let <math class="katex"/);
     expect(html).toContain('<strong>real</strong>');
     expect(html).toContain('<div class="math-display" id="eq-6.1">');
     expect(html).toMatch(/<\/div>\n<\/details>\n<p>After\.<\/p>/);
@@ -92,7 +92,7 @@ describe('::: proof', () => {
 
   it('takes a title "of …" (with math) into the summary', () => {
     const { html } = renderBody('::: proof of proposition 31 ($K = 0$)\nBody.\n:::');
-    expect(html).toMatch(/<summary>Proof of proposition 31 \(<span class="katex">[\s\S]*\)<\/summary>/);
+    expect(html).toMatch(/<summary>Proof of proposition 31 \(<math class="katex"[\s\S]*\)<\/summary>/);
   });
 
   it('nests: a proof may hold a widget figure', () => {
@@ -116,7 +116,7 @@ describe('::: predict', () => {
     expect(html).toContain(`data-set="${'{"methods":"slerp,squad","frames":"100"}'.replace(/"/g, '&quot;')}"`);
     expect(html).toContain('<div class="predict-question">\n<p>Which curve will the <strong>R</strong> follow?</p>\n</div>');
     expect(html).toContain('<button type="button" class="predict-button" aria-expanded="false" aria-controls="predict-1-answer">Show me</button>');
-    expect(html).toMatch(/<div class="predict-answer" id="predict-1-answer" role="region" aria-label="Answer" hidden>\n<p>The <span class="katex">/);
+    expect(html).toMatch(/<div class="predict-answer" id="predict-1-answer" role="region" aria-label="Answer" hidden>\n<p>The <math class="katex"/);
   });
 
   it('aims at a figure named by for=, earlier on the page, and works without set', () => {
@@ -173,7 +173,7 @@ describe('glossary symbols', () => {
     const titles = new Map(Object.values(GLOSSARY).map((e) => [e.page, `Title of ${e.page}`]));
     const { html } = renderBody('::: glossary\n:::', { pageTitles: titles });
     expect(html.match(/<tr id="sym-/g)?.length).toBe(Object.keys(GLOSSARY).length);
-    expect(html).toContain('<tr id="sym-theta"><td class="glossary-symbol"><span class="katex">');
+    expect(html).toContain('<tr id="sym-theta"><td class="glossary-symbol"><math class="katex"');
     expect(html).toContain('<a href="rotational-modalities.html">Title of rotational-modalities</a>');
     expect(html).not.toContain('data-glossary');
     expect(() => renderBody('::: glossary\n:::', { pageTitles: new Map() })).toThrow(/names page "rotational-modalities", which does not exist/);

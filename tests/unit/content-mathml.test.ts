@@ -6,7 +6,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { typeset } from '../../src/content/math.ts';
-import { inlineRows, mathAlphanumeric } from '../../src/content/mathml.ts';
+import { coreMathml, inlineRows, mathAlphanumeric } from '../../src/content/mathml.ts';
 import { buildSite } from '../../src/content/site.ts';
 
 describe('KaTeX MathML for MathML Core', () => {
@@ -54,8 +54,22 @@ describe('KaTeX MathML for MathML Core', () => {
     expect(typeset('\\bar q', false)).toContain('<mo>¯</mo>');
   });
 
+  it('spends one element per formula and per token: no wrapper span, no row around a single token', () => {
+    const x = typeset('x', false);
+    expect(x).toBe('<math class="katex" xmlns="http://www.w3.org/1998/Math/MathML"><mi>x</mi></math>');
+    // a_{12}: KaTeX puts the subscript in a row of one token.
+    const s = typeset('a_{12} = b', true);
+    expect(s).toContain('<msub><mi>a</mi><mn>12</mn></msub>');
+    expect(s).not.toContain('<span');
+    // A row around one operator stays (an operator's form and spacing depend on its siblings).
+    const row = coreMathml('<span class="katex"><math><mrow><mi>a</mi><mrow><mo>∗</mo></mrow><mrow><mn>2</mn></mrow></mrow></math></span>', true);
+    expect(row).toBe('<math class="katex"><mrow><mi>a</mi><mrow><mo>∗</mo></mrow><mn>2</mn></mrow></math>');
+    // A row with attributes stays (\sym's mark on more than one token).
+    expect(coreMathml('<span class="katex"><math><mrow data-glossary="q"><mi>q</mi></mrow></math></span>', false)).toContain('<mrow data-glossary="q"><mi>q</mi></mrow>');
+  });
+
   it('sets a display number as text after the formula, with or without parentheses', () => {
-    expect(typeset('x \\tag{6.14}', true)).toMatch(/<\/math><\/span><span class="eq-tag">\(6\.14\)<\/span>$/);
+    expect(typeset('x \\tag{6.14}', true)).toMatch(/<\/math><span class="eq-tag">\(6\.14\)<\/span>$/);
     expect(typeset('x \\tag*{A}', true)).toMatch(/<span class="eq-tag">A<\/span>$/);
     expect(typeset('x \\tag{6.14}', true)).not.toContain('6.14)</mtext>');
   });

@@ -37,18 +37,18 @@ describe('math', () => {
 
   it('keeps punctuation after a one-box formula on its line, and after a longer one in the text', () => {
     const short = renderBody('the derivation of $s_i$. Next').html;
-    expect(short).toMatch(/<span class="math-nobr"><span class="katex">[\s\S]*<\/span>\.<\/span> Next/);
+    expect(short).toMatch(/<span class="math-nobr"><math class="katex"[\s\S]*<\/math>\.<\/span> Next/);
     const long = renderBody('so $a = b + c$, and').html;
     expect(long).not.toContain('math-nobr');
-    expect(long).toMatch(/<\/span>, and/);
+    expect(long).toMatch(/<\/math>, and/);
     expect(renderBody('$x$ y').html).not.toContain('math-nobr');
   });
 
   it('renders a $$ block with \\tag as a numbered display equation with an anchor', () => {
     const { html } = renderBody('$$\n\\Slerp(p,q,h) = p(p^*q)^h \\tag{6.4}\n$$\n');
     expect(html).toContain('<div class="math-display" id="eq-6.4">');
-    expect(html).toContain('<math xmlns="http://www.w3.org/1998/Math/MathML" display="block">');
-    expect(html).toContain('</math></span><span class="eq-tag">(6.4)</span></div>');
+    expect(html).toContain('<math class="katex" xmlns="http://www.w3.org/1998/Math/MathML" display="block">');
+    expect(html).toContain('</math><span class="eq-tag">(6.4)</span></div>');
     expect(equationTag('x \\tag{3.4}')).toBe('3.4');
   });
 
@@ -82,7 +82,7 @@ describe('widget directives', () => {
     const { html, widgets } = renderBody(src);
     expect(html).toContain('<figure class="widget wide" id="fig-5.1" data-widget="quat-explorer" data-contexts="3">');
     expect(html).toContain('<template><quat-explorer preset="table51" methods="slerp,squad" frames="550"></quat-explorer></template>');
-    expect(html).toMatch(/<figcaption>Figure 5\.1: the <span class="katex">/);
+    expect(html).toMatch(/<figcaption>Figure 5\.1: the <math class="katex"/);
     expect(widgets).toEqual([
       { id: 'quat-explorer', attrs: { preset: 'table51', methods: 'slerp,squad', frames: '550' }, line: 1, figureId: 'fig-5.1' },
     ]);
