@@ -131,7 +131,8 @@ function blockRule(state: StateBlock, startLine: number, endLine: number, silent
     open.map = [startLine, close + 1];
     open.meta = meta as unknown as Record<string, unknown>;
     nested(state, startLine + 1, sep);
-    state.push('predict_answer_open', 'div', 1).meta = meta as unknown as Record<string, unknown>;
+    // Closes the question's <div> and opens the answer's: the depth stays (predict_close ends the block).
+    state.push('predict_answer_open', 'div', 0).meta = meta as unknown as Record<string, unknown>;
     nested(state, sep + 1, close);
     state.push('predict_close', 'aside', -1);
   }

@@ -174,14 +174,16 @@ function start(): void {
   figures.forEach((f) => io.observe(f));
 }
 
+/** The boxes that may be wider than the column: displays, prose tables and code blocks. */
+const BOXES = '.math-display, .prose-run > table, .prose-run > pre';
+
 /**
  * A display, table or code block still wider than its box scrolls sideways inside it: it gets the class
  * `scrolls` (prose.css shows edge shadows and a scroll bar there) and a tab stop with a name, so a keyboard
  * can scroll it too (axe `scrollable-region-focusable`). Boxes that fit get neither, so Tab does not stop
  * at every equation.
  */
-function markScrollers(): void {
-  const boxes = [...document.querySelectorAll<HTMLElement>('.math-display, .prose > table, .prose > pre')];
+function markScrollers(boxes: readonly HTMLElement[]): void {
   const wide = boxes.map((b) => b.scrollWidth > b.clientWidth + 1);
   boxes.forEach((b, i) => {
     b.classList.toggle('scrolls', wide[i]);
@@ -201,14 +203,38 @@ function markScrollers(): void {
   });
 }
 
+let markPass = 0;
+
+/**
+ * Marks every box, one run of prose (`.prose-run`, src/content/render.ts) per task, nearest the viewport
+ * first: measuring a box lays out its run, which the browser skips while it is far from view
+ * (`content-visibility: auto`), so measuring them all at once would be the long layout the runs avoid.
+ * A newer pass (a resize) stops an older one.
+ */
+async function markAllScrollers(): Promise<void> {
+  const pass = ++markPass;
+  const all = [...document.querySelectorAll<HTMLElement>(BOXES)];
+  const runs = new Map<Element | null, HTMLElement[]>();
+  for (const b of all) {
+    const run = b.closest('.prose-run');
+    runs.set(run, [...(runs.get(run) ?? []), b]);
+  }
+  const order = [...runs.keys()].sort((a, b) => (a ? distance(a as HTMLElement) : -1) - (b ? distance(b as HTMLElement) : -1));
+  for (const run of order) {
+    markScrollers(runs.get(run)!);
+    await yieldToMain();
+    if (pass !== markPass) return;
+  }
+}
+
 /** Marks the scrolling boxes once the fonts are in (they change the formulas' widths) and again on resize. */
 function startScrollers(): void {
-  void (document.fonts?.ready ?? Promise.resolve()).then(markScrollers);
+  void (document.fonts?.ready ?? Promise.resolve()).then(markAllScrollers);
   let pending = false;
   addEventListener('resize', () => {
     if (pending) return;
     pending = true;
-    requestAnimationFrame(() => ((pending = false), markScrollers()));
+    requestAnimationFrame(() => ((pending = false), void markAllScrollers()));
   });
 }
 

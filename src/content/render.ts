@@ -51,7 +51,39 @@ export function createMarkdown(): Markdown {
   md.disable('replacements');
   md.use(mathPlugin).use(directivePlugin).use(blocksPlugin).use(computedPlugin).use(headingsPlugin);
   md.core.ruler.push('lead_in', leadIn);
+  md.core.ruler.push('sections', sections);
   return md;
+}
+
+/** The class of a run of prose between headings and figures (see `sections`). */
+const SECTION_CLASS = 'prose-run';
+
+/**
+ * Groups the article's top-level blocks between headings and figures into `<div class="prose-run">`, which
+ * prose.css gives `content-visibility: auto`: the browser lays out and paints only the runs near the
+ * viewport. A long chapter's MathML took one layout of about half a second at load (and again when the
+ * math font arrived); now only its first screen does. Headings and figures stay outside the runs, so the
+ * contents column's section tracking and the figures' mounting (src/content/page.ts) see real positions.
+ */
+function sections(state: { tokens: Token[]; Token: new (type: string, tag: string, nesting: 0 | 1 | -1) => Token }): void {
+  const out: Token[] = [];
+  let open = false;
+  const html = (content: string) => {
+    const t = new state.Token('html_block', '', 0);
+    t.content = content;
+    return t;
+  };
+  for (const t of state.tokens) {
+    if (t.level === 0 && t.nesting >= 0) {
+      const outside = t.type === 'heading_open' || t.type === 'widget_open';
+      if (outside && open) out.push(html('</div>\n'));
+      else if (!outside && !open) out.push(html(`<div class="${SECTION_CLASS}">\n`));
+      open = !outside;
+    }
+    out.push(t);
+  }
+  if (open) out.push(html('</div>\n'));
+  state.tokens = out;
 }
 
 /**

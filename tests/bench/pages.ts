@@ -1,7 +1,8 @@
 /**
  * Page weight and Lighthouse (issue 12): builds the site (`npm run build`), serves `dist/` with gzip
  * (tests/bench/serve.ts) and runs Lighthouse 12 on Debian's Chromium, mobile (Lighthouse's default:
- * a mid-range phone, simulated slow 4G and a 4× slower CPU) and desktop, for the explorer, chapter 6,
+ * a mid-range phone, simulated slow 4G and a 4× slower CPU), desktop, and mobile with the CPU slowdown
+ * calibrated to this machine (`mobile-calibrated`, below), for the explorer, chapter 6,
  * chapter 7 and a page with one flat diagram (chapter 2's conventions). Per page and form factor it
  * writes the three scores, LCP, TBT, CLS, the DOM size, the longest main-thread task and the bytes
  * transferred (all, and JavaScript, gzipped as served; `js_before_three_bytes` leaves out the three.js
@@ -10,7 +11,7 @@
  *   npm run bench:pages                      (about 10 minutes on a 2-core machine, half of it the long-task pass)
  *   npm run bench:pages -- --no-build        (measure the dist/ already built)
  *   npm run bench:pages -- --runs 3          (medians of three Lighthouse runs per page)
- *   npm run bench:pages -- --only chapter6   (one page; --form mobile: one form factor)
+ *   npm run bench:pages -- --only chapter6   (one page; --form mobile: one form factor, or desktop, mobile-calibrated)
  *   npm run bench:pages -- --no-build --dist /tmp/old-dist   (another build, e.g. of an older commit)
  *   npm run bench:pages -- --tasks-only      (only the long-task pass below, on every page)
  *   npm run bench:pages -- --no-tasks        (only Lighthouse)
@@ -24,6 +25,12 @@
  * `long_tasks` in the same JSON; `tasks_over_200ms` sums them over the pages.
  *
  * `loadavg_1min` is the machine's load average at the start, after Lighthouse and at the end.
+ *
+ * Lighthouse's 4× CPU slowdown assumes a host of benchmarkIndex about 1,500 (a high-end desktop); on a
+ * slower host Lighthouse warns that the score suffers and its throttling documentation asks for a
+ * calibrated multiplier. `mobile-calibrated` takes it from the host's measured benchmarkIndex by the
+ * table of Lighthouse's calculator (`calibratedCpuMultiplier`); each result lists `benchmark_index`,
+ * `cpu_multiplier` and Lighthouse's `warnings`. Both mobile forms are written: compare pages within a form.
  *
  * Lighthouse's simulated throttling scales the tasks it observes, so a machine busy with other work
  * reports more blocking time than an idle one: compare figures from one run, and read `max_task_ms`
@@ -60,7 +67,7 @@ const isThreeChunk = (url: string) => /\/assets\/three-[\w-]+\.js$/.test(new URL
 
 export interface PageFigures {
   page: string;
-  form: 'mobile' | 'desktop';
+  form: Form;
   performance: number;
   accessibility: number;
   best_practices: number;
@@ -75,6 +82,33 @@ export interface PageFigures {
   js_requests: number;
   /** Audits of the accessibility and best-practices categories that did not pass (id: title). */
   failing: string[];
+  /** Lighthouse's estimate of the host CPU's power (`environment.benchmarkIndex`; its mid-tier-mobile target under 4× is about 1,533 / 4). */
+  benchmark_index: number;
+  /** The CPU slowdown Lighthouse simulated. */
+  cpu_multiplier: number;
+  /** Lighthouse's run warnings (e.g. that the host CPU is slower than it expects). */
+  warnings: string[];
+}
+
+/**
+ * The forms measured: Lighthouse's mobile default (4× CPU slowdown), desktop, and mobile with the CPU
+ * slowdown calibrated to this machine as Lighthouse's throttling documentation asks for a host whose
+ * benchmarkIndex is out of the expected range (docs/throttling.md, "Calibrating the CPU slowdown").
+ */
+type Form = 'mobile' | 'desktop' | 'mobile-calibrated';
+const FORMS: readonly Form[] = ['mobile', 'desktop', 'mobile-calibrated'];
+
+/**
+ * The CPU slowdown that makes a host of Lighthouse benchmarkIndex `bi` emulate Lighthouse's mid-tier
+ * mobile target, by the breakpoints of the calibration table Lighthouse's throttling documentation
+ * links (its CPU-throttling calculator): 4× at 1,533 (a typical high-end desktop), 3× at 1,300, 2× at
+ * 800, 1× at 150, linear between them; a host slower than the target itself is not slowed down (1×).
+ */
+export function calibratedCpuMultiplier(bi: number): number {
+  if (!Number.isFinite(bi) || bi <= 150) return 1;
+  if (bi < 800) return 1 + (bi - 150) / 650;
+  if (bi < 1300) return 2 + (bi - 800) / 500;
+  return 3 + (bi - 1300) / 233;
 }
 
 interface NetworkItem {
@@ -84,7 +118,7 @@ interface NetworkItem {
   mimeType?: string;
 }
 
-function figures(page: string, form: 'mobile' | 'desktop', lhr: LhResult): PageFigures {
+function figures(page: string, form: Form, lhr: LhResult): PageFigures {
   const audit = (id: string) => lhr.audits[id];
   const num = (id: string) => {
     const v = audit(id)?.numericValue;
@@ -124,6 +158,9 @@ function figures(page: string, form: 'mobile' | 'desktop', lhr: LhResult): PageF
     js_before_three_bytes: bytes(js.filter((r) => !isThreeChunk(r.url))),
     js_requests: js.length,
     failing,
+    benchmark_index: Math.round(lhr.environment.benchmarkIndex),
+    cpu_multiplier: Math.round(lhr.configSettings.throttling.cpuSlowdownMultiplier * 100) / 100,
+    warnings: lhr.runWarnings.map(String),
   };
 }
 
@@ -166,13 +203,15 @@ async function longTasks(siteUrl: string, paths: readonly string[], cpu: number)
       if (cpu > 1) await (await ctx.newCDPSession(page)).send('Emulation.setCPUThrottlingRate', { rate: cpu });
       await page.goto(siteUrl + path, { waitUntil: 'load', timeout: 90_000 });
       await page.waitForTimeout(3000);
-      const height = await page.evaluate(() => document.documentElement.scrollHeight);
-      for (let y = 0; y < height - 844; ) {
-        y = Math.min(height - 844, y + 844);
+      // Read again at every step: runs of prose far from view have estimated heights until first shown.
+      const pageHeight = () => page.evaluate(() => document.documentElement.scrollHeight);
+      for (let y = 0; y < (await pageHeight()) - 844; ) {
+        y = Math.min((await pageHeight()) - 844, y + 844);
         await page.evaluate((top) => scrollTo(0, top), y);
         await page.waitForTimeout(900);
       }
       await page.waitForTimeout(1500);
+      const height = await pageHeight();
       const tasks = await page.evaluate(() => (window as unknown as { __longTasks: [number, number, number][] }).__longTasks);
       out.push({
         path,
@@ -200,11 +239,13 @@ function medianFigures(runs: PageFigures[]): PageFigures {
  * One Lighthouse run. A machine crowded by other work can make Chromium miss Lighthouse's fixed 30 s
  * protocol timeout; such a run is tried again, up to three times in all.
  */
-async function audit(port: number, url: string, form: 'mobile' | 'desktop'): Promise<LhResult> {
+async function audit(port: number, url: string, form: Form, cpuMultiplier?: number): Promise<LhResult> {
   for (let attempt = 1; ; attempt++) {
+    // Lighthouse deep-merges a partial `throttling` of the flags into the mobile preset (as its CLI's --throttling.cpuSlowdownMultiplier).
+    const throttling = cpuMultiplier === undefined ? {} : { throttling: { cpuSlowdownMultiplier: cpuMultiplier } as NonNullable<Parameters<typeof lighthouse>[1]>['throttling'] };
     const res = await lighthouse(
       url,
-      { port, output: 'json', logLevel: 'error', onlyCategories: [...CATEGORIES], maxWaitForLoad: 90_000 },
+      { port, output: 'json', logLevel: 'error', onlyCategories: [...CATEGORIES], maxWaitForLoad: 90_000, ...throttling },
       form === 'desktop' ? desktopConfig : undefined,
     );
     if (!res) throw new Error(`lighthouse returned nothing for ${url}`);
@@ -240,14 +281,24 @@ async function main(): Promise<void> {
   let chromeKilled = false;
   try {
     const formAt = args.indexOf('--form');
-    const forms = formAt >= 0 ? [args[formAt + 1] as 'mobile' | 'desktop'] : (['mobile', 'desktop'] as const);
+    const forms = formAt >= 0 ? [args[formAt + 1] as Form] : FORMS;
+    for (const f of forms) if (!FORMS.includes(f)) throw new Error(`--form: no form ${f} (forms: ${FORMS.join(', ')})`);
+    // The calibrated runs use the median benchmarkIndex of the runs so far (a mobile run first, if none yet).
+    const indexes: number[] = [];
     for (const form of chrome ? forms : []) {
+      if (form === 'mobile-calibrated' && !indexes.length) {
+        process.stderr.write('lighthouse mobile (for the benchmarkIndex) ...\n');
+        indexes.push((await audit(chrome!.port, site.url + PAGES.flat, 'mobile')).environment.benchmarkIndex);
+      }
+      const multiplier = form === 'mobile-calibrated' ? calibratedCpuMultiplier(median(indexes)) : undefined;
       for (const page of only) {
         const all: PageFigures[] = [];
         for (let r = 0; r < runs; r++) {
-          process.stderr.write(`lighthouse ${form} ${page} (${r + 1}/${runs}) ...\n`);
+          process.stderr.write(`lighthouse ${form} ${page} (${r + 1}/${runs})${multiplier === undefined ? '' : ` at ${multiplier.toFixed(2)}× CPU`} ...\n`);
           try {
-            all.push(figures(page, form, await audit(chrome!.port, site.url + PAGES[page], form)));
+            const fig = figures(page, form, await audit(chrome!.port, site.url + PAGES[page], form, multiplier));
+            if (form !== 'mobile-calibrated') indexes.push(fig.benchmark_index);
+            all.push(fig);
           } catch (e) {
             // One page's failure (a crowded machine) does not cost the figures of the others.
             process.stderr.write(`  ${e instanceof Error ? e.message : String(e)}\n`);

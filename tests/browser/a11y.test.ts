@@ -23,9 +23,10 @@ const PAGES = [
 
 /** Scrolls a page from top to bottom in steps a figure's mounting margin (600 px) cannot miss, then back up. */
 async function scrollThrough(page: Page): Promise<void> {
-  const height = await page.evaluate(() => document.documentElement.scrollHeight);
+  // The height is read again at every step: a run of prose far from view has an estimated height until
+  // it is first shown (content-visibility: auto, src/content/prose.css).
   const step = (await page.evaluate(() => innerHeight)) + 500;
-  for (let y = 0; y < height; y += step) {
+  for (let y = 0; y < (await page.evaluate(() => document.documentElement.scrollHeight)); y += step) {
     await page.evaluate((top) => scrollTo(0, top), y);
     await page.waitForTimeout(80);
   }
@@ -45,7 +46,7 @@ interface BoxReport {
 /** Every display, prose table and code block: does it fit, and if not, does it scroll visibly and take focus? */
 function boxes(page: Page): Promise<BoxReport[]> {
   return page.evaluate(() =>
-    [...document.querySelectorAll<HTMLElement>('.math-display, .prose > table, .prose > pre')].map((b) => {
+    [...document.querySelectorAll<HTMLElement>('.math-display, .prose-run > table, .prose-run > pre')].map((b) => {
       const cs = getComputedStyle(b);
       // The number (6.14) is text after the MathML formula (src/content/math.ts): it must not sit on it.
       const tr = b.querySelector<HTMLElement>('.eq-tag')?.getBoundingClientRect();

@@ -84,7 +84,7 @@ describe('computed numbers {{ID}}', () => {
 describe('::: proof', () => {
   it('renders a collapsed details block whose summary starts with "Proof", Markdown and math inside', () => {
     const { html } = renderBody('::: proof\nLet $x$ be **real**.\n\n$$\na = b \\tag{6.1}\n$$\n:::\n\nAfter.');
-    expect(html).toMatch(/^<details class="proof">\n<summary>Proof<\/summary>\n<div class="proof-body">\n<p>Let <math class="katex"/);
+    expect(html).toMatch(/^<div class="prose-run">\n<details class="proof">\n<summary>Proof<\/summary>\n<div class="proof-body">\n<p>Let <math class="katex"/);
     expect(html).toContain('<strong>real</strong>');
     expect(html).toContain('<div class="math-display" id="eq-6.1">');
     expect(html).toMatch(/<\/div>\n<\/details>\n<p>After\.<\/p>/);

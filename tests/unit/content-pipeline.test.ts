@@ -173,3 +173,48 @@ describe('headings and front matter', () => {
     expect(displayTitle({ ...base, number: '', title: 'Contents' })).toBe('Contents');
   });
 });
+
+describe('runs of prose', () => {
+  it('groups the blocks between headings and figures into prose runs, and leaves headings and figures outside', () => {
+    const md = [
+      'Intro with $x$.',
+      '',
+      '## First',
+      '',
+      'One.',
+      '',
+      '$$\nx = 1\n$$',
+      '',
+      '::: predict',
+      'Guess?',
+      '---',
+      'This.',
+      ':::',
+      '',
+      '::: widget quat-explorer preset=table51\nFigure 5.1: the explorer.\n:::',
+      '',
+      'After the figure.',
+      '',
+      '### Second',
+      '',
+      '- a',
+      '- b',
+    ].join('\n');
+    const { html } = renderBody(md);
+    // Top-level structure, inner HTML left out: run, h2, run (paragraph, display, predict), figure, run, h3, run.
+    const top: string[] = [];
+    const re = /<(\/?)(div|h2|h3|figure|details|aside)\b[^>]*>/g;
+    let depth = 0;
+    for (let m = re.exec(html); m; m = re.exec(html)) {
+      if (m[1]) depth--;
+      else {
+        if (depth === 0) top.push(m[2] === 'div' ? (/class="prose-run"/.test(m[0]) ? 'run' : 'div') : m[2]);
+        depth++;
+      }
+    }
+    expect(top).toEqual(['run', 'h2', 'run', 'figure', 'run', 'h3', 'run']);
+    expect(depth).toBe(0);
+    // A predict block is one block of a run: its question, answer and the run all close.
+    expect(html).toMatch(/<div class="prose-run">\n<p>One\.<\/p>\n<div class="math-display">[\s\S]*<div class="predict"[\s\S]*<\/div>\n<\/div>\n<\/div>\n<figure/);
+  });
+});
