@@ -2,6 +2,7 @@
 import { axisBottom, axisLeft, line, scaleLinear, scaleLog, select } from 'd3';
 import type { ScaleLinear, ScaleLogarithmic } from 'd3';
 import { formatNumber } from './format.ts';
+import { watchWidth } from './width.ts';
 
 /** One solver run: energy after each reported iteration. */
 export interface EnergySeries {
@@ -29,6 +30,8 @@ export interface EnergyData {
 export interface EnergyChartOptions {
   readonly height?: number;
   readonly title?: string;
+  /** As the velocity chart's: called instead of redrawing on a new width; the chart then never reads the layout. */
+  readonly onResize?: () => void;
 }
 
 export interface EnergyChart {
@@ -99,19 +102,19 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
   let data: EnergyData = { series: [] };
   let lastAxes = '';
 
-  /**
-   * The container's width, read once and then again only when the ResizeObserver reports a change:
-   * reading clientWidth on every draw forces a synchronous layout when other widgets have just
-   * written to the page, which a drag does every frame.
-   */
-  let knownWidth = -1;
+  /** The container's width (width.ts); absent when drawing into a given `<svg>`. */
+  const size = ownsSvg ? watchWidth(target as HTMLElement, () => (opts.onResize ? opts.onResize() : draw())) : undefined;
+  /** The width to draw at, or −1 while a caller-scheduled chart waits for its first width. */
   function measuredWidth(): number {
-    if (knownWidth <= 0 || !ro) knownWidth = Math.round(ownsSvg ? (target as HTMLElement).clientWidth : svgEl.clientWidth);
-    return knownWidth;
+    if (!size) return Math.round(svgEl.clientWidth);
+    if (opts.onResize) return size.known;
+    return size.read();
   }
 
   function draw(): void {
-    const width = Math.max(200, measuredWidth() || 400);
+    const measured = measuredWidth();
+    if (measured < 0) return;
+    const width = Math.max(200, measured || 400);
     svg.attr('width', width).attr('height', height).attr('viewBox', `0 0 ${width} ${height}`);
     root.attr('transform', `translate(${MARGIN.left},${MARGIN.top})`);
     const w = width - MARGIN.left - MARGIN.right;
@@ -280,11 +283,8 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
       .join('tspan').attr('x', w / 2).attr('dy', (_, i) => (i === 0 ? '-0.2em' : '1.3em')).text((d) => d);
   }
 
-  const ro = ownsSvg && typeof ResizeObserver !== 'undefined' ? new ResizeObserver(() => {
-        knownWidth = -1;
-        draw();
-      }) : undefined;
-  ro?.observe(target as HTMLElement);
+  // The height at once, so the page's layout does not move when the first draw comes.
+  svg.attr('height', height);
   draw();
 
   return {
@@ -294,11 +294,10 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
       draw();
     },
     resize() {
-      knownWidth = -1;
       draw();
     },
     dispose() {
-      ro?.disconnect();
+      size?.dispose();
       if (ownsSvg) svgEl.remove();
       else svg.selectAll('*').remove();
     },

@@ -6,6 +6,7 @@
  */
 import { axisBottom, scaleLinear, select } from 'd3';
 import { formatNumber } from './format.ts';
+import { watchWidth } from './width.ts';
 
 export interface TimelineKey {
   readonly t: number;
@@ -71,8 +72,17 @@ function makeMark(): MarkElement {
   return g;
 }
 
+export interface TimelineChartOptions {
+  /**
+   * Called instead of redrawing when the container's width changes; the caller redraws (`update`) when it
+   * suits it. With it the chart reads no layout until the first width is reported (a hit test before
+   * then measures), and draws nothing before.
+   */
+  readonly onResize?: () => void;
+}
+
 /** Draws the timeline into `target`, following its width. */
-export function createTimelineChart(target: HTMLElement): TimelineChart {
+export function createTimelineChart(target: HTMLElement, opts: TimelineChartOptions = {}): TimelineChart {
   const svgEl = document.createElementNS(SVG_NS, 'svg') as SVGSVGElement;
   target.append(svgEl);
   const svg = select(svgEl).attr('class', 'quat-chart quat-timeline').attr('height', HEIGHT);
@@ -87,12 +97,14 @@ export function createTimelineChart(target: HTMLElement): TimelineChart {
   let width = 0;
   const trackY = (HEIGHT - MARGIN.top - MARGIN.bottom) / 2;
 
-  /** The container's width, read again only after the ResizeObserver reported a change (a read forces a layout). */
-  let knownWidth = -1;
+  const size = watchWidth(target, () => (opts.onResize ? opts.onResize() : draw()));
   let lastAxis = '';
-  function draw(): void {
-    if (knownWidth <= 0 || !ro) knownWidth = Math.round(target.clientWidth);
-    width = Math.max(160, knownWidth || 480);
+  let drawn = false;
+  function draw(force = false): void {
+    const known = opts.onResize && !force ? size.known : size.read();
+    if (known < 0) return;
+    drawn = true;
+    width = Math.max(160, known || 480);
     svg.attr('width', width).attr('viewBox', `0 0 ${width} ${HEIGHT}`);
     const w = width - MARGIN.left - MARGIN.right;
     const ts = data.keys.map((k) => k.t);
@@ -151,14 +163,16 @@ export function createTimelineChart(target: HTMLElement): TimelineChart {
     cursor.attr('display', null).attr('x1', px).attr('x2', px).attr('y1', trackY - 16).attr('y2', trackY + 16);
   }
 
-  const ro = typeof ResizeObserver !== 'undefined' ? new ResizeObserver(() => {
-        knownWidth = -1;
-        draw();
-      }) : undefined;
-  ro?.observe(target);
   draw();
 
-  const left = () => svgEl.getBoundingClientRect().left + MARGIN.left;
+  /** Before the first reported width a hit test measures and draws now (an interaction may read the layout). */
+  const ready = (): void => {
+    if (!drawn) draw(true);
+  };
+  const left = () => {
+    ready();
+    return svgEl.getBoundingClientRect().left + MARGIN.left;
+  };
   return {
     svg: svgEl,
     update(next) {
@@ -167,11 +181,12 @@ export function createTimelineChart(target: HTMLElement): TimelineChart {
     },
     setCursor(t) {
       data = { ...data, cursor: t };
-      placeCursor();
+      if (drawn) placeCursor();
     },
     timeAt: (clientX) => x.invert(clientX - left()),
     clientX: (t) => left() + x(t),
     clientPointOfKey(i) {
+      ready();
       const k = data.keys[i];
       if (!k) return null;
       const r = svgEl.getBoundingClientRect();
@@ -192,7 +207,7 @@ export function createTimelineChart(target: HTMLElement): TimelineChart {
       return best;
     },
     dispose() {
-      ro?.disconnect();
+      size.dispose();
       svgEl.remove();
     },
   };

@@ -3,6 +3,7 @@ import { axisBottom, axisLeft, line, max, pointer, scaleLinear, select, symbolAs
 import type { Selection } from 'd3';
 import { decimateToPixels } from './decimate.ts';
 import { formatNumber } from './format.ts';
+import { watchWidth } from './width.ts';
 
 /** One method's velocity graph. */
 export interface VelocitySeries {
@@ -42,6 +43,12 @@ export interface VelocityChartOptions {
   readonly title?: string;
   /** The y axis's label (default V(qᵢ)); values may then be negative too, e.g. a difference of two velocities. */
   readonly yLabel?: string;
+  /**
+   * Called instead of redrawing when the container's width changes; the caller then redraws (`update`)
+   * when it suits it (a widget spreads its charts' draws over frames: src/widgets/draw-gate.ts). With it
+   * the chart never reads the layout itself, and draws nothing before the first width is reported.
+   */
+  readonly onResize?: () => void;
 }
 
 export interface VelocityChart {
@@ -82,6 +89,27 @@ function asteriskAt(cx: number, cy: number): string {
   let d = '';
   for (const [x0, y0, x1, y1] of ASTERISK) d += `M${(cx + x0).toFixed(1)},${(cy + y0).toFixed(1)}L${(cx + x1).toFixed(1)},${(cy + y1).toFixed(1)}`;
   return d;
+}
+
+let measureCtx: CanvasRenderingContext2D | null | undefined;
+
+/**
+ * The advance width of `text` set in `el`'s font. A canvas measures it from the computed style alone;
+ * `getComputedTextLength` lays the page out first (tens of ms when the chart was just built).
+ */
+function textLength(el: SVGTextElement, text: string): number {
+  if (!el.isConnected) return 0;
+  try {
+    measureCtx ??= document.createElement('canvas').getContext('2d');
+    if (measureCtx) {
+      const cs = getComputedStyle(el);
+      measureCtx.font = `${cs.fontStyle} ${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
+      return measureCtx.measureText(text).width;
+    }
+    return el.getComputedTextLength();
+  } catch {
+    return 0;
+  }
 }
 
 /** Draws the velocity graph into `target` (an `<svg>`, or a container that receives one). */
@@ -128,7 +156,7 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
   let lastAxes = '';
   let lastLegend = '';
   let legendRows = 1;
-  /** Label widths by text: measuring forces a layout, so each label is measured once. */
+  /** Label widths by text, each measured once. */
   const labelWidth = new Map<string, number>();
 
   function frameCount(): number {
@@ -137,20 +165,19 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
     return n;
   }
 
-  /**
-   * The container's width, read once and then again only when the ResizeObserver reports a change:
-   * reading clientWidth on every draw forces a synchronous layout when other widgets have just
-   * written to the page, which a drag does every frame.
-   */
-  let knownWidth = -1;
-  let knownPadding: [number, number] | undefined;
+  /** The container's width and padding (width.ts); absent when drawing into a given `<svg>`. */
+  const size = ownsSvg ? watchWidth(target as HTMLElement, () => (opts.onResize ? opts.onResize() : draw())) : undefined;
+  /** The width to draw at, or −1 while a caller-scheduled chart waits for its first width. */
   function measuredWidth(): number {
-    if (knownWidth <= 0 || !ro) knownWidth = Math.round(ownsSvg ? (target as HTMLElement).clientWidth : svgEl.clientWidth);
-    return knownWidth;
+    if (!size) return Math.round(svgEl.clientWidth);
+    if (opts.onResize) return size.known;
+    return size.read();
   }
 
   function draw(): void {
-    width = Math.max(200, measuredWidth() || 480);
+    const measured = measuredWidth();
+    if (measured < 0) return;
+    width = Math.max(200, measured || 480);
     svg.attr('width', width).attr('height', height).attr('viewBox', `0 0 ${width} ${height}`);
     const w = width - MARGIN.left - MARGIN.right;
     // The legend first: a legend wider than the plot wraps into rows, and each further row takes
@@ -247,12 +274,9 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
     if (cursorDiv) {
       // The SVG is the container's first block child: its origin is the container's padding corner.
       // (Padding read with the width: once per resize, not per draw.)
-      if (knownPadding === undefined || knownWidth <= 0 || !ro) {
-        const cs = getComputedStyle(target as HTMLElement);
-        knownPadding = [parseFloat(cs.paddingLeft) || 0, parseFloat(cs.paddingTop) || 0];
-      }
-      originX = knownPadding[0] + MARGIN.left;
-      originY = knownPadding[1] + top;
+      const padding = size?.padding ?? [0, 0];
+      originX = padding[0] + MARGIN.left;
+      originY = padding[1] + top;
       cursorDiv.style.top = `${originY}px`;
       cursorDiv.style.height = `${h}px`;
     }
@@ -284,11 +308,7 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
       const text = t.textContent ?? '';
       let tw = labelWidth.get(text);
       if (tw === undefined || tw === 0) {
-        try {
-          tw = t.getComputedTextLength();
-        } catch {
-          tw = 0;
-        }
+        tw = textLength(t, text);
         if (!(tw > 0)) tw = text.length * 7;
         else labelWidth.set(text, tw);
       }
@@ -363,12 +383,8 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
   }
   overlay.on('pointermove', onMove).on('pointerleave', onLeave);
 
-  const ro = ownsSvg && typeof ResizeObserver !== 'undefined' ? new ResizeObserver(() => {
-        knownWidth = -1;
-        knownPadding = undefined;
-        draw();
-      }) : undefined;
-  ro?.observe(target as HTMLElement);
+  // The height at once, so the page's layout does not move when the first draw comes.
+  svg.attr('height', height);
   draw();
 
   return {
@@ -379,15 +395,14 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
     },
     setCursor(frame) {
       data = { ...data, cursor: frame };
-      placeCursor(cursorLine, frame, y.range()[0]);
+      // Before the first draw the scales are not set: that draw places the cursor.
+      if (width > 0) placeCursor(cursorLine, frame, y.range()[0]);
     },
     resize() {
-      knownWidth = -1;
-      knownPadding = undefined;
       draw();
     },
     dispose() {
-      ro?.disconnect();
+      size?.dispose();
       overlay.on('pointermove', null).on('pointerleave', null);
       cursorDiv?.remove();
       if (ownsSvg) svgEl.remove();

@@ -149,8 +149,10 @@ export abstract class QuatElement extends HTMLElement {
     this.renderErrors();
     this.subscribe(store);
     this.#unwatch = watchVisibility(this, '300px', (v) => this.setVisible(v));
-    store.flush();
-    this.onCurves();
+    // New curves are computed in a task of their own, not in the one that connects the element (an
+    // explorer's set-up and its first curves were one long task); their `curves` event draws them.
+    if (store.dirty) store.flushSoon();
+    else this.onCurves();
   }
 
   disconnectedCallback(): void {

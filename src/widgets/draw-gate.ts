@@ -11,8 +11,33 @@
  * thread when the page is composited, so a frame saved is tens of milliseconds saved. There a third,
  * optional rule (`minIntervalMs`, see {@link followerIntervalMs}) spaces the draws of the views that
  * only follow a drag (charts, the R), so that the view being dragged gets the machine.
+ *
+ * And every gate of the page shares one budget per animation frame ({@link FRAME_BUDGET_MS}): once the
+ * frame's script has run that long, a gate whose turn comes draws in the next frame instead. The first
+ * draw of an explorer (two charts, the timeline, two 3-D views) or a heavy edit is then several short
+ * frames, not one long task; at least one gate draws in every frame.
  */
 import { isSoftwareWebGL } from '../scene/webgl.ts';
+
+/**
+ * Script time of one animation frame (ms from the frame's start) after which the next gate's draw waits
+ * for the following frame. Lighthouse's mobile figures count each task's time over 50 ms at a 4× slower
+ * CPU, so a frame's work should stay near 12 ms; style, layout and paint of what was drawn come on top.
+ */
+export const FRAME_BUDGET_MS = 8;
+
+/** The animation frame the gates are drawing in (its timestamp) and how many have drawn in it. */
+let frameStamp = Number.NaN;
+let drawsInFrame = 0;
+
+/** True if a gate may draw in the frame of timestamp `t`: the first of the frame always may, later ones within the budget. */
+function frameHasRoom(t: number): boolean {
+  if (t !== frameStamp) {
+    frameStamp = t;
+    drawsInFrame = 0;
+  }
+  return drawsInFrame === 0 || performance.now() - t < FRAME_BUDGET_MS;
+}
 
 export class DrawGate {
   readonly #draw: () => void;
@@ -48,9 +73,9 @@ export class DrawGate {
   request(): void {
     this.#requested = true;
     if (this.#frame) return;
-    this.#frame = requestAnimationFrame(() => {
+    this.#frame = requestAnimationFrame((t) => {
       this.#frame = 0;
-      this.#tryDraw();
+      this.#tryDraw(t);
     });
   }
 
@@ -69,7 +94,7 @@ export class DrawGate {
     this.#cancel();
   }
 
-  #tryDraw(): void {
+  #tryDraw(frameTime: number): void {
     if (!this.#requested) return;
     const now = performance.now();
     let hold = 0;
@@ -87,16 +112,25 @@ export class DrawGate {
       this.#timer = setTimeout(() => {
         this.#timer = undefined;
         if (this.#requested && !this.#frame) {
-          this.#frame = requestAnimationFrame(() => {
+          this.#frame = requestAnimationFrame((t) => {
             this.#frame = 0;
             if (overdueThen) this.#overdue = true;
-            this.#tryDraw();
+            this.#tryDraw(t);
           });
         }
       }, left);
       return;
     }
+    if (!frameHasRoom(frameTime)) {
+      // This frame's budget is spent by the gates before: draw first thing in the next one.
+      this.#frame = requestAnimationFrame((t) => {
+        this.#frame = 0;
+        this.#tryDraw(t);
+      });
+      return;
+    }
     this.#cancel();
+    drawsInFrame++;
     this.#run();
   }
 

@@ -28,7 +28,8 @@ export class QuatEnergyElement extends QuatElement {
       h('p', 'chart-caption', 'Line: the energy F that Spring’s solver minimizes, per iteration (eq. 6.23, l = 1, with the key weight cₖ; for paper also its penalty off the sphere); the dot is the last iteration. Dashed: Σ‖κ̃(qᵢ)‖² (eq. 6.23) of the other methods. The figures below give eq. 6.23 for every method.'),
       this.#stats,
     );
-    this.#chart = createEnergyChart(this.#host, { height: this.embedded ? 200 : 220 });
+    // A new width redraws through the gate (see velocity.ts).
+    this.#chart = createEnergyChart(this.#host, { height: this.embedded ? 200 : 220, onResize: () => this.#gate.request() });
   }
 
   protected override subscribe(store: WidgetStore): void {

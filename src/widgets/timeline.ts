@@ -15,6 +15,7 @@ import { createTimelineChart, type TimelineChart } from '../charts/timeline.ts';
 import { formatNumber } from '../charts/format.ts';
 import { InputError } from '../lib/quat/errors.ts';
 import { QuatElement, button, h, setText, setValue } from './base.ts';
+import { DrawGate } from './draw-gate.ts';
 import { compactKeyFields, parseTriple, withKeyField, type KeyFields } from './key-fields.ts';
 import { frameStep, frameTime, keyTimes, length3, nearestFrame } from './omega.ts';
 import type { WidgetStore } from './store.ts';
@@ -36,7 +37,7 @@ export class QuatTimelineElement extends QuatElement {
     this.#host.tabIndex = 0;
     this.#host.setAttribute('role', 'slider');
     this.#host.setAttribute('aria-label', 'Timeline of keys: [ and ] select a key, left and right arrows move its time by one frame');
-    this.#chart = createTimelineChart(this.#host);
+    this.#chart = createTimelineChart(this.#host, { onResize: () => this.#chartGate.request() });
     const panel = h('div', 'key-fields');
     this.#title = h('p', 'key-title');
     this.#title.setAttribute('aria-live', 'polite');
@@ -78,6 +79,7 @@ export class QuatTimelineElement extends QuatElement {
   }
 
   protected override destroy(): void {
+    this.#chartGate.dispose();
     this.#chart?.dispose();
     this.#chart = undefined;
   }
@@ -86,6 +88,7 @@ export class QuatTimelineElement extends QuatElement {
   override screenPositionOfKey(i: number): { x: number; y: number } | null {
     this.store.flush();
     this.draw();
+    this.#chartGate.flush();
     return this.#chart?.clientPointOfKey(i) ?? null;
   }
 
@@ -95,7 +98,14 @@ export class QuatTimelineElement extends QuatElement {
     return c && c.curve.keyIndices.length === this.store.state.keys.length ? c.curve.keyIndices : undefined;
   }
 
-  private draw(): void {
+  /**
+   * The marks and the axis, at most once per animation frame and within the page's frame budget
+   * (draw-gate.ts): with 200 keys a redraw is a few hundred attribute writes, and the state changes
+   * several times in a frame of a drag. A hit test flushes it first.
+   */
+  readonly #chartGate = new DrawGate(() => this.drawChart(), () => false);
+
+  private drawChart(): void {
     const store = this.store;
     const s = store.state;
     const times = keyTimes(s, this.keyIndices());
@@ -106,6 +116,15 @@ export class QuatTimelineElement extends QuatElement {
       cursor: frameTime(s, store.cursor),
       axisLabel: f?.times ? `time t (frame step ${formatNumber(frameStep(s))})` : 'frame (keys carry no times yet: drag one to time them)',
     });
+  }
+
+  /** The selected key's readouts now, the chart at the next frame. */
+  private draw(): void {
+    const store = this.store;
+    const s = store.state;
+    const times = keyTimes(s, this.keyIndices());
+    const f = s.fields;
+    this.#chartGate.request();
     const k = store.selected;
     setText(this.#title, `Key ${k + 1} of ${s.keys.length}`);
     // The slider's value is the selected key's time (its frame when the keys carry no times).
@@ -169,6 +188,7 @@ export class QuatTimelineElement extends QuatElement {
     host.addEventListener('pointerdown', (ev) => {
       const chart = this.#chart;
       if (!chart || ev.button > 0) return;
+      this.#chartGate.flush();
       const k = chart.keyAt(ev.clientX);
       host.focus({ preventScroll: true });
       if (k < 0) {

@@ -18,7 +18,8 @@ export class QuatVelocityElement extends QuatElement {
     this.#stats = h('div', 'stats');
     this.#statsLine = new StatsLine(this.#stats);
     this.frame.append(this.#host, h('p', 'chart-caption', 'V(qᵢ) = (‖qᵢ − qᵢ₋₁‖ + ‖qᵢ − qᵢ₊₁‖) / 2 (report eq. 5.1), how far the rotation moves per frame, against frame i; ✳ marks a key frame; a ring marks the speed |ω|Δt/2 a key’s prescribed ω asks for.'), this.#stats);
-    this.#chart = createVelocityChart(this.#host, { height: this.embedded ? 230 : 250 });
+    // A new width redraws through the gate, so the first draw never lays the page out in the set-up.
+    this.#chart = createVelocityChart(this.#host, { height: this.embedded ? 230 : 250, onResize: () => this.#gate.request() });
   }
 
   protected override subscribe(store: WidgetStore): void {

@@ -1,6 +1,6 @@
 /** When widgets redraw (src/widgets/draw-gate.ts): one draw per frame, held for the solver, spaced. */
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { DrawGate } from '../../src/widgets/draw-gate.ts';
+import { DrawGate, FRAME_BUDGET_MS } from '../../src/widgets/draw-gate.ts';
 
 const FRAME = 16;
 
@@ -81,6 +81,40 @@ describe('DrawGate', () => {
     gate.request();
     vi.advanceTimersByTime(FRAME);
     expect(draws).toEqual([FRAME, t + FRAME]);
+  });
+
+  it('gates asking in one frame share its budget: once a draw has spent it, the next gate draws in the next frame', () => {
+    // Real frames: every callback queued before a frame runs in it, with the frame's one timestamp.
+    let queue: ((t: number) => void)[] = [];
+    vi.stubGlobal('requestAnimationFrame', (cb: (t: number) => void) => queue.push(cb));
+    vi.stubGlobal('cancelAnimationFrame', () => {});
+    const frame = () => {
+      const t = performance.now();
+      const run = queue;
+      queue = [];
+      for (const cb of run) cb(t);
+    };
+    const drawn: { name: string; t: number }[] = [];
+    // Each draw takes `cost` ms of the frame (the fake clock moves while it runs).
+    const gate = (name: string, cost: number) =>
+      new DrawGate(() => {
+        drawn.push({ name, t: performance.now() });
+        vi.advanceTimersByTime(cost);
+      }, () => false);
+    const slow = gate('slow chart', FRAME_BUDGET_MS + 2);
+    const quick = gate('quick readout', 1);
+    const late = gate('timeline', 1);
+    slow.request();
+    quick.request();
+    late.request();
+    frame();
+    // The first gate of a frame always draws, even past the budget; the others wait for the next frame.
+    expect(drawn.map((d) => d.name)).toEqual(['slow chart']);
+    vi.advanceTimersByTime(FRAME);
+    frame();
+    // Within the budget several gates draw in one frame.
+    expect(drawn.map((d) => d.name)).toEqual(['slow chart', 'quick readout', 'timeline']);
+    expect(queue).toHaveLength(0);
   });
 
   it('flush draws a pending request at once; dispose forgets it', () => {
