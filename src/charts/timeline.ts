@@ -56,20 +56,25 @@ interface MarkState {
 type MarkElement = SVGGElement & { __mark?: MarkState };
 
 /** A key's mark: the diamond, its number, and the ω and tcb notes above it (hidden until a key has them). */
+let markTemplate: SVGGElement | undefined;
 function makeMark(): MarkElement {
-  const g = document.createElementNS(SVG_NS, 'g') as MarkElement;
-  g.setAttribute('class', 'key');
-  const add = (tag: string, attrs: Record<string, string>, text?: string): void => {
-    const e = document.createElementNS(SVG_NS, tag);
-    for (const [a, v] of Object.entries(attrs)) e.setAttribute(a, v);
-    if (text !== undefined) e.textContent = text;
-    g.appendChild(e);
-  };
-  add('path', { d: 'M0,-11L9,0L0,11L-9,0Z', stroke: '#23262d', 'stroke-width': '1.5' });
-  add('text', { class: 'num', 'text-anchor': 'middle', dy: '0.35em', 'font-size': '11' });
-  add('text', { class: 'omega', 'text-anchor': 'middle', y: '-15', 'font-size': '12' }, 'ω');
-  add('text', { class: 'tcb', 'text-anchor': 'middle', 'font-size': '11' }, 'tcb');
-  return g;
+  if (!markTemplate) {
+    const g = document.createElementNS(SVG_NS, 'g');
+    g.setAttribute('class', 'key');
+    const add = (tag: string, attrs: Record<string, string>, text?: string): void => {
+      const e = document.createElementNS(SVG_NS, tag);
+      for (const [a, v] of Object.entries(attrs)) e.setAttribute(a, v);
+      if (text !== undefined) e.textContent = text;
+      g.appendChild(e);
+    };
+    add('path', { d: 'M0,-11L9,0L0,11L-9,0Z', stroke: '#23262d', 'stroke-width': '1.5' });
+    add('text', { class: 'num', 'text-anchor': 'middle', dy: '0.35em', 'font-size': '11' });
+    add('text', { class: 'omega', 'text-anchor': 'middle', y: '-15', 'font-size': '12' }, 'ω');
+    add('text', { class: 'tcb', 'text-anchor': 'middle', 'font-size': '11' }, 'tcb');
+    markTemplate = g;
+  }
+  // A copy of one built mark: 200 keys are 200 clones, not 1,000 elements and 2,600 attributes built one by one.
+  return markTemplate.cloneNode(true) as MarkElement;
 }
 
 export interface TimelineChartOptions {
@@ -123,12 +128,13 @@ export function createTimelineChart(target: HTMLElement, opts: TimelineChartOpti
     // One mark per key, each attribute written only when it changed: a drag redraws the timeline every
     // frame, and with 200 keys rewriting every mark's six attributes was most of a frame.
     const list = marks.node()!.children as HTMLCollectionOf<MarkElement>;
+    if (list.length < data.keys.length) {
+      const add = document.createDocumentFragment();
+      for (let i = list.length; i < data.keys.length; i++) add.appendChild(makeMark());
+      marks.node()!.appendChild(add);
+    }
     data.keys.forEach((k, i) => {
-      let el = list[i];
-      if (!el) {
-        el = makeMark();
-        marks.node()!.appendChild(el);
-      }
+      const el = list[i]!;
       const was = el.__mark;
       const now: MarkState = {
         transform: `translate(${x(k.t).toFixed(1)},${trackY})`,

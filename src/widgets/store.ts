@@ -280,14 +280,32 @@ export class WidgetStore extends EventTarget {
     this.#holdSolves = hold;
     if (!hold && this.#heldSolve) {
       this.#heldSolve = false;
-      this.#dirty = true;
-      this.schedule();
+      // The closed-form curves of this state are computed (or being computed in slices): start only the
+      // held solves, in a task of their own (creating the worker and posting 5,000 frames was part of an
+      // animation frame, and recomputing every curve restarted a heavy state's slices). A reader's
+      // flush starts them at once.
+      this.#startHeld = true;
+      nextTask(() => this.flush());
     }
   }
 
   /** Computes now if anything changed since the last computation (readers call this before reading). */
   flush(): void {
     if (this.#dirty) this.compute();
+    else if (this.#startHeld) this.startHeld();
+  }
+
+  /** Held solves released (see `holdSolves`) and not yet started. */
+  #startHeld = false;
+
+  /** Starts the iterative methods held back for the current state (its closed-form curves stay as they are). */
+  private startHeld(): void {
+    this.#startHeld = false;
+    if (this.#holdSolves) {
+      this.#heldSolve = true;
+      return;
+    }
+    for (const m of this.#state.methods) if (this.engine.iterative.includes(m) && !this.#inFlight.has(m)) this.startSolve(m, this.#generation);
   }
 
   /** True when the state changed since the curves were last computed. */
@@ -322,6 +340,7 @@ export class WidgetStore extends EventTarget {
 
   private compute(): void {
     this.#dirty = false;
+    this.#startHeld = false;
     const gen = ++this.#generation;
     const s = this.#state;
     const opts = { distribution: s.distribution, ck: s.ck, solver: s.solver, fields: s.fields, alpha: s.alpha };

@@ -139,6 +139,26 @@ describe('WidgetStore.holdSolves', () => {
     store.dispose();
   });
 
+  it('releasing starts only the held solve, in a later task: the closed-form curves are not computed again', async () => {
+    const p = getPreset('cusp');
+    const store = new WidgetStore(createEngine(), { ...defaultState(), keys: p.keys.slice(), preset: 'cusp', frames: 60, methods: ['squad', 'spring'] });
+    store.holdSolves(true);
+    store.flush();
+    const squad = store.curves.get('squad');
+    const n = store.updates;
+    store.holdSolves(false);
+    expect(store.traces.size).toBe(0);
+    await new Promise((r) => setTimeout(r, 0));
+    expect(store.traces.get('spring')?.running).toBe(true);
+    expect(store.curves.get('squad')).toBe(squad);
+    expect(store.updates).toBe(n);
+    await store.whenSettled();
+    expect(store.curves.get('spring')?.pending).toBe(false);
+    expect(store.curves.get('squad')).toBe(squad);
+    expect(store.changeDetail().final).toEqual(['squad', 'spring']);
+    store.dispose();
+  });
+
   it('releasing without a held solve changes nothing', () => {
     const store = new WidgetStore(createEngine(), { ...defaultState(), methods: ['slerp'] });
     store.holdSolves(true);
