@@ -149,10 +149,12 @@ export abstract class QuatElement extends HTMLElement {
     this.renderErrors();
     this.subscribe(store);
     this.#unwatch = watchVisibility(this, '300px', (v) => this.setVisible(v));
-    // New curves are computed in a task of their own, not in the one that connects the element (an
-    // explorer's set-up and its first curves were one long task); their `curves` event draws them.
-    if (store.dirty) store.flushSoon();
-    else this.onCurves();
+    // The first curves are computed here, not in a later task: the views' draws they ask for then come in
+    // the frame that first paints the widget, so its legends and readouts never grow after it (a layout
+    // shift). What is costly comes later in any case: a heavy state's curves in slices (store.ts), the
+    // charts' first draws at their gates' turns (draw-gate.ts).
+    store.flush();
+    this.onCurves();
   }
 
   disconnectedCallback(): void {

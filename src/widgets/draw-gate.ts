@@ -13,9 +13,9 @@
  * only follow a drag (charts, the R), so that the view being dragged gets the machine.
  *
  * And every gate of the page shares one budget per animation frame ({@link FRAME_BUDGET_MS}): once the
- * frame's script has run that long, a gate whose turn comes draws in the next frame instead. The first
- * draw of an explorer (two charts, the timeline, two 3-D views) or a heavy edit is then several short
- * frames, not one long task; at least one gate draws in every frame.
+ * frame's script has run that long, a gate whose turn comes draws in the next frame instead, and then
+ * draws whatever that frame holds (it waits one frame at most). The first draw of an explorer (two
+ * charts, the timeline, two 3-D views) or a heavy edit is then several short frames, not one long task.
  */
 import { isSoftwareWebGL } from '../scene/webgl.ts';
 
@@ -53,6 +53,8 @@ export class DrawGate {
   #overdue = false;
   /** When the last draw ran (performance.now()). */
   #lastRun = -Infinity;
+  /** This draw already gave its turn to the frame budget once: it runs in the next frame it is due. */
+  #deferred = false;
 
   /**
    * @param draw     the redraw
@@ -121,8 +123,10 @@ export class DrawGate {
       }, left);
       return;
     }
-    if (!frameHasRoom(frameTime)) {
-      // This frame's budget is spent by the gates before: draw first thing in the next one.
+    if (!this.#deferred && !frameHasRoom(frameTime)) {
+      // This frame's budget is spent by the gates before: draw in the next one, whatever it holds then
+      // (a view that draws every frame, as the playing object does, would otherwise always come first).
+      this.#deferred = true;
       this.#frame = requestAnimationFrame((t) => {
         this.#frame = 0;
         this.#tryDraw(t);
@@ -136,6 +140,7 @@ export class DrawGate {
 
   #run(): void {
     this.#requested = false;
+    this.#deferred = false;
     this.#heldSince = -1;
     this.#overdue = false;
     this.#lastRun = performance.now();

@@ -42,8 +42,12 @@ export class QuatEnergyElement extends QuatElement {
 
   /** Curves can change several times per animation frame (closed form, then Spring's progress): draw once. */
   protected onCurves(): void {
+    // The figures under the chart at once, the chart at its gate's turn (see velocity.ts).
+    if (!this.#statsShown) this.drawStats();
     this.#gate.request();
   }
+
+  #statsShown = false;
 
   private draw(): void {
     const store = this.store;
@@ -52,6 +56,13 @@ export class QuatEnergyElement extends QuatElement {
     const references = [...store.curves.values()].filter((c) => !iterative.includes(c.method)).map((c) => ({ label: c.label, color: c.color, value: c.energy }));
     const springShown = store.state.methods.some((m) => iterative.includes(m));
     this.#chart?.update({ series, references, emptyNote: springShown ? ['Spring’s energy appears here', 'as its solver runs.'] : undefined });
+    this.drawStats();
+  }
+
+  /** Each curve's energy (eq. 6.23) and Spring's progress, under the chart. */
+  private drawStats(): void {
+    const store = this.store;
+    this.#statsShown = true;
     const items: { color: string; text: string }[] = [];
     for (const c of store.curves.values()) {
       const t = store.traces.get(c.method);
@@ -64,6 +75,7 @@ export class QuatEnergyElement extends QuatElement {
   protected override destroy(): void {
     this.#gate.dispose();
     this.#statsLine?.clear();
+    this.#statsShown = false;
     this.#chart?.dispose();
     this.#chart = undefined;
   }

@@ -308,33 +308,12 @@ export class WidgetStore extends EventTarget {
     for (const m of this.#state.methods) if (this.engine.iterative.includes(m) && !this.#inFlight.has(m)) this.startSolve(m, this.#generation);
   }
 
-  /** True when the state changed since the curves were last computed. */
-  get dirty(): boolean {
-    return this.#dirty;
-  }
-
-  /**
-   * Computes in a task of its own, soon, if anything changed by then (a widget that connects: its set-up
-   * and its first curves are then two tasks). A reader that flushes first gets the curves at once.
-   */
-  flushSoon(): void {
-    if (!this.#dirty || this.#soon) return;
-    this.#soon = true;
-    nextTask(() => {
-      this.#soon = false;
-      this.flush();
-    });
-  }
-
-  #soon = false;
-
   private schedule(): void {
     if (this.#scheduled) return;
     this.#scheduled = true;
     raf(() => {
       this.#scheduled = false;
-      // A task of its own is on its way (flushSoon): the frame is left to the drawing.
-      if (!this.#soon) this.flush();
+      this.flush();
     });
   }
 

@@ -33,8 +33,13 @@ export class QuatVelocityElement extends QuatElement {
 
   /** Curves can change several times per animation frame (closed form, then Spring's progress): draw once. */
   protected onCurves(): void {
+    // The line of figures under the chart is text that sets the card's height: the first one is written
+    // at once, so that the page does not move when the chart itself is drawn a frame or two later.
+    if (!this.#statsShown) this.drawStats();
     this.#gate.request();
   }
+
+  #statsShown = false;
 
   readonly #gate = new DrawGate(
     () => this.draw(),
@@ -46,6 +51,13 @@ export class QuatVelocityElement extends QuatElement {
     const store = this.store;
     const series = [...store.curves.values()].map((c) => ({ name: c.method, label: c.label, color: c.color, values: c.velocity, keyIndices: c.curve.keyIndices }));
     this.#chart?.update({ series, cursor: store.cursor, constraints: this.constraints() });
+    this.drawStats();
+  }
+
+  /** Each curve's range of V, under the chart. */
+  private drawStats(): void {
+    const store = this.store;
+    this.#statsShown = true;
     this.#statsLine?.set(
       [...store.curves.values()].map((c) => {
         let lo = Infinity;
@@ -82,6 +94,7 @@ export class QuatVelocityElement extends QuatElement {
   protected override destroy(): void {
     this.#gate.dispose();
     this.#statsLine?.clear();
+    this.#statsShown = false;
     this.#chart?.dispose();
     this.#chart = undefined;
   }

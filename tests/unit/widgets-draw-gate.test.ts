@@ -117,6 +117,37 @@ describe('DrawGate', () => {
     expect(queue).toHaveLength(0);
   });
 
+  it('a gate held back by the budget waits one frame at most, even behind a view that spends every frame', () => {
+    let queue: ((t: number) => void)[] = [];
+    vi.stubGlobal('requestAnimationFrame', (cb: (t: number) => void) => queue.push(cb));
+    vi.stubGlobal('cancelAnimationFrame', () => {});
+    const frame = () => {
+      const t = performance.now();
+      const run = queue;
+      queue = [];
+      for (const cb of run) cb(t);
+      vi.advanceTimersByTime(FRAME);
+    };
+    let playing = 0;
+    // A playing view: asks again at every draw, and its draw takes more than the budget.
+    const player: DrawGate = new DrawGate(() => {
+      playing++;
+      vi.advanceTimersByTime(FRAME_BUDGET_MS + 4);
+      player.request();
+    }, () => false);
+    let charts = 0;
+    const chart = new DrawGate(() => charts++, () => false);
+    player.request();
+    frame();
+    chart.request();
+    frame(); // the player draws first and spends the budget: the chart waits
+    expect(charts).toBe(0);
+    frame(); // the player is first again, but the chart has waited its frame
+    expect(charts).toBe(1);
+    expect(playing).toBe(3);
+    player.dispose();
+  });
+
   it('flush draws a pending request at once; dispose forgets it', () => {
     const draws: number[] = [];
     const gate = new DrawGate(() => draws.push(performance.now()), () => true);

@@ -319,31 +319,3 @@ describe('WidgetStore: Spring during a drag (issue 16)', () => {
     }
   });
 });
-
-describe('WidgetStore.flushSoon (issue 12: a widget’s set-up and its first curves are two tasks)', () => {
-  it('computes in a later task, not in the caller’s, and a reader that flushes first gets the curves at once', async () => {
-    const p = getPreset('table51');
-    const store = new WidgetStore(createEngine(), { ...defaultState(), keys: p.keys.slice(), frames: 200, methods: ['slerp', 'squad'] });
-    let events = 0;
-    store.on('curves', () => events++);
-    expect(store.dirty).toBe(true);
-    store.flushSoon();
-    store.flushSoon();
-    expect(events).toBe(0);
-    expect(store.curves.size).toBe(0);
-    await new Promise((r) => setTimeout(r, 0));
-    expect(events).toBe(1);
-    expect(store.dirty).toBe(false);
-    expect([...store.curves.keys()]).toEqual(['slerp', 'squad']);
-    expect(store.curves.get('slerp')!.curve.frames.length).toBe(4 * 200);
-    // A change, then a read before the task: the read computes; the task finds nothing to do.
-    store.set({ frames: 300 });
-    store.flushSoon();
-    expect(Object.keys(store.curvesSnapshot())).toEqual(['slerp', 'squad']);
-    expect(events).toBe(2);
-    await new Promise((r) => setTimeout(r, 0));
-    expect(events).toBe(2);
-    expect(store.curves.get('squad')!.curve.frames.length).toBe(4 * 300);
-    store.dispose();
-  });
-});
