@@ -6,6 +6,7 @@
  */
 import { axisBottom, scaleLinear, select } from 'd3';
 import { formatNumber } from './format.ts';
+import { watchWidth } from './width.ts';
 
 export interface TimelineKey {
   readonly t: number;
@@ -55,24 +56,38 @@ interface MarkState {
 type MarkElement = SVGGElement & { __mark?: MarkState };
 
 /** A key's mark: the diamond, its number, and the ω and tcb notes above it (hidden until a key has them). */
+let markTemplate: SVGGElement | undefined;
 function makeMark(): MarkElement {
-  const g = document.createElementNS(SVG_NS, 'g') as MarkElement;
-  g.setAttribute('class', 'key');
-  const add = (tag: string, attrs: Record<string, string>, text?: string): void => {
-    const e = document.createElementNS(SVG_NS, tag);
-    for (const [a, v] of Object.entries(attrs)) e.setAttribute(a, v);
-    if (text !== undefined) e.textContent = text;
-    g.appendChild(e);
-  };
-  add('path', { d: 'M0,-11L9,0L0,11L-9,0Z', stroke: '#23262d', 'stroke-width': '1.5' });
-  add('text', { class: 'num', 'text-anchor': 'middle', dy: '0.35em', 'font-size': '11' });
-  add('text', { class: 'omega', 'text-anchor': 'middle', y: '-15', 'font-size': '12' }, 'ω');
-  add('text', { class: 'tcb', 'text-anchor': 'middle', 'font-size': '11' }, 'tcb');
-  return g;
+  if (!markTemplate) {
+    const g = document.createElementNS(SVG_NS, 'g');
+    g.setAttribute('class', 'key');
+    const add = (tag: string, attrs: Record<string, string>, text?: string): void => {
+      const e = document.createElementNS(SVG_NS, tag);
+      for (const [a, v] of Object.entries(attrs)) e.setAttribute(a, v);
+      if (text !== undefined) e.textContent = text;
+      g.appendChild(e);
+    };
+    add('path', { d: 'M0,-11L9,0L0,11L-9,0Z', stroke: '#23262d', 'stroke-width': '1.5' });
+    add('text', { class: 'num', 'text-anchor': 'middle', dy: '0.35em', 'font-size': '11' });
+    add('text', { class: 'omega', 'text-anchor': 'middle', y: '-15', 'font-size': '12' }, 'ω');
+    add('text', { class: 'tcb', 'text-anchor': 'middle', 'font-size': '11' }, 'tcb');
+    markTemplate = g;
+  }
+  // A copy of one built mark: 200 keys are 200 clones, not 1,000 elements and 2,600 attributes built one by one.
+  return markTemplate.cloneNode(true) as MarkElement;
+}
+
+export interface TimelineChartOptions {
+  /**
+   * Called instead of redrawing when the container's width changes; the caller redraws (`update`) when it
+   * suits it. With it the chart reads no layout until the first width is reported (a hit test before
+   * then measures), and draws nothing before.
+   */
+  readonly onResize?: () => void;
 }
 
 /** Draws the timeline into `target`, following its width. */
-export function createTimelineChart(target: HTMLElement): TimelineChart {
+export function createTimelineChart(target: HTMLElement, opts: TimelineChartOptions = {}): TimelineChart {
   const svgEl = document.createElementNS(SVG_NS, 'svg') as SVGSVGElement;
   target.append(svgEl);
   const svg = select(svgEl).attr('class', 'quat-chart quat-timeline').attr('height', HEIGHT);
@@ -87,12 +102,14 @@ export function createTimelineChart(target: HTMLElement): TimelineChart {
   let width = 0;
   const trackY = (HEIGHT - MARGIN.top - MARGIN.bottom) / 2;
 
-  /** The container's width, read again only after the ResizeObserver reported a change (a read forces a layout). */
-  let knownWidth = -1;
+  const size = watchWidth(target, () => (opts.onResize ? opts.onResize() : draw()));
   let lastAxis = '';
-  function draw(): void {
-    if (knownWidth <= 0 || !ro) knownWidth = Math.round(target.clientWidth);
-    width = Math.max(160, knownWidth || 480);
+  let drawn = false;
+  function draw(force = false): void {
+    const known = opts.onResize && !force ? size.known : size.read();
+    if (known < 0) return;
+    drawn = true;
+    width = Math.max(160, known || 480);
     svg.attr('width', width).attr('viewBox', `0 0 ${width} ${HEIGHT}`);
     const w = width - MARGIN.left - MARGIN.right;
     const ts = data.keys.map((k) => k.t);
@@ -111,12 +128,13 @@ export function createTimelineChart(target: HTMLElement): TimelineChart {
     // One mark per key, each attribute written only when it changed: a drag redraws the timeline every
     // frame, and with 200 keys rewriting every mark's six attributes was most of a frame.
     const list = marks.node()!.children as HTMLCollectionOf<MarkElement>;
+    if (list.length < data.keys.length) {
+      const add = document.createDocumentFragment();
+      for (let i = list.length; i < data.keys.length; i++) add.appendChild(makeMark());
+      marks.node()!.appendChild(add);
+    }
     data.keys.forEach((k, i) => {
-      let el = list[i];
-      if (!el) {
-        el = makeMark();
-        marks.node()!.appendChild(el);
-      }
+      const el = list[i]!;
       const was = el.__mark;
       const now: MarkState = {
         transform: `translate(${x(k.t).toFixed(1)},${trackY})`,
@@ -151,14 +169,16 @@ export function createTimelineChart(target: HTMLElement): TimelineChart {
     cursor.attr('display', null).attr('x1', px).attr('x2', px).attr('y1', trackY - 16).attr('y2', trackY + 16);
   }
 
-  const ro = typeof ResizeObserver !== 'undefined' ? new ResizeObserver(() => {
-        knownWidth = -1;
-        draw();
-      }) : undefined;
-  ro?.observe(target);
   draw();
 
-  const left = () => svgEl.getBoundingClientRect().left + MARGIN.left;
+  /** Before the first reported width a hit test measures and draws now (an interaction may read the layout). */
+  const ready = (): void => {
+    if (!drawn) draw(true);
+  };
+  const left = () => {
+    ready();
+    return svgEl.getBoundingClientRect().left + MARGIN.left;
+  };
   return {
     svg: svgEl,
     update(next) {
@@ -167,11 +187,12 @@ export function createTimelineChart(target: HTMLElement): TimelineChart {
     },
     setCursor(t) {
       data = { ...data, cursor: t };
-      placeCursor();
+      if (drawn) placeCursor();
     },
     timeAt: (clientX) => x.invert(clientX - left()),
     clientX: (t) => left() + x(t),
     clientPointOfKey(i) {
+      ready();
       const k = data.keys[i];
       if (!k) return null;
       const r = svgEl.getBoundingClientRect();
@@ -192,7 +213,7 @@ export function createTimelineChart(target: HTMLElement): TimelineChart {
       return best;
     },
     dispose() {
-      ro?.disconnect();
+      size.dispose();
       svgEl.remove();
     },
   };

@@ -149,6 +149,10 @@ export abstract class QuatElement extends HTMLElement {
     this.renderErrors();
     this.subscribe(store);
     this.#unwatch = watchVisibility(this, '300px', (v) => this.setVisible(v));
+    // The first curves are computed here, not in a later task: the views' draws they ask for then come in
+    // the frame that first paints the widget, so its legends and readouts never grow after it (a layout
+    // shift). What is costly comes later in any case: a heavy state's curves in slices (store.ts), the
+    // charts' first draws at their gates' turns (draw-gate.ts).
     store.flush();
     this.onCurves();
   }

@@ -28,7 +28,8 @@ export class QuatEnergyElement extends QuatElement {
       h('p', 'chart-caption', 'Line: the energy F that Spring’s solver minimizes, per iteration (eq. 6.23, l = 1, with the key weight cₖ; for paper also its penalty off the sphere); the dot is the last iteration. Dashed: Σ‖κ̃(qᵢ)‖² (eq. 6.23) of the other methods. The figures below give eq. 6.23 for every method.'),
       this.#stats,
     );
-    this.#chart = createEnergyChart(this.#host, { height: this.embedded ? 200 : 220 });
+    // A new width redraws through the gate (see velocity.ts).
+    this.#chart = createEnergyChart(this.#host, { height: this.embedded ? 200 : 220, onResize: () => this.#gate.request() });
   }
 
   protected override subscribe(store: WidgetStore): void {
@@ -41,8 +42,12 @@ export class QuatEnergyElement extends QuatElement {
 
   /** Curves can change several times per animation frame (closed form, then Spring's progress): draw once. */
   protected onCurves(): void {
+    // The figures under the chart at once, the chart at its gate's turn (see velocity.ts).
+    if (!this.#statsShown) this.drawStats();
     this.#gate.request();
   }
+
+  #statsShown = false;
 
   private draw(): void {
     const store = this.store;
@@ -51,6 +56,13 @@ export class QuatEnergyElement extends QuatElement {
     const references = [...store.curves.values()].filter((c) => !iterative.includes(c.method)).map((c) => ({ label: c.label, color: c.color, value: c.energy }));
     const springShown = store.state.methods.some((m) => iterative.includes(m));
     this.#chart?.update({ series, references, emptyNote: springShown ? ['Spring’s energy appears here', 'as its solver runs.'] : undefined });
+    this.drawStats();
+  }
+
+  /** Each curve's energy (eq. 6.23) and Spring's progress, under the chart. */
+  private drawStats(): void {
+    const store = this.store;
+    this.#statsShown = true;
     const items: { color: string; text: string }[] = [];
     for (const c of store.curves.values()) {
       const t = store.traces.get(c.method);
@@ -63,6 +75,7 @@ export class QuatEnergyElement extends QuatElement {
   protected override destroy(): void {
     this.#gate.dispose();
     this.#statsLine?.clear();
+    this.#statsShown = false;
     this.#chart?.dispose();
     this.#chart = undefined;
   }
