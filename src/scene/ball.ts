@@ -52,9 +52,13 @@ export function createBallView(canvas: HTMLCanvasElement, opts: PlotViewOptions 
 
   const shell = makeBackdropBall(R, { color: '#dfe6ef', opacity: 0.18 });
   shell.renderOrder = 6;
-  const graticule = makeGraticule({ radius: R, color: '#6c7a8f', opacity: 0.28 });
-  graticule.renderOrder = 5;
-  plot.content.add(shell, graticule);
+  plot.content.add(shell);
+  // The graticule and the labels are built in tasks of their own before the first frame (renderer.ts `defer`).
+  plot.host.defer(() => {
+    const graticule = makeGraticule({ radius: R, color: '#6c7a8f', opacity: 0.28 });
+    graticule.renderOrder = 5;
+    plot.content.add(graticule);
+  });
   const L = R * 1.08;
   ['x', 'y', 'z'].forEach((name, k) => {
     const e = [0, 0, 0];
@@ -63,9 +67,12 @@ export function createBallView(canvas: HTMLCanvasElement, opts: PlotViewOptions 
     g.setAttribute('position', new Float32BufferAttribute([-L * e[0], -L * e[1], -L * e[2], L * e[0], L * e[1], L * e[2]], 3));
     const axis = new LineSegments(g, new LineBasicMaterial({ color: AXIS_COLORS[k], transparent: true, opacity: 0.7 }));
     axis.renderOrder = 5;
-    const label = makeLabel(name, { size: 0.16 * R, color: AXIS_COLORS[k] });
-    label.position.set(1.2 * R * e[0], 1.2 * R * e[1], 1.2 * R * e[2]);
-    plot.content.add(axis, label);
+    plot.content.add(axis);
+    plot.host.defer(() => {
+      const label = makeLabel(name, { size: 0.16 * R, color: AXIS_COLORS[k] });
+      label.position.set(1.2 * R * e[0], 1.2 * R * e[1], 1.2 * R * e[2]);
+      plot.content.add(label);
+    });
   });
 
   return {

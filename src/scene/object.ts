@@ -4,6 +4,7 @@
  */
 import {
   AmbientLight,
+  BufferGeometry,
   ConeGeometry,
   CylinderGeometry,
   DirectionalLight,
@@ -20,7 +21,7 @@ import {
 } from 'three';
 import { createArrowLayer, type ArrowData } from './arrow.ts';
 import type { Vec3 } from '../lib/quat/types.ts';
-import type { BufferGeometry } from 'three';
+
 import { IDENTITY } from '../lib/quat/algebra.ts';
 import type { Quat } from '../lib/quat/types.ts';
 import { arcballDrag, viewToWorld, type ClientRect } from './arcball.ts';
@@ -28,7 +29,7 @@ import { fromThree, toThree } from './convert.ts';
 import { createLetterRGeometry } from './letter-r-geometry.ts';
 import type { LetterColors } from './letter-r.ts';
 import { disposeObject, makeLabel, releaseGpu } from './parts.ts';
-import { createRenderHost, warmTextures, type RenderHostOptions } from './renderer.ts';
+import { compileInChunks, createRenderHost, warmTextures, type RenderHostOptions } from './renderer.ts';
 
 /** Options of {@link createObjectView}. */
 export interface ObjectViewOptions extends RenderHostOptions {
@@ -110,30 +111,61 @@ export function createObjectView(canvas: HTMLCanvasElement, opts: ObjectViewOpti
   fill.position.set(4, -1, 2);
   scene.add(key, fill);
 
-  const geometry: BufferGeometry = createLetterRGeometry({ colors: opts.colors });
+  const host = createRenderHost(
+    canvas,
+    {
+      draw(renderer) {
+        renderer.render(scene, camera);
+        return false;
+      },
+      compile: (r) => compileInChunks(r, scene, camera),
+      warm: (renderer, later) => warmTextures(scene, renderer, later),
+      release: () => releaseGpu(scene),
+    },
+    opts,
+  );
+
+  // The letter's geometry, the axes and their labels are built in tasks of their own before the first
+  // frame (renderer.ts `defer`); until then the letter and its ghosts share an empty geometry.
+  let geometry: BufferGeometry = new BufferGeometry();
   const letterMaterial = new MeshStandardMaterial({ vertexColors: true, roughness: 0.55, metalness: 0.05 });
   const body = new Group();
   const letter = new Mesh(geometry, letterMaterial);
   body.add(letter);
   scene.add(body);
+  host.defer(() => {
+    const empty = geometry;
+    geometry = createLetterRGeometry({ colors: opts.colors });
+    letter.geometry = geometry;
+    for (const g of ghosts.children) (g as Mesh).geometry = geometry;
+    empty.dispose();
+  });
 
   if (opts.axes ?? true) {
     const len = 1.45;
-    const shaft = new CylinderGeometry(0.022, 0.022, len, 12);
-    shaft.translate(0, len / 2, 0);
-    const tip = new ConeGeometry(0.07, 0.2, 16);
-    tip.translate(0, len + 0.1, 0);
-    ['x', 'y', 'z'].forEach((name, k) => {
-      const mat = new MeshPhongMaterial({ color: AXIS_COLORS[k], shininess: 40 });
-      const arrow = new Group();
-      arrow.add(new Mesh(shaft, mat), new Mesh(tip, mat));
-      const label = makeLabel(name, { size: 0.26, color: AXIS_COLORS[k], onTop: false });
-      label.position.set(0, len + 0.36, 0);
-      arrow.add(label);
-      if (k === 0) arrow.rotation.z = -Math.PI / 2;
-      if (k === 2) arrow.rotation.x = Math.PI / 2;
-      body.add(arrow);
+    const axes: Group[] = [];
+    host.defer(() => {
+      const shaft = new CylinderGeometry(0.022, 0.022, len, 12);
+      shaft.translate(0, len / 2, 0);
+      const tip = new ConeGeometry(0.07, 0.2, 16);
+      tip.translate(0, len + 0.1, 0);
+      AXIS_COLORS.forEach((color, k) => {
+        const mat = new MeshPhongMaterial({ color, shininess: 40 });
+        const arrow = new Group();
+        arrow.add(new Mesh(shaft, mat), new Mesh(tip, mat));
+        if (k === 0) arrow.rotation.z = -Math.PI / 2;
+        if (k === 2) arrow.rotation.x = Math.PI / 2;
+        body.add(arrow);
+        axes.push(arrow);
+      });
     });
+    ['x', 'y', 'z'].forEach((name, k) =>
+      host.defer(() => {
+        const label = makeLabel(name, { size: 0.26, color: AXIS_COLORS[k], onTop: false });
+        label.position.set(0, len + 0.36, 0);
+        axes[k].add(label);
+      }),
+    );
   }
 
   const ghostMaterial = new MeshStandardMaterial({
@@ -147,20 +179,6 @@ export function createObjectView(canvas: HTMLCanvasElement, opts: ObjectViewOpti
   scene.add(ghosts);
   const arrows = createArrowLayer({ thickness: 2.2, onTop: true });
   scene.add(arrows.group);
-
-  const host = createRenderHost(
-    canvas,
-    {
-      draw(renderer) {
-        renderer.render(scene, camera);
-        return false;
-      },
-      compile: (renderer) => renderer.compileAsync(scene, camera),
-      warm: (renderer, later) => warmTextures(scene, renderer, later),
-      release: () => releaseGpu(scene),
-    },
-    opts,
-  );
 
   const previous = body.quaternion.clone();
   const scratch = body.quaternion.clone();

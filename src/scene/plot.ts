@@ -28,8 +28,9 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { Quat } from '../lib/quat/types.ts';
-import { createRenderHost, warmTextures, type RenderHostOptions } from './renderer.ts';
+import { compileInChunks, createRenderHost, warmTextures, type RenderHostOptions } from './renderer.ts';
 import { disposeObject, makeBallSprite, parseColor, releaseGpu } from './parts.ts';
+import { beadLineSegments } from './bead-line.ts';
 import { nearestScreenPoint } from './pick.ts';
 
 /** One curve to draw: a method's frames (flat wxyz, 4N numbers) and where its keys sit. */
@@ -188,7 +189,7 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
   let cssHeight = 0;
   const host = createRenderHost(
     canvas,
-    { draw, compile: (r) => r.compileAsync(scene, camera), warm: (r, later) => warmTextures(scene, r, later), release: () => releaseGpu(scene) },
+    { draw, compile: (r) => compileInChunks(r, scene, camera), warm: (r, later) => warmTextures(scene, r, later), release: () => releaseGpu(scene) },
     opts,
   );
   const controls = new OrbitControls(camera, canvas);
@@ -343,6 +344,8 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
   }
   const surface = new Vector3();
   const segScratch: { buf: Float32Array } = { buf: new Float32Array(0) };
+  /** breaks[i]: the line does not join frames i and i + 1 (a jump of the chart). */
+  let breaks = new Uint8Array(0);
   function fillLayer(l: CurveLayer, curve: CurveData, index: number): void {
     const frames = curve.frames;
     l.source = frames;
@@ -352,30 +355,37 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     for (let i = 0; i < n; i++) config.place(frames, i, p, i);
     l.frameCount = n;
 
-    // Line: one segment per consecutive pair, except across a chart's jump.
-    if (segScratch.buf.length < 6 * n) segScratch.buf = new Float32Array(6 * n);
-    const seg = segScratch.buf;
+    // The mean spacing of consecutive frames (not across a chart's jump) sizes the dots.
+    if (breaks.length < n) breaks = new Uint8Array(n);
     let k = 0;
     let spacing = 0;
     for (let i = 0; i + 1 < n; i++) {
-      if (config.breakBetween?.(p, i, i + 1)) continue;
-      for (let c = 0; c < 3; c++) {
-        seg[6 * k + c] = p[3 * i + c];
-        seg[6 * k + 3 + c] = p[3 * i + 3 + c];
-      }
+      breaks[i] = config.breakBetween?.(p, i, i + 1) ? 1 : 0;
+      if (breaks[i]) continue;
       // sqrt of the sum, not Math.hypot (several times slower): this runs for every frame of every new curve.
       const dx = p[3 * i + 3] - p[3 * i], dy = p[3 * i + 4] - p[3 * i + 1], dz = p[3 * i + 5] - p[3 * i + 2];
       spacing += Math.sqrt(dx * dx + dy * dy + dz * dz);
       k++;
     }
-    const linePos = l.line.geometry.getAttribute('position') as BufferAttribute;
-    (linePos.array as Float32Array).set(seg.subarray(0, 6 * k));
-    uploadRange(linePos, 6 * k);
-    l.line.geometry.setDrawRange(0, 2 * k);
-
+    if (n > 0) breaks[n - 1] = 0;
     // Dots: sized from the mean spacing so that dense curves read as beads, sparse ones as points.
     const mean = k > 0 ? spacing / k : 0.05 * R;
     const r = Math.max(0.0045 * R, Math.min(0.014 * R, 0.36 * mean));
+    // Where the frames are closer than a dot's radius (thousands of them) the dots overlap into a bead
+    // line; every `dotStride`-th dot, still at most a radius apart, draws the same line with fewer points,
+    // which software WebGL rasterizes one by one. The last frame always gets its dot.
+    const dotStride = Math.max(1, Math.floor(r / Math.max(mean, 1e-12)));
+
+    // Line: through the same frames as the dots (the chord between two dots a radius apart lies under
+    // them), and through both ends of each jump of the chart, which it does not cross.
+    if (segScratch.buf.length < 6 * n) segScratch.buf = new Float32Array(6 * n);
+    const seg = segScratch.buf;
+    const segs = beadLineSegments(p, n, dotStride, breaks, seg);
+    const linePos = l.line.geometry.getAttribute('position') as BufferAttribute;
+    (linePos.array as Float32Array).set(seg.subarray(0, 6 * segs));
+    uploadRange(linePos, 6 * segs);
+    l.line.geometry.setDrawRange(0, 2 * segs);
+
     const base = parseColor(curve.color, `curve ${index} (${curve.name})`);
     const pale = base.clone().lerp(WHITE, 0.55);
     const dropPos = l.drops.geometry.getAttribute('position') as BufferAttribute;
@@ -384,10 +394,6 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     const dotCol = l.dots.geometry.getAttribute('color').array as Float32Array;
     let d = 0;
     const dropStride = Math.max(1, Math.ceil(n / 50));
-    // Where the frames are closer than a dot's radius (thousands of them) the dots overlap into a bead
-    // line; every `dotStride`-th dot, still at most a radius apart, draws the same line with fewer points,
-    // which software WebGL rasterizes one by one. The last frame always gets its dot.
-    const dotStride = Math.max(1, Math.floor(r / Math.max(mean, 1e-12)));
     let dots = 0;
     for (let i = 0; i < n; i++) {
       const x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
@@ -495,29 +501,50 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
       }
     });
     for (let i = 0; i < data.keys.length; i++) config.place(flat, i, kp, i);
+    // What changes the picture: only then is a frame drawn (a drag step often hands over the same
+    // curves again, marked pending while Spring works, and each frame costs tens of milliseconds of
+    // software WebGL).
+    let changed = kp.length !== keyPoints.length || kp.some((x, i) => x !== keyPoints[i]);
+    if (!overlay && data.cursorFrame !== cursorFrame) changed = true;
     keys = data.keys;
     keyPoints = kp;
     if (selected >= keys.length) selected = -1;
     if (hover >= keys.length) hover = -1;
     cursorFrame = data.cursorFrame;
-    refreshKeys();
+    if (changed) refreshKeys();
 
     // Keep layers whose colour is unchanged and that are large enough; rebuild the rest. A layer already
     // showing these very frames, placed the same way, is left as it is (curves are never changed in place:
     // a new curve is a new array), so a Spring iterate redraws Spring's layer, not all twelve.
-    data.curves.forEach((curve, index) => {
-      const n = curve.frames.length / 4;
-      let l = layers[index];
-      if (!l || l.color !== curve.color || l.capacity < n) {
-        if (l) disposeLayer(l);
-        l = makeLayer(curve.color, Math.max(16, Math.ceil(n * 1.25)));
-        layers[index] = l;
+    // Before the view's first frame each layer is built in a task of its own (renderer.ts `defer`; a view
+    // mounting with a dozen curves was one long task); afterwards at once. Steps run in order, so a
+    // newer setData's layers overwrite an older one's.
+    const placed = placement;
+    data.curves.forEach((curve, index) =>
+      host.defer(() => {
+        const n = curve.frames.length / 4;
+        let l = layers[index];
+        if (!l || l.color !== curve.color || l.capacity < n) {
+          if (l) disposeLayer(l);
+          l = makeLayer(curve.color, Math.max(16, Math.ceil(n * 1.25)));
+          layers[index] = l;
+        }
+        if (l.source === curve.frames && l.placement === placed) placeCursor(l);
+        else {
+          fillLayer(l, curve, index);
+          changed = true;
+        }
+      }, `layer ${index}`),
+    );
+    const count = data.curves.length;
+    host.defer(() => {
+      for (const l of layers.splice(count)) {
+        disposeLayer(l);
+        changed = true;
       }
-      if (l.source === curve.frames && l.placement === placement) placeCursor(l);
-      else fillLayer(l, curve, index);
-    });
-    for (const l of layers.splice(data.curves.length)) disposeLayer(l);
-    host.invalidate();
+    }, 'layers');
+    // Before the first frame the steps wait and invalidating does nothing; the first frame draws all.
+    if (changed) host.invalidate();
   }
 
   function setCursor(frame: number | undefined): void {

@@ -6,8 +6,14 @@
  * that, so ten embedded widgets must not all hold one. A suspended view frees its context with
  * WEBGL_lose_context (the browser then stops counting it) and asks for it back on resume; three.js
  * re-uploads geometries, materials and textures after `webglcontextrestored` by itself.
+ *
+ * Creation is staged, one main-thread task per stage, so that a view mounting on a page is a run of
+ * short tasks rather than one of 150 ms and more under software WebGL: the view's deferred building
+ * steps (`defer`: labels, the letter's geometry), then the context (`getContext`: one task, the GPU
+ * process creates it meanwhile and this thread waits for it), then three.js's renderer on that context
+ * (its capabilities and state), then compiling and the first frame (`compileFirst`).
  */
-import { Texture, WebGLRenderer, type Material, type Object3D } from 'three';
+import { Texture, WebGLRenderer, type Camera, type Material, type Object3D, type Scene } from 'three';
 
 import { createReadback, type Readback } from './readback.ts';
 import { isSoftwareWebGL } from './webgl.ts';
@@ -49,7 +55,7 @@ export interface RenderHostHooks {
   /** Renders the view; returns true when it wants another frame right away (camera damping). */
   draw(renderer: WebGLRenderer): boolean;
   /**
-   * Compiles the view's shaders without drawing, e.g. `renderer.compileAsync(scene, camera)`; the host
+   * Compiles the view's shaders without drawing, e.g. `compileInChunks(renderer, scene, camera)`; the host
    * calls it on a new or restored context and draws only once it has resolved, so compiling and linking
    * happen off the main thread (KHR_parallel_shader_compile) instead of blocking the first frame.
    */
@@ -73,6 +79,14 @@ export interface RenderHost {
   readonly contextLost: boolean;
   /** Asks for one render at the next animation frame; repeated calls before it coalesce. */
   invalidate(): void;
+  /**
+   * A building step of the view that the first picture needs but the view's creation does not (a
+   * label's texture, a geometry): run in a task of its own before the context is created, or at once
+   * when the host is past that stage. Every step has run before anything is drawn or captured. A step
+   * with the `key` of one still waiting takes its place (a view updated before it was first drawn, or
+   * while it waits off screen, builds only its latest data).
+   */
+  defer(step: () => void, key?: string): void;
   /** Renders immediately (when a context is live); returns whether it did. */
   renderNow(): boolean;
   /** Sets the drawing buffer to `width` × `height` CSS pixels; the canvas's CSS size is the caller's. */
@@ -144,14 +158,19 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
   let lossRequested = false;
   /** The shaders of a new context are being compiled (hooks.compile): no frame until they are. */
   let compiling = false;
+  /** Building steps handed to `defer` and not run yet. */
+  const steps: { run: () => void; key?: string }[] = [];
+  /** Number of the staged creation in progress (0: none); a newer number or 0 stops an older one. */
+  let creating = 0;
+  let creations = 0;
 
   /**
    * Starts compiling the view's shaders on a fresh context and draws when they are ready, so that no
    * single task of the page waits for the GPU process. Where the browser cannot report a program's
    * status without blocking (no KHR_parallel_shader_compile, e.g. SwiftShader), the GPU process still
    * compiles on its own thread: a fence after the compile commands says when it has got through them
-   * (`gpuCaughtUp`). The scene is compiled twice, since the view's data (curves, keys) arrives just
-   * after the view is created. Then each program's first use (three.js reads its status, uniforms and
+   * (`gpuCaughtUp`). The view's data (curves, keys) is in the scene by then: it was built in the steps
+   * before the context (`defer`). Then each program's first use (three.js reads its status, uniforms and
    * attributes, one round trip to the GPU process each) gets a task of its own, as does each texture's
    * upload, and only then is the first frame drawn: a few short tasks instead of one long one (under
    * SwiftShader the first frame of a sphere view was one task of about 250 ms; the longest is now the
@@ -165,11 +184,9 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
     const parallel = r.extensions.has('KHR_parallel_shader_compile');
     const stale = () => disposed || renderer !== r || r.getContext().isContextLost();
     const step = async (): Promise<void> => {
-      await nextTask(); // the view's creation (geometry, the context) was one task; compiling is the next
-      for (let pass = 0; pass < 2 && !stale(); pass++) {
-        await compile(r);
-        if (!parallel && !stale()) await gpuCaughtUp(r.getContext() as WebGL2RenderingContext);
-      }
+      await nextTask(); // creating the renderer was one task; compiling is the next
+      await compile(r);
+      if (!parallel && !stale()) await gpuCaughtUp(r.getContext() as WebGL2RenderingContext);
       for (const program of r.info.programs ?? []) {
         if (stale()) return;
         program.getUniforms();
@@ -232,8 +249,85 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
   glCanvas.addEventListener('webglcontextlost', onLost);
   glCanvas.addEventListener('webglcontextrestored', onRestored);
 
-  function create(): void {
-    renderer = new WebGLRenderer({ canvas: glCanvas, antialias: opts.antialias ?? !isSoftwareWebGL(), alpha: true, powerPreference: 'low-power' });
+  /** Runs every building step not run yet (before a picture: capture, an early render). */
+  function runSteps(): void {
+    while (steps.length) runStep();
+  }
+
+  /** Runs the oldest waiting step; one that throws does not stop the view's creation (its error is reported). */
+  function runStep(): void {
+    const step = steps.shift();
+    try {
+      step?.run();
+    } catch (e) {
+      setTimeout(() => {
+        throw e;
+      }, 0);
+    }
+  }
+
+  /** The context three.js would ask for itself, with the same attributes (WebGLRenderer's `getContext`). */
+  function openContext(): WebGL2RenderingContext | null {
+    return glCanvas.getContext('webgl2', {
+      alpha: true,
+      depth: true,
+      stencil: false,
+      antialias: opts.antialias ?? !isSoftwareWebGL(),
+      premultipliedAlpha: true,
+      preserveDrawingBuffer: false,
+      powerPreference: 'low-power',
+      failIfMajorPerformanceCaveat: false,
+    });
+  }
+
+  /**
+   * Creates the renderer in stages, one task each (see the header): the building steps, the context,
+   * the renderer. Stops before the context if the view is suspended or disposed meanwhile (the next
+   * `resume` goes on from there); `createNow` finishes it at once.
+   */
+  function createStaged(): void {
+    if (renderer || creating) return;
+    const token = (creating = ++creations);
+    const current = () => creating === token && !disposed;
+    const stop = () => !current() || suspended;
+    void (async () => {
+      // The view hands its steps to `defer` after creating the host: the first task looks for them.
+      await nextTask();
+      while (steps.length && !stop()) {
+        runStep();
+        await nextTask();
+      }
+      if (stop()) return void (creating === token && (creating = 0));
+      const gl = openContext();
+      await nextTask();
+      if (disposed && !renderer) return void gl?.getExtension('WEBGL_lose_context')?.loseContext();
+      if (creating !== token) return; // finished meanwhile by createNow
+      creating = 0;
+      finishCreate(gl);
+    })();
+  }
+
+  /** Finishes the creation in this task (a picture is wanted now). */
+  function createNow(): void {
+    creating = 0;
+    runSteps();
+    if (!renderer) finishCreate(openContext());
+  }
+
+  /**
+   * three.js's renderer on the context (null: none could be had, and three.js says why when it tries
+   * again itself), then compiling and the first frame. Suspended meanwhile: the context is given up
+   * at once, as `suspend` does, and `resume` restores it.
+   */
+  function finishCreate(gl: WebGL2RenderingContext | null): void {
+    runSteps();
+    renderer = new WebGLRenderer({
+      canvas: glCanvas,
+      context: gl ?? undefined,
+      antialias: opts.antialias ?? !isSoftwareWebGL(),
+      alpha: true,
+      powerPreference: 'low-power',
+    });
     renderer.setClearColor(0x000000, 0);
     if (offPage) {
       readback = createReadback(renderer.getContext() as WebGL2RenderingContext, canvas, () => {
@@ -244,7 +338,13 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       });
     }
     applySize();
+    if (suspended) {
+      lossRequested = true;
+      renderer.forceContextLoss();
+      return;
+    }
     compileFirst();
+    invalidate();
   }
 
   function applySize(): void {
@@ -359,7 +459,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
     frame = requestAnimationFrame(tick);
   }
 
-  if (!suspended) create();
+  if (!suspended) createStaged();
 
   return {
     get renderer() {
@@ -372,7 +472,14 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       return lost;
     },
     invalidate,
+    defer(run, key) {
+      if (renderer) return run();
+      const i = key === undefined ? -1 : steps.findIndex((s) => s.key === key);
+      if (i >= 0) steps[i].run = run;
+      else steps.push({ run, key });
+    },
     renderNow() {
+      if (!disposed && !suspended && !renderer) createNow();
       if (!live()) return false;
       cancel();
       render();
@@ -401,8 +508,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       if (disposed || !suspended) return;
       suspended = false;
       if (!renderer) {
-        create();
-        invalidate();
+        createStaged();
       } else if (lost) {
         renderer.forceContextRestore();
       } else {
@@ -411,6 +517,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       }
     },
     capture() {
+      if (!disposed && !suspended && !renderer) createNow();
       if (!live()) return null;
       if (scale !== 1) {
         // Exports and tests get the full resolution, whatever the last animation left.
@@ -452,6 +559,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
     dispose() {
       if (disposed) return;
       disposed = true;
+      creating = 0;
       cancel();
       clearTimeout(settleTimer);
       glCanvas.removeEventListener('webglcontextlost', onLost);
@@ -465,6 +573,27 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       }
     },
   };
+}
+
+/**
+ * Compiles the programs of everything in `scene` as `renderer.compile` does, object by object in tasks
+ * of at most about `budgetMs` each (three.js builds each material's shader source in JavaScript, and
+ * compiling a whole scene at once was one task of 30–60 ms under SwiftShader). Resolves when the last
+ * chunk has been issued; the GPU process may still be compiling (see `compileFirst`).
+ */
+export async function compileInChunks(renderer: WebGLRenderer, scene: Object3D, camera: Camera, budgetMs = 8): Promise<void> {
+  const parts: Object3D[] = [];
+  scene.traverseVisible((o) => {
+    if ((o as Object3D & { material?: unknown }).material) parts.push(o);
+  });
+  let i = 0;
+  while (i < parts.length) {
+    const start = performance.now();
+    // A part's children are compiled with it; a part compiled twice costs a cache look-up.
+    do renderer.compile(parts[i++], camera, scene as Scene);
+    while (i < parts.length && performance.now() - start < budgetMs);
+    if (i < parts.length) await new Promise((done) => setTimeout(done, 0));
+  }
 }
 
 /**

@@ -91,33 +91,44 @@ export function createSphereView(canvas: HTMLCanvasElement, opts: PlotViewOption
 
   const ball = makeBackdropBall(1, { color: '#d5dfeb', specular: '#ffffff', shininess: 25, opacity: 0.5 });
   ball.renderOrder = 6;
-  // Poles on the third kept coordinate (local z, world up): turn the graticule's y axis onto z.
-  const graticule = makeGraticule({ radius: 1.001, color: '#6c7a8f', opacity: 0.3 });
-  graticule.rotation.x = Math.PI / 2;
-  graticule.renderOrder = 5;
   const axisGeometry = new BufferGeometry();
   const L = 1.16;
   axisGeometry.setAttribute('position', new Float32BufferAttribute([-L, 0, 0, L, 0, 0, 0, -L, 0, 0, L, 0, 0, 0, -L, 0, 0, L], 3));
   const axes = new LineSegments(axisGeometry, new LineBasicMaterial({ color: '#5a6270', transparent: true, opacity: 0.55 }));
   axes.renderOrder = 5;
-  plot.content.add(ball, graticule, axes);
+  plot.content.add(ball, axes);
+  // The graticule and the labels are built in tasks of their own before the first frame (renderer.ts `defer`).
+  plot.host.defer(() => {
+    // Poles on the third kept coordinate (local z, world up): turn the graticule's y axis onto z.
+    const graticule = makeGraticule({ radius: 1.001, color: '#6c7a8f', opacity: 0.3 });
+    graticule.rotation.x = Math.PI / 2;
+    graticule.renderOrder = 5;
+    plot.content.add(graticule);
+  });
   const arrows = createArrowLayer({ onTop: true });
   plot.content.add(arrows.group);
+  let arrowSignature = '[]';
 
   let labels: Sprite[] = [];
   let labelled = '';
+  /** The axis labels of the kept coordinates, each made in a step of its own (stale steps do nothing). */
   function setLabels(): void {
     const names = keptCoords(dropped);
     const key = names.join('');
     if (key === labelled) return;
-    for (const s of labels) disposeObject(s);
-    labels = names.map((name, k) => {
-      const s = makeLabel(name, { size: 0.16, color: '#2b3340' });
-      s.position.set(k === 0 ? 1.3 : 0, k === 1 ? 1.3 : 0, k === 2 ? 1.3 : 0);
-      plot.content.add(s);
-      return s;
-    });
     labelled = key;
+    for (const s of labels) disposeObject(s);
+    labels = [];
+    names.forEach((name, k) =>
+      plot.host.defer(() => {
+        if (labelled !== key) return;
+        const s = makeLabel(name, { size: 0.16, color: '#2b3340' });
+        s.position.set(k === 0 ? 1.3 : 0, k === 1 ? 1.3 : 0, k === 2 ? 1.3 : 0);
+        plot.content.add(s);
+        labels.push(s);
+        plot.invalidate();
+      }, `label ${k}`),
+    );
   }
   setLabels();
 
@@ -143,6 +154,10 @@ export function createSphereView(canvas: HTMLCanvasElement, opts: PlotViewOption
     },
     setCursor: plot.setCursor,
     setArrows(list) {
+      // Called with every new curve (usually with none): unchanged arrows need no frame.
+      const signature = JSON.stringify(list);
+      if (signature === arrowSignature) return;
+      arrowSignature = signature;
       arrows.set(list);
       plot.invalidate();
     },
