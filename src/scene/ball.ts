@@ -53,7 +53,7 @@ export function createBallView(canvas: HTMLCanvasElement, opts: PlotViewOptions 
   const shell = makeBackdropBall(R, { color: '#dfe6ef', opacity: 0.18 });
   shell.renderOrder = 6;
   plot.content.add(shell);
-  // The graticule and the labels are built in tasks of their own before the first frame (renderer.ts `defer`).
+  // The graticule and the labels are built in short tasks before the first frame (renderer.ts `defer`).
   plot.host.defer(() => {
     const graticule = makeGraticule({ radius: R, color: '#6c7a8f', opacity: 0.28 });
     graticule.renderOrder = 5;

@@ -125,7 +125,7 @@ export function createObjectView(canvas: HTMLCanvasElement, opts: ObjectViewOpti
     opts,
   );
 
-  // The letter's geometry, the axes and their labels are built in tasks of their own before the first
+  // The letter's geometry, the axes and their labels are built in short tasks before the first
   // frame (renderer.ts `defer`); until then the letter and its ghosts share an empty geometry.
   let geometry: BufferGeometry = new BufferGeometry();
   const letterMaterial = new MeshStandardMaterial({ vertexColors: true, roughness: 0.55, metalness: 0.05 });

@@ -516,7 +516,7 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     // Keep layers whose colour is unchanged and that are large enough; rebuild the rest. A layer already
     // showing these very frames, placed the same way, is left as it is (curves are never changed in place:
     // a new curve is a new array), so a Spring iterate redraws Spring's layer, not all twelve.
-    // Before the view's first frame each layer is built in a task of its own (renderer.ts `defer`; a view
+    // Before the view's first frame the layers are built in short tasks (renderer.ts `defer`; a view
     // mounting with a dozen curves was one long task); afterwards at once. Steps run in order, so a
     // newer setData's layers overwrite an older one's.
     const placed = placement;

@@ -7,11 +7,12 @@
  * WEBGL_lose_context (the browser then stops counting it) and asks for it back on resume; three.js
  * re-uploads geometries, materials and textures after `webglcontextrestored` by itself.
  *
- * Creation is staged, one main-thread task per stage, so that a view mounting on a page is a run of
- * short tasks rather than one of 150 ms and more under software WebGL: the view's deferred building
- * steps (`defer`: labels, the letter's geometry), then the context (`getContext`: one task, the GPU
- * process creates it meanwhile and this thread waits for it), then three.js's renderer on that context
- * (its capabilities and state), then compiling and the first frame (`compileFirst`).
+ * Creation is staged in short main-thread tasks, so that a view mounting on a page is a run of short
+ * tasks rather than one of 150 ms and more under software WebGL: the view's deferred building steps
+ * (`defer`: labels, the letter's geometry, the curves), about 8 ms of them a task, then the context
+ * (`getContext`: one task, the GPU process creates it meanwhile and this thread waits for it), then
+ * three.js's renderer on that context (its capabilities and state), then compiling and the first
+ * frame (`compileFirst`).
  */
 import { Texture, WebGLRenderer, type Camera, type Material, type Object3D, type Scene } from 'three';
 
@@ -62,7 +63,7 @@ export interface RenderHostHooks {
   compile?(renderer: WebGLRenderer): Promise<unknown>;
   /**
    * After compiling, before the first frame: hands `later` the view's one-off GPU uploads (e.g.
-   * `() => renderer.initTexture(texture)` for each label), which the host runs one per task.
+   * `() => renderer.initTexture(texture)` for each label), which the host runs in short tasks of their own.
    */
   warm?(renderer: WebGLRenderer, later: (upload: () => void) => void): void;
   /** Frees the view's GPU objects (not the objects themselves) just before the context is given up. */
@@ -81,7 +82,8 @@ export interface RenderHost {
   invalidate(): void;
   /**
    * A building step of the view that the first picture needs but the view's creation does not (a
-   * label's texture, a geometry): run in a task of its own before the context is created, or at once
+   * label's texture, a geometry): run before the context is created, in tasks of at most about 8 ms
+   * (several steps to a task when they are quick), or at once
    * when the host is past that stage. Every step has run before anything is drawn or captured. A step
    * with the `key` of one still waiting takes its place (a view updated before it was first drawn, or
    * while it waits off screen, builds only its latest data).
@@ -121,6 +123,11 @@ const MIN_SCALE = 0.5;
 const SCALE_STEP = 0.1;
 const SLOW_MS = 19.2;
 const FAST_MS = 17.6;
+/**
+ * Main-thread time, ms, of the tasks that build, compile and warm a new view: short enough that the
+ * longest stays well under Lighthouse's 50 ms even with its 4× CPU slow-down.
+ */
+const SLICE_MS = 8;
 /** Frames between two resolution changes (a change reallocates the drawing buffer). */
 const ADAPT_EVERY = 4;
 
@@ -171,8 +178,8 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
    * compiles on its own thread: a fence after the compile commands says when it has got through them
    * (`gpuCaughtUp`). The view's data (curves, keys) is in the scene by then: it was built in the steps
    * before the context (`defer`). Then each program's first use (three.js reads its status, uniforms and
-   * attributes, one round trip to the GPU process each) gets a task of its own, as does each texture's
-   * upload, and only then is the first frame drawn: a few short tasks instead of one long one (under
+   * attributes, one round trip to the GPU process each) and each texture's upload run in short tasks
+   * (`inSlices`), and only then is the first frame drawn: a few short tasks instead of one long one (under
    * SwiftShader the first frame of a sphere view was one task of about 250 ms; the longest is now the
    * view's creation).
    */
@@ -187,16 +194,17 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       await nextTask(); // creating the renderer was one task; compiling is the next
       await compile(r);
       if (!parallel && !stale()) await gpuCaughtUp(r.getContext() as WebGL2RenderingContext);
-      for (const program of r.info.programs ?? []) {
-        if (stale()) return;
-        program.getUniforms();
-        await nextTask();
-      }
+      const programs = [...(r.info.programs ?? [])];
+      await inSlices(() => {
+        programs.shift()?.getUniforms();
+        return programs.length > 0;
+      }, stale);
+      if (stale()) return;
       hooks.warm?.(r, (fn) => pendingUploads.push(fn));
-      while (pendingUploads.length && !stale()) {
+      await inSlices(() => {
         pendingUploads.shift()?.();
-        await nextTask();
-      }
+        return pendingUploads.length > 0;
+      }, stale);
     };
     const pendingUploads: (() => void)[] = [];
     void step()
@@ -281,8 +289,8 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
   }
 
   /**
-   * Creates the renderer in stages, one task each (see the header): the building steps, the context,
-   * the renderer. Stops before the context if the view is suspended or disposed meanwhile (the next
+   * Creates the renderer in stages (see the header): the building steps in short tasks, then the
+   * context and the renderer in a task each. Stops before the context if the view is suspended or disposed meanwhile (the next
    * `resume` goes on from there); `createNow` finishes it at once.
    */
   function createStaged(): void {
@@ -293,10 +301,10 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
     void (async () => {
       // The view hands its steps to `defer` after creating the host: the first task looks for them.
       await nextTask();
-      while (steps.length && !stop()) {
+      await inSlices(() => {
         runStep();
-        await nextTask();
-      }
+        return steps.length > 0;
+      }, stop);
       if (stop()) return void (creating === token && (creating = 0));
       const gl = openContext();
       await nextTask();
@@ -366,6 +374,23 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
   /** Resolves in a fresh task, after the browser has had the chance to render and handle input. */
   function nextTask(): Promise<void> {
     return new Promise((done) => setTimeout(done, 0));
+  }
+
+  /**
+   * Calls `next` (which does one piece of work and says whether more is left) in tasks of about
+   * `budgetMs` each, until it returns false or `stop()` is true. One piece per task would be shortest,
+   * but on a busy page each task waits for the page's other work (frames, charts): with a view's two
+   * dozen pieces that put its first picture seconds late.
+   */
+  async function inSlices(next: () => boolean, stop: () => boolean, budgetMs = SLICE_MS): Promise<void> {
+    while (!stop()) {
+      const start = performance.now();
+      let more: boolean;
+      do more = next();
+      while (more && !stop() && performance.now() - start < budgetMs);
+      if (!more) return;
+      await nextTask();
+    }
   }
 
   /**
@@ -581,7 +606,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
  * compiling a whole scene at once was one task of 30–60 ms under SwiftShader). Resolves when the last
  * chunk has been issued; the GPU process may still be compiling (see `compileFirst`).
  */
-export async function compileInChunks(renderer: WebGLRenderer, scene: Object3D, camera: Camera, budgetMs = 8): Promise<void> {
+export async function compileInChunks(renderer: WebGLRenderer, scene: Object3D, camera: Camera, budgetMs = SLICE_MS): Promise<void> {
   const parts: Object3D[] = [];
   scene.traverseVisible((o) => {
     if ((o as Object3D & { material?: unknown }).material) parts.push(o);

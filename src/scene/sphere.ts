@@ -97,7 +97,7 @@ export function createSphereView(canvas: HTMLCanvasElement, opts: PlotViewOption
   const axes = new LineSegments(axisGeometry, new LineBasicMaterial({ color: '#5a6270', transparent: true, opacity: 0.55 }));
   axes.renderOrder = 5;
   plot.content.add(ball, axes);
-  // The graticule and the labels are built in tasks of their own before the first frame (renderer.ts `defer`).
+  // The graticule and the labels are built in short tasks before the first frame (renderer.ts `defer`).
   plot.host.defer(() => {
     // Poles on the third kept coordinate (local z, world up): turn the graticule's y axis onto z.
     const graticule = makeGraticule({ radius: 1.001, color: '#6c7a8f', opacity: 0.3 });
