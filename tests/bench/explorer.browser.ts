@@ -6,6 +6,8 @@
  * methods. Prints JSON: `{ "machine", "results": [...] }`.
  *
  *   npm run bench:browser            (about 20 s)
+ *   npx tsx tests/bench/explorer.browser.ts --only drag5000   (the calibration and the 5000-frame drag only,
+ *                                    for A/B runs of the 3-D views; `--runs N` repeats that drag N times)
  */
 import { mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { loadavg, tmpdir } from 'node:os';
@@ -74,38 +76,45 @@ async function measureLoad(page: Page, url: string): Promise<Result> {
 
 /**
  * CPU time (user + system, ms) of the browser and all its descendants (renderer, GPU process,
- * utility processes), from /proc: less dependent on the machine's other load than rates are. NaN
+ * utility processes), from /proc: less dependent on the machine's other load than rates are; `all`
+ * of them, and of the processes whose `--type=` is `renderer` (the page's main thread, compositor,
+ * raster threads and worker) or `gpu-process` (WebGL in SwiftShader, the display compositor). NaN
  * where /proc is not available.
  */
-function browserCpuMs(rootPid: number | undefined): number {
-  if (rootPid === undefined) return NaN;
+function browserCpuByProcess(rootPid: number | undefined): { all: number; renderer: number; gpu: number } {
+  const none = { all: NaN, renderer: NaN, gpu: NaN };
+  if (rootPid === undefined) return none;
   try {
-    const stats = new Map<number, { ppid: number; ticks: number }>();
+    const stats = new Map<number, { ppid: number; ticks: number; type: string }>();
     for (const d of readdirSync('/proc')) {
       if (!/^\d+$/.test(d)) continue;
       try {
         const t = readFileSync(`/proc/${d}/stat`, 'utf8');
         const f = t.slice(t.lastIndexOf(')') + 2).split(' ');
+        const type = /--type=([\w-]+)/.exec(readFileSync(`/proc/${d}/cmdline`, 'utf8'))?.[1] ?? 'browser';
         // Fields after the name: state ppid ... utime (14th field overall) stime (15th).
-        stats.set(Number(d), { ppid: Number(f[1]), ticks: Number(f[11]) + Number(f[12]) });
+        stats.set(Number(d), { ppid: Number(f[1]), ticks: Number(f[11]) + Number(f[12]), type });
       } catch {
         // the process ended meanwhile
       }
     }
-    let ticks = 0;
+    const ticks = { all: 0, renderer: 0, gpu: 0 };
     for (const [pid, st] of stats) {
       let p: number | undefined = pid;
       for (let depth = 0; p !== undefined && p > 1 && depth < 8; depth++) {
         if (p === rootPid) {
-          ticks += st.ticks;
+          ticks.all += st.ticks;
+          if (st.type === 'renderer') ticks.renderer += st.ticks;
+          if (st.type === 'gpu-process') ticks.gpu += st.ticks;
           break;
         }
         p = stats.get(p)?.ppid;
       }
     }
-    return (ticks * 1000) / 100; // USER_HZ is 100 on Linux
+    // USER_HZ is 100 on Linux
+    return { all: ticks.all * 10, renderer: ticks.renderer * 10, gpu: ticks.gpu * 10 };
   } catch {
-    return NaN;
+    return none;
   }
 }
 
@@ -187,7 +196,7 @@ async function measureDrag(page: Page, seconds: number, frames = 550): Promise<R
     return { p: el.screenPositionOfKey(2), t: performance.now(), draws: el.parts.sphere.curveDraws, shown: el.parts.sphere.framesShown };
   });
   const { x, y } = start.p;
-  const cpu0 = browserCpuMs(browserPid);
+  const cpu0 = browserCpuByProcess(browserPid);
   await page.mouse.move(x, y);
   await page.mouse.down();
   const t0 = Date.now();
@@ -199,7 +208,8 @@ async function measureDrag(page: Page, seconds: number, frames = 550): Promise<R
   }
   await page.mouse.up();
   const dragMs = Date.now() - t0;
-  const cpu = browserCpuMs(browserPid) - cpu0;
+  const cpu1 = browserCpuByProcess(browserPid);
+  const cpu = cpu1.all - cpu0.all;
   // The last pictures of the drag reach the page a frame or two after the last pointer step.
   await page.waitForTimeout(150);
   // Until the last request is answered (how far behind the pointer Spring ends).
@@ -232,6 +242,10 @@ async function measureDrag(page: Page, seconds: number, frames = 550): Promise<R
     pointer_moves_per_s: rate(moves),
     // Chromium's CPU time (all its processes) per pointer step of the drag.
     browser_cpu_ms_per_step: Math.round(cpu / Math.max(1, moves)),
+    // Of which the page's renderer process (main thread, compositor, raster, worker) and the GPU process
+    // (WebGL in SwiftShader, the display compositor).
+    renderer_cpu_ms_per_step: Math.round((cpu1.renderer - cpu0.renderer) / Math.max(1, moves)),
+    gpu_process_cpu_ms_per_step: Math.round((cpu1.gpu - cpu0.gpu) / Math.max(1, moves)),
     longtasks: r.longtasks,
     max_longtask_ms: Math.round(r.maxLongtask),
     // Spring requests (one per new key state), answered ones, and ones superseded before their answer
@@ -394,47 +408,12 @@ async function measureBuiltLoad(browser: Awaited<ReturnType<typeof launch>>, url
   return { name: 'explorer.interactive.build', ms: median(times), runs, min_ms: Math.min(...times), max_ms: Math.max(...times), domcontentloaded_ms: median(dcl) };
 }
 
-async function main(): Promise<void> {
-  const [site, browser] = await Promise.all([startSite(), launch()]);
-  const results: Result[] = [];
-  browserPid = chromiumChild();
-  const load0 = loadavg()[0];
+/** Issue 16: the key drag at 5000 frames (ten times the report's), Spring on, on a fresh page. */
+async function dragAt5000(browser: Awaited<ReturnType<typeof launch>>, siteUrl: string, blank: number): Promise<Result> {
+  const big = await browser.newPage({ viewport: { width: 1280, height: 900 } });
   try {
-    results.push(await measureCalibration(browser));
-    const built = await startBuiltSite();
-    try {
-      results.push(await measureBuiltLoad(browser, built.url, 5));
-    } finally {
-      await built.close();
-    }
-    // Warm the dev server's transform cache, so "interactive" measures the page, not vite's first compile.
-    const warm = await browser.newPage();
-    await warm.goto(`${site.url}#preset=table51&methods=slerp,squad,spring`);
-    // Until the lazily loaded 3-D views are up (their modules are transformed on first request).
-    await warm.waitForFunction(viewsUp, undefined, { timeout: 90_000 });
-    await warm.close();
-
-    const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
-    await page.addInitScript(INIT);
-    // The dev server (unbundled modules, transformed on request), for reference.
-    results.push({ ...(await measureLoad(page, `${site.url}#preset=table51&methods=slerp,squad,spring`)), name: 'explorer.interactive.devserver' });
-    await page.waitForFunction(viewsUp, undefined, { timeout: 90_000 });
-    await page.waitForTimeout(1000);
-    results.push(await measurePipeline(page, 4));
-    await page.waitForTimeout(500);
-    const drag = await measureDrag(page, 4);
-    // The same figure against this run's baseline: the pointer moves a second of an empty page.
-    const blank = results.find((r) => r.name === 'calibration')?.blank_page_moves_per_s as number;
-    drag.pictures_per_blank_page_move = Math.round(((drag.sphere_pictures_per_s as number) / blank) * 100) / 100;
-    results.push(drag);
-    await page.waitForTimeout(500);
-    results.push(await measurePlayback(page, 3));
-    await page.close();
-
-    // Issue 16: the same drag at 5000 frames (ten times the report's), Spring on.
-    const big = await browser.newPage({ viewport: { width: 1280, height: 900 } });
     await big.addInitScript(INIT);
-    await big.goto(`${site.url}#preset=table51&methods=slerp,squad,spring&frames=5000`);
+    await big.goto(`${siteUrl}#preset=table51&methods=slerp,squad,spring&frames=5000`);
     await big.waitForFunction(viewsUp, undefined, { timeout: 90_000 });
     await big.evaluate(() => (document.querySelector('quat-explorer') as unknown as { ready: Promise<unknown> }).ready);
     await big.waitForTimeout(1000);
@@ -442,8 +421,62 @@ async function main(): Promise<void> {
     drag5000.pictures_per_blank_page_move = Math.round(((drag5000.sphere_pictures_per_s as number) / blank) * 100) / 100;
     drag5000.goal_30_pictures_per_s = (drag5000.sphere_pictures_per_s as number) >= 30 ? 'held' : 'missed';
     drag5000.goal_at_most_one_curve_behind = (drag5000.spring_max_behind as number) <= 1 ? 'held' : 'missed';
-    results.push(drag5000);
+    return drag5000;
+  } finally {
     await big.close();
+  }
+}
+
+const argv = process.argv.slice(2);
+const onlyAt = argv.indexOf('--only');
+const only = onlyAt >= 0 ? argv[onlyAt + 1] : undefined;
+if (only !== undefined && only !== 'drag5000') throw new Error(`--only: the one choice is drag5000, not ${only}`);
+const runsAt = argv.indexOf('--runs');
+const runs = runsAt >= 0 ? Math.max(1, Math.floor(Number(argv[runsAt + 1])) || 1) : 1;
+
+async function main(): Promise<void> {
+  const [site, browser] = await Promise.all([startSite(), launch()]);
+  const results: Result[] = [];
+  browserPid = chromiumChild();
+  const load0 = loadavg()[0];
+  try {
+    results.push(await measureCalibration(browser));
+    if (only === 'drag5000') {
+      for (let r = 0; r < runs; r++) results.push(await dragAt5000(browser, site.url, results[0].blank_page_moves_per_s as number));
+    } else {
+      const built = await startBuiltSite();
+      try {
+        results.push(await measureBuiltLoad(browser, built.url, 5));
+      } finally {
+        await built.close();
+      }
+      // Warm the dev server's transform cache, so "interactive" measures the page, not vite's first compile.
+      const warm = await browser.newPage();
+      await warm.goto(`${site.url}#preset=table51&methods=slerp,squad,spring`);
+      // Until the lazily loaded 3-D views are up (their modules are transformed on first request).
+      await warm.waitForFunction(viewsUp, undefined, { timeout: 90_000 });
+      await warm.close();
+
+      const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+      await page.addInitScript(INIT);
+      // The dev server (unbundled modules, transformed on request), for reference.
+      results.push({ ...(await measureLoad(page, `${site.url}#preset=table51&methods=slerp,squad,spring`)), name: 'explorer.interactive.devserver' });
+      await page.waitForFunction(viewsUp, undefined, { timeout: 90_000 });
+      await page.waitForTimeout(1000);
+      results.push(await measurePipeline(page, 4));
+      await page.waitForTimeout(500);
+      const drag = await measureDrag(page, 4);
+      // The same figure against this run's baseline: the pointer moves a second of an empty page.
+      const blank = results.find((r) => r.name === 'calibration')?.blank_page_moves_per_s as number;
+      drag.pictures_per_blank_page_move = Math.round(((drag.sphere_pictures_per_s as number) / blank) * 100) / 100;
+      results.push(drag);
+      await page.waitForTimeout(500);
+      results.push(await measurePlayback(page, 3));
+      await page.close();
+
+      // Issue 16: the same drag at 5000 frames (ten times the report's), Spring on.
+      results.push(await dragAt5000(browser, site.url, blank));
+    }
   } finally {
     await browser.close();
     await site.close();
