@@ -2,11 +2,12 @@
  * Trigonometry for the hot loops, inlined instead of called: {@link sinCos}, sin and cos of one angle
  * together (Slerp's cos(hΩ) p + sin(hΩ) u, exp's [cos θ, sin θ n], the half angles of Euler angles →
  * quaternion), one argument reduction for both instead of one in each of `Math.sin` and `Math.cos`; and
- * {@link arcTan2} (log's θ; inside larger kernels, Slerp's and the Euler decomposition, it measured slower
- * than `Math.atan2` and is not used there). Both are fdlibm's algorithms, the ones V8's own
- * `Math` functions use, so they agree with those to 2^-52; what they save is the call out of the compiled
- * loop and, for sinCos, the second reduction (expBatch and logBatch ran about 1.2× faster with them than
- * with the `Math` calls, in interleaved runs on the same inputs).
+ * {@link arcTan2} (log's θ, the Euler decomposition's angles). Both are fdlibm's algorithms, the ones V8's
+ * own `Math` functions use, so they agree with those to 2^-52; what they save is the call out of the
+ * compiled loop, for sinCos the second reduction, and the branches a random argument mispredicts (both
+ * choose their range and quadrant arithmetically). They pay off only where the compiler inlines them: a
+ * call that is not inlined passes its numbers boxed, which costs more than `Math.atan2` (Slerp's kernel,
+ * too large to be inlined into its callers' loops with arcTan2 inside, keeps `Math.atan2`).
  */
 
 // fdlibm's minimax polynomials on [−π/4, π/4] (k_sin.c, k_cos.c): sin r = r + r³ S(r²), error below
@@ -36,8 +37,15 @@ const PIO2_2T = 2.02226624879595063154e-21;
 const REDUCTION_LIMIT = 2 ** 19;
 
 /**
+ * 1.5 · 2^52: for |t| < 2^51, (t + ROUNDER) − ROUNDER is t rounded to the nearest integer (ties to even),
+ * since the sum's ulp is 1. It replaces `Math.round`, which V8 compiles to a much slower sequence: sinCos
+ * ran about 1.45× faster with it (interleaved runs on 1e6 random angles).
+ */
+const ROUNDER = 6755399441055744;
+
+/**
  * Writes sin x to out[k] and cos x to out[k + 1]. For |x| ≤ 2^19: x = n·π/2 + r with |r| ≤ π/4 (Cody–Waite
- * reduction with the three-piece π/2 above), the fdlibm polynomials for sin r and cos r, and the quadrant
+ * reduction with the three-piece π/2 above, n the nearest integer to x·2/π, ties to even), the fdlibm polynomials for sin r and cos r, and the quadrant
  * n mod 4 to place them; each result is within 2^-52 of `Math.sin(x)` / `Math.cos(x)` (a unit test holds
  * this over [−2^19, 2^19], and two ulps of the value near the zeros of sin and cos); sin 0 = 0 and
  * cos 0 = 1 exactly (the sign of a zero x is not kept).
@@ -49,7 +57,7 @@ export function sinCos(out: Float64Array, k: number, x: number): void {
     out[k + 1] = Math.cos(x);
     return;
   }
-  const n = Math.round(x * INV_PIO2);
+  const n = x * INV_PIO2 + ROUNDER - ROUNDER;
   const r = x - n * PIO2_1 - n * PIO2_2 - n * PIO2_2T;
   const z = r * r;
   const s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
@@ -57,10 +65,11 @@ export function sinCos(out: Float64Array, k: number, x: number): void {
   // Place s and c by the quadrant n mod 4 without a branch (the quadrant of random angles is random, and a
   // mispredicted branch costs as much as the polynomials): sin x = ±(s or c), cos x = ±(c or s), the choice
   // made by multiplying with 0 and 1, which is exact.
-  const swap = n & 1;
+  const q = n | 0;
+  const swap = q & 1;
   const keep = 1 - swap;
-  out[k] = (1 - (n & 2)) * (keep * s + swap * c);
-  out[k + 1] = (1 - ((n + 1) & 2)) * (keep * c + swap * s);
+  out[k] = (1 - (q & 2)) * (keep * s + swap * c);
+  out[k + 1] = (1 - ((q + 1) & 2)) * (keep * c + swap * s);
 }
 
 
@@ -78,51 +87,49 @@ const AT7 = -5.83357013379057348645e-2;
 const AT8 = 4.97687799461593236017e-2;
 const AT9 = -3.65315727442169155270e-2;
 const AT10 = 1.62858201153657823623e-2;
-const ATAN_HALF_HI = 4.63647609000806093515e-1;
-const ATAN_HALF_LO = 2.26987774529616870924e-17;
-const ATAN_ONE_HI = 7.85398163397448278999e-1;
-const ATAN_ONE_LO = 3.06161699786838301793e-17;
-const ATAN_3HALF_HI = 9.82793723247329054082e-1;
-const ATAN_3HALF_LO = 1.39033110312309984516e-17;
-const PIO2_HI = 1.57079632679489655800;
-const PIO2_LO = 6.12323399573676603587e-17;
 const PI_LO = 1.2246467991473531772e-16;
 
-/** atan t for 0 ≤ t ≤ ∞ (fdlibm's reduction and polynomial). */
-function atanNonNegative(t: number): number {
-  let hi: number, lo: number, u: number;
-  if (t < 0.4375) {
-    hi = 0; lo = 0; u = t;
-  } else if (t < 0.6875) {
-    hi = ATAN_HALF_HI; lo = ATAN_HALF_LO; u = (2 * t - 1) / (2 + t);
-  } else if (t < 1.1875) {
-    hi = ATAN_ONE_HI; lo = ATAN_ONE_LO; u = (t - 1) / (t + 1);
-  } else if (t < 2.4375) {
-    hi = ATAN_3HALF_HI; lo = ATAN_3HALF_LO; u = (t - 1.5) / (1 + 1.5 * t);
-  } else if (t < 2 ** 66) {
-    hi = PIO2_HI; lo = PIO2_LO; u = -1 / t;
-  } else {
-    return PIO2_HI + PIO2_LO;
-  }
-  const z = u * u;
-  const w = z * z;
-  const s1 = z * (AT0 + w * (AT2 + w * (AT4 + w * (AT6 + w * (AT8 + w * AT10)))));
-  const s2 = w * (AT1 + w * (AT3 + w * (AT5 + w * (AT7 + w * AT9))));
-  if (hi === 0) return u - u * (s1 + s2);
-  return hi - (u * (s1 + s2) - lo - u);
-}
+/**
+ * fdlibm's five ranges of t = |y/x| (below 7/16, 11/16, 19/16, 39/16, and above), six numbers each: the
+ * reduced argument u = (A t − B) / (D + E t) — t, (2t − 1)/(2 + t), (t − 1)/(t + 1), (t − 1.5)/(1 + 1.5t) and
+ * −1/t, fdlibm's expressions exactly (the factors 1 and 0 are exact) — and atan of the breakpoint as hi, lo
+ * (0, 0 for the first range, where fdlibm's u − u·S is what hi − ((u·S − lo) − u) gives too).
+ */
+const ATAN_RANGES = new Float64Array([
+  1, 0, 1, 0, 0, 0,
+  2, 1, 2, 1, 4.63647609000806093515e-1, 2.26987774529616870924e-17,
+  1, 1, 1, 1, 7.85398163397448278999e-1, 3.06161699786838301793e-17,
+  1, 1.5, 1, 1.5, 9.82793723247329054082e-1, 1.39033110312309984516e-17,
+  0, 1, 0, 1, 1.57079632679489655800, 6.12323399573676603587e-17,
+]);
 
 /**
  * atan2(y, x), the angle of the point (x, y) in [−π, π], computed as fdlibm's e_atan2.c does (atan of
- * |y/x|, then the quadrant, π taken in two pieces) but inlined into the caller's loop: within 2^-52 of
- * `Math.atan2` (a unit test holds this, and one ulp of the value for tiny and huge ratios). Zero, infinite
- * and NaN arguments go to `Math.atan2`, which has the IEEE rules for signed zeros and infinities.
+ * |y/x| by s_atan.c's reduction and polynomial, then the quadrant, π taken in two pieces) but inlined into
+ * the caller's loop: within 2^-52 of `Math.atan2` (a unit test holds this, and one ulp of the value for tiny
+ * and huge ratios). Zero, infinite and NaN arguments go to `Math.atan2`, which has the IEEE rules for signed
+ * zeros and infinities. The range of |y/x| and the quadrant are chosen without a branch (comparisons
+ * summed as 0 or 1, a table row, products with 0 and 1, all exact): on random points a branch per choice
+ * is mispredicted often enough that the branchy form ran no faster than `Math.atan2`, and this one ran
+ * about 1.4× faster (interleaved runs, 1e6 random angles).
  */
 export function arcTan2(y: number, x: number): number {
   const ay = Math.abs(y);
   const ax = Math.abs(x);
   if (!(ay > 0 && ay < Infinity && ax > 0 && ax < Infinity)) return Math.atan2(y, x);
-  let a = atanNonNegative(ay / ax);
-  if (x < 0) a = Math.PI - (a - PI_LO);
-  return y < 0 ? -a : a;
+  // Capped at 2^66, where fdlibm returns π/2 outright (and −1/t would be NaN for t = ∞): hi − ((u·S − lo) − u)
+  // rounds to the same hi there.
+  const t = Math.min(ay / ax, 2 ** 66);
+  const k = 6 * (+(t >= 0.4375) + +(t >= 0.6875) + +(t >= 1.1875) + +(t >= 2.4375));
+  const T = ATAN_RANGES;
+  const u = (T[k]! * t - T[k + 1]!) / (T[k + 2]! + T[k + 3]! * t);
+  const z = u * u;
+  const w = z * z;
+  const s1 = z * (AT0 + w * (AT2 + w * (AT4 + w * (AT6 + w * (AT8 + w * AT10)))));
+  const s2 = w * (AT1 + w * (AT3 + w * (AT5 + w * (AT7 + w * AT9))));
+  const a = T[k + 4]! - (u * (s1 + s2) - T[k + 5]! - u);
+  // x < 0: π − a, as fdlibm's pi − (z − pi_lo); y < 0: the negative.
+  const left = +(x < 0);
+  const b = left * (Math.PI - (a - PI_LO)) + (1 - left) * a;
+  return (1 - 2 * +(y < 0)) * b;
 }
