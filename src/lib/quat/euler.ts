@@ -4,7 +4,7 @@ import { checkMat3, checkNumber, checkRotationQuat, describeValue } from './chec
 import { checkCount, checkLength } from './batch.ts';
 import { InputError } from './errors.ts';
 import { elementaryRotation, matMul, quatToMatrix, quatToMatrixFlat } from './matrix.ts';
-import { sinCos } from './trig.ts';
+import { arcTan2, sinCos } from './trig.ts';
 import { vectorLength } from './explog.ts';
 import type { Mat3, Quat, Vec3 } from './types.ts';
 
@@ -119,9 +119,9 @@ export function eulerToMatrix(angles: readonly number[], order: EulerSequence = 
   return f.reduce((m, e) => matMul(m, e));
 }
 
-/** atan2 mapped into ]−π, π] and with −0 turned into 0. */
+/** atan2 ({@link arcTan2}, fdlibm's, inlined) mapped into ]−π, π] and with −0 turned into 0. */
 function angle(y: number, x: number): number {
-  const a = Math.atan2(y, x);
+  const a = arcTan2(y, x);
   return a === -Math.PI ? Math.PI : a + 0;
 }
 
@@ -149,30 +149,62 @@ const DIRECT_THETA3_ABOVE = 0.125;
 function decompose(
   m: Float64Array, p: number, q: number, s: number, zeroFirst: boolean, out: Float64Array, oo: number, i1: number, i3: number,
 ): void {
-  const proper = s === p;
   const r = 3 - p - q;
   const e = (q - p + 3) % 3 === 1 ? 1 : -1;
+  if (s === p) decomposeProper(m, p, q, r, e, zeroFirst, out, oo, i1, i3);
+  else decomposeTaitBryan(m, p, q, r, e, zeroFirst, out, oo, i1, i3);
+}
+
+// decompose is split in three so that the common case, far from the lock, is small enough for the compiler
+// to inline into a batch loop.
+
+/** {@link decompose} for a Tait–Bryan order (s = r), with r the third axis and e the parity of (p, q, r). */
+function decomposeTaitBryan(
+  m: Float64Array, p: number, q: number, r: number, e: number, zeroFirst: boolean, out: Float64Array, oo: number, i1: number, i3: number,
+): void {
   const P = 3 * p, Q = 3 * q, R = 3 * r;
-  let t1: number, t2: number, t3: number, locked: boolean, direct: boolean;
-  if (proper) {
-    const sin2 = vectorLength(m[Q + p]!, m[R + p]!, 0);
-    t2 = Math.atan2(sin2, m[P + p]!);
-    locked = sin2 < GIMBAL_LOCK_EPS;
-    direct = sin2 >= DIRECT_THETA3_ABOVE;
-    t1 = locked ? 0 : angle(m[Q + p]!, -e * m[R + p]!);
-    t3 = direct ? angle(m[P + q]!, e * m[P + r]!) : 0;
+  const cos2 = vectorLength(m[Q + r]!, m[R + r]!, 0);
+  out[oo + 1] = arcTan2(e * m[P + r]!, cos2) + 0;
+  if (cos2 >= DIRECT_THETA3_ABOVE) {
+    out[oo + i1] = angle(-e * m[Q + r]!, m[R + r]!);
+    out[oo + i3] = angle(-e * m[P + q]!, m[P + p]!);
   } else {
-    const cos2 = vectorLength(m[Q + r]!, m[R + r]!, 0);
-    t2 = Math.atan2(e * m[P + r]!, cos2);
-    locked = cos2 < GIMBAL_LOCK_EPS;
-    direct = cos2 >= DIRECT_THETA3_ABOVE;
-    t1 = locked ? 0 : angle(-e * m[Q + r]!, m[R + r]!);
-    t3 = direct ? angle(-e * m[P + q]!, m[P + p]!) : 0;
+    const locked = cos2 < GIMBAL_LOCK_EPS;
+    nearLock(m, p, q, r, e, false, locked, zeroFirst, locked ? 0 : angle(-e * m[Q + r]!, m[R + r]!), out, oo, i1, i3);
   }
+}
+
+/** {@link decompose} for a proper Euler order (s = p), as {@link decomposeTaitBryan}. */
+function decomposeProper(
+  m: Float64Array, p: number, q: number, r: number, e: number, zeroFirst: boolean, out: Float64Array, oo: number, i1: number, i3: number,
+): void {
+  const P = 3 * p, Q = 3 * q, R = 3 * r;
+  const sin2 = vectorLength(m[Q + p]!, m[R + p]!, 0);
+  out[oo + 1] = arcTan2(sin2, m[P + p]!) + 0;
+  if (sin2 >= DIRECT_THETA3_ABOVE) {
+    out[oo + i1] = angle(m[Q + p]!, -e * m[R + p]!);
+    out[oo + i3] = angle(m[P + q]!, e * m[P + r]!);
+  } else {
+    const locked = sin2 < GIMBAL_LOCK_EPS;
+    nearLock(m, p, q, r, e, true, locked, zeroFirst, locked ? 0 : angle(m[Q + p]!, -e * m[R + p]!), out, oo, i1, i3);
+  }
+}
+
+/**
+ * θ1 and θ3 of {@link decompose} when cos θ2 (Tait–Bryan) or sin θ2 (proper Euler) is below 1/8: θ3 from
+ * M′ = R_p(θ1)ᵀ m, or at lock, unless θ1 is the one zeroed, θ1 from column q with θ3 := 0. `t1` is θ1 from
+ * the general formula (0 at lock).
+ */
+function nearLock(
+  m: Float64Array, p: number, q: number, r: number, e: number, proper: boolean, locked: boolean, zeroFirst: boolean, t1: number,
+  out: Float64Array, oo: number, i1: number, i3: number,
+): void {
+  const Q = 3 * q, R = 3 * r;
+  let t3: number;
   if (locked && !zeroFirst) {
     t1 = angle(e * m[R + q]!, m[Q + q]!);
     t3 = 0;
-  } else if (!direct) {
+  } else {
     const c1 = Math.cos(t1);
     const s1 = Math.sin(t1);
     // Row q of M′ = R_p(θ1)ᵀ m is cos θ1 · (row q of m) + e sin θ1 · (row r of m).
@@ -182,7 +214,6 @@ function decompose(
       : angle(e * (c1 * m[Q + p]! + e * s1 * m[R + p]!), mqq);
   }
   out[oo + i1] = t1;
-  out[oo + 1] = t2 + 0;
   out[oo + i3] = t3;
 }
 
@@ -278,11 +309,28 @@ function batchOrder(
  */
 export function eulerToQuatBatch(out: Float64Array, angles: Float64Array, count: number, order: EulerOrder = 'xyz'): Float64Array {
   const { axes: [p, q, s], i1, i3 } = batchOrder('eulerToQuatBatch', order, count, out, 4, angles, 'angles', 3);
-  const proper = s === p;
   const r = 3 - p - q;
   const e = (q - p + 3) % 3 === 1 ? 1 : -1;
-  // Where A, B, C go among an item's four numbers.
-  const oa = 1 + p, ob = 1 + q, oc = 1 + r;
+  // Where A, B, C go among an item's four numbers. One loop per kind of order, each in its own function, so
+  // no item tests the kind and each loop is compiled on its own feedback.
+  const acc = s === p
+    ? eulerProperToQuat(out, angles, count, i1, i3, 1 + p, 1 + q, 1 + r, e)
+    : eulerTaitBryanToQuat(out, angles, count, i1, i3, 1 + p, 1 + q, 1 + r, e);
+  if (acc !== acc) {
+    for (let i = 0; i < count; i++) {
+      for (let k = 0; k < 3; k++) checkNumber(angles[3 * i + k], 'eulerToQuatBatch', `angles[${3 * i + k}] (item ${i})`);
+    }
+  }
+  return out;
+}
+
+/**
+ * eulerToQuatBatch's loop for a Tait–Bryan order (see there for the expansion); returns the sum of the w's,
+ * NaN when some angle was not finite.
+ */
+function eulerTaitBryanToQuat(
+  out: Float64Array, angles: Float64Array, count: number, i1: number, i3: number, oa: number, ob: number, oc: number, e: number,
+): number {
   const h = halfAngles;
   let acc = 0;
   for (let ao = 0, o = 0, end = 3 * count; ao < end; ao += 3, o += 4) {
@@ -290,27 +338,35 @@ export function eulerToQuatBatch(out: Float64Array, angles: Float64Array, count:
     sinCos(h, 2, 0.5 * angles[ao + 1]!);
     sinCos(h, 4, 0.5 * angles[ao + i3]!);
     const s1 = h[0]!, c1 = h[1]!, s2 = h[2]!, c2 = h[3]!, s3 = h[4]!, c3 = h[5]!;
-    let w: number;
-    if (proper) {
-      w = c1 * c2 * c3 - s1 * c2 * s3;
-      out[o + oa] = s1 * c2 * c3 + c1 * c2 * s3;
-      out[o + ob] = c1 * s2 * c3 + s1 * s2 * s3;
-      out[o + oc] = e * (s1 * s2 * c3 - c1 * s2 * s3);
-    } else {
-      w = c1 * c2 * c3 - e * (s1 * s2 * s3);
-      out[o + oa] = s1 * c2 * c3 + e * (c1 * s2 * s3);
-      out[o + ob] = c1 * s2 * c3 - e * (s1 * c2 * s3);
-      out[o + oc] = c1 * c2 * s3 + e * (s1 * s2 * c3);
-    }
+    const w = c1 * c2 * c3 - e * (s1 * s2 * s3);
+    out[o + oa] = s1 * c2 * c3 + e * (c1 * s2 * s3);
+    out[o + ob] = c1 * s2 * c3 - e * (s1 * c2 * s3);
+    out[o + oc] = c1 * c2 * s3 + e * (s1 * s2 * c3);
     out[o] = w;
     acc += w;
   }
-  if (acc !== acc) {
-    for (let i = 0; i < count; i++) {
-      for (let k = 0; k < 3; k++) checkNumber(angles[3 * i + k], 'eulerToQuatBatch', `angles[${3 * i + k}] (item ${i})`);
-    }
+  return acc;
+}
+
+/** eulerToQuatBatch's loop for a proper Euler order, as {@link eulerTaitBryanToQuat}. */
+function eulerProperToQuat(
+  out: Float64Array, angles: Float64Array, count: number, i1: number, i3: number, oa: number, ob: number, oc: number, e: number,
+): number {
+  const h = halfAngles;
+  let acc = 0;
+  for (let ao = 0, o = 0, end = 3 * count; ao < end; ao += 3, o += 4) {
+    sinCos(h, 0, 0.5 * angles[ao + i1]!);
+    sinCos(h, 2, 0.5 * angles[ao + 1]!);
+    sinCos(h, 4, 0.5 * angles[ao + i3]!);
+    const s1 = h[0]!, c1 = h[1]!, s2 = h[2]!, c2 = h[3]!, s3 = h[4]!, c3 = h[5]!;
+    const w = c1 * c2 * c3 - s1 * c2 * s3;
+    out[o + oa] = s1 * c2 * c3 + c1 * c2 * s3;
+    out[o + ob] = c1 * s2 * c3 + s1 * s2 * s3;
+    out[o + oc] = e * (s1 * s2 * c3 - c1 * s2 * s3);
+    out[o] = w;
+    acc += w;
   }
-  return out;
+  return acc;
 }
 
 /** quatToEulerBatch's matrix of the current item (row-major). */
@@ -325,11 +381,37 @@ const itemM = new Float64Array(9);
  */
 export function quatToEulerBatch(out: Float64Array, q: Float64Array, count: number, order: EulerOrder = 'xyz'): Float64Array {
   const { axes: [p, a2, s], extrinsic, i1, i3 } = batchOrder('quatToEulerBatch', order, count, out, 3, q, 'q', 4);
-  for (let i = 0, qo = 0, o = 0; i < count; i++, qo += 4, o += 3) {
-    if (!quatToMatrixFlat(q[qo]!, q[qo + 1]!, q[qo + 2]!, q[qo + 3]!, itemM, 0)) {
-      throw new InputError(`quatToEulerBatch: quaternion ${i} is not a rotation (norm ${Math.hypot(q[qo]!, q[qo + 1]!, q[qo + 2]!, q[qo + 3]!)})`);
-    }
-    decompose(itemM, p, a2, s, extrinsic, out, o, i1, i3);
+  const r = 3 - p - a2;
+  const e = (a2 - p + 3) % 3 === 1 ? 1 : -1;
+  // One loop per kind of order, each in its own function (compiled on its own feedback, no per-item test of the kind).
+  const bad = s === p
+    ? quatToEulerProper(out, q, count, p, a2, r, e, extrinsic, i1, i3)
+    : quatToEulerTaitBryan(out, q, count, p, a2, r, e, extrinsic, i1, i3);
+  if (bad >= 0) {
+    const o = 4 * bad;
+    throw new InputError(`quatToEulerBatch: quaternion ${bad} is not a rotation (norm ${Math.hypot(q[o]!, q[o + 1]!, q[o + 2]!, q[o + 3]!)})`);
   }
   return out;
+}
+
+/** quatToEulerBatch's loop for a Tait–Bryan order; returns the index of the first zero or non-finite q_i, or −1. */
+function quatToEulerTaitBryan(
+  out: Float64Array, q: Float64Array, count: number, p: number, a2: number, r: number, e: number, zeroFirst: boolean, i1: number, i3: number,
+): number {
+  for (let i = 0, qo = 0, o = 0; i < count; i++, qo += 4, o += 3) {
+    if (!quatToMatrixFlat(q[qo]!, q[qo + 1]!, q[qo + 2]!, q[qo + 3]!, itemM, 0)) return i;
+    decomposeTaitBryan(itemM, p, a2, r, e, zeroFirst, out, o, i1, i3);
+  }
+  return -1;
+}
+
+/** quatToEulerBatch's loop for a proper Euler order, as {@link quatToEulerTaitBryan}. */
+function quatToEulerProper(
+  out: Float64Array, q: Float64Array, count: number, p: number, a2: number, r: number, e: number, zeroFirst: boolean, i1: number, i3: number,
+): number {
+  for (let i = 0, qo = 0, o = 0; i < count; i++, qo += 4, o += 3) {
+    if (!quatToMatrixFlat(q[qo]!, q[qo + 1]!, q[qo + 2]!, q[qo + 3]!, itemM, 0)) return i;
+    decomposeProper(itemM, p, a2, r, e, zeroFirst, out, o, i1, i3);
+  }
+  return -1;
 }
