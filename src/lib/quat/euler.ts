@@ -119,10 +119,14 @@ export function eulerToMatrix(angles: readonly number[], order: EulerSequence = 
   return f.reduce((m, e) => matMul(m, e));
 }
 
+/** An angle in [−π, π] mapped into ]−π, π] and with −0 turned into 0. */
+function principal(a: number): number {
+  return a === -Math.PI ? Math.PI : a + 0;
+}
+
 /** atan2 ({@link arcTan2}, fdlibm's, inlined) mapped into ]−π, π] and with −0 turned into 0. */
 function angle(y: number, x: number): number {
-  const a = arcTan2(y, x);
-  return a === -Math.PI ? Math.PI : a + 0;
+  return principal(arcTan2(y, x));
 }
 
 /**
@@ -131,6 +135,13 @@ function angle(y: number, x: number): number {
  * three bits to it.
  */
 const DIRECT_THETA3_ABOVE = 0.125;
+
+/**
+ * decompose's working numbers: the three atan2 arguments y, x (θ2, θ1, θ3 away from the lock) at 0..5, the
+ * lock measure (cos θ2, resp. sin θ2) at 6 and the three atan2 at 7..9. The steps pass them in this array,
+ * not as arguments and results: a call the compiler does not inline boxes every number it passes.
+ */
+const work = new Float64Array(10);
 
 /**
  * Angles (θ1, θ2, θ3) with m = R_p(θ1) R_q(θ2) R_s(θ3), (p, q, s) = axes, for the row-major matrix m[0..8];
@@ -151,55 +162,64 @@ function decompose(
 ): void {
   const r = 3 - p - q;
   const e = (q - p + 3) % 3 === 1 ? 1 : -1;
-  if (s === p) decomposeProper(m, p, q, r, e, zeroFirst, out, oo, i1, i3);
-  else decomposeTaitBryan(m, p, q, r, e, zeroFirst, out, oo, i1, i3);
+  const proper = s === p;
+  atanArguments(m, p, q, r, e, proper, work);
+  // One call site of arcTan2 for the three angles: with three sites the compiler's inlining budget runs out,
+  // and a call that is not inlined boxes the numbers it passes.
+  for (let k = 0; k < 3; k++) work[7 + k] = angle(work[2 * k]!, work[2 * k + 1]!);
+  finishAngles(m, p, q, r, e, proper, zeroFirst, work, out, oo, i1, i3);
 }
 
-// decompose is split in three so that the common case, far from the lock, is small enough for the compiler
-// to inline into a batch loop.
-
-/** {@link decompose} for a Tait–Bryan order (s = r), with r the third axis and e the parity of (p, q, r). */
-function decomposeTaitBryan(
-  m: Float64Array, p: number, q: number, r: number, e: number, zeroFirst: boolean, out: Float64Array, oo: number, i1: number, i3: number,
-): void {
+/**
+ * decompose's first step: the (y, x) pairs whose atan2 are θ2, θ1 and θ3 away from the lock, written to
+ * w[0..5], and cos θ2 (Tait–Bryan) or sin θ2 (proper Euler), which tells how near the lock m is, to w[6].
+ */
+function atanArguments(m: Float64Array, p: number, q: number, r: number, e: number, proper: boolean, w: Float64Array): void {
   const P = 3 * p, Q = 3 * q, R = 3 * r;
-  const cos2 = vectorLength(m[Q + r]!, m[R + r]!, 0);
-  out[oo + 1] = arcTan2(e * m[P + r]!, cos2) + 0;
-  if (cos2 >= DIRECT_THETA3_ABOVE) {
-    out[oo + i1] = angle(-e * m[Q + r]!, m[R + r]!);
-    out[oo + i3] = angle(-e * m[P + q]!, m[P + p]!);
+  if (proper) {
+    const sin2 = vectorLength(m[Q + p]!, m[R + p]!, 0);
+    w[0] = sin2; w[1] = m[P + p]!;
+    w[2] = m[Q + p]!; w[3] = -e * m[R + p]!;
+    w[4] = m[P + q]!; w[5] = e * m[P + r]!;
+    w[6] = sin2;
   } else {
-    const locked = cos2 < GIMBAL_LOCK_EPS;
-    nearLock(m, p, q, r, e, false, locked, zeroFirst, locked ? 0 : angle(-e * m[Q + r]!, m[R + r]!), out, oo, i1, i3);
+    const cos2 = vectorLength(m[Q + r]!, m[R + r]!, 0);
+    w[0] = e * m[P + r]!; w[1] = cos2;
+    w[2] = -e * m[Q + r]!; w[3] = m[R + r]!;
+    w[4] = -e * m[P + q]!; w[5] = m[P + p]!;
+    w[6] = cos2;
   }
 }
 
-/** {@link decompose} for a proper Euler order (s = p), as {@link decomposeTaitBryan}. */
-function decomposeProper(
-  m: Float64Array, p: number, q: number, r: number, e: number, zeroFirst: boolean, out: Float64Array, oo: number, i1: number, i3: number,
+/**
+ * decompose's last step, from w[6..9] (see `work`): writes θ2 = w[7] (in [−π/2, π/2], resp. [0, π], which
+ * `angle`'s mapping leaves as atan2 gives it) and, when the lock measure w[6] is at least 1/8, θ1 = w[8]
+ * and θ3 = w[9]; otherwise θ1 and θ3 from {@link nearLock}.
+ */
+function finishAngles(
+  m: Float64Array, p: number, q: number, r: number, e: number, proper: boolean, zeroFirst: boolean, w: Float64Array,
+  out: Float64Array, oo: number, i1: number, i3: number,
 ): void {
-  const P = 3 * p, Q = 3 * q, R = 3 * r;
-  const sin2 = vectorLength(m[Q + p]!, m[R + p]!, 0);
-  out[oo + 1] = arcTan2(sin2, m[P + p]!) + 0;
-  if (sin2 >= DIRECT_THETA3_ABOVE) {
-    out[oo + i1] = angle(m[Q + p]!, -e * m[R + p]!);
-    out[oo + i3] = angle(m[P + q]!, e * m[P + r]!);
+  out[oo + 1] = w[7]!;
+  if (w[6]! >= DIRECT_THETA3_ABOVE) {
+    out[oo + i1] = w[8]!;
+    out[oo + i3] = w[9]!;
   } else {
-    const locked = sin2 < GIMBAL_LOCK_EPS;
-    nearLock(m, p, q, r, e, true, locked, zeroFirst, locked ? 0 : angle(m[Q + p]!, -e * m[R + p]!), out, oo, i1, i3);
+    nearLock(m, p, q, r, e, proper, w[6]! < GIMBAL_LOCK_EPS, zeroFirst, w, out, oo, i1, i3);
   }
 }
 
 /**
  * θ1 and θ3 of {@link decompose} when cos θ2 (Tait–Bryan) or sin θ2 (proper Euler) is below 1/8: θ3 from
- * M′ = R_p(θ1)ᵀ m, or at lock, unless θ1 is the one zeroed, θ1 from column q with θ3 := 0. `t1` is θ1 from
- * the general formula (0 at lock).
+ * M′ = R_p(θ1)ᵀ m, or at lock, unless θ1 is the one zeroed, θ1 from column q with θ3 := 0. θ1 is w[8],
+ * the general formula's, or 0 at lock.
  */
 function nearLock(
-  m: Float64Array, p: number, q: number, r: number, e: number, proper: boolean, locked: boolean, zeroFirst: boolean, t1: number,
+  m: Float64Array, p: number, q: number, r: number, e: number, proper: boolean, locked: boolean, zeroFirst: boolean, w: Float64Array,
   out: Float64Array, oo: number, i1: number, i3: number,
 ): void {
   const Q = 3 * q, R = 3 * r;
+  let t1 = locked ? 0 : w[8]!;
   let t3: number;
   if (locked && !zeroFirst) {
     t1 = angle(e * m[R + q]!, m[Q + q]!);
@@ -217,9 +237,10 @@ function nearLock(
   out[oo + i3] = t3;
 }
 
-/** matrixToEuler's matrix (row-major) and angles. */
+/** matrixToEuler's matrix (row-major) and angles; quatToEuler's quaternion. */
 const flatM = new Float64Array(9);
 const flatAngles = new Float64Array(3);
+const oneQuat = new Float64Array(4);
 
 /**
  * Report B.2 generalized to every order: Euler angles [a1, a2, a3] of the rotation matrix m, so that
@@ -270,8 +291,9 @@ export function eulerToQuat(angles: readonly number[], order: EulerSequence = 'x
 export function quatToEuler(q: Quat, order: EulerOrder = 'xyz'): Vec3 {
   const { axes, extrinsic } = parseOrder(order, 'quatToEuler');
   const [w, x, y, z] = checkRotationQuat(q, 'quatToEuler');
-  quatToMatrixFlat(w, x, y, z, flatM, 0);
-  decompose(flatM, axes[0], axes[1], axes[2], extrinsic, flatAngles, 0, extrinsic ? 2 : 0, extrinsic ? 0 : 2);
+  // quatToEulerBatch's kernel on one item, so that the two agree bit for bit.
+  oneQuat[0] = w; oneQuat[1] = x; oneQuat[2] = y; oneQuat[3] = z;
+  quatToEulerItems(flatAngles, oneQuat, 1, axes[0], axes[1], axes[2], extrinsic, extrinsic ? 2 : 0, extrinsic ? 0 : 2);
   return [flatAngles[0]!, flatAngles[1]!, flatAngles[2]!];
 }
 
@@ -373,6 +395,14 @@ function eulerProperToQuat(
 const itemM = new Float64Array(9);
 
 /**
+ * quatToMatrixFlat of q[qo..qo+3] into itemM. A function of its own so that, where the compiler does not
+ * inline it, the call passes an array and an index rather than four boxed numbers.
+ */
+function itemMatrix(q: Float64Array, qo: number): boolean {
+  return quatToMatrixFlat(q[qo]!, q[qo + 1]!, q[qo + 2]!, q[qo + 3]!, itemM, 0);
+}
+
+/**
  * Batch form of {@link quatToEuler} (report B.5): angles[3i..3i+2] are the Euler angles in `order` of the
  * rotation of q_i = q[4i..4i+3] (any non-zero q, as `quatToEuler`), by the same steps, so the results agree
  * bit for bit: the matrix of report B.3 ({@link quatToMatrixFlat}), then the decomposition of
@@ -381,12 +411,7 @@ const itemM = new Float64Array(9);
  */
 export function quatToEulerBatch(out: Float64Array, q: Float64Array, count: number, order: EulerOrder = 'xyz'): Float64Array {
   const { axes: [p, a2, s], extrinsic, i1, i3 } = batchOrder('quatToEulerBatch', order, count, out, 3, q, 'q', 4);
-  const r = 3 - p - a2;
-  const e = (a2 - p + 3) % 3 === 1 ? 1 : -1;
-  // One loop per kind of order, each in its own function (compiled on its own feedback, no per-item test of the kind).
-  const bad = s === p
-    ? quatToEulerProper(out, q, count, p, a2, r, e, extrinsic, i1, i3)
-    : quatToEulerTaitBryan(out, q, count, p, a2, r, e, extrinsic, i1, i3);
+  const bad = quatToEulerItems(out, q, count, p, a2, s, extrinsic, i1, i3);
   if (bad >= 0) {
     const o = 4 * bad;
     throw new InputError(`quatToEulerBatch: quaternion ${bad} is not a rotation (norm ${Math.hypot(q[o]!, q[o + 1]!, q[o + 2]!, q[o + 3]!)})`);
@@ -394,24 +419,51 @@ export function quatToEulerBatch(out: Float64Array, q: Float64Array, count: numb
   return out;
 }
 
-/** quatToEulerBatch's loop for a Tait–Bryan order; returns the index of the first zero or non-finite q_i, or −1. */
+/**
+ * The kernel of quatToEulerBatch and quatToEuler: angles of q_0 … q_{count−1} into out (θ1 at i1, θ2 at 1,
+ * θ3 at i3 of each item, θ1 zeroed at lock when `zeroFirst`); returns the index of the first zero or
+ * non-finite q_i (the items before it written), or −1.
+ */
+function quatToEulerItems(
+  out: Float64Array, q: Float64Array, count: number, p: number, a2: number, s: number, zeroFirst: boolean, i1: number, i3: number,
+): number {
+  if (s === p) {
+    for (let i = 0, qo = 0, o = 0; i < count; i++, qo += 4, o += 3) {
+      if (!itemMatrix(q, qo)) return i;
+      decompose(itemM, p, a2, s, zeroFirst, out, o, i1, i3);
+    }
+    return -1;
+  }
+  return quatToEulerTaitBryan(out, q, count, p, a2, 3 - p - a2, (a2 - p + 3) % 3 === 1 ? 1 : -1, zeroFirst, i1, i3);
+}
+
+/**
+ * quatToEulerItems for a Tait–Bryan order (r the third axis, e the parity of (p, q, r)): decompose's
+ * formulas written out for the common case, cos θ2 ≥ 1/8, with θ2 = asin(e m_pr) there instead of
+ * atan2(e m_pr, cos θ2). asin is accurate there (it amplifies the rounding of m_pr by 1/cos θ2 ≤ 8, a few
+ * ulps; the round-trip and scipy tests hold as before) and costs about half an atan2, the largest single
+ * cost of this loop; θ1 and θ3 by `Math.atan2`, since arcTan2 inlined twice here exceeds the compiler's
+ * inlining budget, and not inlined it boxes its numbers (this loop ran ~1.25× faster than one calling
+ * decompose per item, interleaved runs on 1e6 items). Nearer the lock, decompose.
+ */
 function quatToEulerTaitBryan(
   out: Float64Array, q: Float64Array, count: number, p: number, a2: number, r: number, e: number, zeroFirst: boolean, i1: number, i3: number,
 ): number {
+  const m = itemM;
+  const P = 3 * p, Q = 3 * a2, R = 3 * r;
   for (let i = 0, qo = 0, o = 0; i < count; i++, qo += 4, o += 3) {
-    if (!quatToMatrixFlat(q[qo]!, q[qo + 1]!, q[qo + 2]!, q[qo + 3]!, itemM, 0)) return i;
-    decomposeTaitBryan(itemM, p, a2, r, e, zeroFirst, out, o, i1, i3);
-  }
-  return -1;
-}
-
-/** quatToEulerBatch's loop for a proper Euler order, as {@link quatToEulerTaitBryan}. */
-function quatToEulerProper(
-  out: Float64Array, q: Float64Array, count: number, p: number, a2: number, r: number, e: number, zeroFirst: boolean, i1: number, i3: number,
-): number {
-  for (let i = 0, qo = 0, o = 0; i < count; i++, qo += 4, o += 3) {
-    if (!quatToMatrixFlat(q[qo]!, q[qo + 1]!, q[qo + 2]!, q[qo + 3]!, itemM, 0)) return i;
-    decomposeProper(itemM, p, a2, r, e, zeroFirst, out, o, i1, i3);
+    if (!itemMatrix(q, qo)) return i;
+    const mqr = m[Q + r]!, mrr = m[R + r]!;
+    // As decompose's vectorLength: the entries of a rotation are at most 1, and a sum of squares too small
+    // for Math.sqrt's accuracy is far below 1/8, where decompose takes over.
+    const cos2 = Math.sqrt(mqr * mqr + mrr * mrr);
+    if (cos2 >= DIRECT_THETA3_ABOVE) {
+      out[o + 1] = Math.asin(e * m[P + r]!) + 0;
+      out[o + i1] = principal(Math.atan2(-e * mqr, mrr));
+      out[o + i3] = principal(Math.atan2(-e * m[P + a2]!, m[P + p]!));
+    } else {
+      decompose(m, p, a2, r, zeroFirst, out, o, i1, i3);
+    }
   }
   return -1;
 }
