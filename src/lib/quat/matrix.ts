@@ -93,6 +93,8 @@ export function quatToMatrix(q: Quat): Mat3 {
 }
 
 const flat = new Float64Array(9);
+/** matrixToQuat's result. */
+const quatOut = new Float64Array(4);
 
 /**
  * The kernel of {@link quatToMatrix} (report B.3 with 2/‖q‖² for the report's 2): the matrix of q = [w, x, y, z]
@@ -352,7 +354,9 @@ export function matrixToQuat(m: Mat3, opts: { orthonormalize?: boolean; tol?: nu
     return nearestRotationQuat(m);
   }
   checkRotation(m, opts.tol ?? 1e-6);
-  const out = new Float64Array(4);
-  matrixToQuatFlat([m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]], 0, out, 0);
-  return [out[0], out[1], out[2], out[3]];
+  // Through Float64Arrays, as matrixToQuatBatch calls the kernel: a plain array here as well would make
+  // the kernel's element loads polymorphic, and the batch form slower.
+  for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) flat[3 * i + j] = m[i][j];
+  matrixToQuatFlat(flat, 0, quatOut, 0);
+  return [quatOut[0], quatOut[1], quatOut[2], quatOut[3]];
 }
