@@ -210,6 +210,31 @@ describe.each(EULER_ORDERS)('Euler order %s', (order) => {
     );
   });
 
+  it('quatToEuler keeps the middle angle to 1e-12 next to gimbal lock (1e-3 … 1e-9 from it), and agrees with matrixToEuler to 1e-14 on both sides of cos a2 = 1/8', () => {
+    // quatToEuler's Tait–Bryan kernel takes a2 = asin(sin a2) only where cos a2 ≥ 1/8; asin next to the lock
+    // would lose about 1e-16 / (distance to the lock) (1e-7 at 1e-9), so this fails if that guard goes.
+    const lock = proper ? 0 : Math.PI / 2;
+    const outer = fc.double({ min: -3, max: 3, noNaN: true });
+    fc.assert(
+      fc.property(outer, outer, fc.constantFrom(1e-3, 1e-5, 1e-7, 1e-9), fc.constantFrom(1, -1), (a1, a3, eps, side) => {
+        const a2 = proper ? (side > 0 ? eps : Math.PI - eps) : side * (lock - eps);
+        const b = quatToEuler(eulerToQuat([a1, a2, a3], order), order);
+        return Math.abs(b[1] - a2) <= TOL;
+      }),
+      fcOptions,
+    );
+    const switchAt = proper ? Math.asin(1 / 8) : Math.acos(1 / 8);
+    fc.assert(
+      fc.property(outer, outer, fc.constantFrom(-1e-6, -1e-12, 0, 1e-12, 1e-6), (a1, a3, d) => {
+        const q = eulerToQuat([a1, switchAt + d, a3], order);
+        const viaQuat = quatToEuler(q, order);
+        const viaMatrix = matrixToEuler(quatToMatrix(q), order);
+        return Math.max(...viaQuat.map((v, i) => Math.abs(v - viaMatrix[i]!))) <= 1e-14;
+      }),
+      fcOptions,
+    );
+  });
+
   it('the identity gives zero angles, and 180° turns about each axis give rotations equal to the input', () => {
     expect(matrixToEuler([[1, 0, 0], [0, 1, 0], [0, 0, 1]], order)).toEqual([0, 0, 0]);
     for (const ax of ['x', 'y', 'z'] as const) {
