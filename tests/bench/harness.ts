@@ -2,8 +2,6 @@
  * Benchmark harness: every suite measures its subject and its baseline in the same run, several times,
  * and reports medians, so the ratios survive a noisy shared machine.
  */
-import { setFlagsFromString } from 'node:v8';
-import { runInNewContext } from 'node:vm';
 import { mulberry32 } from '../../src/lib/spring/solver.ts';
 
 /** One line of `npm run bench -- --json`. Extra numeric or string fields are allowed. */
@@ -43,40 +41,27 @@ export function timeMedian(fn: () => unknown, runs = 7): number {
  * all of them alike; returns each one's median in ms. `clock` (ms) defaults to wall time; pass
  * {@link cpuClock} to count only this process's CPU time, which a crowded machine disturbs far less.
  * `fair` (off by default, so existing suites measure as before): run r starts at competitor r mod k (b, c,
- * a, … in the next run), so none always follows the same one; and after each timed call of a competitor
- * named in `fair.collectAfter` (those that allocate, e.g. tuple APIs) a full garbage collection
- * ({@link fullGc}) runs outside the timed regions, so that its garbage is not collected, and counted, in
- * whichever competitor runs after it. (A full collection before every call would be fairer still, but with
- * millions of live tuples each one takes a good fraction of a second.)
+ * a, … in the next run), so none always follows the same one, and the cost of collecting one competitor's
+ * garbage (a tuple API's) falls on each of the others in turn instead of always on the next one, where the
+ * median sees it only in a minority of runs. (A forced full collection after the allocating competitor was
+ * tried instead: in that trial gl-matrix's mul, run next, took 8× longer, most likely from the sweeping V8
+ * then does on background threads, whose CPU time lands in the next timed region.)
  */
 export function timeInterleaved(
-  fns: Record<string, () => unknown>, runs = 7, clock: () => number = () => performance.now(),
-  fair?: { collectAfter: readonly string[] },
+  fns: Record<string, () => unknown>, runs = 7, clock: () => number = () => performance.now(), fair = false,
 ): Record<string, number> {
   const names = Object.keys(fns);
   const times: Record<string, number[]> = Object.fromEntries(names.map((n) => [n, []]));
-  const gc = fair ? fullGc() : () => {};
   for (const n of names) sink = fns[n]();
-  gc();
   for (let r = 0; r < runs; r++) {
     for (let j = 0; j < names.length; j++) {
       const n = names[fair ? (j + r) % names.length : j];
       const t0 = clock();
       sink = fns[n]();
       times[n].push(clock() - t0);
-      if (fair?.collectAfter.includes(n)) gc();
     }
   }
   return Object.fromEntries(names.map((n) => [n, median(times[n])]));
-}
-
-/**
- * V8's full garbage collection as a function, without starting node with --expose-gc: the flag is set at
- * run time and `gc` taken from a fresh context, which only then has it.
- */
-export function fullGc(): () => void {
-  setFlagsFromString('--expose-gc');
-  return runInNewContext('gc') as () => void;
 }
 
 /** CPU time (user + system) this process has used, in ms: immune to time slices given to other processes. */

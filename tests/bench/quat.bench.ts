@@ -20,10 +20,11 @@
  * Times are this process's CPU time (harness `cpuClock`), so that time slices given to other processes on
  * a shared machine do not land on one competitor; on an idle machine it equals wall time for this
  * single-threaded work. Fair to every competitor (`timeInterleaved`'s `fair`): each run starts at the next
- * competitor in turn, and a full garbage collection runs after every call of the tuple API, outside the
- * timed regions. Without it the tuple API's garbage (a new array per result, 1e6 per call) was collected,
- * by the collector's threads whose CPU time is counted, in whichever competitor ran next (always gl-matrix,
- * the one after `tuple`). The tuple API's own minor collections during its call are still counted.
+ * competitor in turn. With a fixed order the tuple API's garbage (a new array per result, 1e6 per call) was
+ * collected, by collector threads whose CPU time is counted, in the competitor that always ran next
+ * (gl-matrix); rotated, that cost falls on each competitor in a minority of the runs, which the median
+ * leaves out. (A forced full collection after the tuple calls was tried: its background sweeping then
+ * lands in the next timed region, see `timeInterleaved`.)
  * Before timing, every competitor's output is checked against quatlab's (sign-insensitively for
  * matrix → quaternion) so that all of them do the same work.
  */
@@ -199,7 +200,7 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
   const d = makeData(n);
   const results: BenchResult[] = [];
   const note = {
-    clock: 'process CPU time (user + system), median of interleaved runs (order rotated per run, full GC after each tuple-API call, untimed)',
+    clock: 'process CPU time (user + system), median of interleaved runs (order rotated per run)',
     glmatrix_array_type: 'Float64Array (setMatrixArrayType)',
     ratio_vs_glmatrix_baseline: 'the faster of glmatrix (per-item views) and glmatrix_scratch (scratch arrays)',
   };
@@ -208,7 +209,7 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
     const fns: Record<string, () => number> = { batch: c.batch, tuple: c.tuple };
     if (c.glmatrix && c.glmatrix_scratch) Object.assign(fns, { glmatrix: c.glmatrix, glmatrix_scratch: c.glmatrix_scratch });
     if (c.three) fns.three = c.three;
-    results.push(...entries(op, timeInterleaved(fns, runs, cpuClock, { collectAfter: ['tuple'] }), n, runs, { ...note, ...extra }));
+    results.push(...entries(op, timeInterleaved(fns, runs, cpuClock, true), n, runs, { ...note, ...extra }));
   };
 
   // mul
