@@ -40,13 +40,22 @@ export function timeMedian(fn: () => unknown, runs = 7): number {
  * Times several competitors interleaved (a, b, c, a, b, c, ...) so that a slow spell of the machine hits
  * all of them alike; returns each one's median in ms. `clock` (ms) defaults to wall time; pass
  * {@link cpuClock} to count only this process's CPU time, which a crowded machine disturbs far less.
+ * `fair` (off by default, so existing suites measure as before): run r starts at competitor r mod k (b, c,
+ * a, … in the next run), so none always follows the same one, and the cost of collecting one competitor's
+ * garbage (a tuple API's) falls on each of the others in turn instead of always on the next one, where the
+ * median sees it only in a minority of runs. (A forced full collection after the allocating competitor was
+ * tried instead: in that trial gl-matrix's mul, run next, took 8× longer, most likely from the sweeping V8
+ * then does on background threads, whose CPU time lands in the next timed region.)
  */
-export function timeInterleaved(fns: Record<string, () => unknown>, runs = 7, clock: () => number = () => performance.now()): Record<string, number> {
+export function timeInterleaved(
+  fns: Record<string, () => unknown>, runs = 7, clock: () => number = () => performance.now(), fair = false,
+): Record<string, number> {
   const names = Object.keys(fns);
   const times: Record<string, number[]> = Object.fromEntries(names.map((n) => [n, []]));
   for (const n of names) sink = fns[n]();
   for (let r = 0; r < runs; r++) {
-    for (const n of names) {
+    for (let j = 0; j < names.length; j++) {
+      const n = names[fair ? (j + r) % names.length : j];
       const t0 = clock();
       sink = fns[n]();
       times[n].push(clock() - t0);
