@@ -55,6 +55,9 @@ export function createMarkdown(): Markdown {
   return md;
 }
 
+/** Source characters (about three phone screens of text) whose runs are laid out at once (see `sections`). */
+const EAGER_CHARS = 3000;
+
 /** The class of a run of prose between headings and figures (see `sections`). */
 const SECTION_CLASS = 'prose-run';
 
@@ -64,10 +67,13 @@ const SECTION_CLASS = 'prose-run';
  * viewport. A long chapter's MathML took one layout of about half a second at load (and again when the
  * math font arrived); now only its first screen does. Headings and figures stay outside the runs, so the
  * contents column's section tracking and the figures' mounting (src/content/page.ts) see real positions.
+ * The runs of the first EAGER_CHARS characters of source are laid out at once (class `prose-run` without
+ * `lazy`): a run in the first screen laid out a frame late would move what follows it (layout shift).
  */
 function sections(state: { tokens: Token[]; Token: new (type: string, tag: string, nesting: 0 | 1 | -1) => Token }): void {
   const out: Token[] = [];
   let open = false;
+  let chars = 0;
   const html = (content: string) => {
     const t = new state.Token('html_block', '', 0);
     t.content = content;
@@ -77,9 +83,10 @@ function sections(state: { tokens: Token[]; Token: new (type: string, tag: strin
     if (t.level === 0 && t.nesting >= 0) {
       const outside = t.type === 'heading_open' || t.type === 'widget_open';
       if (outside && open) out.push(html('</div>\n'));
-      else if (!outside && !open) out.push(html(`<div class="${SECTION_CLASS}">\n`));
+      else if (!outside && !open) out.push(html(`<div class="${SECTION_CLASS}${chars > EAGER_CHARS ? ' lazy' : ''}">\n`));
       open = !outside;
     }
+    chars += t.content.length;
     out.push(t);
   }
   if (open) out.push(html('</div>\n'));

@@ -217,4 +217,10 @@ describe('runs of prose', () => {
     // A predict block is one block of a run: its question, answer and the run all close.
     expect(html).toMatch(/<div class="prose-run">\n<p>One\.<\/p>\n<div class="math-display">[\s\S]*<div class="predict"[\s\S]*<\/div>\n<\/div>\n<\/div>\n<figure/);
   });
+
+  it('lays out the runs of the first screens at once and leaves the later ones lazy', () => {
+    const para = 'word '.repeat(240); // 1,200 characters: runs start at about 0, 1,200, 2,400, 3,600 and 4,800
+    const { html } = renderBody([para, '## A', para, '## B', para, '## C', para, '## D', para].join('\n\n'));
+    expect([...html.matchAll(/<div class="prose-run( lazy)?">/g)].map((m) => (m[1] ? 'lazy' : 'eager'))).toEqual(['eager', 'eager', 'eager', 'lazy', 'lazy']);
+  });
 });
