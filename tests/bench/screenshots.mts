@@ -32,7 +32,8 @@ const SIZES = [
 ];
 try {
   for (const path of sitePages(dist).filter((p) => !only || only.some((o) => p.includes(o)))) {
-    const name = path.replace(/^chapters\//, '').replace(/\.html$/, '');
+    // The explorer is index.html at the top; the contents page is chapters/index.html.
+    const name = path === 'index.html' ? 'explorer' : path.replace(/^chapters\//, '').replace(/\.html$/, '');
     for (const size of SIZES) {
       const ctx = await browser.newContext({ viewport: { width: size.width, height: size.height }, deviceScaleFactor: 1, isMobile: size.mobile, hasTouch: size.mobile });
       const page = await ctx.newPage();
