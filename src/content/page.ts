@@ -217,7 +217,9 @@ async function markAllScrollers(): Promise<void> {
   const runs = new Map<Element | null, HTMLElement[]>();
   for (const b of all) {
     const run = b.closest('.prose-run');
-    runs.set(run, [...(runs.get(run) ?? []), b]);
+    const list = runs.get(run);
+    if (list) list.push(b);
+    else runs.set(run, [b]);
   }
   const order = [...runs.keys()].sort((a, b) => (a ? distance(a as HTMLElement) : -1) - (b ? distance(b as HTMLElement) : -1));
   for (const run of order) {

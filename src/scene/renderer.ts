@@ -371,28 +371,6 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
     return !disposed && !suspended && !lost && renderer !== null;
   }
 
-  /** Resolves in a fresh task, after the browser has had the chance to render and handle input. */
-  function nextTask(): Promise<void> {
-    return new Promise((done) => setTimeout(done, 0));
-  }
-
-  /**
-   * Calls `next` (which does one piece of work and says whether more is left) in tasks of about
-   * `budgetMs` each, until it returns false or `stop()` is true. One piece per task would be shortest,
-   * but on a busy page each task waits for the page's other work (frames, charts): with a view's two
-   * dozen pieces that put its first picture seconds late.
-   */
-  async function inSlices(next: () => boolean, stop: () => boolean, budgetMs = SLICE_MS): Promise<void> {
-    while (!stop()) {
-      const start = performance.now();
-      let more: boolean;
-      do more = next();
-      while (more && !stop() && performance.now() - start < budgetMs);
-      if (!more) return;
-      await nextTask();
-    }
-  }
-
   /**
    * Resolves once the GPU process has executed every command issued so far (a WebGL 2 fence, polled
    * between tasks: reading a fence's status never blocks), or after `timeout` ms at the latest.
@@ -600,6 +578,28 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
   };
 }
 
+/** Resolves in a fresh task, after the browser has had the chance to render and handle input. */
+function nextTask(): Promise<void> {
+  return new Promise((done) => setTimeout(done, 0));
+}
+
+/**
+ * Calls `next` (which does one piece of work and says whether more is left) in tasks of about
+ * `budgetMs` each, until it returns false or `stop()` is true. One piece per task would be shortest,
+ * but on a busy page each task waits for the page's other work (frames, charts): with a view's two
+ * dozen pieces that put its first picture seconds late.
+ */
+async function inSlices(next: () => boolean, stop: () => boolean, budgetMs = SLICE_MS): Promise<void> {
+  while (!stop()) {
+    const start = performance.now();
+    let more: boolean;
+    do more = next();
+    while (more && !stop() && performance.now() - start < budgetMs);
+    if (!more) return;
+    await nextTask();
+  }
+}
+
 /**
  * Compiles the programs of everything in `scene` as `renderer.compile` does, object by object in tasks
  * of at most about `budgetMs` each (three.js builds each material's shader source in JavaScript, and
@@ -612,13 +612,15 @@ export async function compileInChunks(renderer: WebGLRenderer, scene: Object3D, 
     if ((o as Object3D & { material?: unknown }).material) parts.push(o);
   });
   let i = 0;
-  while (i < parts.length) {
-    const start = performance.now();
-    // A part's children are compiled with it; a part compiled twice costs a cache look-up.
-    do renderer.compile(parts[i++], camera, scene as Scene);
-    while (i < parts.length && performance.now() - start < budgetMs);
-    if (i < parts.length) await new Promise((done) => setTimeout(done, 0));
-  }
+  // A part's children are compiled with it; a part compiled twice costs a cache look-up.
+  await inSlices(
+    () => {
+      if (i < parts.length) renderer.compile(parts[i++], camera, scene as Scene);
+      return i < parts.length;
+    },
+    () => false,
+    budgetMs,
+  );
 }
 
 /**
