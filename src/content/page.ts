@@ -283,7 +283,23 @@ function followSections(): void {
   update();
 }
 
+/**
+ * Marks a lazy run of prose `shown` once the browser has laid it out (prose.css: from then on its height
+ * is real and it may anchor the scrolling). The event does not bubble: listen in the capture phase.
+ */
+function markShownRuns(): void {
+  document.addEventListener(
+    'contentvisibilityautostatechange',
+    (e) => {
+      const run = e.target as HTMLElement;
+      if (!(e as Event & { skipped?: boolean }).skipped && run.classList?.contains('prose-run')) run.classList.add('shown');
+    },
+    { capture: true },
+  );
+}
+
 function boot(): void {
+  markShownRuns();
   start();
   startScrollers();
   followSections();

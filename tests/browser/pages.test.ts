@@ -120,6 +120,24 @@ describe.skipIf(!hasChromium)('page loading', () => {
     await page.close();
   });
 
+  for (const width of [1280, 390]) {
+    it(`a figure scrolled to far down a page stays where it was put while the prose above it is laid out for the first time (${width} wide)`, async () => {
+      // The Embedding page's long attribute tables sit in a lazy run just above its complex-plane figure:
+      // that run's guessed height (prose.css) grows by 1,300 px at 1280 and 4,000 px at 390 when first shown.
+      const { page, errors } = await open('chapters/embedding.html', width);
+      await page.evaluate(() => document.fonts.ready);
+      const fig = 'figure[data-widget="quat-complex-plane"]';
+      const top = () => page.evaluate((sel) => Math.round(document.querySelector(sel)!.getBoundingClientRect().top), fig);
+      await page.evaluate((sel) => document.querySelector(sel)!.scrollIntoView({ block: 'center' }), fig);
+      const put = await top();
+      await page.waitForFunction((sel) => !!document.querySelector(`${sel} quat-complex-plane`)?.shadowRoot?.querySelector('svg'), fig, { timeout: 20_000 });
+      await page.waitForTimeout(300);
+      expect(Math.abs((await top()) - put), `moved from ${put}`).toBeLessThanOrEqual(2);
+      expect(errors).toEqual([]);
+      await page.close();
+    });
+  }
+
   it('the widget loaders and the eager registry list the same widgets with the same classes', async () => {
     const { page } = await open('chapters/conventions.html');
     // A string, so that the test runner does not rewrite the page's dynamic imports.
