@@ -206,17 +206,28 @@ function markScrollers(boxes: readonly HTMLElement[]): void {
 let markPass = 0;
 
 /**
- * Marks every box, one run of prose (`.prose-run`, src/content/render.ts) per task, nearest the viewport
- * first: measuring a box lays out its run, which the browser skips while it is far from view
- * (`content-visibility: auto`), so measuring them all at once would be the long layout the runs avoid.
+ * The lazy runs of prose the browser lays out now (src/content/prose.css: `content-visibility: auto`), from
+ * `contentvisibilityautostatechange`; null where the browser has no such event, and every run counts.
+ */
+const rendered: Set<Element> | null = 'oncontentvisibilityautostatechange' in HTMLElement.prototype ? new Set() : null;
+let fontsIn = false;
+
+/** Whether marking a run's boxes costs no layout the page would not do anyway: it is shown, or not lazy. */
+const laidOut = (run: Element | null) => !run || !run.classList.contains('lazy') || !rendered || rendered.has(run);
+
+/**
+ * Marks the boxes of every run the browser lays out now, one run of prose (`.prose-run`,
+ * src/content/render.ts) per task, nearest the viewport first. A lazy run far from view is left alone: the
+ * browser skips its layout until it comes near, and measuring a box in it would force that layout (all of
+ * chapter 6's lazy runs together took 480 ms at load). It is marked when it is shown ({@link watchRuns}).
  * A newer pass (a resize) stops an older one.
  */
 async function markAllScrollers(): Promise<void> {
   const pass = ++markPass;
-  const all = [...document.querySelectorAll<HTMLElement>(BOXES)];
   const runs = new Map<Element | null, HTMLElement[]>();
-  for (const b of all) {
+  for (const b of document.querySelectorAll<HTMLElement>(BOXES)) {
     const run = b.closest('.prose-run');
+    if (!laidOut(run)) continue;
     const list = runs.get(run);
     if (list) list.push(b);
     else runs.set(run, [b]);
@@ -229,9 +240,41 @@ async function markAllScrollers(): Promise<void> {
   }
 }
 
+/**
+ * Follows the lazy runs as the browser starts and stops laying them out: a run shown gets the class `shown`
+ * (prose.css: from then on its height is real and it may anchor the scrolling) and, once the fonts are in,
+ * its boxes are marked in a task of their own (the layout is the one the browser does to show it). The
+ * event does not bubble: it is heard in the capture phase.
+ */
+function watchRuns(): void {
+  if (!rendered) return;
+  document.addEventListener(
+    'contentvisibilityautostatechange',
+    (e) => {
+      const run = e.target as HTMLElement;
+      if (!run.classList?.contains('prose-run')) return;
+      if ((e as Event & { skipped?: boolean }).skipped) {
+        rendered.delete(run);
+        return;
+      }
+      rendered.add(run);
+      run.classList.add('shown');
+      if (!fontsIn) return; // the pass once the fonts are in marks it
+      void yieldToMain().then(() => {
+        if (rendered.has(run)) markScrollers([...run.querySelectorAll<HTMLElement>(BOXES)].filter((b) => b.closest('.prose-run') === run));
+      });
+    },
+    { capture: true },
+  );
+}
+
 /** Marks the scrolling boxes once the fonts are in (they change the formulas' widths) and again on resize. */
 function startScrollers(): void {
-  void (document.fonts?.ready ?? Promise.resolve()).then(markAllScrollers);
+  watchRuns();
+  void (document.fonts?.ready ?? Promise.resolve()).then(() => {
+    fontsIn = true;
+    return markAllScrollers();
+  });
   let pending = false;
   addEventListener('resize', () => {
     if (pending) return;
@@ -283,23 +326,7 @@ function followSections(): void {
   update();
 }
 
-/**
- * Marks a lazy run of prose `shown` once the browser has laid it out (prose.css: from then on its height
- * is real and it may anchor the scrolling). The event does not bubble: listen in the capture phase.
- */
-function markShownRuns(): void {
-  document.addEventListener(
-    'contentvisibilityautostatechange',
-    (e) => {
-      const run = e.target as HTMLElement;
-      if (!(e as Event & { skipped?: boolean }).skipped && run.classList?.contains('prose-run')) run.classList.add('shown');
-    },
-    { capture: true },
-  );
-}
-
 function boot(): void {
-  markShownRuns();
   start();
   startScrollers();
   followSections();
