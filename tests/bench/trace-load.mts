@@ -6,6 +6,7 @@
  * beyond 50 ms (what Lighthouse's Total Blocking Time adds up, here unthrottled).
  *
  *   npx tsx tests/bench/trace-load.mts chapters/interpolation.html [--dist DIR] [--wait MS]
+ *   (TRACE_MIN_MS=10: list tasks over 10 ms; TRACE_LAYOUTS=1: also the longest layouts and their object counts)
  */
 import { resolve } from 'node:path';
 import { chromium } from 'playwright-core';
@@ -37,7 +38,7 @@ for (const e of events) if (e.name === 'RunTask' && e.dur) totals.set(`${e.pid}:
 const pagePid = events.find((e) => e.name === 'ParseHTML' && JSON.stringify(e.args ?? {}).includes(site.url))?.pid;
 const main = names.filter((n) => pagePid === undefined || n.pid === pagePid).map((n) => `${n.pid}:${n.tid}`).sort((a, b) => (totals.get(b) ?? 0) - (totals.get(a) ?? 0))[0];
 const onMain = events.filter((e) => `${e.pid}:${e.tid}` === main && e.ph === 'X' && e.dur !== undefined);
-const tasks = onMain.filter((e) => e.name === 'RunTask' && e.dur! > 30_000);
+const tasks = onMain.filter((e) => e.name === 'RunTask' && e.dur! > (Number(process.env.TRACE_MIN_MS ?? 30) * 1000));
 const KINDS: Record<string, string> = {
   EvaluateScript: 'script', FunctionCall: 'script', 'v8.compile': 'compile', TimerFire: 'script', FireAnimationFrame: 'rAF',
   UpdateLayoutTree: 'style', Layout: 'layout', ParseHTML: 'parse', Paint: 'paint', PrePaint: 'prepaint', Layerize: 'layerize',
@@ -60,4 +61,9 @@ for (const t of tasks.sort((a, b) => b.dur! - a.dur!).slice(0, 25)) {
   }
   const parts = [...by].sort((a, b) => b[1] - a[1]).slice(0, 6).map(([k, d]) => `${k} ${(d / 1000).toFixed(0)}`).join(', ');
   console.log(`${(t.dur! / 1000).toFixed(0).padStart(5)} ms at ${((t.ts - t0) / 1000).toFixed(0).padStart(6)} ms: ${parts}`);
+}
+if (process.env.TRACE_LAYOUTS) {
+  // The longest layouts with the numbers of layout objects Chromium reports for each.
+  const lay = onMain.filter((e) => e.name === 'Layout').sort((a, b) => b.dur! - a.dur!).slice(0, 8);
+  for (const e of lay) console.log(`layout ${(e.dur! / 1000).toFixed(0)} ms at ${((e.ts - t0) / 1000).toFixed(0)}: ${JSON.stringify((e.args as { beginData?: unknown })?.beginData ?? {})} ${JSON.stringify((e as { args?: { endData?: unknown } }).args?.endData ?? {})}`);
 }
