@@ -2,8 +2,9 @@
  * Every page of the site (the explorer, the contents and each chapter) at 1280 and 390 CSS px wide, with
  * its figures mounted by scrolling through it: axe-core finds no violation, and no display equation,
  * table or code block is cut off (each either fits its box or scrolls inside it, shows a scroll bar and
- * takes focus); an equation's number never sits on the equation. Plus the keyboard's way in: the skip
- * link is the first Tab stop and the sphere is a few Tab stops from the top of the explorer. The sweep
+ * takes focus), and none scrolls over empty room when its formula fits; an equation’s number never sits on
+ * the equation. Plus the keyboard’s way in: the skip link is the first Tab stop and the sphere is a few
+ * Tab stops from the top of the explorer. The sweep
  * runs without WebGL (tests/browser/touch.test.ts and explorer.test.ts drive the 3-D views).
  */
 import { readFileSync, readdirSync } from 'node:fs';
@@ -41,6 +42,7 @@ interface BoxReport {
   focusable: boolean;
   scrollbar: string;
   tagOnFormula: boolean;
+  emptyScroll: boolean;
 }
 
 /** Every display, prose table and code block: does it fit, and if not, does it scroll visibly and take focus? */
@@ -51,6 +53,10 @@ function boxes(page: Page): Promise<BoxReport[]> {
       // The number (6.14) is text after the MathML formula (src/content/math.ts): it must not sit on it.
       const tr = b.querySelector<HTMLElement>('.eq-tag')?.getBoundingClientRect();
       const fr = b.querySelector('math')?.getBoundingClientRect();
+      // How far right the display's formula and number reach, from the box's left inner edge.
+      const reach = b.classList.contains('math-display')
+        ? Math.max(0, ...[...b.children].map((k) => k.getBoundingClientRect().right)) - b.getBoundingClientRect().left - b.clientLeft + b.scrollLeft
+        : 0;
       return {
         what: `${b.tagName.toLowerCase()}${b.id ? `#${b.id}` : ''} «${(b.textContent ?? '').slice(0, 40)}»`,
         fits: b.scrollWidth <= b.clientWidth + 1,
@@ -59,6 +65,8 @@ function boxes(page: Page): Promise<BoxReport[]> {
         scrollbar: cs.scrollbarWidth,
         // The number starts after the formula, or sits on its own line under it.
         tagOnFormula: !!tr && !!fr && tr.width > 0 && tr.left < fr.right - 1 && tr.top < fr.bottom - 1 && tr.bottom > fr.top + 1,
+        // A display that scrolls although its formula and number fit (over empty room, e.g. padding).
+        emptyScroll: b.scrollWidth > b.clientWidth + 1 && reach > 0 && reach <= b.clientWidth + 1,
       };
     }),
   );
@@ -103,8 +111,9 @@ describe.skipIf(!hasChromium)('every page, for every reader', () => {
           expect(violations).toEqual([]);
           const cut = (await boxes(page)).filter((b) => !b.fits && !(b.scrolls && b.focusable && b.scrollbar === 'thin'));
           expect(cut.map((b) => b.what)).toEqual([]);
-          const covered = (await boxes(page)).filter((b) => b.tagOnFormula);
-          expect(covered.map((b) => b.what)).toEqual([]);
+          const all = await boxes(page);
+          expect(all.filter((b) => b.tagOnFormula).map((b) => b.what), 'numbers on formulas').toEqual([]);
+          expect(all.filter((b) => b.emptyScroll).map((b) => b.what), 'displays scrolling over empty room').toEqual([]);
           expect(errors).toEqual([]);
         }, 300_000);
       }
