@@ -55,6 +55,20 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
       }
       return out[o - 1];
     },
+    // The same samples in the other order: every call a new pair of keys (one Slerp per object per frame,
+    // say), so that no call can reuse the arc of the call before it.
+    threeScattered: () => {
+      for (let j = 0; j < perInterval; j++) {
+        for (let i = 0, o = 4 * j; i < intervals; i++, o += 4 * perInterval) Quaternion.slerpFlat(dst, o, src, 4 * i, src, 4 * i + 4, j / perInterval);
+      }
+      return outThree[7];
+    },
+    slerpScattered: () => {
+      for (let j = 0; j < perInterval; j++) {
+        for (let i = 0, o = 4 * j; i < intervals; i++, o += 4 * perInterval) slerpFlat(out, o, wxyz, 4 * i, wxyz, 4 * i + 4, j / perInterval);
+      }
+      return out[7];
+    },
     squad: () => {
       let o = 0;
       for (let i = 0; i < intervals; i++) {
@@ -88,6 +102,8 @@ export function run({ quick }: { quick: boolean }): BenchResult[] {
   return [
     { name: 'interp: three.js Quaternion.slerpFlat', ms: t.three!, samples, msamples_per_s: msps(t.three!) },
     { name: 'interp: slerpFlat kernel', ms: t.slerp!, samples, msamples_per_s: msps(t.slerp!), ratio_vs_three: t.three! / t.slerp!, max_diff_vs_three: worst },
+    { name: 'interp: three.js Quaternion.slerpFlat, a new pair every call', ms: t.threeScattered!, samples, msamples_per_s: msps(t.threeScattered!) },
+    { name: 'interp: slerpFlat kernel, a new pair every call', ms: t.slerpScattered!, samples, msamples_per_s: msps(t.slerpScattered!), ratio_vs_three: t.threeScattered! / t.slerpScattered! },
     { name: 'interp: squadFlat kernel', ms: t.squad!, samples, msamples_per_s: msps(t.squad!), ratio_vs_three: t.three! / t.squad! },
     { name: "interp: sampleCurve('slerp')", ms: t.sampleSlerp!, samples, msamples_per_s: msps(t.sampleSlerp!), ratio_vs_three: t.three! / t.sampleSlerp! },
     { name: "interp: sampleCurve('squad')", ms: t.sampleSquad!, samples, msamples_per_s: msps(t.sampleSquad!), ratio_vs_three: t.three! / t.sampleSquad! },

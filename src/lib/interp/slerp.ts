@@ -2,7 +2,7 @@
 import { checkNumber, checkQuat } from '../quat/check.ts';
 import { conj, mul } from '../quat/algebra.ts';
 import { pow } from '../quat/explog.ts';
-import { sinCos } from '../quat/trig.ts';
+import { cosKernel, reduceHalfPi, sinKernel } from '../quat/trig.ts';
 import type { Quat } from '../quat/types.ts';
 
 /**
@@ -13,20 +13,30 @@ import type { Quat } from '../quat/types.ts';
  */
 const SECOND_PASS_BELOW = 0.25;
 
-/** sin and cos of the arc angle (sinCos's output), shared by the kernels below; they never run nested. */
-const sc = new Float64Array(2);
+/**
+ * The arc angle Ω = atan2(‖r‖, p·q) ∈ [0, π] of two unit quaternions, from ‖r‖ = sin Ω and d = p·q = cos Ω,
+ * by asin or acos, each where it is well-conditioned (slope at most 1.43): asin ‖r‖ for Ω < 45.6°
+ * (d > 0.7), π − asin ‖r‖ for Ω > 134.4°, acos d between. It is atan2's value to an ulp or two, and about
+ * a third cheaper in V8 (tests/bench/interp.bench.ts), so the Slerp kernel, which needs Ω for every
+ * frame, runs ahead of three.js's (which takes acos d throughout and switches to a normalized Lerp near
+ * d = 1, where acos loses half its digits).
+ */
+function arcAngle(r: number, d: number): number {
+  return d > 0.7 ? Math.asin(r) : d < -0.7 ? Math.PI - Math.asin(r) : Math.acos(d);
+}
 
 /**
  * Allocation-free Slerp of unit quaternions p = a[ia..ia+3] and q = b[ib..ib+3] into out[o..o+3]
  * (report eq. 6.13, rearranged). With cos Ω = p·q, eq. 6.13 reads
  *   (p sin((1 − h)Ω) + q sin(hΩ)) / sin Ω = p cos(hΩ) + r · sin(hΩ) / ‖r‖,   r = q − (p·q) p,
  * since ‖r‖ = sin Ω. The right-hand form has no 0/0 as p → q (sin(hΩ)/‖r‖ → h with no cancellation),
- * Ω = atan2(‖r‖, p·q) never sees a dot product rounded above 1 (unlike acos), and r/‖r‖ is a unit vector
- * perpendicular to p, so the result has unit norm to rounding for every h. r is orthogonalized against p
+ * Ω ({@link arcAngle}) never takes acos of a dot product near ±1 (rounded above 1, or with half its
+ * digits lost), and r/‖r‖ is a unit vector perpendicular to p, so the result has unit norm to rounding for every h. r is orthogonalized against p
  * once, and a second time (Gram–Schmidt, "twice is enough") when ‖r‖ < 1/2: one pass leaves a
  * rounding-sized part along p, harmless when ‖r‖ is near 1 but as large as ‖r‖ itself for (nearly) equal
  * or antipodal keys, which would throw the result off the sphere or, when extrapolating far, off the
- * circle. cos(hΩ) and sin(hΩ) come from one {@link sinCos}. For p = −q every great circle through p is a
+ * circle. cos(hΩ) and sin(hΩ) come from fdlibm's polynomials, inline for hΩ up to 3π/4 (the values of
+ * `sinCos` (../quat/trig.ts), whose array costs more here). For p = −q every great circle through p is a
  * shortest path; when ‖r‖ ≤ 3e-16 (q is −p to rounding, so r's direction is noise) the one through p·i is
  * taken (r = p·[0, (1, 0, 0)]), the choice the power form 6.4 makes with the library's
  * log(−1) = [0, (π, 0, 0)]. That is the only branch on the angle: there is no small-angle switch to Lerp,
@@ -50,20 +60,40 @@ export function slerpFlat(out: Float64Array, o: number, a: Float64Array, ia: num
     rw -= e * pw; rx -= e * px; ry -= e * py; rz -= e * pz;
     r2 = rw * rw + rx * rx + ry * ry + rz * rz;
   }
-  let c: number, k: number;
+  // The point at angle x on the circle through p along r/n: x = hΩ and n = ‖r‖; for q = −p to rounding,
+  // r the chosen direction p·i (unit) and Ω = π; for q = p exactly, r = 0 and x = 0.
+  let x = 0, n = 1;
   if (d < 0 && r2 <= 1e-31) {
     rw = -px; rx = pw; ry = pz; rz = -py;
-    sinCos(sc, 0, h * Math.PI);
-    k = sc[0]!;
-    c = sc[1]!;
+    x = h * Math.PI;
   } else if (r2 > 0) {
-    const r = Math.sqrt(r2);
-    sinCos(sc, 0, h * Math.atan2(r, d));
-    k = sc[0]! / r;
-    c = sc[1]!;
-  } else {
-    c = 1; k = 0;
+    n = Math.sqrt(r2);
+    x = h * arcAngle(n, d);
   }
+  arcPoint(out, o, x, n, pw, px, py, pz, rw, rx, ry, rz);
+}
+
+/**
+ * out[o..o+3] = cos x · p + (sin x / n) · r: a point of the great circle through p along r/n (r ⊥ p,
+ * ‖r‖ = n), the last step of {@link slerpFlat} and {@link slerpArcAt}. sin x and cos x come from fdlibm's
+ * polynomials inline for 0 ≤ x ≤ 3π/4 (h in [0, 1] and Ω up to 135°, nearly every call: the values of
+ * `sinCos` (../quat/trig.ts), whose array costs a tenth of the Slerp kernel's call here), from `Math` beyond it
+ * (extrapolation, nearly antipodal keys).
+ */
+function arcPoint(out: Float64Array, o: number, x: number, n: number, pw: number, px: number, py: number, pz: number, rw: number, rx: number, ry: number, rz: number): void {
+  let s: number, c: number;
+  if (x >= 0 && x <= 2.356194490192345) {
+    const turn = x > 0.7853981633974483; // beyond π/4: sin x = cos(x − π/2), cos x = −sin(x − π/2)
+    const y = turn ? reduceHalfPi(x) : x;
+    const z = y * y;
+    const sy = sinKernel(y, z), cy = cosKernel(z);
+    s = turn ? cy : sy;
+    c = turn ? -sy : cy;
+  } else {
+    s = Math.sin(x);
+    c = Math.cos(x);
+  }
+  const k = s / n;
   out[o] = c * pw + k * rw;
   out[o + 1] = c * px + k * rx;
   out[o + 2] = c * py + k * ry;
@@ -76,7 +106,7 @@ export function slerpFlat(out: Float64Array, o: number, a: Float64Array, ia: num
  * Slerp(p, q, h) = cos(hΩ) p + sin(hΩ) u ({@link slerpArcAt}). The r and Ω are computed exactly as in
  * slerpFlat, including the antipodal choice; slerpFlat keeps its own copy of these lines because going
  * through this function and a scratch array costs it about 15% per call (tests/bench/interp.bench.ts), and
- * a unit test holds the two to 1e-16 of each other.
+ * a unit test holds the two to 1e-16 of each other. Both end in the same {@link arcPoint}.
  */
 export function slerpArc(arc: Float64Array, ao: number, a: Float64Array, ia: number, b: Float64Array, ib: number): void {
   const pw = a[ia]!, px = a[ia + 1]!, py = a[ia + 2]!, pz = a[ia + 3]!;
@@ -95,7 +125,7 @@ export function slerpArc(arc: Float64Array, ao: number, a: Float64Array, ia: num
     omega = Math.PI;
   } else if (r2 > 0) {
     const r = Math.sqrt(r2);
-    omega = Math.atan2(r, d);
+    omega = arcAngle(r, d);
     rw /= r; rx /= r; ry /= r; rz /= r;
   }
   arc[ao] = pw; arc[ao + 1] = px; arc[ao + 2] = py; arc[ao + 3] = pz;
@@ -109,13 +139,7 @@ export function slerpArc(arc: Float64Array, ao: number, a: Float64Array, ia: num
  * interval and call this per frame, which saves the dot product, square root and atan2 of each frame.
  */
 export function slerpArcAt(out: Float64Array, o: number, arc: Float64Array, ao: number, h: number): void {
-  sinCos(sc, 0, h * arc[ao + 8]!);
-  const k = sc[0]!;
-  const c = sc[1]!;
-  out[o] = c * arc[ao]! + k * arc[ao + 4]!;
-  out[o + 1] = c * arc[ao + 1]! + k * arc[ao + 5]!;
-  out[o + 2] = c * arc[ao + 2]! + k * arc[ao + 6]!;
-  out[o + 3] = c * arc[ao + 3]! + k * arc[ao + 7]!;
+  arcPoint(out, o, h * arc[ao + 8]!, 1, arc[ao]!, arc[ao + 1]!, arc[ao + 2]!, arc[ao + 3]!, arc[ao + 4]!, arc[ao + 5]!, arc[ao + 6]!, arc[ao + 7]!);
 }
 
 const scratch = new Float64Array(12);

@@ -43,6 +43,26 @@ const REDUCTION_LIMIT = 2 ** 19;
  */
 const ROUNDER = 6755399441055744;
 
+/** sin r for |r| ≤ π/4, given z = r² (fdlibm's k_sin.c polynomial above). */
+export function sinKernel(r: number, z: number): number {
+  return r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+}
+
+/** cos r for |r| ≤ π/4, given z = r² (fdlibm's k_cos.c polynomial above). */
+export function cosKernel(z: number): number {
+  return 1 - 0.5 * z + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+}
+
+/**
+ * x − π/2 for π/4 ≤ x ≤ 3π/4 (the reduction of {@link sinCos} with n = 1; x − PIO2_1 is exact there), to
+ * within an ulp: then sin x = cosKernel(r²) and cos x = −sinKernel(r, r²) for r = reduceHalfPi(x), the
+ * values sinCos gives to the last bit. A kernel that needs one angle's sin and cos in two variables (the
+ * Slerp kernel, where sinCos's array costs about a tenth of the call) takes these three pieces.
+ */
+export function reduceHalfPi(x: number): number {
+  return x - PIO2_1 - PIO2_2 - PIO2_2T;
+}
+
 /**
  * Writes sin x to out[k] and cos x to out[k + 1]. For |x| ≤ 2^19: x = n·π/2 + r with |r| ≤ π/4 (Cody–Waite
  * reduction with the three-piece π/2 above, n the nearest integer to x·2/π, ties to even), the fdlibm polynomials for sin r and cos r, and the quadrant
@@ -60,8 +80,8 @@ export function sinCos(out: Float64Array, k: number, x: number): void {
   const n = x * INV_PIO2 + ROUNDER - ROUNDER;
   const r = x - n * PIO2_1 - n * PIO2_2 - n * PIO2_2T;
   const z = r * r;
-  const s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
-  const c = 1 - 0.5 * z + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+  const s = sinKernel(r, z);
+  const c = cosKernel(z);
   // Place s and c by the quadrant n mod 4 without a branch (the quadrant of random angles is random, and a
   // mispredicted branch costs as much as the polynomials): sin x = ±(s or c), cos x = ±(c or s), the choice
   // made by multiplying with 0 and 1, which is exact.
