@@ -230,6 +230,26 @@ describe('slerp on the inputs that break other libraries', () => {
     }
   });
 
+  it('the arc angle by asin or acos: on both sides of the switches at 45.6° and 134.4° (cos Ω = ±0.7) and of the inline sin/cos range (hΩ = 45°, 135°) the frame is on the great circle at hΩ', () => {
+    const switches = [Math.acos(0.7), Math.acos(-0.7), Math.PI / 4, (3 * Math.PI) / 4];
+    const angles = switches.flatMap((a) => [a - 1e-9, a, a + 1e-9, a * (1 - 1e-3), a * (1 + 1e-3)]);
+    for (const theta of [...angles, 1e-7, 0.3, 1, 2, 3, Math.PI - 1e-7]) {
+      fc.assert(
+        fc.property(pair, fc.double({ min: -2, max: 3, noNaN: true }), ({ p, u }, h) => {
+          const got = slerp(p, onCircle(p, u, theta), h);
+          expect(Math.abs(norm4(got) - 1)).toBeLessThan(8e-16 * (1 + Math.abs(h)));
+          expect(diff(got, onCircle(p, u, h * theta))).toBeLessThan(2e-15 * (1 + Math.abs(h)));
+        }),
+        { numRuns: 100, seed: 46 },
+      );
+    }
+    // Where hΩ itself lands on a switch of the inline sin/cos (h·Ω = π/4 and 3π/4 exactly, for Ω = 2.7).
+    const p: Quat = [1, 0, 0, 0], u: Quat = [0, 0, 0, 1];
+    for (const x of [Math.PI / 4, (3 * Math.PI) / 4]) {
+      for (const e of [-1e-12, 0, 1e-12]) expect(diff(slerp(p, onCircle(p, u, 2.7), (x + e) / 2.7), onCircle(p, u, x + e))).toBeLessThan(4e-16);
+    }
+  });
+
   it('sampled over random aligned key sequences it gives finite unit frames', () => {
     fc.assert(
       fc.property(keySequence(), (keys) => {
