@@ -143,18 +143,33 @@ export abstract class QuatElement extends HTMLElement {
     }
     this.listen(store, 'curves', () => {
       this.onCurves();
+      if (this.#hidden && !store.computing) this.reveal();
       this.dispatchEvent(new CustomEvent('change', { bubbles: true, detail: store.changeDetail() }));
     });
     this.listen(store, 'error', () => this.renderErrors());
     this.renderErrors();
     this.subscribe(store);
     this.#unwatch = watchVisibility(this, '300px', (v) => this.setVisible(v));
-    // The first curves are computed here, not in a later task: the views' draws they ask for then come in
-    // the frame that first paints the widget, so its legends and readouts never grow after it (a layout
-    // shift). What is costly comes later in any case: a heavy state's curves in slices (store.ts), the
-    // charts' first draws at their gates' turns (draw-gate.ts).
-    store.flush();
-    this.onCurves();
+    // The first curves are computed in the tasks after this one, in slices (store.computeSoon: they were
+    // 30–50 ms of this task), and the widget is laid out but not painted (visibility: hidden) until the
+    // last closed-form curve is in: then its legends and readouts are written, and the views' draws they
+    // ask for come in the frame that first shows the widget, so nothing grows after it is seen (a layout
+    // shift). A part of a composing widget (`embedded`) leaves that to its parent, which owns the frame
+    // around it. What is costly comes later in any case: the charts' first draws at their gates' turns
+    // (draw-gate.ts).
+    if (!this.#embedded && store.computeSoon()) {
+      this.#hidden = true;
+      this.frame.style.visibility = 'hidden';
+    } else if (!this.#embedded) store.flush();
+    if (!store.computing) this.onCurves();
+  }
+
+  /** The frame is hidden until the first curves are in (see connectedCallback). */
+  #hidden = false;
+
+  private reveal(): void {
+    this.#hidden = false;
+    this.frame.style.visibility = '';
   }
 
   disconnectedCallback(): void {
@@ -169,6 +184,7 @@ export abstract class QuatElement extends HTMLElement {
       this.pause();
     }
     this.#visible = false;
+    this.reveal();
     this.destroy();
     this.frame.replaceChildren();
     this.#built = false;

@@ -62,7 +62,8 @@ export class QuatEnergyElement extends QuatElement {
   /** Each curve's energy (eq. 6.23) and Spring's progress, under the chart. */
   private drawStats(): void {
     const store = this.store;
-    this.#statsShown = true;
+    // Until the first curves are all in (the widget is not shown yet, see base.ts), every set of them is written at once.
+    this.#statsShown = !store.computing;
     const items: { color: string; text: string }[] = [];
     for (const c of store.curves.values()) {
       const t = store.traces.get(c.method);

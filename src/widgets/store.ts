@@ -289,10 +289,54 @@ export class WidgetStore extends EventTarget {
     }
   }
 
-  /** Computes now if anything changed since the last computation (readers call this before reading). */
+  /**
+   * Computes now if anything changed since the last computation (readers call this before reading). A
+   * computation that `computeSoon` spread over tasks is finished here: a reader gets every closed-form curve.
+   */
   flush(): void {
+    this.#sliceNext = false;
+    if (!this.#dirty) this.#finishSlices?.();
+    this.flushScheduled();
+  }
+
+  /** What a scheduled flush does: computes what changed, in slices if `computeSoon` asked for them. */
+  private flushScheduled(): void {
     if (this.#dirty) this.compute();
     else if (this.#startHeld) this.startHeld();
+  }
+
+  /** The next computation is sliced whatever its size (set by `computeSoon`, cleared by a reader's flush). */
+  #sliceNext = false;
+  /** Runs what is left of a `computeSoon` computation in this task (undefined when none is in progress). */
+  #finishSlices: (() => void) | undefined;
+
+  /**
+   * True while the closed-form curves of the current state are not all computed yet: a change not yet
+   * flushed, or a computation in slices in progress.
+   */
+  get computing(): boolean {
+    return this.#dirty || this.#slicing.size > 0;
+  }
+
+  /**
+   * Computes the curves of the state in later tasks instead of now: the closed-form methods in slices of
+   * about SLICE_MS, as a heavy state's (a widget's first curves were one task of 30–50 ms, cold code
+   * sampling every frame of every method). Returns true when the curves come later (each task that
+   * finishes one emits `curves`; `computing` is false once the last is in), false when there was
+   * nothing to compute or the state is heavy (then computed now, as `flush`: a heavy state is sliced
+   * anyway, and its first task shows the curves already there as they come).
+   */
+  computeSoon(): boolean {
+    if (!this.#dirty) return false;
+    if (this.heavy(this.#state)) {
+      this.flush();
+      return false;
+    }
+    this.#sliceNext = true;
+    nextTask(() => {
+      if (this.#sliceNext) this.flushScheduled();
+    });
+    return true;
   }
 
   /** Held solves released (see `holdSolves`) and not yet started. */
@@ -313,8 +357,13 @@ export class WidgetStore extends EventTarget {
     this.#scheduled = true;
     raf(() => {
       this.#scheduled = false;
-      this.flush();
+      this.flushScheduled();
     });
+  }
+
+  /** A state whose closed-form curves are always computed in slices (frames × closed-form methods over SLICE_FRAME_METHODS). */
+  private heavy(s: WidgetState): boolean {
+    return s.frames * s.methods.filter((m) => !this.engine.iterative.includes(m)).length > SLICE_FRAME_METHODS;
   }
 
   private compute(): void {
@@ -326,7 +375,10 @@ export class WidgetStore extends EventTarget {
     const closed = s.methods.filter((m) => !this.engine.iterative.includes(m));
     // A heavy state (many frames, many methods) is computed in later tasks of about SLICE_MS each, so no
     // task holds the page: 200 keys × 5000 frames × 11 methods took seconds in one.
-    const sliced = s.frames * closed.length > SLICE_FRAME_METHODS;
+    const sliced = this.#sliceNext || this.heavy(s);
+    const forced = this.#sliceNext;
+    this.#sliceNext = false;
+    this.#finishSlices = undefined;
     this.#slicing = new Set(sliced ? closed : []);
     const fresh = new Map<string, CurveEntry>();
     const failures: string[] = [];
@@ -369,7 +421,7 @@ export class WidgetStore extends EventTarget {
     if (failures.length > 0) this.reportError(failures.join('; '));
     this.updates++;
     this.emit('curves');
-    if (sliced) this.computeSliced(closed, gen, opts);
+    if (sliced) this.computeSliced(closed, gen, opts, forced);
   }
 
   /**
@@ -377,14 +429,14 @@ export class WidgetStore extends EventTarget {
    * span several tasks: it is sampled SLICE_STEP frames at a time), telling the listeners after each task
    * that finished one.
    */
-  private computeSliced(queue: string[], gen: number, opts: { distribution: WidgetState['distribution']; ck: number; solver: WidgetState['solver'] }): void {
+  private computeSliced(queue: string[], gen: number, opts: { distribution: WidgetState['distribution']; ck: number; solver: WidgetState['solver'] }, finishable = false): void {
     const s = this.#state;
     let steps: { step(count: number): ComputedCurve | null } | undefined;
     let finished = false;
-    const next = (): void => {
+    const next = (budget = SLICE_MS): void => {
       if (gen !== this.#generation) return;
       const t0 = clock();
-      while (queue.length > 0 && clock() - t0 < SLICE_MS) {
+      while (queue.length > 0 && clock() - t0 < budget) {
         const m = queue[0]!;
         try {
           steps ??= this.engine.computeSteps(m, s.keys, s.frames, opts);
@@ -409,9 +461,13 @@ export class WidgetStore extends EventTarget {
         this.updates++;
         this.emit('curves');
       }
-      if (queue.length > 0) nextTask(next);
+      if (queue.length > 0) nextTask(() => next());
+      else if (this.#finishSlices === finish) this.#finishSlices = undefined;
     };
-    nextTask(next);
+    // `computeSoon`'s slices: a reader's flush computes the rest at once (see `flush`).
+    const finish = (): void => next(Infinity);
+    if (finishable) this.#finishSlices = finish;
+    nextTask(() => next());
   }
 
   /** True when `m` has its final curve for the current state, or failed for it (nothing more will come). */

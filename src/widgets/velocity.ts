@@ -57,7 +57,8 @@ export class QuatVelocityElement extends QuatElement {
   /** Each curve's range of V, under the chart. */
   private drawStats(): void {
     const store = this.store;
-    this.#statsShown = true;
+    // Until the first curves are all in (the widget is not shown yet, see base.ts), every set of them is written at once.
+    this.#statsShown = !store.computing;
     this.#statsLine?.set(
       [...store.curves.values()].map((c) => {
         let lo = Infinity;

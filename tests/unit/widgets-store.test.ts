@@ -173,7 +173,7 @@ describe('WidgetStore.holdSolves', () => {
 
 describe('WidgetStore: a heavy state is computed in slices (issue 13)', () => {
   /** The real engine, counting the steps of each closed-form curve and the frames asked for in each. */
-  function countingEngine() {
+  function countingEngine(stepMs = 0) {
     const engine = createEngine();
     const calls: { method: string; count: number; keys: unknown }[] = [];
     const counted = {
@@ -183,6 +183,9 @@ describe('WidgetStore: a heavy state is computed in slices (issue 13)', () => {
         return {
           step(count: number) {
             calls.push({ method, count, keys: rest[0] });
+            // A slow machine (or cold code): each step takes at least stepMs.
+            const until = performance.now() + stepMs;
+            while (performance.now() < until);
             return steps.step(count);
           },
         };
@@ -222,6 +225,78 @@ describe('WidgetStore: a heavy state is computed in slices (issue 13)', () => {
     expect(curvesEvents).toBeGreaterThanOrEqual(2);
     expect(curvesEvents).toBeLessThanOrEqual(1 + methods.length);
     expect(store.changeDetail().final).toEqual(methods);
+    store.dispose();
+  });
+
+  it('computeSoon: a light state is computed in later tasks, in slices, and ends with the curves a flush computes', async () => {
+    const p = getPreset('table51');
+    const methods = ['slerp', 'squad'];
+    const { engine, calls } = countingEngine();
+    const store = new WidgetStore(engine, { ...defaultState(), methods });
+    // 550 frames × 2 methods: a flush would compute them at once, in one task.
+    expect(p.frames * methods.length).toBeLessThan(SLICE_FRAME_METHODS);
+    let curvesEvents = 0;
+    store.on('curves', () => curvesEvents++);
+    expect(store.computeSoon()).toBe(true);
+    expect(calls.length).toBe(0);
+    expect(curvesEvents).toBe(0);
+    expect(store.computing).toBe(true);
+    await new Promise<void>((resolve) => {
+      store.on('curves', () => {
+        if (!store.computing) resolve();
+      });
+    });
+    const opts = { distribution: 'angle' as const, ck: p.ck, solver: 'fast' as const };
+    for (const m of methods) {
+      const ref = createEngine().compute(m, p.keys, p.frames, opts);
+      expect(store.curves.get(m)!.curve.frames).toEqual(ref.curve.frames);
+      expect(store.curves.get(m)!.energy).toBe(ref.energy);
+    }
+    expect(calls.filter((c) => c.method === 'slerp').length).toBe(Math.ceil(p.frames / 64));
+    expect(store.changeDetail().final).toEqual(methods);
+    // Nothing left to compute: a second call computes nothing.
+    expect(store.computeSoon()).toBe(false);
+    store.dispose();
+  });
+
+  it('computeSoon: a reader in between gets every closed-form curve at once (the rest of the slices run in its flush)', async () => {
+    const p = getPreset('table51');
+    const methods = ['linmat', 'slerp', 'squad'];
+    // 2 ms a step of 64 frames: each curve takes several slices of SLICE_MS.
+    const { engine, calls } = countingEngine(2);
+    const store = new WidgetStore(engine, { ...defaultState(), methods });
+    expect(store.computeSoon()).toBe(true);
+    // Let the first slice run, then read.
+    await new Promise((r) => setTimeout(r, 0));
+    await new Promise((r) => setTimeout(r, 0));
+    expect(calls.length).toBeGreaterThan(0);
+    expect(store.computing).toBe(true);
+    const snap = store.curvesSnapshot();
+    expect(store.computing).toBe(false);
+    expect(Object.keys(snap)).toEqual(methods);
+    const opts = { distribution: 'angle' as const, ck: p.ck, solver: 'fast' as const };
+    for (const m of methods) {
+      const ref = createEngine().compute(m, p.keys, p.frames, opts);
+      expect(snap[m].frames.length).toBe(p.frames);
+      expect(store.curves.get(m)!.curve.frames).toEqual(ref.curve.frames);
+    }
+    // The slices still queued do nothing more.
+    const after = calls.length;
+    await new Promise((r) => setTimeout(r, 20));
+    expect(calls.length).toBe(after);
+    store.dispose();
+  });
+
+  it('computeSoon: a heavy state starts its slices at once, as a flush (the widget is shown with the curves as they come)', () => {
+    const keys = getPreset('table51').keys.slice(0, 5);
+    const methods = ['linmat', 'slerp', 'catmull-rom'];
+    const { engine } = countingEngine();
+    const store = new WidgetStore(engine, { ...defaultState(), keys, preset: undefined, frames: 3000, methods });
+    let curvesEvents = 0;
+    store.on('curves', () => curvesEvents++);
+    expect(store.computeSoon()).toBe(false);
+    expect(curvesEvents).toBe(1);
+    expect(store.computing).toBe(true);
     store.dispose();
   });
 
