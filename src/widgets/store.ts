@@ -285,7 +285,7 @@ export class WidgetStore extends EventTarget {
       // animation frame, and recomputing every curve restarted a heavy state's slices). A reader's
       // flush starts them at once.
       this.#startHeld = true;
-      nextTask(() => this.flush());
+      nextTask(() => this.flushScheduled());
     }
   }
 
@@ -321,8 +321,8 @@ export class WidgetStore extends EventTarget {
   /**
    * Computes the curves of the state in later tasks instead of now: the closed-form methods in slices of
    * about SLICE_MS, as a heavy state's (a widget's first curves were one task of 30–50 ms, cold code
-   * sampling every frame of every method). Returns true when the curves come later (each task that
-   * finishes one emits `curves`; `computing` is false once the last is in), false when there was
+   * sampling every frame of every method). Returns true when the curves come later (one `curves` event
+   * when the last closed-form curve is in; `computing` is false from then on), false when there was
    * nothing to compute or the state is heavy (then computed now, as `flush`: a heavy state is sliced
    * anyway, and its first task shows the curves already there as they come).
    */
@@ -419,15 +419,19 @@ export class WidgetStore extends EventTarget {
     this.#failed.clear();
     for (const [k, v] of fresh) this.curves.set(k, v);
     if (failures.length > 0) this.reportError(failures.join('; '));
-    this.updates++;
-    this.emit('curves');
+    // `computeSoon`'s slices tell the listeners once, when the last closed-form curve is in: the widget
+    // is not shown before (base.ts), and each `curves` event asks every view of it for a draw.
+    if (!forced || closed.length === 0) {
+      this.updates++;
+      this.emit('curves');
+    }
     if (sliced) this.computeSliced(closed, gen, opts, forced);
   }
 
   /**
    * Computes the closed-form methods of generation `gen` in tasks of about SLICE_MS (a method's curve may
    * span several tasks: it is sampled SLICE_STEP frames at a time), telling the listeners after each task
-   * that finished one.
+   * that finished one (`finishable`, for `computeSoon`: after the last only).
    */
   private computeSliced(queue: string[], gen: number, opts: { distribution: WidgetState['distribution']; ck: number; solver: WidgetState['solver'] }, finishable = false): void {
     const s = this.#state;
@@ -455,7 +459,7 @@ export class WidgetStore extends EventTarget {
       }
       // Each task that finished a curve tells the listeners, so the views draw the curves as they come
       // (one or two per picture) rather than all of them in one long task at the end.
-      if (finished) {
+      if (finished && (!finishable || queue.length === 0)) {
         finished = false;
         this.sortCurves();
         this.updates++;

@@ -231,7 +231,8 @@ describe('WidgetStore: a heavy state is computed in slices (issue 13)', () => {
   it('computeSoon: a light state is computed in later tasks, in slices, and ends with the curves a flush computes', async () => {
     const p = getPreset('table51');
     const methods = ['slerp', 'squad'];
-    const { engine, calls } = countingEngine();
+    // 1 ms a step of 64 frames: the two curves take more than one slice.
+    const { engine, calls } = countingEngine(1);
     const store = new WidgetStore(engine, { ...defaultState(), methods });
     // 550 frames × 2 methods: a flush would compute them at once, in one task.
     expect(p.frames * methods.length).toBeLessThan(SLICE_FRAME_METHODS);
@@ -254,6 +255,8 @@ describe('WidgetStore: a heavy state is computed in slices (issue 13)', () => {
     }
     expect(calls.filter((c) => c.method === 'slerp').length).toBe(Math.ceil(p.frames / 64));
     expect(store.changeDetail().final).toEqual(methods);
+    // One `curves` event, with every closed-form curve: the views draw once.
+    expect(curvesEvents).toBe(1);
     // Nothing left to compute: a second call computes nothing.
     expect(store.computeSoon()).toBe(false);
     store.dispose();
