@@ -76,6 +76,13 @@ export const SLICE_FRAME_METHODS = 4000;
  */
 export const SLICE_MS = 12;
 
+/**
+ * The slices of `computeSoon` (a widget's first curves, on a page still loading): shorter, so that a
+ * slice with the listeners' work after it stays under 12.5 ms, the most a task may take before
+ * Lighthouse's 4× slower CPU counts it as blocking.
+ */
+export const SOON_SLICE_MS = 8;
+
 /** Frames sampled between two looks at the clock in a sliced computation. */
 const SLICE_STEP = 64;
 
@@ -320,7 +327,7 @@ export class WidgetStore extends EventTarget {
 
   /**
    * Computes the curves of the state in later tasks instead of now: the closed-form methods in slices of
-   * about SLICE_MS, as a heavy state's (a widget's first curves were one task of 30–50 ms, cold code
+   * about SOON_SLICE_MS, as a heavy state's (a widget's first curves were one task of 30–50 ms, cold code
    * sampling every frame of every method). Returns true when the curves come later (one `curves` event
    * when the last closed-form curve is in; `computing` is false from then on), false when there was
    * nothing to compute or the state is heavy (then computed now, as `flush`: a heavy state is sliced
@@ -437,7 +444,7 @@ export class WidgetStore extends EventTarget {
     const s = this.#state;
     let steps: { step(count: number): ComputedCurve | null } | undefined;
     let finished = false;
-    const next = (budget = SLICE_MS): void => {
+    const next = (budget = finishable ? SOON_SLICE_MS : SLICE_MS): void => {
       if (gen !== this.#generation) return;
       const t0 = clock();
       while (queue.length > 0 && clock() - t0 < budget) {
