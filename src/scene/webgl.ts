@@ -44,49 +44,58 @@ function settle(available: boolean, renderer: string): void {
 }
 
 /**
- * What the worker of `probeSoon` runs: a WebGL 2 context on an OffscreenCanvas, released at once, then
- * a message. A string, not a function's source, so that no bundler helper can creep into it.
+ * The probe for a worker, on an OffscreenCanvas (as `probe`): posts `[hasContext, rendererName]`. A
+ * string, not a function's source, so that no bundler helper can creep into it.
  */
-const WORKER_WARM_UP = `try {
+const WORKER_PROBE = `let r = [false, ''];
+try {
   const gl = new OffscreenCanvas(1, 1).getContext('webgl2');
-  const lose = gl && gl.getExtension('WEBGL_lose_context');
-  if (lose) lose.loseContext();
+  if (gl) {
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    r = [true, String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER) || '')];
+    const lose = gl.getExtension('WEBGL_lose_context');
+    if (lose) lose.loseContext();
+  }
 } catch (e) {}
-postMessage(0);`;
+postMessage(r);`;
 
-/** The worker of `probeSoon` while it runs. */
-let warming: Worker | undefined;
+/** A worker probing meanwhile (see `probeSoon`). */
+let probing: Worker | undefined;
 
 /**
  * Starts the probe early: called by a page while its 3-D widgets' code downloads, so that the widgets'
- * set-up finds the answer ready. The page's first WebGL context is a long wait for the GPU process
- * (30–80 ms of one main-thread task under SwiftShader, all of it blocking time), most of it for
- * setting up the page's connection to the GPU process, which every later context shares, workers'
- * included. So a worker first creates a context on an OffscreenCanvas, off the main thread, and only
- * then does the probe run on the page's thread, in a task of its own, about 13 ms now. The answer is
- * the page's own (a browser can refuse WebGL to canvas elements and still give it to an
- * OffscreenCanvas: Chromium's --disable-webgl). Without workers or OffscreenCanvas, or when the worker
- * cannot start (a Content-Security-Policy without `blob:`), the probe runs at once in a task of its own,
- * as before; a widget asking before the answer probes there and then.
+ * set-up finds the answer ready. Creating a context is a wait for the GPU process (50–60 ms of one
+ * main-thread task under SwiftShader, all of it blocking time), so it is done in a worker, on an
+ * OffscreenCanvas, where the browser has one; the main thread only reads the answer. Without
+ * OffscreenCanvas WebGL 2 in workers, or when the worker cannot start (a Content-Security-Policy
+ * without `blob:`) or finds no context, the probe runs on the main thread in a task of its own, as
+ * before. A widget asking before the worker has answered probes at once on the main thread.
  */
 export function probeSoon(): void {
-  if (webglAvailable !== undefined || warming) return;
-  const probeNext = () => {
-    warming?.terminate();
-    warming = undefined;
+  if (webglAvailable !== undefined || probing) return;
+  const fallback = () => {
+    probing?.terminate();
+    probing = undefined;
     if (webglAvailable === undefined) setTimeout(probe, 0);
   };
-  if (typeof Worker !== 'function' || typeof OffscreenCanvas !== 'function') return probeNext();
+  if (typeof Worker !== 'function' || typeof OffscreenCanvas !== 'function') return fallback();
   let url = '';
   try {
-    url = URL.createObjectURL(new Blob([WORKER_WARM_UP], { type: 'text/javascript' }));
-    warming = new Worker(url);
+    url = URL.createObjectURL(new Blob([WORKER_PROBE], { type: 'text/javascript' }));
+    probing = new Worker(url);
   } catch {
     if (url) URL.revokeObjectURL(url);
-    return probeNext();
+    return fallback();
   }
-  warming.onmessage = warming.onerror = () => {
+  probing.onmessage = (e: MessageEvent<[boolean, string]>) => {
     URL.revokeObjectURL(url);
-    probeNext();
+    const [available, renderer] = Array.isArray(e.data) ? e.data : [false, ''];
+    // No context in a worker says little about the page (OffscreenCanvas WebGL may be missing): ask there.
+    if (available && webglAvailable === undefined) settle(true, String(renderer));
+    fallback();
+  };
+  probing.onerror = () => {
+    URL.revokeObjectURL(url);
+    fallback();
   };
 }

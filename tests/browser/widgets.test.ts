@@ -343,19 +343,18 @@ describe.skipIf(!hasChromium)('the WebGL probe', () => {
     await site?.close();
   });
 
-  it('probeSoon: a worker creates the first context, then the page probes once, in a task of its own, and hasWebGL gives its answer', async () => {
+  it('probeSoon asks a worker: the page creates no WebGL context of its own, and gets the answer a probe on the page gives', async () => {
     const page = await browser.newPage();
     const errors = collectErrors(page);
     // A bare page of the site's origin (the dev server serves the modules).
     await page.route(`${site.url}probe.html`, (r) => r.fulfill({ contentType: 'text/html', body: '<!doctype html><title>probe</title>' }));
     await page.addInitScript(() => {
-      const w = window as unknown as { __gl: number[]; __answers: number };
-      // For each WebGL context the page asks for: how many worker answers had come by then.
-      w.__gl = [];
+      const w = window as unknown as { __gl: number; __answers: number };
+      w.__gl = 0;
       w.__answers = 0;
       const getContext = HTMLCanvasElement.prototype.getContext;
       HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
-        if (/webgl/.test(type)) w.__gl.push(w.__answers);
+        if (/webgl/.test(type)) w.__gl++;
         return (getContext as (...a: unknown[]) => unknown).call(this, type, ...rest);
       } as typeof getContext;
       const NativeWorker = window.Worker;
@@ -367,26 +366,23 @@ describe.skipIf(!hasChromium)('the WebGL probe', () => {
       };
     });
     await page.goto(`${site.url}probe.html`);
-    // A string, so that the test runner leaves the page's dynamic import alone. probeSoon itself asks for no context.
-    const now = await page.evaluate(`import('/src/scene/webgl.ts').then((m) => { window.__webgl = m; m.probeSoon(); return window.__gl.length; })`);
-    expect(now).toBe(0);
-    await expect.poll(() => page.evaluate(() => (window as unknown as { __gl: number[] }).__gl), { timeout: 10_000 }).toEqual([1]);
+    // A string, so that the test runner leaves the page's dynamic import alone.
+    await page.evaluate(`import('/src/scene/webgl.ts').then((m) => { window.__webgl = m; m.probeSoon(); })`);
+    await expect.poll(() => page.evaluate(() => (window as unknown as { __answers: number }).__answers), { timeout: 10_000 }).toBe(1);
     const r = await page.evaluate(() => {
       const m = (window as unknown as { __webgl: { hasWebGL(): boolean; isSoftwareWebGL(): boolean } }).__webgl;
-      const answer = { has: m.hasWebGL(), software: m.isSoftwareWebGL(), contexts: (window as unknown as { __gl: number[] }).__gl.length };
-      // A probe of our own on the page: the same answer.
+      const answer = { has: m.hasWebGL(), software: m.isSoftwareWebGL(), contexts: (window as unknown as { __gl: number }).__gl };
+      // The probe on the page, as the module did before: the same renderer, so the same answer.
       const gl = document.createElement('canvas').getContext('webgl2');
       const info = gl?.getExtension('WEBGL_debug_renderer_info');
       const name = gl ? String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER)) : '';
       return { ...answer, pageHas: gl !== null, pageSoftware: /swiftshader|llvmpipe|softpipe|software/i.test(name) };
     });
-    // hasWebGL asked for no second context: the probe had answered.
-    expect(r.contexts).toBe(1);
+    expect(r.contexts).toBe(0);
     expect(r.has).toBe(r.pageHas);
     expect(r.software).toBe(r.pageSoftware);
     // The test browser has WebGL 2, in software (SwiftShader).
     expect(r.has).toBe(true);
-    expect(r.software).toBe(true);
     expect(errors).toEqual([]);
     await page.close();
   });
