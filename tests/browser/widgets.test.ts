@@ -61,9 +61,12 @@ describe.skipIf(!hasChromium)('the widgets on their own', () => {
       host.style.width = '320px';
       host.innerHTML = '<quat-velocity id="narrow" preset="table51" methods="lineuler,linmat,lerp,slerp,squad,bezier"></quat-velocity>';
       document.body.append(host);
-      const el = document.getElementById('narrow')!;
+      const el = document.getElementById('narrow') as HTMLElement & { ready: Promise<unknown> };
       const svg = () => (el.shadowRoot ?? el).querySelector('svg');
-      for (let i = 0; i < 100 && !svg()?.querySelector('.legend .item text'); i++) await new Promise((res) => setTimeout(res, 50));
+      // Once its curves are in (the first ones come in slices after it connects, base.ts), the chart's
+      // next draw writes the legend of every method (draws wait for the gates' frame budget).
+      await el.ready;
+      for (let i = 0; i < 100 && (svg()?.querySelectorAll('.legend .item text').length ?? 0) < 6; i++) await new Promise((res) => setTimeout(res, 50));
       await new Promise((res) => requestAnimationFrame(() => res(null)));
       const box = (e: Element) => e.getBoundingClientRect();
       const items = [...svg()!.querySelectorAll('.legend .item')].map(box);
