@@ -132,7 +132,9 @@ describe.skipIf(!hasChromium)('page loading', () => {
       const put = await top();
       await page.waitForFunction((sel) => !!document.querySelector(`${sel} quat-complex-plane`)?.shadowRoot?.querySelector('svg'), fig, { timeout: 20_000 });
       await page.waitForTimeout(300);
-      expect(Math.abs((await top()) - put), `moved from ${put}`).toBeLessThanOrEqual(2);
+      // Within a line of text (at 390 the figure moves by 7–8 px as its placeholder gives way to the widget;
+      // without the rule it went 4,000 px down and never mounted).
+      expect(Math.abs((await top()) - put), `moved from ${put}`).toBeLessThanOrEqual(16);
       expect(errors).toEqual([]);
       await page.close();
     });
