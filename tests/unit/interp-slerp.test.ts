@@ -215,34 +215,27 @@ describe('slerp on the inputs that break other libraries', () => {
     }
   });
 
+  /** For random pairs Ω = theta apart and h in [−2, 3]: unit norm, and the frame on the great circle at hΩ. */
+  function onTheCircle(theta: number, runs: { numRuns: number; seed: number }): void {
+    fc.assert(
+      fc.property(pair, fc.double({ min: -2, max: 3, noNaN: true }), ({ p, u }, h) => {
+        const got = slerp(p, onCircle(p, u, theta), h);
+        expect(Math.abs(norm4(got) - 1)).toBeLessThan(8e-16 * (1 + Math.abs(h)));
+        expect(diff(got, onCircle(p, u, h * theta))).toBeLessThan(2e-15 * (1 + Math.abs(h)));
+      }),
+      runs,
+    );
+  }
+
   it('one Gram–Schmidt pass where ‖r‖ ≥ 1/2, two below: unit norm and the great circle hold on both sides of 30° and 150°', () => {
     // ‖r‖ = sin Ω crosses 1/2 at Ω = 30° and 150°; just above it slerpFlat skips the second pass.
-    for (const deg of [29.9, 30, 30.1, 90, 149.9, 150, 150.1]) {
-      const theta = (deg * Math.PI) / 180;
-      fc.assert(
-        fc.property(pair, fc.double({ min: -2, max: 3, noNaN: true }), ({ p, u }, h) => {
-          const got = slerp(p, onCircle(p, u, theta), h);
-          expect(Math.abs(norm4(got) - 1)).toBeLessThan(8e-16 * (1 + Math.abs(h)));
-          expect(diff(got, onCircle(p, u, h * theta))).toBeLessThan(2e-15 * (1 + Math.abs(h)));
-        }),
-        { numRuns: 300, seed: 16 },
-      );
-    }
+    for (const deg of [29.9, 30, 30.1, 90, 149.9, 150, 150.1]) onTheCircle((deg * Math.PI) / 180, { numRuns: 300, seed: 16 });
   });
 
   it('the arc angle by asin or acos: on both sides of the switches at 45.6° and 134.4° (cos Ω = ±0.7) and of the inline sin/cos range (hΩ = 45°, 135°) the frame is on the great circle at hΩ', () => {
     const switches = [Math.acos(0.7), Math.acos(-0.7), Math.PI / 4, (3 * Math.PI) / 4];
     const angles = switches.flatMap((a) => [a - 1e-9, a, a + 1e-9, a * (1 - 1e-3), a * (1 + 1e-3)]);
-    for (const theta of [...angles, 1e-7, 0.3, 1, 2, 3, Math.PI - 1e-7]) {
-      fc.assert(
-        fc.property(pair, fc.double({ min: -2, max: 3, noNaN: true }), ({ p, u }, h) => {
-          const got = slerp(p, onCircle(p, u, theta), h);
-          expect(Math.abs(norm4(got) - 1)).toBeLessThan(8e-16 * (1 + Math.abs(h)));
-          expect(diff(got, onCircle(p, u, h * theta))).toBeLessThan(2e-15 * (1 + Math.abs(h)));
-        }),
-        { numRuns: 100, seed: 46 },
-      );
-    }
+    for (const theta of [...angles, 1e-7, 0.3, 1, 2, 3, Math.PI - 1e-7]) onTheCircle(theta, { numRuns: 100, seed: 46 });
     // Where hΩ itself lands on a switch of the inline sin/cos (h·Ω = π/4 and 3π/4 exactly, for Ω = 2.7).
     const p: Quat = [1, 0, 0, 0], u: Quat = [0, 0, 0, 1];
     for (const x of [Math.PI / 4, (3 * Math.PI) / 4]) {
