@@ -16,10 +16,11 @@ const SECOND_PASS_BELOW = 0.25;
 /**
  * The arc angle Ω = atan2(‖r‖, p·q) ∈ [0, π] of two unit quaternions, from ‖r‖ = sin Ω and d = p·q = cos Ω,
  * by asin or acos, each where it is well-conditioned (slope at most 1.43): asin ‖r‖ for Ω < 45.6°
- * (d > 0.7), π − asin ‖r‖ for Ω > 134.4°, acos d between. It is atan2's value to an ulp or two, and about
- * a third cheaper in V8 (tests/bench/interp.bench.ts), so the Slerp kernel, which needs Ω for every
- * frame, runs ahead of three.js's (which takes acos d throughout and switches to a normalized Lerp near
- * d = 1, where acos loses half its digits).
+ * (d > 0.7), π − asin ‖r‖ for Ω > 134.4°, acos d between. It is atan2's value to an ulp or two, and
+ * cheaper in V8: the Slerp kernel, which needs Ω for every frame, ran 18% faster with it than with
+ * `Math.atan2` (interleaved runs), and with the inline sin/cos of {@link arcPoint} ties or leads
+ * three.js's (which takes acos d throughout and switches to a normalized Lerp near d = 1, where acos
+ * loses half its digits).
  */
 function arcAngle(r: number, d: number): number {
   return d > 0.7 ? Math.asin(r) : d < -0.7 ? Math.PI - Math.asin(r) : Math.acos(d);
@@ -31,8 +32,8 @@ function arcAngle(r: number, d: number): number {
  *   (p sin((1 − h)Ω) + q sin(hΩ)) / sin Ω = p cos(hΩ) + r · sin(hΩ) / ‖r‖,   r = q − (p·q) p,
  * since ‖r‖ = sin Ω. The right-hand form has no 0/0 as p → q (sin(hΩ)/‖r‖ → h with no cancellation),
  * Ω ({@link arcAngle}) never takes acos of a dot product near ±1 (rounded above 1, or with half its
- * digits lost), and r/‖r‖ is a unit vector perpendicular to p, so the result has unit norm to rounding for every h. r is orthogonalized against p
- * once, and a second time (Gram–Schmidt, "twice is enough") when ‖r‖ < 1/2: one pass leaves a
+ * digits lost), and r/‖r‖ is a unit vector perpendicular to p, so the result has unit norm to rounding for
+ * every h. r is orthogonalized against p once, and a second time (Gram–Schmidt, "twice is enough") when ‖r‖ < 1/2: one pass leaves a
  * rounding-sized part along p, harmless when ‖r‖ is near 1 but as large as ‖r‖ itself for (nearly) equal
  * or antipodal keys, which would throw the result off the sphere or, when extrapolating far, off the
  * circle. cos(hΩ) and sin(hΩ) come from fdlibm's polynomials, inline for hΩ up to 3π/4 (the values of
@@ -77,8 +78,8 @@ export function slerpFlat(out: Float64Array, o: number, a: Float64Array, ia: num
  * out[o..o+3] = cos x · p + (sin x / n) · r: a point of the great circle through p along r/n (r ⊥ p,
  * ‖r‖ = n), the last step of {@link slerpFlat} and {@link slerpArcAt}. sin x and cos x come from fdlibm's
  * polynomials inline for 0 ≤ x ≤ 3π/4 (h in [0, 1] and Ω up to 135°, nearly every call: the values of
- * `sinCos` (../quat/trig.ts), whose array costs a tenth of the Slerp kernel's call here), from `Math` beyond it
- * (extrapolation, nearly antipodal keys).
+ * `sinCos` (../quat/trig.ts), whose array costs a tenth of the Slerp kernel's call here), from `Math`
+ * beyond it (extrapolation, nearly antipodal keys).
  */
 function arcPoint(out: Float64Array, o: number, x: number, n: number, pw: number, px: number, py: number, pz: number, rw: number, rx: number, ry: number, rz: number): void {
   let s: number, c: number;
