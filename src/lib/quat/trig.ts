@@ -56,7 +56,8 @@ export function cosKernel(z: number): number {
 /**
  * x − π/2 for π/4 ≤ x ≤ 3π/4 (the reduction of {@link sinCos} with n = 1; x − PIO2_1 is exact there), to
  * within an ulp: then sin x = cosKernel(r²) and cos x = −sinKernel(r, r²) for r = reduceHalfPi(x), the
- * values sinCos gives to the last bit. A kernel that needs one angle's sin and cos in two variables (the
+ * bits sinCos gives wherever it takes n = 1 too (all of the range but its ends, where its rounding of
+ * x·2/π may pick the neighbouring quadrant: the same values to an ulp). A kernel that needs one angle's sin and cos in two variables (the
  * Slerp kernel, where sinCos's array costs about a tenth of the call) takes these three pieces.
  */
 export function reduceHalfPi(x: number): number {
