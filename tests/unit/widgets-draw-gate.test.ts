@@ -15,6 +15,25 @@ afterEach(() => {
   vi.useRealTimers();
 });
 
+/**
+ * Real frames, run by hand: every callback queued before `frame()` runs in it, with the frame's one
+ * timestamp; `pending()` counts the callbacks waiting for the next frame.
+ */
+function manualFrames(): { frame: () => void; pending: () => number } {
+  let queue: ((t: number) => void)[] = [];
+  vi.stubGlobal('requestAnimationFrame', (cb: (t: number) => void) => queue.push(cb));
+  vi.stubGlobal('cancelAnimationFrame', () => {});
+  return {
+    frame: () => {
+      const t = performance.now();
+      const run = queue;
+      queue = [];
+      for (const cb of run) cb(t);
+    },
+    pending: () => queue.length,
+  };
+}
+
 describe('DrawGate', () => {
   it('draws once at the next frame, however many requests came before it', () => {
     const draws: number[] = [];
@@ -84,16 +103,7 @@ describe('DrawGate', () => {
   });
 
   it('gates asking in one frame share its budget: once a draw has spent it, the next gate draws in the next frame', () => {
-    // Real frames: every callback queued before a frame runs in it, with the frame's one timestamp.
-    let queue: ((t: number) => void)[] = [];
-    vi.stubGlobal('requestAnimationFrame', (cb: (t: number) => void) => queue.push(cb));
-    vi.stubGlobal('cancelAnimationFrame', () => {});
-    const frame = () => {
-      const t = performance.now();
-      const run = queue;
-      queue = [];
-      for (const cb of run) cb(t);
-    };
+    const { frame, pending } = manualFrames();
     const drawn: { name: string; t: number }[] = [];
     // Each draw takes `cost` ms of the frame (the fake clock moves while it runs).
     const gate = (name: string, cost: number) =>
@@ -114,18 +124,13 @@ describe('DrawGate', () => {
     frame();
     // Within the budget several gates draw in one frame.
     expect(drawn.map((d) => d.name)).toEqual(['slow chart', 'quick readout', 'timeline']);
-    expect(queue).toHaveLength(0);
+    expect(pending()).toBe(0);
   });
 
   it('a gate held back by the budget waits one frame at most, even behind a view that spends every frame', () => {
-    let queue: ((t: number) => void)[] = [];
-    vi.stubGlobal('requestAnimationFrame', (cb: (t: number) => void) => queue.push(cb));
-    vi.stubGlobal('cancelAnimationFrame', () => {});
+    const frames = manualFrames();
     const frame = () => {
-      const t = performance.now();
-      const run = queue;
-      queue = [];
-      for (const cb of run) cb(t);
+      frames.frame();
       vi.advanceTimersByTime(FRAME);
     };
     let playing = 0;
