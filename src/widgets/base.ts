@@ -143,7 +143,7 @@ export abstract class QuatElement extends HTMLElement {
     }
     this.listen(store, 'curves', () => {
       this.onCurves();
-      if (this.#hidden && !store.computing) this.reveal();
+      this.settle();
       this.dispatchEvent(new CustomEvent('change', { bubbles: true, detail: store.changeDetail() }));
     });
     this.listen(store, 'error', () => this.renderErrors());
@@ -161,11 +161,30 @@ export abstract class QuatElement extends HTMLElement {
       this.#hidden = true;
       this.frame.style.visibility = 'hidden';
     } else if (!this.#embedded) store.flush();
-    if (!store.computing) this.onCurves();
+    if (!store.computing) {
+      this.onCurves();
+      this.settle();
+    }
   }
 
   /** The frame is hidden until the first curves are in (see connectedCallback). */
   #hidden = false;
+  #settled = false;
+
+  /**
+   * False until the first curves are all in: until then a widget writes its legends, readouts and figures
+   * with every set of curves at once (they set its height, and it is not shown yet), later at its draws.
+   */
+  protected get settled(): boolean {
+    return this.#settled;
+  }
+
+  /** After onCurves: once the closed-form curves are all in, the widget is settled and shown. */
+  private settle(): void {
+    if (this.#settled || this.store.computing) return;
+    this.#settled = true;
+    this.reveal();
+  }
 
   private reveal(): void {
     this.#hidden = false;
@@ -184,6 +203,7 @@ export abstract class QuatElement extends HTMLElement {
       this.pause();
     }
     this.#visible = false;
+    this.#settled = false;
     this.reveal();
     this.destroy();
     this.frame.replaceChildren();

@@ -43,11 +43,9 @@ export class QuatEnergyElement extends QuatElement {
   /** Curves can change several times per animation frame (closed form, then Spring's progress): draw once. */
   protected onCurves(): void {
     // The figures under the chart at once, the chart at its gate's turn (see velocity.ts).
-    if (!this.#statsShown) this.drawStats();
+    if (!this.settled) this.drawStats();
     this.#gate.request();
   }
-
-  #statsShown = false;
 
   private draw(): void {
     const store = this.store;
@@ -62,8 +60,6 @@ export class QuatEnergyElement extends QuatElement {
   /** Each curve's energy (eq. 6.23) and Spring's progress, under the chart. */
   private drawStats(): void {
     const store = this.store;
-    // Until the first curves are all in (the widget is not shown yet, see base.ts), every set of them is written at once.
-    this.#statsShown = !store.computing;
     const items: { color: string; text: string }[] = [];
     for (const c of store.curves.values()) {
       const t = store.traces.get(c.method);
@@ -76,7 +72,6 @@ export class QuatEnergyElement extends QuatElement {
   protected override destroy(): void {
     this.#gate.dispose();
     this.#statsLine?.clear();
-    this.#statsShown = false;
     this.#chart?.dispose();
     this.#chart = undefined;
   }

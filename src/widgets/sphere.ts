@@ -278,7 +278,6 @@ export class QuatSphereElement extends QuatElement {
   }
 
   protected override destroy(): void {
-    this.#notesShown = false;
     this.#active = false;
     this.#gate.dispose();
     this.disposeViews();
@@ -289,14 +288,9 @@ export class QuatSphereElement extends QuatElement {
   protected onCurves(): void {
     // The hint and the legend under the view set its height: written at once until the first curves are
     // all in (the widget is not shown before, see base.ts), later with the view's draw.
-    if (!this.#notesShown) {
-      this.updateHint();
-      this.#notesShown = !this.store.computing;
-    }
+    if (!this.settled) this.updateHint();
     this.#gate.request();
   }
-
-  #notesShown = false;
 
   /** The hint under the view; in the sphere view it says which curves have frames drawn inside it. */
   private updateHint(): void {

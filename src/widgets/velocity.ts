@@ -35,11 +35,9 @@ export class QuatVelocityElement extends QuatElement {
   protected onCurves(): void {
     // The line of figures under the chart is text that sets the card's height: the first one is written
     // at once, so that the page does not move when the chart itself is drawn a frame or two later.
-    if (!this.#statsShown) this.drawStats();
+    if (!this.settled) this.drawStats();
     this.#gate.request();
   }
-
-  #statsShown = false;
 
   readonly #gate = new DrawGate(
     () => this.draw(),
@@ -57,8 +55,6 @@ export class QuatVelocityElement extends QuatElement {
   /** Each curve's range of V, under the chart. */
   private drawStats(): void {
     const store = this.store;
-    // Until the first curves are all in (the widget is not shown yet, see base.ts), every set of them is written at once.
-    this.#statsShown = !store.computing;
     this.#statsLine?.set(
       [...store.curves.values()].map((c) => {
         let lo = Infinity;
@@ -95,7 +91,6 @@ export class QuatVelocityElement extends QuatElement {
   protected override destroy(): void {
     this.#gate.dispose();
     this.#statsLine?.clear();
-    this.#statsShown = false;
     this.#chart?.dispose();
     this.#chart = undefined;
   }
