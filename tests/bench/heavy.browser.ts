@@ -3,7 +3,9 @@
  * keys (MAX_KEYS = 200), the most frames (MAX_FRAMES = 5000) and every method, Spring included, from the
  * built script embed on a plain page, in headless Chromium with WebGL in software. Reports the longest
  * main-thread task (PerformanceObserver 'longtask') from navigation until every curve is final, and while
- * the keys are replaced twice more; goal: none over 200 ms. Prints JSON `{ "machine", "results" }`.
+ * the keys are replaced twice more; goal: none over 200 ms. The same tasks' CPU time (a Chrome trace's
+ * thread time) is printed next to it: on a shared machine a task's wall time includes the time its
+ * thread waited for a core. Prints JSON `{ "machine", "results" }`.
  *
  *   npm run bench:browser    (after explorer.browser.ts; this part about 1 minute, most of it the build)
  */
@@ -15,6 +17,7 @@ import { buildEmbed, EMBED_FILE } from '../../scripts/build-embed.ts';
 import { METHODS } from '../../src/lib/methods.ts';
 import { MAX_FRAMES, MAX_KEYS } from '../../src/widgets/url-state.ts';
 import { launch } from '../browser/harness.ts';
+import { eventsOn, isTask, pageMainThread, type TraceEvent } from './trace.ts';
 
 /** 200 distinct keys on a slow spiral through S³ (deterministic; consecutive keys about 0.3 rad apart). */
 function keys(n: number, phase = 0): number[][] {
@@ -60,6 +63,7 @@ async function main(): Promise<void> {
     for (let run = 0; run < 3; run++) {
       const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
       await page.addInitScript(INIT);
+      await browser.startTracing(page, { categories: ['toplevel', 'devtools.timeline', 'blink.user_timing'] });
       const t0 = Date.now();
       await page.goto(`http://127.0.0.1:${port}/heavy.html`);
       const r = await page.evaluate(async (next) => {
@@ -67,6 +71,7 @@ async function main(): Promise<void> {
         const el = document.getElementById('ex') as El;
         const first = await el.ready;
         const loadTasks = w.__longtasks.slice();
+        performance.mark('quatlab-edits');
         const t = performance.now();
         const edits: number[] = [];
         for (const k of next) {
@@ -88,6 +93,13 @@ async function main(): Promise<void> {
         };
       }, [keys(MAX_KEYS, 0.2), keys(MAX_KEYS, 0.4)]);
       const wall = Date.now() - t0;
+      // The same tasks in the thread's CPU time: on a shared machine a task's wall time also holds the
+      // time the main thread waited for a core (the GPU process draws in software on the same cores).
+      const events = (JSON.parse((await browser.stopTracing()).toString()) as { traceEvents: TraceEvent[] }).traceEvents;
+      const main = eventsOn(events, pageMainThread(events, `127.0.0.1:${port}`));
+      const mark = events.find((e) => e.name === 'quatlab-edits')?.ts ?? Infinity;
+      const cpu = (from: number, to: number) =>
+        main.filter((e) => isTask(e) && e.ts >= from && e.ts < to).reduce((m, e) => Math.max(m, (e.tdur ?? e.dur!) / 1000), 0);
       await page.close();
       results.push({
         name: 'widget.heaviest',
@@ -98,8 +110,10 @@ async function main(): Promise<void> {
         wall_ms_to_final_and_two_edits: wall,
         load_longest_task_ms: Math.round(r.loadLongest),
         load_long_tasks: r.loadCount,
+        load_longest_task_cpu_ms: Math.round(cpu(-Infinity, mark)),
         edit_longest_task_ms: Math.round(r.editLongest),
         edit_long_tasks: r.editCount,
+        edit_longest_task_cpu_ms: Math.round(cpu(mark, Infinity)),
         edit_to_final_ms: r.editMs.map((x) => Math.round(x)).join(','),
         goal_no_task_over_200ms: Math.max(r.loadLongest, r.editLongest) <= 200 ? 'held' : 'missed',
       });

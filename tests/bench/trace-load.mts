@@ -6,14 +6,18 @@
  * beyond 50 ms (what Lighthouse's Total Blocking Time adds up, here unthrottled).
  *
  *   npx tsx tests/bench/trace-load.mts chapters/interpolation.html [--dist DIR] [--wait MS]
- *   (TRACE_MIN_MS=10: list tasks over 10 ms; TRACE_LAYOUTS=1: also the longest layouts and their object counts)
+ *   (TRACE_MIN_MS=10: list tasks over 10 ms; TRACE_LAYOUTS=1: also the longest layouts and their object counts;
+ *    TRACE_JS=1: under each task, the functions its JavaScript samples were in, by self time (TRACE_JS=total:
+ *    inclusive of what they called); TRACE_WARM=N: load the page N times before the traced load; a non-minified
+ *    build names them: `npx vite build --minify false --outDir DIR`)
  */
 import { resolve } from 'node:path';
 import { chromium } from 'playwright-core';
 import { CHROMIUM, CHROMIUM_ARGS } from '../browser/harness.ts';
 import { serveStatic } from './serve.ts';
+import { eventsOn, pageMainThread, type TraceEvent } from './trace.ts';
 
-interface Ev { name: string; cat: string; ph: string; ts: number; dur?: number; pid: number; tid: number; args?: { data?: { url?: string; frame?: string }; name?: string } }
+type Ev = TraceEvent;
 
 const args = process.argv.slice(2);
 const path = args[0] ?? 'index.html';
@@ -21,23 +25,25 @@ const distAt = args.indexOf('--dist');
 const waitAt = args.indexOf('--wait');
 const site = await serveStatic(resolve(distAt >= 0 ? args[distAt + 1] : 'dist'));
 const browser = await chromium.launch({ executablePath: CHROMIUM, args: [...CHROMIUM_ARGS] });
+// TRACE_WARM=N: load the page N times first, each in a page of its own (a browser's later pages can differ:
+// its GPU process, caches and compiled code are warm).
+for (let i = 0; i < Number(process.env.TRACE_WARM ?? 0); i++) {
+  const p = await browser.newPage();
+  await p.goto(site.url + path, { waitUntil: 'load' });
+  await p.waitForTimeout(waitAt >= 0 ? Number(args[waitAt + 1]) : 5000);
+  await p.close();
+}
 const ctx = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 1, isMobile: true, hasTouch: true });
 const page = await ctx.newPage();
-await browser.startTracing(page, { categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline', 'v8.execute', 'blink', 'gpu'] });
+await browser.startTracing(page, { categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline', 'v8.execute', 'blink', 'gpu', ...(process.env.TRACE_JS ? ['disabled-by-default-v8.cpu_profiler'] : [])] });
 await page.goto(site.url + path, { waitUntil: 'load' });
 await page.waitForTimeout(waitAt >= 0 ? Number(args[waitAt + 1]) : 5000);
 const buf = await browser.stopTracing();
 await browser.close();
 await site.close();
 const events = (JSON.parse(buf.toString()) as { traceEvents: Ev[] }).traceEvents;
-// The renderer main thread: the thread named CrRendererMain with the most RunTask time.
-const names = events.filter((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain');
-const totals = new Map<string, number>();
-for (const e of events) if (e.name === 'RunTask' && e.dur) totals.set(`${e.pid}:${e.tid}`, (totals.get(`${e.pid}:${e.tid}`) ?? 0) + e.dur);
-// The page's renderer: the one that parsed its HTML (Chromium's own WebUI renderers run too).
-const pagePid = events.find((e) => e.name === 'ParseHTML' && JSON.stringify(e.args ?? {}).includes(site.url))?.pid;
-const main = names.filter((n) => pagePid === undefined || n.pid === pagePid).map((n) => `${n.pid}:${n.tid}`).sort((a, b) => (totals.get(b) ?? 0) - (totals.get(a) ?? 0))[0];
-const onMain = events.filter((e) => `${e.pid}:${e.tid}` === main && e.ph === 'X' && e.dur !== undefined);
+const main = pageMainThread(events, site.url) ?? '';
+const onMain = eventsOn(events, main);
 const tasks = onMain.filter((e) => e.name === 'RunTask' && e.dur! > (Number(process.env.TRACE_MIN_MS ?? 30) * 1000));
 const KINDS: Record<string, string> = {
   EvaluateScript: 'script', FunctionCall: 'script', 'v8.compile': 'compile', TimerFire: 'script', FireAnimationFrame: 'rAF',
@@ -51,6 +57,34 @@ console.log(
   `layout ${sum('Layout').toFixed(0)} ms, style ${sum('UpdateLayoutTree').toFixed(0)} ms; tasks over 50 ms: ${all.filter((t) => t.dur! > 50_000).length}, ` +
     `their time over 50 ms (unthrottled blocking time) ${(all.reduce((n, t) => n + Math.max(0, t.dur! - 50_000), 0) / 1000).toFixed(0)} ms`,
 );
+// JavaScript samples (TRACE_JS): the profiler's chunks on the main thread, each sample a node and a time.
+const samples: { ts: number; fn: string; stack: string[] }[] = [];
+if (process.env.TRACE_JS) {
+  const [pid, tid] = main.split(':').map(Number);
+  const nodes = new Map<number, string>();
+  const parentOf = new Map<number, number>();
+  const stackOf = (id: number): string[] => {
+    const out: string[] = [];
+    for (let p: number | undefined = id; p !== undefined; p = parentOf.get(p)) out.push(nodes.get(p) ?? `node ${p}`);
+    return [...new Set(out)];
+  };
+  type P = Ev & { id?: string; args?: { data?: { startTime?: number; cpuProfile?: { nodes?: { id: number; callFrame: { functionName: string; url: string; lineNumber: number } }[]; samples?: number[] }; timeDeltas?: number[] } } };
+  // The main thread's profile is the 'Profile' event on its thread; its chunks come from the sampler's thread with the same id.
+  const profile = (events as P[]).find((e) => e.name === 'Profile' && e.pid === pid && e.tid === tid);
+  let ts = profile?.args?.data?.startTime ?? 0;
+  for (const e of events as P[]) {
+    if (e.name !== 'ProfileChunk' || e.pid !== pid || e.id !== profile?.id) continue;
+    const d = e.args!.data!;
+    for (const n of (d.cpuProfile?.nodes ?? []) as { id: number; parent?: number; callFrame: { functionName: string; url?: string; lineNumber?: number } }[]) {
+      nodes.set(n.id, `${n.callFrame.functionName || '(anon)'} ${(n.callFrame.url ?? '').split('/').pop()}:${(n.callFrame.lineNumber ?? 0) + 1}`);
+      if (n.parent !== undefined) parentOf.set(n.id, n.parent);
+    }
+    (d.cpuProfile?.samples ?? []).forEach((id, i) => {
+      ts += d.timeDeltas?.[i] ?? 0;
+      samples.push({ ts, fn: nodes.get(id) ?? `node ${id}`, stack: process.env.TRACE_JS === 'total' ? stackOf(id) : [] });
+    });
+  }
+}
 for (const t of tasks.sort((a, b) => b.dur! - a.dur!).slice(0, 25)) {
   const inside = onMain.filter((e) => e !== t && e.ts >= t.ts && e.ts + e.dur! <= t.ts + t.dur!);
   const by = new Map<string, number>();
@@ -60,7 +94,16 @@ for (const t of tasks.sort((a, b) => b.dur! - a.dur!).slice(0, 25)) {
       by.set(k, (by.get(k) ?? 0) + e.dur!);
   }
   const parts = [...by].sort((a, b) => b[1] - a[1]).slice(0, 6).map(([k, d]) => `${k} ${(d / 1000).toFixed(0)}`).join(', ');
-  console.log(`${(t.dur! / 1000).toFixed(0).padStart(5)} ms at ${((t.ts - t0) / 1000).toFixed(0).padStart(6)} ms: ${parts}`);
+  // tdur: the thread's CPU time in the task (wall time minus the time the machine ran something else).
+  console.log(`${(t.dur! / 1000).toFixed(0).padStart(5)} ms at ${((t.ts - t0) / 1000).toFixed(0).padStart(6)} ms (CPU ${((t.tdur ?? t.dur!) / 1000).toFixed(0)}): ${parts}`);
+  if (samples.length) {
+    const fns = new Map<string, number>();
+    const mine = samples.filter((s) => s.ts >= t.ts && s.ts <= t.ts + t.dur!);
+    // TRACE_JS=total: time inclusive of callees (each function once per sample), else self time.
+    for (const s of mine) for (const f of s.stack.length ? s.stack : [s.fn]) fns.set(f, (fns.get(f) ?? 0) + 1);
+    const per = mine.length ? t.dur! / 1000 / mine.length : 0;
+    console.log(`        ${[...fns].sort((a, b) => b[1] - a[1]).slice(0, process.env.TRACE_JS === 'total' ? 24 : 8).map(([f, n]) => `${f} ${(n * per).toFixed(0)}`).join('; ')}`);
+  }
 }
 if (process.env.TRACE_LAYOUTS) {
   // The longest layouts with the numbers of layout objects Chromium reports for each.
