@@ -23,6 +23,7 @@ import {
   PointsMaterial,
   Ray,
   Scene,
+  Sphere,
   TOUCH,
   Vector3,
 } from 'three';
@@ -310,6 +311,10 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     dropGeometry.setAttribute('position', new BufferAttribute(new Float32Array(6 * capacity), 3));
     const drops = new LineSegments(dropGeometry, new LineBasicMaterial({ color: c, transparent: true, opacity: 0.4 }));
     drops.frustumCulled = false;
+    // three.js sorts transparent objects by their geometry's bounding sphere, computing it on first use
+    // over every vertex (about 20 ms in a frame for twelve new layers of 5,000 frames); the layers are
+    // never culled and their order is fixed by renderOrder, so the scene's own sphere serves.
+    for (const g of [lineGeometry, dotGeometry, dropGeometry]) g.boundingSphere = new Sphere(new Vector3(), R);
     const cursor = new Mesh(keyGeometry, new MeshPhongMaterial({ color: c, emissive: c.clone().multiplyScalar(0.35), shininess: 80 }));
     cursor.visible = false;
     cursor.renderOrder = 4;
@@ -517,8 +522,9 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     // showing these very frames, placed the same way, is left as it is (curves are never changed in place:
     // a new curve is a new array), so a Spring iterate redraws Spring's layer, not all twelve.
     // Before the view's first frame the layers are built in short tasks (renderer.ts `defer`; a view
-    // mounting with a dozen curves was one long task); afterwards at once. Steps run in order, so a
-    // newer setData's layers overwrite an older one's.
+    // mounting with a dozen curves was one long task); afterwards at once, or in tasks of their own
+    // where they take more than a slice (twelve curves of 5,000 frames), so a step asks for the frame
+    // itself. Steps run in order, so a newer setData's layers overwrite an older one's.
     const placed = placement;
     data.curves.forEach((curve, index) =>
       host.defer(() => {
@@ -533,6 +539,7 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
         else {
           fillLayer(l, curve, index);
           changed = true;
+          host.invalidate();
         }
       }, `layer ${index}`),
     );
@@ -541,6 +548,7 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
       for (const l of layers.splice(count)) {
         disposeLayer(l);
         changed = true;
+        host.invalidate();
       }
     }, 'layers');
     // Before the first frame the steps wait and invalidating does nothing; the first frame draws all.

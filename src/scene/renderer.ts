@@ -83,8 +83,9 @@ export interface RenderHost {
   /**
    * A building step of the view that the first picture needs but the view's creation does not (a
    * label's texture, a geometry): run before the context is created, in tasks of at most about 8 ms
-   * (several steps to a task when they are quick), or at once
-   * when the host is past that stage. Every step has run before anything is drawn or captured. A step
+   * (several steps to a task when they are quick); when the host is past that stage, at once, up to
+   * about 8 ms of steps a task, the rest in tasks of their own. Every step has run before anything is
+   * drawn or captured. A step
    * with the `key` of one still waiting takes its place (a view updated before it was first drawn, or
    * while it waits off screen, builds only its latest data).
    */
@@ -167,6 +168,10 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
   let compiling = false;
   /** Building steps handed to `defer` and not run yet. */
   const steps: { run: () => void; key?: string }[] = [];
+  /** When the current task ran its first step after the creation (performance.now()), or −1. */
+  let sliceStart = -1;
+  /** The steps left over by a task past its budget are being run in tasks of their own. */
+  let draining = false;
   /** Number of the staged creation in progress (0: none); a newer number or 0 stops an older one. */
   let creating = 0;
   let creations = 0;
@@ -448,8 +453,40 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
     render();
   }
 
+  /**
+   * A step handed over after the creation: run at once while the task's steps have taken less than
+   * SLICE_MS, otherwise (a dozen curves of 5,000 frames replaced at once) kept with the later ones for
+   * tasks of their own, and all run before the next picture at the latest.
+   */
+  function deferAfterCreation(run: () => void): boolean {
+    if (steps.length === 0) {
+      const now = performance.now();
+      if (sliceStart < 0) {
+        sliceStart = now;
+        queueMicrotask(() => (sliceStart = -1));
+      }
+      if (now - sliceStart < SLICE_MS) {
+        run();
+        return true;
+      }
+    }
+    if (!draining) {
+      draining = true;
+      void (async () => {
+        await nextTask();
+        await inSlices(() => {
+          runStep();
+          return steps.length > 0;
+        }, () => disposed || steps.length === 0);
+        draining = false;
+      })();
+    }
+    return false;
+  }
+
   /** Draws the view and, off the page, queues the copy to the visible canvas. */
   function render(): void {
+    runSteps();
     const again = draw(renderer as WebGLRenderer);
     renders++;
     // No free slot (a draw outside tick()): draw again once a copy has arrived, or the frame is lost.
@@ -476,7 +513,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
     },
     invalidate,
     defer(run, key) {
-      if (renderer) return run();
+      if (renderer && deferAfterCreation(run)) return;
       const i = key === undefined ? -1 : steps.findIndex((s) => s.key === key);
       if (i >= 0) steps[i].run = run;
       else steps.push({ run, key });
@@ -527,6 +564,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
         scale = 1;
         applySize();
       }
+      runSteps();
       draw(renderer as WebGLRenderer);
       // Read back in the same task as the render: the drawing buffer is not preserved.
       const out = document.createElement('canvas');
