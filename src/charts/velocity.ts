@@ -94,22 +94,34 @@ function asteriskAt(cx: number, cy: number): string {
 let measureCtx: CanvasRenderingContext2D | null | undefined;
 
 /**
- * The advance width of `text` set in `el`'s font. A canvas measures it from the computed style alone;
- * `getComputedTextLength` lays the page out first (tens of ms when the chart was just built).
+ * A text measurer for the font `el` is set in: a canvas measures from the computed style, read once
+ * (reading it styles the page, and a legend filling in one method at a time would do so per method);
+ * without a canvas, each text element's `getComputedTextLength` (which lays the page out first). Widths of
+ * 0 mean unknown.
  */
-function textLength(el: SVGTextElement, text: string): number {
-  if (!el.isConnected) return 0;
+function textMeasurer(el: SVGTextElement): (t: SVGTextElement, text: string) => number {
+  if (!el.isConnected) return () => 0;
   try {
     measureCtx ??= document.createElement('canvas').getContext('2d');
     if (measureCtx) {
       const cs = getComputedStyle(el);
-      measureCtx.font = `${cs.fontStyle} ${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
-      return measureCtx.measureText(text).width;
+      const font = `${cs.fontStyle} ${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
+      const ctx = measureCtx;
+      return (_, text) => {
+        ctx.font = font;
+        return ctx.measureText(text).width;
+      };
     }
-    return el.getComputedTextLength();
   } catch {
-    return 0;
+    return () => 0;
   }
+  return (t) => {
+    try {
+      return t.getComputedTextLength();
+    } catch {
+      return 0;
+    }
+  };
 }
 
 /** Draws the velocity graph into `target` (an `<svg>`, or a container that receives one). */
@@ -156,8 +168,9 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
   let lastAxes = '';
   let lastLegend = '';
   let legendRows = 1;
-  /** Label widths by text, each measured once. */
+  /** Label widths by text, each measured once (in the legend's one font). */
   const labelWidth = new Map<string, number>();
+  let measure: ((t: SVGTextElement, text: string) => number) | undefined;
 
   function frameCount(): number {
     let n = 0;
@@ -235,13 +248,18 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
 
     // Interior key frames get an asterisk on each line (report 5.2); the ends are not in the graph. One
     // path per line holds all its asterisks (200 keys on 12 lines would be 2376 elements to lay out and
-    // paint), rewritten only when a mark moved; `data-marks` says how many it holds.
+    // paint), rebuilt only when its line or the scales changed and rewritten only when a mark moved;
+    // `data-marks` says how many it holds.
     marksG
       .selectAll<SVGPathElement, VelocitySeries>('path')
       .data(data.series, (s) => (s as VelocitySeries).name)
       .join((enter) => enter.append('path').attr('fill', 'none').attr('stroke-width', 1.5))
       .each(function (s) {
-        const el = this as SVGPathElement & { __marks?: string; __color?: string };
+        const el = this as SVGPathElement & { __marks?: string; __color?: string; __drawn?: { values: VelocitySeries['values']; keys: VelocitySeries['keyIndices']; scales: string } };
+        if (el.__color !== s.color) el.setAttribute('stroke', (el.__color = s.color));
+        const last = el.__drawn;
+        if (last && last.values === s.values && last.keys === s.keyIndices && last.scales === axesKey) return;
+        el.__drawn = { values: s.values, keys: s.keyIndices, scales: axesKey };
         let d = '';
         let count = 0;
         for (let k = 1; k < s.keyIndices.length - 1; k++) {
@@ -256,7 +274,6 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
           el.setAttribute('d', d);
           el.setAttribute('data-marks', String(count));
         }
-        if (el.__color !== s.color) el.setAttribute('stroke', (el.__color = s.color));
       });
 
     const rings = constraintsG
@@ -308,7 +325,9 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
       const text = t.textContent ?? '';
       let tw = labelWidth.get(text);
       if (tw === undefined || tw === 0) {
-        tw = textLength(t, text);
+        // The first label measured fixes the font; a measurer made before the chart was on the page is retried.
+        measure ??= t.isConnected ? textMeasurer(t) : undefined;
+        tw = measure ? measure(t, text) : 0;
         if (!(tw > 0)) tw = text.length * 7;
         else labelWidth.set(text, tw);
       }
