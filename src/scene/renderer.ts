@@ -85,9 +85,9 @@ export interface RenderHost {
    * label's texture, a geometry): run before the context is created, in tasks of at most about 8 ms
    * (several steps to a task when they are quick); when the host is past that stage, at once, up to
    * about 8 ms of steps a task, the rest in tasks of their own. Every step has run before anything is
-   * drawn or captured. A step
-   * with the `key` of one still waiting takes its place (a view updated before it was first drawn, or
-   * while it waits off screen, builds only its latest data).
+   * drawn or captured. A step with the `key` of one still waiting takes its place (a view updated before
+   * it was first drawn, while it waits off screen, or faster than its steps run, builds only its latest
+   * data).
    */
   defer(step: () => void, key?: string): void;
   /** Renders immediately (when a context is live); returns whether it did. */
