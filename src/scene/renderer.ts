@@ -17,7 +17,7 @@
 import { Texture, WebGLRenderer, type Camera, type Material, type Object3D, type Scene } from 'three';
 
 import { createReadback, type Readback } from './readback.ts';
-import { isSoftwareWebGL } from './webgl.ts';
+import { contextAttributes, isSoftwareWebGL, loseContextOf, takeProbeCanvas } from './webgl.ts';
 
 /** Options shared by every view's renderer. */
 export interface RenderHostOptions {
@@ -156,7 +156,10 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
   let settleTimer = 0;
   const offPage = opts.asyncReadback ?? isSoftwareWebGL();
   /** The canvas three.js draws into: the given one, or one off the page copied into it. */
-  const glCanvas = offPage ? document.createElement('canvas') : canvas;
+  const antialias = opts.antialias ?? !isSoftwareWebGL();
+  // Under software WebGL the first view that is to draw at once takes the probe's canvas and context.
+  const probed = offPage && !suspended && !antialias ? takeProbeCanvas() : undefined;
+  const glCanvas = probed ?? (offPage ? document.createElement('canvas') : canvas);
   let readback: Readback | undefined;
   /** Renders so far (what reaches the page without the read-back). */
   let renders = 0;
@@ -281,16 +284,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
 
   /** The context three.js would ask for itself, with the same attributes (WebGLRenderer's `getContext`). */
   function openContext(): WebGL2RenderingContext | null {
-    return glCanvas.getContext('webgl2', {
-      alpha: true,
-      depth: true,
-      stencil: false,
-      antialias: opts.antialias ?? !isSoftwareWebGL(),
-      premultipliedAlpha: true,
-      preserveDrawingBuffer: false,
-      powerPreference: 'low-power',
-      failIfMajorPerformanceCaveat: false,
-    });
+    return glCanvas.getContext('webgl2', contextAttributes(antialias)) as WebGL2RenderingContext | null;
   }
 
   /**
@@ -313,7 +307,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       if (stop()) return void (creating === token && (creating = 0));
       const gl = openContext();
       await nextTask();
-      if (disposed && !renderer) return void gl?.getExtension('WEBGL_lose_context')?.loseContext();
+      if (disposed && !renderer) return void (gl && !gl.isContextLost() && gl.getExtension('WEBGL_lose_context')?.loseContext());
       if (creating !== token) return; // finished meanwhile by createNow
       creating = 0;
       finishCreate(gl);
@@ -337,7 +331,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
     renderer = new WebGLRenderer({
       canvas: glCanvas,
       context: gl ?? undefined,
-      antialias: opts.antialias ?? !isSoftwareWebGL(),
+      antialias,
       alpha: true,
       powerPreference: 'low-power',
     });
@@ -611,7 +605,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
         // Asking twice (suspend() already did, the event is still on its way) makes WebGL warn.
         if (!lost && !lossRequested) renderer.forceContextLoss();
         renderer = null;
-      }
+      } else loseContextOf(probed); // the probe's context, taken and never used
     },
   };
 }

@@ -5,17 +5,53 @@
 let webglAvailable: boolean | undefined;
 let softwareRenderer = false;
 
+/**
+ * The attributes of every view's context (three.js's own choice, renderer.ts), the probe's too: under
+ * software WebGL the probe's context is then the first view's (see {@link takeProbeCanvas}).
+ */
+export function contextAttributes(antialias: boolean): WebGLContextAttributes {
+  return {
+    alpha: true,
+    depth: true,
+    stencil: false,
+    antialias,
+    premultipliedAlpha: true,
+    preserveDrawingBuffer: false,
+    powerPreference: 'low-power',
+    failIfMajorPerformanceCaveat: false,
+  };
+}
+
+/** Under software WebGL: the probe's canvas, its context still live, until a view takes it or SPARE_MS pass. */
+let spare: HTMLCanvasElement | undefined;
+let spareTimer: ReturnType<typeof setTimeout> | undefined;
+const SPARE_MS = 10_000;
+
+/**
+ * Gives up the WebGL 2 context of a canvas that has one at once (the browser counts live contexts,
+ * about 16 a page). Not for a canvas without one: asking for it would create it.
+ */
+export function loseContextOf(canvas: HTMLCanvasElement | undefined): void {
+  const gl = canvas?.getContext('webgl2') as WebGL2RenderingContext | null | undefined;
+  // (Losing a lost context makes WebGL warn.)
+  if (gl && !gl.isContextLost()) gl.getExtension('WEBGL_lose_context')?.loseContext();
+}
+
 function probe(): void {
   if (webglAvailable !== undefined) return;
   try {
     const canvas = document.createElement('canvas');
-    const gl = canvas.getContext('webgl2');
+    // Without multisampling, as views ask for under software WebGL (the only case its context is kept).
+    const gl = canvas.getContext('webgl2', contextAttributes(false));
     webglAvailable = gl !== null;
     if (gl) {
       const info = gl.getExtension('WEBGL_debug_renderer_info');
       const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER) ?? '');
       softwareRenderer = /swiftshader|llvmpipe|softpipe|software/i.test(name);
-      gl.getExtension('WEBGL_lose_context')?.loseContext();
+      if (softwareRenderer) {
+        spare = canvas;
+        spareTimer = setTimeout(() => loseContextOf(takeProbeCanvas()), SPARE_MS);
+      } else gl.getExtension('WEBGL_lose_context')?.loseContext();
     }
   } catch {
     webglAvailable = false;
@@ -23,8 +59,23 @@ function probe(): void {
 }
 
 /**
+ * Under software WebGL, the probe's canvas with its context still live (made with the attributes a view
+ * asks for there), for the first view that is about to draw: creating a context is a wait for the GPU
+ * process, tens of milliseconds of the page's main thread while it loads, so the page makes one fewer.
+ * Once; undefined afterwards, with a GPU, or when no view took it within 10 s (it is then released).
+ */
+export function takeProbeCanvas(): HTMLCanvasElement | undefined {
+  const c = spare;
+  spare = undefined;
+  clearTimeout(spareTimer);
+  // The browser may have taken it meanwhile (a page past its limit of live contexts).
+  return c && !(c.getContext('webgl2') as WebGL2RenderingContext).isContextLost() ? c : undefined;
+}
+
+/**
  * Whether this browser can give three.js (r163+, WebGL 2 only) a context. Tried once on a scratch
- * canvas whose context is released at once, so the probe does not count against the page's limit.
+ * canvas whose context is released at once with a GPU, so the probe does not count against the page's
+ * limit, and kept for the first view under software WebGL.
  */
 export function hasWebGL(): boolean {
   probe();

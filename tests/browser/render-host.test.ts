@@ -1,11 +1,12 @@
 /**
  * The render host's building steps after its creation (src/scene/renderer.ts `defer`): a view handed
  * many at once (twelve curves of 5,000 frames replaced by one edit) runs them in tasks of about 8 ms,
- * not in one long task, and never draws or captures a picture before every step has run.
+ * not in one long task, and never draws or captures a picture before every step has run. And under
+ * software WebGL the first view draws with the context the WebGL probe made (src/scene/webgl.ts).
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { collectErrors, hasChromium, launch, startSite, type Site } from './harness.ts';
+import { collectErrors, hasChromium, launch, startSite, waitForExplorer, type Site } from './harness.ts';
 
 describe.skipIf(!hasChromium)('render host: steps handed over after the creation', () => {
   let site: Site;
@@ -77,5 +78,31 @@ describe.skipIf(!hasChromium)('render host: steps handed over after the creation
     expect(r.captured).toBe(true);
     expect(r.afterCapture).toBe(15);
     expect(errors).toEqual([]);
+  });
+
+  it('under software WebGL the explorer makes one context per 3-D view: the first takes the probe\'s', async () => {
+    const p = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+    const errs = collectErrors(p);
+    // Count WebGL contexts as the page creates them (as the ten-widget test of embed.test.ts does).
+    await p.addInitScript(() => {
+      const made: WebGLRenderingContext[] = [];
+      (window as unknown as { __gl: () => { made: number; live: number } }).__gl = () => ({ made: made.length, live: made.filter((c) => !c.isContextLost()).length });
+      const orig = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, opts?: unknown) {
+        const ctx = (orig as (t: string, o?: unknown) => RenderingContext | null).call(this, type, opts);
+        if (ctx && (type === 'webgl' || type === 'webgl2') && !made.includes(ctx as WebGLRenderingContext)) made.push(ctx as WebGLRenderingContext);
+        return ctx;
+      } as typeof orig;
+    });
+    await p.goto(site.url);
+    await waitForExplorer(p);
+    // Both views have drawn a picture.
+    await expect.poll(() => p.locator('quat-explorer canvas').count(), { timeout: 20_000 }).toBeGreaterThanOrEqual(2);
+    await p.waitForFunction(() => (window as unknown as { __gl: () => { made: number } }).__gl().made >= 2, null, { timeout: 20_000 });
+    await p.waitForTimeout(500);
+    const gl = await p.evaluate(() => (window as unknown as { __gl: () => { made: number; live: number } }).__gl());
+    expect(gl).toEqual({ made: 2, live: 2 });
+    expect(errs).toEqual([]);
+    await p.close();
   });
 });
