@@ -4,9 +4,8 @@
  * when the reader asks for reduced motion.
  */
 import type { Quat } from '../lib/quat/types.ts';
-import { hasWebGL } from '../scene/webgl.ts';
 import type { ObjectView } from '../scene/object.ts';
-import { withViews } from './views.ts';
+import { probeSoon, webglOrNote, withViews } from './views.ts';
 import { DrawGate, followerIntervalMs, solving } from './draw-gate.ts';
 import { methodLabel } from '../charts/palette.ts';
 import { QuatElement, button, h, setText, setValue } from './base.ts';
@@ -42,7 +41,8 @@ export class QuatObjectElement extends QuatElement {
   #raf = 0;
   #last = 0;
   #position = 0;
-  #webgl = true;
+  /** Whether there is WebGL: unknown until the view is first wanted (views.ts `webglOrNote`). */
+  #webgl: boolean | undefined;
   #ro: ResizeObserver | undefined;
   #autoplayPending = true;
   /** Frames drawn by playback since the last reset (the benchmark reads it). */
@@ -56,10 +56,7 @@ export class QuatObjectElement extends QuatElement {
     this.#canvas.setAttribute('aria-label', 'The letter R, rotated by the interpolated rotation of the current frame');
     this.#badge = h('p', 'badge');
     this.#viewBox.append(this.#canvas, this.#badge);
-    this.#webgl = hasWebGL();
-    if (!this.#webgl) {
-      this.#viewBox.replaceChildren(h('div', 'no-webgl', 'This browser has no WebGL, so the rotating letter R is not shown. The frame scrubber, the charts and the numbers still work.'), this.#badge);
-    }
+    probeSoon();
 
     const bar = h('div', 'toolbar');
     this.#play = button('Play', 'Play or pause the animation (Space on the view)', () => this.toggle());
@@ -219,6 +216,7 @@ export class QuatObjectElement extends QuatElement {
 
   protected override start(): void {
     this.#active = true;
+    this.#webgl ??= webglOrNote(this.#viewBox, 'This browser has no WebGL, so the rotating letter R is not shown. The frame scrubber, the charts and the numbers still work.', [this.#badge]);
     if (this.#webgl) {
       if (this.#view) this.#view.resume();
       else {

@@ -17,12 +17,11 @@ import { mul } from '../lib/quat/algebra.ts';
 import { fromAxisAngle } from '../lib/quat/rotation.ts';
 import type { Quat } from '../lib/quat/types.ts';
 import { findHyperplane, keptCoords, liftFromSphere, project } from '../scene/convert.ts';
-import { hasWebGL } from '../scene/webgl.ts';
 import type { BallView } from '../scene/ball.ts';
 import type { ObjectView } from '../scene/object.ts';
 import type { SphereView } from '../scene/sphere.ts';
 import { QuatElement, button, h, setText } from './base.ts';
-import { withViews, type Views } from './views.ts';
+import { probeSoon, webglOrNote, withViews, type Views } from './views.ts';
 import { DrawGate, solving } from './draw-gate.ts';
 import type { WidgetStore } from './store.ts';
 import { DROPPED, type Dropped } from './url-state.ts';
@@ -60,6 +59,7 @@ export class QuatSphereElement extends QuatElement {
   #selectLabel!: HTMLSpanElement;
   #droppedSelect!: HTMLSelectElement;
   #modeSelect!: HTMLSelectElement;
+  #cameraButton!: HTMLButtonElement;
   #dropLabel!: HTMLLabelElement;
   #deleteButton!: HTMLButtonElement;
   #mode: Mode = 'sphere';
@@ -68,7 +68,8 @@ export class QuatSphereElement extends QuatElement {
   /** The ω arrows drawn on the sphere: arrow i belongs to key `#arrows[i].key`. */
   #arrows: { key: number; origin: Vec3; sign: 1 | -1; tau: number }[] = [];
   #ro: ResizeObserver | undefined;
-  #webgl = true;
+  /** Whether there is WebGL: unknown until the view is first wanted (views.ts `webglOrNote`). */
+  #webgl: boolean | undefined;
   #listeners: (() => void)[] = [];
   /** New curves are drawn once per frame, together with Spring's answer when it is on its way. */
   readonly #gate = new DrawGate(
@@ -137,14 +138,8 @@ export class QuatSphereElement extends QuatElement {
     bar.append(sel, edit, dropLabel, modeLabel, cam);
     this.frame.append(views, notes, bar);
 
-    this.#webgl = hasWebGL();
-    if (!this.#webgl) {
-      const note = h('div', 'no-webgl', 'This browser has no WebGL, so the 3-D sphere is not shown. The keys can still be edited from the keyboard and the buttons below, and the charts and numbers still work.');
-      this.#viewBox.replaceChildren(note);
-      this.#objectBox.replaceChildren();
-      this.#modeSelect.disabled = true;
-      cam.disabled = true;
-    }
+    this.#cameraButton = cam;
+    probeSoon();
     this.wireInput();
   }
 
@@ -210,6 +205,14 @@ export class QuatSphereElement extends QuatElement {
 
   protected override start(): void {
     this.#active = true;
+    if (this.#webgl === undefined) {
+      this.#webgl = webglOrNote(this.#viewBox, 'This browser has no WebGL, so the 3-D sphere is not shown. The keys can still be edited from the keyboard and the buttons below, and the charts and numbers still work.');
+      if (!this.#webgl) {
+        this.#objectBox.replaceChildren();
+        this.#modeSelect.disabled = true;
+        this.#cameraButton.disabled = true;
+      }
+    }
     if (!this.#webgl) return;
     if (this.#view) {
       this.#view.resume();

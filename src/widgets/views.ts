@@ -4,8 +4,25 @@
  */
 export type Views = typeof import('../scene/views.ts');
 
+import { hasWebGL, probeSoon } from '../scene/webgl.ts';
+
 /** For pages: the WebGL probe in a task of its own, while the 3-D widgets' code downloads (scene/webgl.ts). */
-export { probeSoon } from '../scene/webgl.ts';
+export { probeSoon };
+
+/**
+ * Whether a 3-D widget can have its view, asked when the view is first wanted: a widget's set-up only
+ * starts the probe in a task of its own (`probeSoon`: it creates a context, a wait for the GPU process
+ * that made the script embed's first task tens of milliseconds longer), which has run by the time the
+ * widget comes into view. Without WebGL, `box` shows `note` (and `keep`) in the view's place.
+ */
+export function webglOrNote(box: HTMLElement, note: string, keep: readonly Node[] = []): boolean {
+  if (hasWebGL()) return true;
+  const div = document.createElement('div');
+  div.className = 'no-webgl';
+  div.textContent = note;
+  box.replaceChildren(div, ...keep);
+  return false;
+}
 
 let pending: Promise<Views> | undefined;
 

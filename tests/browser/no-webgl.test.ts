@@ -23,8 +23,9 @@ describe.skipIf(!hasChromium)('the explorer in Chromium with WebGL disabled', ()
   });
 
   it('says there is no WebGL in place of both 3-D views, with no console error', async () => {
+    // (Each view asks for WebGL when it is first wanted, as the widget comes into view.)
+    await expect.poll(() => page.locator('quat-explorer .no-webgl').count()).toBe(2);
     const notes = await page.locator('quat-explorer .no-webgl').allInnerTexts();
-    expect(notes.length).toBe(2);
     for (const n of notes) expect(n).toMatch(/no WebGL/);
     expect(await page.locator('quat-explorer canvas').count()).toBe(0);
     expect(errors).toEqual([]);
