@@ -21,7 +21,7 @@ import { parseEmbedParams } from '../../src/embed/params.ts';
 import { embedParams, embedSnippets, escapeHtml } from '../../src/widgets/embed-code.ts';
 import { decodeState } from '../../src/widgets/url-state.ts';
 import { WIDGETS } from '../../src/content/widgets.ts';
-import { collectErrors, hasChromium, launch, pixelStats, pngStats, startSite, type Site } from './harness.ts';
+import { collectErrors, countWebGLContexts, hasChromium, launch, pixelStats, pngStats, startSite, webglContexts, type Site } from './harness.ts';
 
 const FIXTURES = fileURLToPath(new URL('./fixtures/embed/', import.meta.url));
 const SHOTS = process.env.QUATLAB_SHOTS; // a folder to save screenshots in, when set
@@ -561,22 +561,13 @@ describe.skipIf(!hasChromium)('embedding: script and iframe on a page of another
       page = await browser.newPage({ viewport: { width: 1100, height: 800 }, reducedMotion: 'reduce' });
       errors = collectErrors(page);
       // Count WebGL contexts as the page creates them; a live one is one the browser has not taken away.
-      await page.addInitScript(() => {
-        const made: WebGLRenderingContext[] = [];
-        (window as unknown as { __gl: () => { made: number; live: number } }).__gl = () => ({ made: made.length, live: made.filter((c) => !c.isContextLost()).length });
-        const orig = HTMLCanvasElement.prototype.getContext;
-        HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, opts?: unknown) {
-          const ctx = (orig as (t: string, o?: unknown) => RenderingContext | null).call(this, type, opts);
-          if (ctx && (type === 'webgl' || type === 'webgl2') && !made.includes(ctx as WebGLRenderingContext)) made.push(ctx as WebGLRenderingContext);
-          return ctx;
-        } as typeof orig;
-      });
+      await countWebGLContexts(page);
       await page.goto(`${host.url}many.html`);
       await page.waitForFunction(() => customElements.get('quat-explorer') !== undefined, null, { timeout: 30_000 });
     });
 
     it('widgets start when scrolled into view and stay within the WebGL context limit', async () => {
-      const gl = () => page.evaluate(() => (window as unknown as { __gl: () => { made: number; live: number } }).__gl());
+      const gl = () => webglContexts(page);
       await page.waitForTimeout(500);
       const atTop = await gl();
       // Only the first explorer (two 3-D views) and what lies within the 300 px margin below it.

@@ -109,3 +109,25 @@ export async function pngStats(page: Page, png: Buffer): Promise<{ colors: numbe
     return { colors: colors.size, stdev: Math.sqrt(Math.max(0, s2 / n - mean * mean)), width: c.width, height: c.height };
   }, png.toString('base64'));
 }
+
+/**
+ * Counts the WebGL contexts the page creates from now on (an init script: set up before `goto`);
+ * {@link webglContexts} reads how many were made and how many are still live (not taken by the browser).
+ */
+export async function countWebGLContexts(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const made: WebGLRenderingContext[] = [];
+    (window as unknown as { __gl: () => { made: number; live: number } }).__gl = () => ({ made: made.length, live: made.filter((c) => !c.isContextLost()).length });
+    const orig = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, opts?: unknown) {
+      const ctx = (orig as (t: string, o?: unknown) => RenderingContext | null).call(this, type, opts);
+      if (ctx && (type === 'webgl' || type === 'webgl2') && !made.includes(ctx as WebGLRenderingContext)) made.push(ctx as WebGLRenderingContext);
+      return ctx;
+    } as typeof orig;
+  });
+}
+
+/** The WebGL contexts made since {@link countWebGLContexts}, and how many of them are live. */
+export function webglContexts(page: Page): Promise<{ made: number; live: number }> {
+  return page.evaluate(() => (window as unknown as { __gl: () => { made: number; live: number } }).__gl());
+}

@@ -6,7 +6,7 @@
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { collectErrors, hasChromium, launch, startSite, waitForExplorer, type Site } from './harness.ts';
+import { collectErrors, countWebGLContexts, hasChromium, launch, startSite, waitForExplorer, webglContexts, type Site } from './harness.ts';
 
 describe.skipIf(!hasChromium)('render host: steps handed over after the creation', () => {
   let site: Site;
@@ -83,24 +83,14 @@ describe.skipIf(!hasChromium)('render host: steps handed over after the creation
   it('under software WebGL the explorer makes one context per 3-D view: the first takes the probe\'s', async () => {
     const p = await browser.newPage({ viewport: { width: 1280, height: 900 } });
     const errs = collectErrors(p);
-    // Count WebGL contexts as the page creates them (as the ten-widget test of embed.test.ts does).
-    await p.addInitScript(() => {
-      const made: WebGLRenderingContext[] = [];
-      (window as unknown as { __gl: () => { made: number; live: number } }).__gl = () => ({ made: made.length, live: made.filter((c) => !c.isContextLost()).length });
-      const orig = HTMLCanvasElement.prototype.getContext;
-      HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, opts?: unknown) {
-        const ctx = (orig as (t: string, o?: unknown) => RenderingContext | null).call(this, type, opts);
-        if (ctx && (type === 'webgl' || type === 'webgl2') && !made.includes(ctx as WebGLRenderingContext)) made.push(ctx as WebGLRenderingContext);
-        return ctx;
-      } as typeof orig;
-    });
+    await countWebGLContexts(p);
     await p.goto(site.url);
     await waitForExplorer(p);
     // Both views have drawn a picture.
     await expect.poll(() => p.locator('quat-explorer canvas').count(), { timeout: 20_000 }).toBeGreaterThanOrEqual(2);
-    await p.waitForFunction(() => (window as unknown as { __gl: () => { made: number } }).__gl().made >= 2, null, { timeout: 20_000 });
+    await expect.poll(async () => (await webglContexts(p)).made, { timeout: 20_000 }).toBeGreaterThanOrEqual(2);
     await p.waitForTimeout(500);
-    const gl = await p.evaluate(() => (window as unknown as { __gl: () => { made: number; live: number } }).__gl());
+    const gl = await webglContexts(p);
     expect(gl).toEqual({ made: 2, live: 2 });
     expect(errs).toEqual([]);
     await p.close();
