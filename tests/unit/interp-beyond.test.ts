@@ -8,6 +8,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { computeCurve, createCurve, InputError, METHODS, prepareKeys, type Quat, type Vec3 } from '../../src/lib/index.ts';
+import { alignHemispheres, CUBIC_RANGE_WORK, cubicSlerpRange, deCasteljauFlat, kbControlPoints, randomRotations } from '../../src/lib/internals.ts';
 
 interface SplineCase {
   keys: Quat[];
@@ -84,6 +85,32 @@ describe('catmull-rom and kochanek-bartels match splines.quaternion to 1e-9', ()
     const a = computeCurve('catmull-rom', c.keys, 300).curve.frames;
     const b = computeCurve('kochanek-bartels', c.keys, 300, { tcb: c.keys.map(() => [0, 0, 0] as const) }).curve.frames;
     expect(Array.from(b)).toEqual(Array.from(a));
+  });
+});
+
+describe('cubicSlerpRange, the dense-sampling kernel', () => {
+  // Its recurrences accumulate rounding between exact resyncs (every 128 samples), most where samples are
+  // densest; the kernel measures 5e-15 here (worst component and norm error), a variant that rounded
+  // cos δθ to an ulp of 1 at every sample drifted to 1.2e-14.
+  const TOL = 1e-14;
+  it(`stays within ${TOL} of deCasteljauFlat and of unit norm at 2000 and at 100 samples per segment (40 random segments)`, () => {
+    const keys = alignHemispheres(randomRotations(41, 16));
+    const b = kbControlPoints(keys, Float64Array.from(keys, (_, i) => i));
+    const work = new Float64Array(CUBIC_RANGE_WORK), scratch = new Float64Array(16), ref = new Float64Array(4);
+    for (const per of [2000, 100]) {
+      const out = new Float64Array(4 * per);
+      let worst = 0, norm = 0;
+      for (let i = 0; i + 1 < keys.length; i++) {
+        cubicSlerpRange(out, 0, b, 16 * i, 0, 1 / per, per, work);
+        for (let j = 0; j < per; j++) {
+          deCasteljauFlat(ref, 0, b, 16 * i, 4, j / per, scratch);
+          for (let c = 0; c < 4; c++) worst = Math.max(worst, Math.abs(out[4 * j + c]! - ref[c]!));
+          norm = Math.max(norm, Math.abs(Math.hypot(out[4 * j]!, out[4 * j + 1]!, out[4 * j + 2]!, out[4 * j + 3]!) - 1));
+        }
+      }
+      expect(worst).toBeLessThan(TOL);
+      expect(norm).toBeLessThan(TOL);
+    }
   });
 });
 

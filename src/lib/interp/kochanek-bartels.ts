@@ -122,7 +122,10 @@ export function validateTcb(tcb: readonly (Tcb | null | undefined)[] | undefined
 
 /** Samples between exact re-evaluations of the recurrences in {@link cubicSlerpRange}. */
 const RESYNC = 128;
-/** Largest angle difference taken by the series of {@link cubicSlerpRange} (error below δ⁸/8! ≈ 2.5e-21). */
+/**
+ * Largest angle difference taken by the series of {@link cubicSlerpRange}: their truncation errors are then below
+ * 3e-20 (asin, to δ⁷), 2.5e-21 (1 − cos, to δ⁶) and 2e-18 (sin, to δ⁵; a fiftieth of an ulp of 1).
+ */
 const SMALL = 0.01;
 
 /** Scratch size of {@link cubicSlerpRange}. */
@@ -136,13 +139,22 @@ export const CUBIC_RANGE_WORK = 43;
  * recurrence. On the two upper levels, Slerp(A, B, h) = cos(hφ) A + sin(hφ) r/‖r‖ with r = B − (A·B)A and
  * φ = atan2(‖r‖, A·B); between dense samples φ changes by δφ = asin(‖r‖d′ − (A·B)s′)
  * (d′, s′ of the previous sample), whose sine is the numerator (both points are unit), and hφ by a small δθ,
- * so asin, cos and sin are needed only of those tiny differences, by their series to δ⁷ (below 2.5e-21
- * for |δ| < 0.01). Every 128th sample, and whenever a
+ * so asin, cos and sin are needed only of those tiny differences, by their series (see SMALL). The
+ * rotation by δθ is applied as c − (c(1 − cos δθ) + s sin δθ), with 1 − cos δθ from its own series: the
+ * form c cos δθ − s sin δθ rounds cos δθ to an ulp of 1 the same way at every sample, so (c, s) drifts off
+ * the unit circle in step (together with the split series described below it doubled the worst difference
+ * from deCasteljauFlat, to 1.2e-14; this form keeps it at 5e-15, for 3–4% of the speed). Every 128th sample, and whenever a
  * difference is not small, everything is computed exactly instead, so rounding cannot accumulate; (nearly)
  * antipodal points fall back to `deCasteljauFlat`. The three upper Slerps are written out in full, one
  * block each with its own state variables, rather than as a helper: as a small class with fields the kernel
  * ran at about two thirds of this speed (the issue-15 goal is half the Slerp kernel's throughput), and a
- * unit test holds the blocks to the exact De Casteljau curve.
+ * unit test holds the blocks to the exact De Casteljau curve. Shorter chains of dependent operations
+ * paid even at an equal operation count (issue 16, interleaved runs against the previous kernel): the
+ * series are split into independent halves, x + x³((1/6 + 3x²/40) + x⁴·5/112) rather than Horner's
+ * nesting (with sin to δ⁵: 7% faster); 1/‖r‖ is taken as soon as ‖r‖ is known, so the division runs
+ * beside the series instead of after them (5%); t²/720 and t²/5040 are multiplications (V8 keeps a
+ * division by a constant that is not a power of two: 7%); the resync test is a countdown rather than
+ * j % 128 (2%). Running level 3 one sample behind levels 1–2 (software pipelining) gained nothing.
  */
 export function cubicSlerpRange(out: Float64Array, o: number, b: Float64Array, bo: number, h0: number, dh: number, count: number, work: Float64Array): void {
   for (let k = 0; k < 3; k++) slerpArc(work, 9 * k, b, bo + 4 * k, b, bo + 4 * k + 4);
@@ -158,9 +170,11 @@ export function cubicSlerpRange(out: Float64Array, o: number, b: Float64Array, b
   let d4 = 0, s4 = 0, phi4 = 0, th4 = 0, c4 = 1, sn4 = 0;
   let q0w = 0, q0x = 0, q0y = 0, q0z = 0, q1w = 0, q1x = 0, q1y = 0, q1z = 0;
   const scratch = work.subarray(27, 43);
+  let left = 0;
   for (let j = 0; j < count; j++) {
     const h = h0 + j * dh;
-    const exact = j % RESYNC === 0;
+    const exact = left === 0;
+    left = exact ? RESYNC - 1 : left - 1;
     if (exact) {
       C0 = Math.cos(h * w0); S0 = Math.sin(h * w0);
       C1 = Math.cos(h * w1); S1 = Math.sin(h * w1);
@@ -189,22 +203,23 @@ export function cubicSlerpRange(out: Float64Array, o: number, b: Float64Array, b
           if (d < 0 && r2 <= 1e-31) antipodal = true;
         }
         const sq = Math.sqrt(r2);
+        const inv = sq > 0 ? 1 / sq : 0;
         // sin δφ = ‖r‖d′ − (A·B)s′ to rounding, since (A·B)² + ‖r‖² = 1 for unit A and B.
         const den = d * d2 + sq * s2;
         const x = sq * d2 - d * s2;
         let c: number, sn: number;
         if (!exact && den > 0 && x < SMALL && x > -SMALL) {
           const x2 = x * x;
-          phi2 += x * (1 + x2 * (1 / 6 + x2 * (3 / 40 + x2 * (5 / 112))));
+          phi2 += x + x * x2 * ((1 / 6 + x2 * (3 / 40)) + x2 * x2 * (5 / 112));
           const theta = h * phi2;
           const dt = theta - th2;
           th2 = theta;
           if (dt < SMALL && dt > -SMALL) {
             const t2 = dt * dt;
-            const cd = 1 - t2 * (1 / 2 - t2 * (1 / 24 - t2 / 720));
-            const sd = dt * (1 - t2 * (1 / 6 - t2 * (1 / 120 - t2 / 5040)));
-            c = c2 * cd - sn2 * sd;
-            sn = sn2 * cd + c2 * sd;
+            const e = t2 * (1 / 2) - t2 * t2 * (1 / 24 - t2 * (1 / 720));
+            const sd = dt - dt * t2 * (1 / 6 - t2 * (1 / 120));
+            c = c2 - (c2 * e + sn2 * sd);
+            sn = sn2 + (c2 * sd - sn2 * e);
           } else {
             c = Math.cos(theta);
             sn = Math.sin(theta);
@@ -216,7 +231,7 @@ export function cubicSlerpRange(out: Float64Array, o: number, b: Float64Array, b
           sn = Math.sin(th2);
         }
         d2 = d; s2 = sq; c2 = c; sn2 = sn;
-        const k = sq > 0 ? sn / sq : 0;
+        const k = sn * inv;
         q0w = c * p0w + k * rw;
         q0x = c * p0x + k * rx;
         q0y = c * p0y + k * ry;
@@ -235,22 +250,23 @@ export function cubicSlerpRange(out: Float64Array, o: number, b: Float64Array, b
           if (d < 0 && r2 <= 1e-31) antipodal = true;
         }
         const sq = Math.sqrt(r2);
+        const inv = sq > 0 ? 1 / sq : 0;
         // sin δφ = ‖r‖d′ − (A·B)s′ to rounding, since (A·B)² + ‖r‖² = 1 for unit A and B.
         const den = d * d3 + sq * s3;
         const x = sq * d3 - d * s3;
         let c: number, sn: number;
         if (!exact && den > 0 && x < SMALL && x > -SMALL) {
           const x2 = x * x;
-          phi3 += x * (1 + x2 * (1 / 6 + x2 * (3 / 40 + x2 * (5 / 112))));
+          phi3 += x + x * x2 * ((1 / 6 + x2 * (3 / 40)) + x2 * x2 * (5 / 112));
           const theta = h * phi3;
           const dt = theta - th3;
           th3 = theta;
           if (dt < SMALL && dt > -SMALL) {
             const t2 = dt * dt;
-            const cd = 1 - t2 * (1 / 2 - t2 * (1 / 24 - t2 / 720));
-            const sd = dt * (1 - t2 * (1 / 6 - t2 * (1 / 120 - t2 / 5040)));
-            c = c3 * cd - sn3 * sd;
-            sn = sn3 * cd + c3 * sd;
+            const e = t2 * (1 / 2) - t2 * t2 * (1 / 24 - t2 * (1 / 720));
+            const sd = dt - dt * t2 * (1 / 6 - t2 * (1 / 120));
+            c = c3 - (c3 * e + sn3 * sd);
+            sn = sn3 + (c3 * sd - sn3 * e);
           } else {
             c = Math.cos(theta);
             sn = Math.sin(theta);
@@ -262,7 +278,7 @@ export function cubicSlerpRange(out: Float64Array, o: number, b: Float64Array, b
           sn = Math.sin(th3);
         }
         d3 = d; s3 = sq; c3 = c; sn3 = sn;
-        const k = sq > 0 ? sn / sq : 0;
+        const k = sn * inv;
         q1w = c * p1w + k * rw;
         q1x = c * p1x + k * rx;
         q1y = c * p1y + k * ry;
@@ -281,22 +297,23 @@ export function cubicSlerpRange(out: Float64Array, o: number, b: Float64Array, b
           if (d < 0 && r2 <= 1e-31) antipodal = true;
         }
         const sq = Math.sqrt(r2);
+        const inv = sq > 0 ? 1 / sq : 0;
         // sin δφ = ‖r‖d′ − (A·B)s′ to rounding, since (A·B)² + ‖r‖² = 1 for unit A and B.
         const den = d * d4 + sq * s4;
         const x = sq * d4 - d * s4;
         let c: number, sn: number;
         if (!exact && den > 0 && x < SMALL && x > -SMALL) {
           const x2 = x * x;
-          phi4 += x * (1 + x2 * (1 / 6 + x2 * (3 / 40 + x2 * (5 / 112))));
+          phi4 += x + x * x2 * ((1 / 6 + x2 * (3 / 40)) + x2 * x2 * (5 / 112));
           const theta = h * phi4;
           const dt = theta - th4;
           th4 = theta;
           if (dt < SMALL && dt > -SMALL) {
             const t2 = dt * dt;
-            const cd = 1 - t2 * (1 / 2 - t2 * (1 / 24 - t2 / 720));
-            const sd = dt * (1 - t2 * (1 / 6 - t2 * (1 / 120 - t2 / 5040)));
-            c = c4 * cd - sn4 * sd;
-            sn = sn4 * cd + c4 * sd;
+            const e = t2 * (1 / 2) - t2 * t2 * (1 / 24 - t2 * (1 / 720));
+            const sd = dt - dt * t2 * (1 / 6 - t2 * (1 / 120));
+            c = c4 - (c4 * e + sn4 * sd);
+            sn = sn4 + (c4 * sd - sn4 * e);
           } else {
             c = Math.cos(theta);
             sn = Math.sin(theta);
@@ -308,7 +325,7 @@ export function cubicSlerpRange(out: Float64Array, o: number, b: Float64Array, b
           sn = Math.sin(th4);
         }
         d4 = d; s4 = sq; c4 = c; sn4 = sn;
-        const k = sq > 0 ? sn / sq : 0;
+        const k = sn * inv;
         out[oo] = c * q0w + k * rw;
         out[oo + 1] = c * q0x + k * rx;
         out[oo + 2] = c * q0y + k * ry;
