@@ -91,6 +91,11 @@ export function isSoftwareWebGL(): boolean {
   return softwareRenderer;
 }
 
+/** Whether the probe has run (hasWebGL and isSoftwareWebGL then answer at once). */
+export function webglKnown(): boolean {
+  return webglAvailable !== undefined;
+}
+
 /**
  * Runs the probe in a task of its own (it creates a context, a wait for the GPU process): called by a
  * page while its 3-D widgets' code downloads, so that the widgets' set-up finds the answer ready.

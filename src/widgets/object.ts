@@ -5,7 +5,7 @@
  */
 import type { Quat } from '../lib/quat/types.ts';
 import type { ObjectView } from '../scene/object.ts';
-import { probeSoon, webglOrNote, withViews } from './views.ts';
+import { afterProbe, probeSoon, webglOrNote, withViews } from './views.ts';
 import { DrawGate, followerIntervalMs, solving } from './draw-gate.ts';
 import { methodLabel } from '../charts/palette.ts';
 import { QuatElement, button, h, setText, setValue } from './base.ts';
@@ -216,6 +216,11 @@ export class QuatObjectElement extends QuatElement {
 
   protected override start(): void {
     this.#active = true;
+    afterProbe(() => this.startView());
+  }
+
+  private startView(): void {
+    if (!this.#active) return;
     this.#webgl ??= webglOrNote(this.#viewBox, 'This browser has no WebGL, so the rotating letter R is not shown. The frame scrubber, the charts and the numbers still work.', [this.#badge]);
     if (this.#webgl) {
       if (this.#view) this.#view.resume();

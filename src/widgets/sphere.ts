@@ -21,7 +21,7 @@ import type { BallView } from '../scene/ball.ts';
 import type { ObjectView } from '../scene/object.ts';
 import type { SphereView } from '../scene/sphere.ts';
 import { QuatElement, button, h, setText } from './base.ts';
-import { probeSoon, webglOrNote, withViews, type Views } from './views.ts';
+import { afterProbe, probeSoon, webglOrNote, withViews, type Views } from './views.ts';
 import { DrawGate, solving } from './draw-gate.ts';
 import type { WidgetStore } from './store.ts';
 import { DROPPED, type Dropped } from './url-state.ts';
@@ -205,6 +205,11 @@ export class QuatSphereElement extends QuatElement {
 
   protected override start(): void {
     this.#active = true;
+    afterProbe(() => this.startViews());
+  }
+
+  private startViews(): void {
+    if (!this.#active) return;
     if (this.#webgl === undefined) {
       this.#webgl = webglOrNote(this.#viewBox, 'This browser has no WebGL, so the 3-D sphere is not shown. The keys can still be edited from the keyboard and the buttons below, and the charts and numbers still work.');
       if (!this.#webgl) {

@@ -4,16 +4,26 @@
  */
 export type Views = typeof import('../scene/views.ts');
 
-import { hasWebGL, probeSoon } from '../scene/webgl.ts';
+import { hasWebGL, probeSoon, webglKnown } from '../scene/webgl.ts';
 
 /** For pages: the WebGL probe in a task of its own, while the 3-D widgets' code downloads (scene/webgl.ts). */
 export { probeSoon };
 
 /**
- * Whether a 3-D widget can have its view, asked when the view is first wanted: a widget's set-up only
- * starts the probe in a task of its own (`probeSoon`: it creates a context, a wait for the GPU process
- * that made the script embed's first task tens of milliseconds longer), which has run by the time the
- * widget comes into view. Without WebGL, `box` shows `note` (and `keep`) in the view's place.
+ * Calls `start` once the WebGL probe has run: at once if it has, else in a task after the probe's own
+ * (a widget's set-up starts the probe with `probeSoon`: it creates a context, a wait for the GPU process
+ * that made the script embed's first task tens of milliseconds longer, and the widget may come into view
+ * before it ran).
+ */
+export function afterProbe(start: () => void): void {
+  if (webglKnown()) return start();
+  probeSoon();
+  setTimeout(start, 0);
+}
+
+/**
+ * Whether a 3-D widget can have its view, asked when the view is first wanted (see `afterProbe`).
+ * Without WebGL, `box` shows `note` (and `keep`) in the view's place.
  */
 export function webglOrNote(box: HTMLElement, note: string, keep: readonly Node[] = []): boolean {
   if (hasWebGL()) return true;
