@@ -125,6 +125,8 @@ export interface PlotView {
 
 export const DEFAULT_CAMERA: CameraState = { azimuth: 0.3, elevation: 0.24, distance: 5.4 };
 
+/** Most drop lines drawn for one curve (on a stride of its frames). */
+const MAX_DROPS = 50;
 const KEY_COLOR = new Color('#23262d');
 const HOVER_COLOR = new Color('#5d6776');
 const SELECTED_COLOR = new Color('#ffb000');
@@ -308,7 +310,8 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     dots.frustumCulled = false;
     dots.renderOrder = 2;
     const dropGeometry = new BufferGeometry();
-    dropGeometry.setAttribute('position', new BufferAttribute(new Float32Array(6 * capacity), 3));
+    // At most MAX_DROPS drop lines a curve (see fillLayer): the buffer is uploaded whole on first use.
+    dropGeometry.setAttribute('position', new BufferAttribute(new Float32Array(6 * MAX_DROPS), 3));
     const drops = new LineSegments(dropGeometry, new LineBasicMaterial({ color: c, transparent: true, opacity: 0.4 }));
     drops.frustumCulled = false;
     // three.js sorts transparent objects by their geometry's bounding sphere, computing it on first use
@@ -398,7 +401,8 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     const dotPos = l.dots.geometry.getAttribute('position').array as Float32Array;
     const dotCol = l.dots.geometry.getAttribute('color').array as Float32Array;
     let d = 0;
-    const dropStride = Math.max(1, Math.ceil(n / 50));
+    // ⌈n / ⌈n / MAX_DROPS⌉⌉ ≤ MAX_DROPS frames are multiples of the stride.
+    const dropStride = Math.max(1, Math.ceil(n / MAX_DROPS));
     let dots = 0;
     for (let i = 0; i < n; i++) {
       const x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
