@@ -84,11 +84,26 @@ const ASTERISK: [number, number, number, number][] = (() => {
   return segs;
 })();
 
-/** Path data of one asterisk centred at (cx, cy), to a tenth of a pixel. */
-function asteriskAt(cx: number, cy: number): string {
+/**
+ * The asterisk after its first point, in relative commands: the same for every asterisk, so each one
+ * writes two numbers instead of twelve (200 keys on twelve lines are 2,376 asterisks to rewrite whenever
+ * the scales change).
+ */
+const ASTERISK_TAIL = (() => {
   let d = '';
-  for (const [x0, y0, x1, y1] of ASTERISK) d += `M${(cx + x0).toFixed(1)},${(cy + y0).toFixed(1)}L${(cx + x1).toFixed(1)},${(cy + y1).toFixed(1)}`;
+  let at = [ASTERISK[0][0], ASTERISK[0][1]];
+  const n = (v: number) => String(Math.round(v * 100) / 100);
+  ASTERISK.forEach(([x0, y0, x1, y1], k) => {
+    if (k > 0) d += `m${n(x0 - at[0])},${n(y0 - at[1])}`;
+    d += `l${n(x1 - x0)},${n(y1 - y0)}`;
+    at = [x1, y1];
+  });
   return d;
+})();
+
+/** Path data of one asterisk centred at (cx, cy): its first point to a tenth of a pixel, the rest relative. */
+function asteriskAt(cx: number, cy: number): string {
+  return `M${(cx + ASTERISK[0][0]).toFixed(1)},${(cy + ASTERISK[0][1]).toFixed(1)}${ASTERISK_TAIL}`;
 }
 
 let measureCtx: CanvasRenderingContext2D | null | undefined;
