@@ -141,7 +141,11 @@ interface CurveLayer {
   /** The cursor's HTML dot when the view has a cursor overlay, and its last transform. */
   cursorDot?: HTMLDivElement;
   cursorTransform?: string;
+  /** Frames the layer's points hold. */
   capacity: number;
+  /** Segments of the line and dots the GPU buffers hold (a dense curve draws a fraction of its frames). */
+  lineCapacity: number;
+  dotCapacity: number;
   /** World radius of a frame's dot. */
   dotRadius: number;
   points: Float32Array;
@@ -291,18 +295,19 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
   }
 
   // --- curves -----------------------------------------------------------------------------------
-  function makeLayer(color: string, capacity: number): CurveLayer {
+  function makeLayer(color: string, capacity: number, lineCapacity: number, dotCapacity: number): CurveLayer {
     const c = parseColor(color, 'curve');
     // Plain 1-pixel GL lines: the dots carry the curve's weight, and wide lines (Line2) cost several
     // times the whole rest of the scene under software WebGL.
     const lineGeometry = new BufferGeometry();
-    lineGeometry.setAttribute('position', new BufferAttribute(new Float32Array(6 * capacity), 3));
+    // Buffers sized for what is drawn, not for every frame: three.js uploads a buffer whole on first use.
+    lineGeometry.setAttribute('position', new BufferAttribute(new Float32Array(6 * lineCapacity), 3));
     const line = new LineSegments(lineGeometry, new LineBasicMaterial({ color: c, transparent: true, opacity: 0.9 }));
     line.frustumCulled = false;
     line.renderOrder = 1;
     const dotGeometry = new BufferGeometry();
-    dotGeometry.setAttribute('position', new BufferAttribute(new Float32Array(3 * capacity), 3));
-    dotGeometry.setAttribute('color', new BufferAttribute(new Float32Array(3 * capacity), 3));
+    dotGeometry.setAttribute('position', new BufferAttribute(new Float32Array(3 * dotCapacity), 3));
+    dotGeometry.setAttribute('color', new BufferAttribute(new Float32Array(3 * dotCapacity), 3));
     const dots = new Points(
       dotGeometry,
       new PointsMaterial({ map: dotTexture, vertexColors: true, sizeAttenuation: true, alphaTest: 0.5, size: 0.02 * R }),
@@ -321,7 +326,7 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     const cursor = new Mesh(keyGeometry, new MeshPhongMaterial({ color: c, emissive: c.clone().multiplyScalar(0.35), shininess: 80 }));
     cursor.visible = false;
     cursor.renderOrder = 4;
-    const layer: CurveLayer = { color, line, dots, drops, cursor, capacity, dotRadius: 0, points: new Float32Array(3 * capacity), frameCount: 0, placement: -1 };
+    const layer: CurveLayer = { color, line, dots, drops, cursor, capacity, lineCapacity, dotCapacity, dotRadius: 0, points: new Float32Array(3 * capacity), frameCount: 0, placement: -1 };
     if (overlay) {
       const dot = document.createElement('div');
       dot.className = 'cursor-dot';
@@ -354,14 +359,22 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
   const segScratch: { buf: Float32Array } = { buf: new Float32Array(0) };
   /** breaks[i]: the line does not join frames i and i + 1 (a jump of the chart). */
   let breaks = new Uint8Array(0);
-  function fillLayer(l: CurveLayer, curve: CurveData, index: number): void {
-    const frames = curve.frames;
-    l.source = frames;
-    l.placement = placement;
+  /** A curve placed and thinned for drawing (`placeCurve`), in the shared scratch arrays, before a layer is chosen for it. */
+  interface PlacedCurve {
+    n: number;
+    /** Segments of the line (in segScratch) and dots it draws, and every how many frames a dot sits. */
+    segs: number;
+    dots: number;
+    dotStride: number;
+    /** World radius of its dots. */
+    r: number;
+  }
+  const placedScratch: { buf: Float32Array } = { buf: new Float32Array(0) };
+  function placeCurve(frames: Float64Array): PlacedCurve {
     const n = frames.length / 4;
-    const p = l.points;
+    if (placedScratch.buf.length < 3 * n) placedScratch.buf = new Float32Array(3 * n);
+    const p = placedScratch.buf;
     for (let i = 0; i < n; i++) config.place(frames, i, p, i);
-    l.frameCount = n;
 
     // The mean spacing of consecutive frames (not across a chart's jump) sizes the dots.
     if (breaks.length < n) breaks = new Uint8Array(n);
@@ -389,6 +402,20 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     if (segScratch.buf.length < 6 * n) segScratch.buf = new Float32Array(6 * n);
     const seg = segScratch.buf;
     const segs = beadLineSegments(p, n, dotStride, breaks, seg);
+    // Frames 0, s, 2s, … and the last get a dot.
+    const dots = n === 0 ? 0 : Math.ceil(n / dotStride) + ((n - 1) % dotStride === 0 ? 0 : 1);
+    return { n, segs, dots, dotStride, r };
+  }
+
+  /** Writes a curve placed by `placeCurve` (its scratch arrays still hold it) into layer `l`, which is large enough. */
+  function fillLayer(l: CurveLayer, curve: CurveData, index: number, pc: PlacedCurve): void {
+    const { n, segs, dotStride, r } = pc;
+    l.source = curve.frames;
+    l.placement = placement;
+    const p = l.points;
+    p.set(placedScratch.buf.subarray(0, 3 * n));
+    l.frameCount = n;
+    const seg = segScratch.buf;
     const linePos = l.line.geometry.getAttribute('position') as BufferAttribute;
     (linePos.array as Float32Array).set(seg.subarray(0, 6 * segs));
     uploadRange(linePos, 6 * segs);
@@ -532,19 +559,24 @@ export function createPlot(canvas: HTMLCanvasElement, config: PlotConfig, opts: 
     const placed = placement;
     data.curves.forEach((curve, index) =>
       host.defer(() => {
-        const n = curve.frames.length / 4;
         let l = layers[index];
-        if (!l || l.color !== curve.color || l.capacity < n) {
+        if (l && l.color === curve.color && l.source === curve.frames && l.placement === placed) {
+          placeCursor(l);
+          return;
+        }
+        const pc = placeCurve(curve.frames);
+        if (!l || l.color !== curve.color || l.capacity < pc.n || l.lineCapacity < pc.segs || l.dotCapacity < pc.dots) {
           if (l) disposeLayer(l);
-          l = makeLayer(curve.color, Math.max(16, Math.ceil(n * 1.25)));
+          // Room for a quarter more frames, and for twice the line and dots (up to one per frame), so that
+          // a drag that changes the dots' spacing a little does not rebuild the layer.
+          const capacity = Math.max(16, Math.ceil(pc.n * 1.25));
+          const room = (k: number) => Math.min(capacity, Math.max(64, 2 * k));
+          l = makeLayer(curve.color, capacity, room(pc.segs), room(pc.dots));
           layers[index] = l;
         }
-        if (l.source === curve.frames && l.placement === placed) placeCursor(l);
-        else {
-          fillLayer(l, curve, index);
-          changed = true;
-          host.invalidate();
-        }
+        fillLayer(l, curve, index, pc);
+        changed = true;
+        host.invalidate();
       }, `layer ${index}`),
     );
     const count = data.curves.length;
