@@ -340,7 +340,7 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
       const text = t.textContent ?? '';
       let tw = labelWidth.get(text);
       if (tw === undefined || tw === 0) {
-        // The first label measured fixes the font; a measurer made before the chart was on the page is retried.
+        // The first label measured on the page fixes the font (before that, widths are guessed and retried).
         measure ??= t.isConnected ? textMeasurer(t) : undefined;
         tw = measure ? measure(t, text) : 0;
         if (!(tw > 0)) tw = text.length * 7;

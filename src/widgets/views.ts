@@ -1,10 +1,11 @@
 /**
  * Loads the three.js views once for every widget on the page (a separate chunk in the build). The
- * first 3-D widget to come into view starts the download; the others wait for the same promise.
+ * first 3-D widget to come into view starts the download; the others wait for the same promise. And
+ * the 3-D widgets' question whether there is WebGL (`afterProbe`, `webglOrNote`).
  */
-export type Views = typeof import('../scene/views.ts');
-
 import { hasWebGL, probeSoon, webglKnown } from '../scene/webgl.ts';
+
+export type Views = typeof import('../scene/views.ts');
 
 /** For pages: the WebGL probe in a task of its own, while the 3-D widgets' code downloads (scene/webgl.ts). */
 export { probeSoon };
