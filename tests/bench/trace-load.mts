@@ -8,7 +8,8 @@
  *   npx tsx tests/bench/trace-load.mts chapters/interpolation.html [--dist DIR] [--wait MS]
  *   (TRACE_MIN_MS=10: list tasks over 10 ms; TRACE_LAYOUTS=1: also the longest layouts and their object counts;
  *    TRACE_JS=1: under each task, the functions its JavaScript samples were in, by self time (TRACE_JS=total:
- *    inclusive of what they called); TRACE_WARM=N: load the page N times before the traced load; a non-minified
+ *    inclusive of what they called); TRACE_WARM=N: load the page N times before the traced load; TRACE_EVENTS=1:
+ *    the longest trace events inside each task, with their CPU time; a non-minified
  *    build names them: `npx vite build --minify false --outDir DIR`)
  */
 import { resolve } from 'node:path';
@@ -94,6 +95,11 @@ for (const t of tasks.sort((a, b) => b.dur! - a.dur!).slice(0, 25)) {
       by.set(k, (by.get(k) ?? 0) + e.dur!);
   }
   const parts = [...by].sort((a, b) => b[1] - a[1]).slice(0, 6).map(([k, d]) => `${k} ${(d / 1000).toFixed(0)}`).join(', ');
+  // TRACE_EVENTS=1: the longest events inside (what a task whose CPU time is far below its wall time waited in).
+  if (process.env.TRACE_EVENTS) {
+    const longest = inside.filter((e) => e.dur! > 5000).sort((a, b) => b.dur! - a.dur!).slice(0, 10);
+    console.log(`        events: ${longest.map((e) => `${e.name} ${(e.dur! / 1000).toFixed(0)} (CPU ${((e.tdur ?? e.dur!) / 1000).toFixed(0)})`).join('; ')}`);
+  }
   // tdur: the thread's CPU time in the task (wall time minus the time the machine ran something else).
   console.log(`${(t.dur! / 1000).toFixed(0).padStart(5)} ms at ${((t.ts - t0) / 1000).toFixed(0).padStart(6)} ms (CPU ${((t.tdur ?? t.dur!) / 1000).toFixed(0)}): ${parts}`);
   if (samples.length) {
