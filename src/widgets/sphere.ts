@@ -22,7 +22,7 @@ import type { ObjectView } from '../scene/object.ts';
 import type { SphereView } from '../scene/sphere.ts';
 import { QuatElement, button, h, setText } from './base.ts';
 import { afterProbe, probeSoon, webglOrNote, withViews, type Views } from './views.ts';
-import { DrawGate, solving } from './draw-gate.ts';
+import { DrawGate, followerIntervalMs, solving } from './draw-gate.ts';
 import type { WidgetStore } from './store.ts';
 import { DROPPED, type Dropped } from './url-state.ts';
 import { keyTimes, meanKeyInterval, omegaFromSphereTip, sphereArrow } from './omega.ts';
@@ -71,10 +71,16 @@ export class QuatSphereElement extends QuatElement {
   /** Whether there is WebGL: unknown until the view is first wanted (views.ts `webglOrNote`). */
   #webgl: boolean | undefined;
   #listeners: (() => void)[] = [];
-  /** New curves are drawn once per frame, together with Spring's answer when it is on its way. */
+  /**
+   * New curves are drawn once per frame, together with Spring's answer when it is on its way, while a
+   * key or the view is dragged; otherwise (curves streaming
+   * in as a page loads, edits made elsewhere) the sphere follows as the charts do, under software WebGL
+   * at most 20 pictures a second, each drawn by the CPU that the page's main thread shares.
+   */
   readonly #gate = new DrawGate(
     () => this.pushData(),
     () => solving(this.store),
+    { minIntervalMs: () => (this.#drag ? 0 : followerIntervalMs()) },
   );
 
   protected build(): void {
