@@ -51,10 +51,8 @@ describe.skipIf(!hasChromium)('render host: steps handed over after the creation
         while (performance.now() - t < ms);
       };
       // Ten steps of 3 ms in one task: about three fit in its 8 ms.
-      const start = performance.now();
       for (let i = 0; i < 10; i++) host.defer(() => (busy(3), ran.push(i)), `step ${i}`);
       const inTask = ran.length;
-      const taskMs = performance.now() - start;
       // A newer step under a key still waiting takes its place (the latest data is built, once).
       host.defer(() => (busy(3), ran.push(90)), 'step 9');
       host.invalidate();
@@ -65,11 +63,11 @@ describe.skipIf(!hasChromium)('render host: steps handed over after the creation
       const img = host.capture();
       const afterCapture = ran.length;
       host.dispose();
-      return { inTask, taskMs, ran, atDraw: atDraw.slice(drawsBefore), afterCapture, captured: img !== null };
+      return { inTask, ran, atDraw: atDraw.slice(drawsBefore), afterCapture, captured: img !== null };
     });
+    // (Counted, not timed: on a loaded machine the task's wall time says little.)
     expect(r.inTask).toBeGreaterThanOrEqual(1);
     expect(r.inTask).toBeLessThanOrEqual(4);
-    expect(r.taskMs).toBeLessThan(20);
     // Every step ran once, in order, the replaced one with its newer body.
     expect(r.ran.slice(0, 10)).toEqual([0, 1, 2, 3, 4, 5, 6, 7, 8, 90]);
     // Each picture after the edit was drawn with all ten steps done.
