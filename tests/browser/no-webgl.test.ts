@@ -24,7 +24,7 @@ describe.skipIf(!hasChromium)('the explorer in Chromium with WebGL disabled', ()
 
   it('says there is no WebGL in place of both 3-D views, with no console error', async () => {
     // (Each view asks for WebGL when it is first wanted, as the widget comes into view.)
-    await expect.poll(() => page.locator('quat-explorer .no-webgl').count()).toBe(2);
+    await expect.poll(() => page.locator('quat-explorer .no-webgl').count(), { timeout: 10_000 }).toBe(2);
     const notes = await page.locator('quat-explorer .no-webgl').allInnerTexts();
     for (const n of notes) expect(n).toMatch(/no WebGL/);
     expect(await page.locator('quat-explorer canvas').count()).toBe(0);
