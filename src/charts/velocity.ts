@@ -109,13 +109,12 @@ function asteriskAt(cx: number, cy: number): string {
 let measureCtx: CanvasRenderingContext2D | null | undefined;
 
 /**
- * A text measurer for the font `el` is set in: a canvas measures from the computed style, read once
+ * A text measurer for the font `el` (on the page) is set in: a canvas measures from the computed style, read once
  * (reading it styles the page, and a legend filling in one method at a time would do so per method);
  * without a canvas, each text element's `getComputedTextLength` (which lays the page out first). Widths of
  * 0 mean unknown.
  */
 function textMeasurer(el: SVGTextElement): (t: SVGTextElement, text: string) => number {
-  if (!el.isConnected) return () => 0;
   try {
     measureCtx ??= document.createElement('canvas').getContext('2d');
     if (measureCtx) {

@@ -17,7 +17,7 @@
 import { Texture, WebGLRenderer, type Camera, type Material, type Object3D, type Scene } from 'three';
 
 import { createReadback, type Readback } from './readback.ts';
-import { contextAttributes, isSoftwareWebGL, loseContextOf, takeProbeCanvas } from './webgl.ts';
+import { contextAttributes, isSoftwareWebGL, loseContext, takeProbeCanvas } from './webgl.ts';
 
 /** Options shared by every view's renderer. */
 export interface RenderHostOptions {
@@ -307,7 +307,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
       if (stop()) return void (creating === token && (creating = 0));
       const gl = openContext();
       await nextTask();
-      if (disposed && !renderer) return void (gl && !gl.isContextLost() && gl.getExtension('WEBGL_lose_context')?.loseContext());
+      if (disposed && !renderer) return loseContext(gl);
       if (creating !== token) return; // finished meanwhile by createNow
       creating = 0;
       finishCreate(gl);
@@ -605,7 +605,7 @@ export function createRenderHost(canvas: HTMLCanvasElement, hooks: RenderHostHoo
         // Asking twice (suspend() already did, the event is still on its way) makes WebGL warn.
         if (!lost && !lossRequested) renderer.forceContextLoss();
         renderer = null;
-      } else loseContextOf(probed); // the probe's context, taken and never used
+      } else if (probed) loseContext(probed.getContext('webgl2')); // the probe's context, taken and never used
     },
   };
 }

@@ -27,14 +27,14 @@ let spare: HTMLCanvasElement | undefined;
 let spareTimer: ReturnType<typeof setTimeout> | undefined;
 const SPARE_MS = 10_000;
 
-/**
- * Gives up the WebGL 2 context of a canvas that has one at once (the browser counts live contexts,
- * about 16 a page). Not for a canvas without one: asking for it would create it.
- */
-export function loseContextOf(canvas: HTMLCanvasElement | undefined): void {
-  const gl = canvas?.getContext('webgl2') as WebGL2RenderingContext | null | undefined;
-  // (Losing a lost context makes WebGL warn.)
+/** Gives up a WebGL context at once (the browser counts live contexts, about 16 a page); a lost one is left alone (losing it again makes WebGL warn). */
+export function loseContext(gl: WebGLRenderingContext | WebGL2RenderingContext | null | undefined): void {
   if (gl && !gl.isContextLost()) gl.getExtension('WEBGL_lose_context')?.loseContext();
+}
+
+/** The WebGL 2 context of a canvas that has one (asking a canvas without one would create it). */
+function contextOf(canvas: HTMLCanvasElement | undefined): WebGL2RenderingContext | undefined {
+  return (canvas?.getContext('webgl2') as WebGL2RenderingContext | null) ?? undefined;
 }
 
 function probe(): void {
@@ -50,8 +50,8 @@ function probe(): void {
       softwareRenderer = /swiftshader|llvmpipe|softpipe|software/i.test(name);
       if (softwareRenderer) {
         spare = canvas;
-        spareTimer = setTimeout(() => loseContextOf(takeProbeCanvas()), SPARE_MS);
-      } else gl.getExtension('WEBGL_lose_context')?.loseContext();
+        spareTimer = setTimeout(() => loseContext(contextOf(takeProbeCanvas())), SPARE_MS);
+      } else loseContext(gl);
     }
   } catch {
     webglAvailable = false;
@@ -69,7 +69,7 @@ export function takeProbeCanvas(): HTMLCanvasElement | undefined {
   spare = undefined;
   clearTimeout(spareTimer);
   // The browser may have taken it meanwhile (a page past its limit of live contexts).
-  return c && !(c.getContext('webgl2') as WebGL2RenderingContext).isContextLost() ? c : undefined;
+  return c && !contextOf(c)?.isContextLost() ? c : undefined;
 }
 
 /**

@@ -73,9 +73,9 @@ export class QuatSphereElement extends QuatElement {
   #listeners: (() => void)[] = [];
   /**
    * New curves are drawn once per frame, together with Spring's answer when it is on its way, while a
-   * key or the view is dragged; otherwise (curves streaming
-   * in as a page loads, edits made elsewhere) the sphere follows as the charts do, under software WebGL
-   * at most 20 pictures a second, each drawn by the CPU that the page's main thread shares.
+   * key or the view is dragged; otherwise (curves streaming in as a page loads, edits made elsewhere)
+   * the sphere follows as the charts do, under software WebGL at most 20 pictures a second, each drawn
+   * by the CPU that the page's main thread shares.
    */
   readonly #gate = new DrawGate(
     () => this.pushData(),

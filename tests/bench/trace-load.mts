@@ -18,7 +18,6 @@ import { CHROMIUM, CHROMIUM_ARGS } from '../browser/harness.ts';
 import { serveStatic } from './serve.ts';
 import { eventsOn, pageMainThread, type TraceEvent } from './trace.ts';
 
-type Ev = TraceEvent;
 
 const args = process.argv.slice(2);
 const path = args[0] ?? 'index.html';
@@ -42,7 +41,7 @@ await page.waitForTimeout(waitAt >= 0 ? Number(args[waitAt + 1]) : 5000);
 const buf = await browser.stopTracing();
 await browser.close();
 await site.close();
-const events = (JSON.parse(buf.toString()) as { traceEvents: Ev[] }).traceEvents;
+const events = (JSON.parse(buf.toString()) as { traceEvents: TraceEvent[] }).traceEvents;
 const main = pageMainThread(events, site.url) ?? '';
 const onMain = eventsOn(events, main);
 const tasks = onMain.filter((e) => e.name === 'RunTask' && e.dur! > (Number(process.env.TRACE_MIN_MS ?? 30) * 1000));
@@ -69,7 +68,7 @@ if (process.env.TRACE_JS) {
     for (let p: number | undefined = id; p !== undefined; p = parentOf.get(p)) out.push(nodes.get(p) ?? `node ${p}`);
     return [...new Set(out)];
   };
-  type P = Ev & { id?: string; args?: { data?: { startTime?: number; cpuProfile?: { nodes?: { id: number; callFrame: { functionName: string; url: string; lineNumber: number } }[]; samples?: number[] }; timeDeltas?: number[] } } };
+  type P = TraceEvent & { id?: string; args?: { data?: { startTime?: number; cpuProfile?: { nodes?: { id: number; callFrame: { functionName: string; url: string; lineNumber: number } }[]; samples?: number[] }; timeDeltas?: number[] } } };
   // The main thread's profile is the 'Profile' event on its thread; its chunks come from the sampler's thread with the same id.
   const profile = (events as P[]).find((e) => e.name === 'Profile' && e.pid === pid && e.tid === tid);
   let ts = profile?.args?.data?.startTime ?? 0;
@@ -95,13 +94,13 @@ for (const t of tasks.sort((a, b) => b.dur! - a.dur!).slice(0, 25)) {
       by.set(k, (by.get(k) ?? 0) + e.dur!);
   }
   const parts = [...by].sort((a, b) => b[1] - a[1]).slice(0, 6).map(([k, d]) => `${k} ${(d / 1000).toFixed(0)}`).join(', ');
+  // tdur: the thread's CPU time in the task (wall time minus the time the machine ran something else).
+  console.log(`${(t.dur! / 1000).toFixed(0).padStart(5)} ms at ${((t.ts - t0) / 1000).toFixed(0).padStart(6)} ms (CPU ${((t.tdur ?? t.dur!) / 1000).toFixed(0)}): ${parts}`);
   // TRACE_EVENTS=1: the longest events inside (what a task whose CPU time is far below its wall time waited in).
   if (process.env.TRACE_EVENTS) {
     const longest = inside.filter((e) => e.dur! > 5000).sort((a, b) => b.dur! - a.dur!).slice(0, 10);
     console.log(`        events: ${longest.map((e) => `${e.name} ${(e.dur! / 1000).toFixed(0)} (CPU ${((e.tdur ?? e.dur!) / 1000).toFixed(0)})`).join('; ')}`);
   }
-  // tdur: the thread's CPU time in the task (wall time minus the time the machine ran something else).
-  console.log(`${(t.dur! / 1000).toFixed(0).padStart(5)} ms at ${((t.ts - t0) / 1000).toFixed(0).padStart(6)} ms (CPU ${((t.tdur ?? t.dur!) / 1000).toFixed(0)}): ${parts}`);
   if (samples.length) {
     const fns = new Map<string, number>();
     const mine = samples.filter((s) => s.ts >= t.ts && s.ts <= t.ts + t.dur!);
