@@ -136,6 +136,9 @@ function angle(y: number, x: number): number {
  */
 const DIRECT_THETA3_ABOVE = 0.125;
 
+/** quatToEulerTaitBryan's two atan2 arguments (y, x for θ1, then for θ3). */
+const twoAtan = new Float64Array(4);
+
 /**
  * decompose's working numbers: the three atan2 arguments y, x (θ2, θ1, θ3 away from the lock) at 0..5, the
  * lock measure (cos θ2, resp. sin θ2) at 6 and the three atan2 at 7..9. The steps pass them in this array,
@@ -439,31 +442,40 @@ function quatToEulerItems(
 
 /**
  * quatToEulerItems for a Tait–Bryan order (r the third axis, e the parity of (p, q, r)): decompose's
- * formulas written out for the common case, cos θ2 ≥ 1/8, with θ2 = asin(e m_pr) there instead of
- * atan2(e m_pr, cos θ2). asin is accurate there (it amplifies the rounding of m_pr by 1/cos θ2 ≤ 8, a few
- * ulps; the round-trip and scipy tests hold as before) and costs about half an atan2, the largest single
- * cost of this loop; θ1 and θ3 by `Math.atan2`, since arcTan2 inlined twice here exceeds the compiler's
- * inlining budget, and not inlined it boxes its numbers (this loop ran ~1.25× faster than one calling
- * decompose per item, interleaved runs on 1e6 items). Nearer the lock, decompose.
+ * formulas written out for the common case, cos θ2 ≥ 1/8, straight from the quaternion. With a, b, c the
+ * components of q along axes p, q, r and s = 2/‖q‖², the five entries of report B.3's matrix that the case
+ * needs are m_pr = s(ac + e wb), m_qr = s(bc − e wa), m_rr = 1 − s(a² + b²), m_pq = s(ab − e wc) and
+ * m_pp = 1 − s(b² + c²), so θ2 = asin(s(e ac + wb)) (asin instead of atan2(e m_pr, cos θ2): accurate
+ * there, it amplifies the rounding of m_pr by 1/cos θ2 ≤ 8, a few ulps, and costs about half an atan2),
+ * θ1 = atan2(s(wa − e bc), m_rr) and θ3 = atan2(s(wc − e ab), m_pp). The two atan2 are the largest cost of
+ * this loop; they go through one inlined {@link arcTan2} in a loop of two, since two inlined copies exceed
+ * the compiler's inlining budget and a call it does not inline boxes every number it passes. On 1e6
+ * items, interleaved runs: the matrix written out and `Math.atan2` twice ran at 0.90× three.js's
+ * `Euler.setFromQuaternion`, the matrix with the one arcTan2 at 1.09×, this at about 1.3×. Nearer the lock,
+ * or for a q whose 2/‖q‖² overflows, the matrix ({@link quatToMatrixFlat}, which rescales) and decompose.
  */
 function quatToEulerTaitBryan(
   out: Float64Array, q: Float64Array, count: number, p: number, a2: number, r: number, e: number, zeroFirst: boolean, i1: number, i3: number,
 ): number {
-  const m = itemM;
-  const P = 3 * p, Q = 3 * a2, R = 3 * r;
+  const y = twoAtan;
+  const A = 1 + p, B = 1 + a2, C = 1 + r;
   for (let i = 0, qo = 0, o = 0; i < count; i++, qo += 4, o += 3) {
-    if (!itemMatrix(q, qo)) return i;
-    const mqr = m[Q + r]!, mrr = m[R + r]!;
-    // As decompose's vectorLength: the entries of a rotation are at most 1, and a sum of squares too small
-    // for Math.sqrt's accuracy is far below 1/8, where decompose takes over.
-    const cos2 = Math.sqrt(mqr * mqr + mrr * mrr);
-    if (cos2 >= DIRECT_THETA3_ABOVE) {
-      out[o + 1] = Math.asin(e * m[P + r]!) + 0;
-      out[o + i1] = principal(Math.atan2(-e * mqr, mrr));
-      out[o + i3] = principal(Math.atan2(-e * m[P + a2]!, m[P + p]!));
-    } else {
-      decompose(m, p, a2, r, zeroFirst, out, o, i1, i3);
+    const w = q[qo]!, a = q[qo + A]!, b = q[qo + B]!, c = q[qo + C]!;
+    const s = 2 / (w * w + a * a + b * b + c * c);
+    if (s > 0 && s < Infinity) {
+      const sa = s * a, sb = s * b, sw = s * w;
+      const y1 = sw * a - e * (sb * c), x1 = 1 - (sa * a + sb * b);
+      // As decompose's vectorLength: these are entries of a rotation, at most 1, and a sum of squares too
+      // small for Math.sqrt's accuracy is far below 1/8, where decompose takes over.
+      if (Math.sqrt(y1 * y1 + x1 * x1) >= DIRECT_THETA3_ABOVE) {
+        out[o + 1] = Math.asin(e * (sa * c) + sw * b) + 0;
+        y[0] = y1; y[1] = x1; y[2] = sw * c - e * (sa * b); y[3] = 1 - (sb * b + s * c * c);
+        for (let k = 0; k < 4; k += 2) out[o + (k === 0 ? i1 : i3)] = angle(y[k]!, y[k + 1]!);
+        continue;
+      }
     }
+    if (!itemMatrix(q, qo)) return i;
+    decompose(itemM, p, a2, r, zeroFirst, out, o, i1, i3);
   }
   return -1;
 }
