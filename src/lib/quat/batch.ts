@@ -149,12 +149,10 @@ export function matrixToQuatBatch(out: Float64Array, m: Float64Array, count: num
   checkLength('matrixToQuatBatch', 'out', out, 4, count);
   checkLength('matrixToQuatBatch', 'm', m, 9, count);
   // Any ±∞ or NaN entry reaches at least one output component as NaN (∞ · 0 or ∞ − ∞), and the output of a
-  // finite matrix is unit: the sum of all components is NaN exactly when some matrix had a non-finite entry.
+  // finite matrix is unit: the sum of what matrixToQuatFlat returns is NaN exactly when some matrix had a
+  // non-finite entry.
   let acc = 0;
-  for (let mo = 0, o = 0, end = 4 * count; o < end; mo += 9, o += 4) {
-    matrixToQuatFlat(m, mo, out, o);
-    acc += out[o] + out[o + 1] + out[o + 2] + out[o + 3];
-  }
+  for (let mo = 0, o = 0, end = 4 * count; o < end; mo += 9, o += 4) acc += matrixToQuatFlat(m, mo, out, o);
   if (acc !== acc) {
     for (let i = 0; i < count; i++) {
       const sum = out[4 * i] + out[4 * i + 1] + out[4 * i + 2] + out[4 * i + 3];

@@ -9,7 +9,9 @@ import type { Quat } from './types.ts';
  */
 export function canonicalSign(w: number, x: number, y: number, z: number): 1 | -1 {
   const lead = w !== 0 ? w : x !== 0 ? x : y !== 0 ? y : z;
-  return lead < 0 ? -1 : 1;
+  // Arithmetic on the comparison, not a branch: the sign of unrelated quaternions is a coin toss, which a
+  // branch mispredicts half the time (matrixToQuatBatch ran measurably faster this way).
+  return (1 - 2 * +(lead < 0)) as 1 | -1;
 }
 
 /**

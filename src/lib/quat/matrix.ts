@@ -118,6 +118,12 @@ export function quatToMatrixFlat(w: number, x: number, y: number, z: number, m: 
   return true;
 }
 
+/** matrixToQuatFlat's ten parts of 4 × pivot × q (see there). */
+const pivotParts = new Float64Array(10);
+
+/** For pivot k (w, x, y, z), the places in pivotParts of 4 × pivot × [w, x, y, z]. */
+const PIVOT_ROW = new Int32Array([0, 4, 5, 6, 4, 1, 7, 8, 5, 7, 2, 9, 6, 8, 9, 3]);
+
 /**
  * The conversion kernel of {@link matrixToQuat}: the unit quaternion [w, x, y, z] of the rotation matrix
  * stored row-major as the 9 numbers m[mo], …, m[mo + 8], written to out[oo], …, out[oo + 3].
@@ -134,11 +140,15 @@ export function quatToMatrixFlat(w: number, x: number, y: number, z: number, m: 
  * Sign: the report picks the positive root for w; here the result is the canonical one of ±q
  * ({@link canonical}: w ≥ 0, and for an exact 180° turn, w = 0, the first non-zero of x, y, z positive),
  * the same rule as `toAxisAngle`.
+ *
+ * Returns f (w + x + y + z) of the parts and their scale f, NaN exactly when an output component is (a part
+ * NaN, or infinite and scaled by 0: a non-finite entry): the batch sums these, from registers, instead of
+ * reading its outputs back (which cost it about 10%).
  */
-export function matrixToQuatFlat(m: ArrayLike<number>, mo: number, out: Float64Array, oo: number): void {
-  const m00 = m[mo], m01 = m[mo + 1], m02 = m[mo + 2];
-  const m10 = m[mo + 3], m11 = m[mo + 4], m12 = m[mo + 5];
-  const m20 = m[mo + 6], m21 = m[mo + 7], m22 = m[mo + 8];
+export function matrixToQuatFlat(m: ArrayLike<number>, mo: number, out: Float64Array, oo: number): number {
+  const m00 = m[mo]!, m01 = m[mo + 1]!, m02 = m[mo + 2]!;
+  const m10 = m[mo + 3]!, m11 = m[mo + 4]!, m12 = m[mo + 5]!;
+  const m20 = m[mo + 6]!, m21 = m[mo + 7]!, m22 = m[mo + 8]!;
   const tr = m00 + m11 + m22;
   let w: number, x: number, y: number, z: number;
   if (tr >= m00 && tr >= m11 && tr >= m22) {
@@ -167,6 +177,7 @@ export function matrixToQuatFlat(m: ArrayLike<number>, mo: number, out: Float64A
   out[oo + 1] = x * f;
   out[oo + 2] = y * f;
   out[oo + 3] = z * f;
+  return f * (w + x + y + z);
 }
 
 /** How far m is from a rotation: the largest entry of |mᵀm − I| and the determinant (1 for a rotation). */
