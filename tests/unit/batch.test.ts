@@ -57,6 +57,33 @@ describe('batch == tuple', () => {
     );
   });
 
+  it('rotate and rotateBatch rotate by q/‖q‖ for q of any finite size, bit for bit alike, never NaN or ∞', () => {
+    // ‖q‖ from 1e-300 to 1e300 and vectors up to 1e10 long: 2/‖q‖² overflowed below ‖q‖ ≈ 1e-154 (NaN), the
+    // formula's products overflowed for ‖q‖ = 1e150 with a long vector (∞), and the batch form refused
+    // ‖q‖² = ∞, which the tuple form normalized.
+    const scale = fc.constantFrom(1e-300, 1e-200, 1e-160, 1e-154, 1e-120, 1e120, 1e150, 1e160, 1e200, 1e300);
+    const vecScale = fc.constantFrom(1, 1e-10, 1e10);
+    fc.assert(
+      fc.property(items(fc.tuple(unitQuat, scale, point, vecScale)), (cases) => {
+        const qs = cases.map(([u, k]) => u.map((c) => c * k) as Quat);
+        const vs = cases.map(([, , r, m]) => r.map((c) => c * m) as Vec3);
+        const out = new Float64Array(3 * cases.length);
+        rotateBatch(out, flat(qs), flat(vs), cases.length);
+        cases.forEach(([u, , , m], i) => {
+          const t = rotate(qs[i]!, vs[i]!);
+          expect(maxDiff(item(out, i, 3), t)).toBe(0);
+          // The rotation of the unit quaternion itself, to rounding of the vector's length.
+          const ref = rotate(u, vs[i]!);
+          for (let k = 0; k < 3; k++) {
+            expect(Number.isFinite(t[k])).toBe(true);
+            expect(Math.abs(t[k]! - ref[k]!)).toBeLessThanOrEqual(1e-14 * m * (1 + Math.abs(ref[k]!) / m));
+          }
+        });
+      }),
+      fcOptions,
+    );
+  });
+
   it('logBatch equals log bit for bit, near the identity and w = −1 included', () => {
     fc.assert(
       fc.property(items(fc.oneof(unitQuat, anyQuat)), (qs) => {

@@ -17,7 +17,7 @@ import { describeValue } from './check.ts';
 import { InputError } from './errors.ts';
 import { sincOf, vectorLength } from './explog.ts';
 import { matrixToQuatFlat } from './matrix.ts';
-import { twoOverNormSq } from './rotation.ts';
+import { ROTATE_NORM_SQ_MAX, ROTATE_NORM_SQ_MIN, rotate, twoOverNormSq } from './rotation.ts';
 import { arcTan2, sinCos } from './trig.ts';
 
 /** InputError unless count is a non-negative integer. */
@@ -52,19 +52,31 @@ export function mulBatch(out: Float64Array, a: Float64Array, b: Float64Array, co
 
 /**
  * out_i = v_i rotated by q_i, the vector part of q [0, v] q⁻¹ (report prop. 21), the same expression as
- * `rotate`, r + (2/‖q‖²)(w t + u × t) with t = u × r: exact for unit q, the rotation of q/‖q‖ otherwise. A zero or non-finite q_i is an InputError.
- * `out` holds 3 numbers per item.
+ * `rotate`, r + (2/‖q‖²)(w t + u × t) with t = u × r: exact for unit q, the rotation of q/‖q‖ otherwise (a q_i
+ * far from unit length is divided by its norm first, as in `rotate`). A zero or non-finite q_i is an
+ * InputError. `out` holds 3 numbers per item.
  */
 export function rotateBatch(out: Float64Array, q: Float64Array, v: Float64Array, count: number): Float64Array {
   checkCount('rotateBatch', count);
   checkLength('rotateBatch', 'out', out, 3, count);
   checkLength('rotateBatch', 'q', q, 4, count);
   checkLength('rotateBatch', 'v', v, 3, count);
-  for (let i = 0, qo = 0, vo = 0; i < count; i++, qo += 4, vo += 3) {
-    const w = q[qo], x = q[qo + 1], y = q[qo + 2], z = q[qo + 3];
-    const a = v[vo], b = v[vo + 1], c = v[vo + 2];
+  for (let i = rotateItems(out, q, v, 0, count); i >= 0; i = rotateItems(out, q, v, i + 1, count)) rotateFarFromUnit(out, q, v, i);
+  return out;
+}
+
+/**
+ * rotateBatch's loop from item `start`: stops at the first q_i far from unit length and returns its index
+ * (−1 when all are done). Such items are rare, and leaving the loop for them keeps it as fast as it was
+ * with only a zero/non-finite check (a call or a rescale inside it cost about 10%).
+ */
+function rotateItems(out: Float64Array, q: Float64Array, v: Float64Array, start: number, count: number): number {
+  const lo = ROTATE_NORM_SQ_MIN, hi = ROTATE_NORM_SQ_MAX;
+  for (let i = start, qo = 4 * start, vo = 3 * start; i < count; i++, qo += 4, vo += 3) {
+    const w = q[qo]!, x = q[qo + 1]!, y = q[qo + 2]!, z = q[qo + 3]!;
+    const a = v[vo]!, b = v[vo + 1]!, c = v[vo + 2]!;
     const n2 = w * w + x * x + y * y + z * z;
-    if (!(n2 > 0 && n2 < Infinity)) throw new InputError(`rotateBatch: quaternion ${i} is not a rotation (norm² = ${n2})`);
+    if (!(n2 > lo && n2 < hi)) return i;
     const s = twoOverNormSq(n2);
     const tx = y * c - z * b;
     const ty = z * a - x * c;
@@ -73,7 +85,19 @@ export function rotateBatch(out: Float64Array, q: Float64Array, v: Float64Array,
     out[vo + 1] = b + s * (w * ty + (z * tx - x * tz));
     out[vo + 2] = c + s * (w * tz + (x * ty - y * tx));
   }
-  return out;
+  return -1;
+}
+
+/**
+ * rotateBatch's item i when ‖q_i‖² is outside [ROTATE_NORM_SQ_MIN, ROTATE_NORM_SQ_MAX]: as `rotate` (and its
+ * checkRotationQuat), by `rotate` itself on q_i/‖q_i‖, or an InputError for a zero or non-finite q_i. A function
+ * of its own, so that the main loop keeps its constants.
+ */
+function rotateFarFromUnit(out: Float64Array, q: Float64Array, v: Float64Array, i: number): void {
+  const qo = 4 * i, vo = 3 * i;
+  const n = Math.hypot(q[qo]!, q[qo + 1]!, q[qo + 2]!, q[qo + 3]!);
+  if (!(n > 0 && n < Infinity)) throw new InputError(`rotateBatch: quaternion ${i} is not a rotation (norm ${n})`);
+  out.set(rotate([q[qo]! / n, q[qo + 1]! / n, q[qo + 2]! / n, q[qo + 3]! / n], [v[vo]!, v[vo + 1]!, v[vo + 2]!]), vo);
 }
 
 /** expBatch's sin θ and cos θ (sinCos's output). */

@@ -17,18 +17,33 @@ export function twoOverNormSq(n2: number): number {
 }
 
 /**
+ * The ‖q‖² between which `rotate` and `rotateBatch` use q as it is. Outside, q is first divided by its
+ * norm (Math.hypot, which neither overflows nor underflows): otherwise 2/‖q‖² overflows for ‖q‖ below
+ * about 1e-154 (a NaN result: ∞ · 0) and the products of the formula overflow for a large q and v (‖q‖ =
+ * 1e150 and a vector of length 1e10 gave ∞), and the tuple and batch forms treated ‖q‖² = ∞ differently.
+ */
+export const ROTATE_NORM_SQ_MIN = 2 ** -500;
+export const ROTATE_NORM_SQ_MAX = 2 ** 500;
+
+/**
  * Rotates the vector r by q: the vector part of q [0, r] q⁻¹ (report prop. 21), a rotation of 2θ about n
  * for q = [cos θ, sin θ n]. The report expands it as ((w² − u·u) r + 2 (u·r) u + 2w (u × r)) / ‖q‖²; with
  * w² = ‖q‖² − u·u and u × (u × r) = (u·r) u − (u·u) r this is
  * r′ = r + (2/‖q‖²) (w t + u × t),  t = u × r,
  * the same vector in about half the multiplications. The division by ‖q‖² makes any non-zero multiple of a
- * unit q give the same rotation (prop. 18). Throws an InputError for the zero quaternion or a non-finite one.
+ * unit q give the same rotation (prop. 18); a q far from unit length is normalized first
+ * ({@link ROTATE_NORM_SQ_MIN}). Throws an InputError for the zero quaternion or a non-finite one.
  */
 export function rotate(q: Quat, r: Vec3): Vec3 {
-  const [w, x, y, z] = checkRotationQuat(q, 'rotate');
+  let [w, x, y, z] = checkRotationQuat(q, 'rotate');
   checkVec3(r, 'rotate', 'r');
   const [a, b, c] = r;
-  const n2 = w * w + x * x + y * y + z * z;
+  let n2 = w * w + x * x + y * y + z * z;
+  if (!(n2 > ROTATE_NORM_SQ_MIN && n2 < ROTATE_NORM_SQ_MAX)) {
+    const n = Math.hypot(w, x, y, z);
+    w /= n; x /= n; y /= n; z /= n;
+    n2 = w * w + x * x + y * y + z * z;
+  }
   const s = twoOverNormSq(n2);
   const tx = y * c - z * b;
   const ty = z * a - x * c;
