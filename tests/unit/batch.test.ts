@@ -65,8 +65,8 @@ describe('batch == tuple', () => {
     const vecScale = fc.constantFrom(1, 1e-10, 1e10);
     fc.assert(
       fc.property(items(fc.tuple(unitQuat, scale, point, vecScale)), (cases) => {
-        const qs = cases.map(([u, k]) => u.map((c) => c * k) as Quat);
-        const vs = cases.map(([, , r, m]) => r.map((c) => c * m) as Vec3);
+        const qs = cases.map(([u, k]): Quat => [u[0] * k, u[1] * k, u[2] * k, u[3] * k]);
+        const vs = cases.map(([, , r, m]): Vec3 => [r[0] * m, r[1] * m, r[2] * m]);
         const out = new Float64Array(3 * cases.length);
         rotateBatch(out, flat(qs), flat(vs), cases.length);
         cases.forEach(([u, , , m], i) => {
