@@ -9,8 +9,8 @@ import type { Quat } from './types.ts';
  */
 export function canonicalSign(w: number, x: number, y: number, z: number): 1 | -1 {
   const lead = w !== 0 ? w : x !== 0 ? x : y !== 0 ? y : z;
-  // Arithmetic on the comparison, not a branch: the sign of unrelated quaternions is a coin toss, which a
-  // branch mispredicts half the time (matrixToQuatBatch ran measurably faster this way).
+  // Arithmetic on the comparison, not a branch: the sign of unrelated quaternions (matrixToQuatBatch's
+  // items) is a coin toss, which a branch mispredicts half the time.
   return (1 - 2 * +(lead < 0)) as 1 | -1;
 }
 

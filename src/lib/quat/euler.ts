@@ -454,7 +454,7 @@ function quatToEulerItems(
  * this loop; they go through one inlined {@link arcTan2} in a loop of two, since two inlined copies exceed
  * the compiler's inlining budget and a call it does not inline boxes every number it passes. On 1e6
  * items, interleaved runs: the matrix written out and `Math.atan2` twice ran at 0.90× three.js's
- * `Euler.setFromQuaternion`, the matrix with the one arcTan2 at 1.09×, this at about 1.3×. Nearer the lock,
+ * `Euler.setFromQuaternion`, the matrix with the one arcTan2 at 1.09×, this at 1.2–1.27×. Nearer the lock,
  * or for a q whose 2/‖q‖² overflows, the matrix ({@link quatToMatrixFlat}, which rescales) and decompose.
  */
 function quatToEulerTaitBryan(

@@ -118,12 +118,6 @@ export function quatToMatrixFlat(w: number, x: number, y: number, z: number, m: 
   return true;
 }
 
-/** matrixToQuatFlat's ten parts of 4 × pivot × q (see there). */
-const pivotParts = new Float64Array(10);
-
-/** For pivot k (w, x, y, z), the places in pivotParts of 4 × pivot × [w, x, y, z]. */
-const PIVOT_ROW = new Int32Array([0, 4, 5, 6, 4, 1, 7, 8, 5, 7, 2, 9, 6, 8, 9, 3]);
-
 /**
  * The conversion kernel of {@link matrixToQuat}: the unit quaternion [w, x, y, z] of the rotation matrix
  * stored row-major as the 9 numbers m[mo], …, m[mo + 8], written to out[oo], …, out[oo + 3].
