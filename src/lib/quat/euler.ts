@@ -168,8 +168,10 @@ function decompose(
   const proper = s === p;
   atanArguments(m, p, q, r, e, proper, work);
   // One call site of arcTan2 for the three angles: with three sites the compiler's inlining budget runs out,
-  // and a call that is not inlined boxes the numbers it passes.
-  for (let k = 0; k < 3; k++) work[7 + k] = angle(work[2 * k]!, work[2 * k + 1]!);
+  // and a call that is not inlined boxes the numbers it passes. Near the lock nearLock finds θ3 itself, so
+  // row p's θ3 (the third) is not computed there.
+  const angles = work[6]! >= DIRECT_THETA3_ABOVE ? 3 : 2;
+  for (let k = 0; k < angles; k++) work[7 + k] = angle(work[2 * k]!, work[2 * k + 1]!);
   finishAngles(m, p, q, r, e, proper, zeroFirst, work, out, oo, i1, i3);
 }
 
@@ -468,9 +470,9 @@ function quatToEulerTaitBryan(
     if (s > 0 && s < Infinity) {
       const sa = s * a, sb = s * b, sw = s * w;
       const y1 = sw * a - e * (sb * c), x1 = 1 - (sa * a + sb * b);
-      // As decompose's vectorLength: these are entries of a rotation, at most 1, and a sum of squares too
-      // small for Math.sqrt's accuracy is far below 1/8, where decompose takes over.
-      if (Math.sqrt(y1 * y1 + x1 * x1) >= DIRECT_THETA3_ABOVE) {
+      // cos θ2 ≥ 1/8 as its square, without the square root: these are entries of a rotation, at most 1,
+      // so the sum of squares neither overflows nor, where it matters, underflows.
+      if (y1 * y1 + x1 * x1 >= DIRECT_THETA3_ABOVE * DIRECT_THETA3_ABOVE) {
         out[o + 1] = Math.asin(e * (sa * c) + sw * b) + 0;
         y[0] = y1; y[1] = x1; y[2] = sw * c - e * (sa * b); y[3] = 1 - (sb * b + s * c * c);
         for (let k = 0, j = o + i1; k < 4; k += 2, j = o + i3) out[j] = angle(y[k]!, y[k + 1]!);
