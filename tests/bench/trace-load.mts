@@ -18,7 +18,6 @@ import { CHROMIUM, CHROMIUM_ARGS } from '../browser/harness.ts';
 import { serveStatic } from './serve.ts';
 import { eventsOn, pageMainThread, type TraceEvent } from './trace.ts';
 
-
 const args = process.argv.slice(2);
 const path = args[0] ?? 'index.html';
 const distAt = args.indexOf('--dist');

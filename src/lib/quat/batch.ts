@@ -17,7 +17,7 @@ import { describeValue } from './check.ts';
 import { InputError } from './errors.ts';
 import { sincOf, vectorLength } from './explog.ts';
 import { matrixToQuatFlat } from './matrix.ts';
-import { ROTATE_NORM_SQ_MAX, ROTATE_NORM_SQ_MIN, rotate, twoOverNormSq } from './rotation.ts';
+import { ROTATE_NORM_SQ_MAX, ROTATE_NORM_SQ_MIN, twoOverNormSq } from './rotation.ts';
 import { arcTan2, sinCos } from './trig.ts';
 
 /** InputError unless count is a non-negative integer. */
@@ -88,16 +88,24 @@ function rotateItems(out: Float64Array, q: Float64Array, v: Float64Array, start:
   return -1;
 }
 
+/** rotateFarFromUnit's q_i/‖q_i‖, v_i and result. */
+const farQ = new Float64Array(4);
+const farV = new Float64Array(3);
+const farOut = new Float64Array(3);
+
 /**
  * rotateBatch's item i when ‖q_i‖² is outside [ROTATE_NORM_SQ_MIN, ROTATE_NORM_SQ_MAX]: as `rotate` (and its
- * checkRotationQuat), by `rotate` itself on q_i/‖q_i‖, or an InputError for a zero or non-finite q_i. A function
- * of its own, so that the main loop keeps its constants.
+ * checkRotationQuat), the loop's own formula on q_i/‖q_i‖, or an InputError for a zero or non-finite q_i.
+ * A function of its own, so that the main loop keeps its constants.
  */
 function rotateFarFromUnit(out: Float64Array, q: Float64Array, v: Float64Array, i: number): void {
   const qo = 4 * i, vo = 3 * i;
   const n = Math.hypot(q[qo]!, q[qo + 1]!, q[qo + 2]!, q[qo + 3]!);
   if (!(n > 0 && n < Infinity)) throw new InputError(`rotateBatch: quaternion ${i} is not a rotation (norm ${n})`);
-  out.set(rotate([q[qo]! / n, q[qo + 1]! / n, q[qo + 2]! / n, q[qo + 3]! / n], [v[vo]!, v[vo + 1]!, v[vo + 2]!]), vo);
+  for (let k = 0; k < 4; k++) farQ[k] = q[qo + k]! / n;
+  for (let k = 0; k < 3; k++) farV[k] = v[vo + k]!;
+  rotateItems(farOut, farQ, farV, 0, 1);
+  out.set(farOut, vo);
 }
 
 /** expBatch's sin θ and cos θ (sinCos's output). */
