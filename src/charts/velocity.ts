@@ -1,7 +1,7 @@
 /** The angular-velocity graph of report section 5.2: V(q_i) of eq. 5.1 against the frame index, one line per method. */
-import { axisBottom, axisLeft, line, max, pointer, scaleLinear, select, symbolAsterisk } from 'd3';
+import { axisBottom, axisLeft, max, pointer, scaleLinear, select, symbolAsterisk } from 'd3';
 import type { Selection } from 'd3';
-import { decimateToPixels } from './decimate.ts';
+import { decimateToPixels, linearMap, pixelLinePath } from './decimate.ts';
 import { formatNumber } from './format.ts';
 import { watchWidth } from './width.ts';
 
@@ -240,6 +240,9 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
 
     // Each line at pixel resolution (decimate.ts): a few points per pixel column, however many frames.
     // A line's path is rebuilt only when its values or the scales changed (a Spring iterate changes one).
+    // The scales as plain maps (the same numbers), for the 5,000 frames of each line.
+    const px = linearMap(x);
+    const py = linearMap(y);
     linesG
       .selectAll<SVGPathElement, VelocitySeries>('path')
       .data(data.series, (s) => (s as VelocitySeries).name)
@@ -251,12 +254,8 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
         if (el.getAttribute('data-method') !== s.name) el.setAttribute('data-method', s.name);
         if (last && last.values === s.values && last.scales === axesKey) return;
         const v = s.values;
-        const path = line<number>()
-          .digits(1)
-          .defined((j) => j >= 0)
-          .x((j) => x(j + 1))
-          .y((j) => y(v[j]));
-        el.setAttribute('d', path(decimateToPixels(v, (j) => x(j + 1))) ?? '');
+        const toPx = (j: number) => px(j + 1);
+        el.setAttribute('d', pixelLinePath(v, decimateToPixels(v, toPx), toPx, py));
         el.__drawn = { values: v, scales: axesKey, color: s.color };
       });
 
