@@ -9,7 +9,9 @@
  *   (TRACE_MIN_MS=10: list tasks over 10 ms; TRACE_LAYOUTS=1: also the longest layouts and their object counts;
  *    TRACE_JS=1: under each task, the functions its JavaScript samples were in, by self time (TRACE_JS=total:
  *    inclusive of what they called); TRACE_WARM=N: load the page N times before the traced load; TRACE_EVENTS=1:
- *    the longest trace events inside each task, with their CPU time; a non-minified
+ *    the longest trace events inside each task, with their CPU time; TRACE_SORT=cpu: the tasks with the most CPU time
+ *    first, each kind of work as wall/CPU ms; TRACE_WIDTH=1280: a desktop viewport
+ *    (1280 × 900, no touch) instead of the phone's; a non-minified
  *    build names them: `npx vite build --minify false --outDir DIR`)
  */
 import { resolve } from 'node:path';
@@ -32,7 +34,12 @@ for (let i = 0; i < Number(process.env.TRACE_WARM ?? 0); i++) {
   await p.waitForTimeout(waitAt >= 0 ? Number(args[waitAt + 1]) : 5000);
   await p.close();
 }
-const ctx = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 1, isMobile: true, hasTouch: true });
+const desktop = Number(process.env.TRACE_WIDTH ?? 390) > 600;
+const ctx = await browser.newContext(
+  desktop
+    ? { viewport: { width: Number(process.env.TRACE_WIDTH), height: 900 }, deviceScaleFactor: 1 }
+    : { viewport: { width: 390, height: 844 }, deviceScaleFactor: 1, isMobile: true, hasTouch: true },
+);
 const page = await ctx.newPage();
 await browser.startTracing(page, { categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline', 'v8.execute', 'blink', 'gpu', ...(process.env.TRACE_JS ? ['disabled-by-default-v8.cpu_profiler'] : [])] });
 await page.goto(site.url + path, { waitUntil: 'load' });
@@ -43,7 +50,11 @@ await site.close();
 const events = (JSON.parse(buf.toString()) as { traceEvents: TraceEvent[] }).traceEvents;
 const main = pageMainThread(events, site.url) ?? '';
 const onMain = eventsOn(events, main);
-const tasks = onMain.filter((e) => e.name === 'RunTask' && e.dur! > (Number(process.env.TRACE_MIN_MS ?? 30) * 1000));
+// TRACE_SORT=cpu: the tasks over TRACE_MIN_MS of CPU time, most CPU first (what a task costs wherever it
+// waited), each kind of work inside as wall/CPU; by default the tasks over TRACE_MIN_MS of wall time.
+const byCpu = process.env.TRACE_SORT === 'cpu';
+const time = (e: TraceEvent) => (byCpu ? (e.tdur ?? e.dur!) : e.dur!);
+const tasks = onMain.filter((e) => e.name === 'RunTask' && time(e) > Number(process.env.TRACE_MIN_MS ?? 30) * 1000);
 const KINDS: Record<string, string> = {
   EvaluateScript: 'script', FunctionCall: 'script', 'v8.compile': 'compile', TimerFire: 'script', FireAnimationFrame: 'rAF',
   UpdateLayoutTree: 'style', Layout: 'layout', ParseHTML: 'parse', Paint: 'paint', PrePaint: 'prepaint', Layerize: 'layerize',
@@ -84,15 +95,24 @@ if (process.env.TRACE_JS) {
     });
   }
 }
-for (const t of tasks.sort((a, b) => b.dur! - a.dur!).slice(0, 25)) {
+for (const t of tasks.sort((a, b) => time(b) - time(a)).slice(0, 25)) {
   const inside = onMain.filter((e) => e !== t && e.ts >= t.ts && e.ts + e.dur! <= t.ts + t.dur!);
-  const by = new Map<string, number>();
+  const by = new Map<string, { wall: number; cpu: number }>();
   for (const e of inside) {
     const k = e.name === 'EvaluateScript' || e.name === 'FunctionCall' ? `script ${(e.args?.data?.url ?? '').split('/').pop()}` : KINDS[e.name];
-    if (k && (e.name === 'Layout' || e.name === 'UpdateLayoutTree' || e.name === 'ParseHTML' || e.name === 'EvaluateScript' || e.name === 'FunctionCall' || e.name === 'Paint'))
-      by.set(k, (by.get(k) ?? 0) + e.dur!);
+    if (k && (e.name === 'Layout' || e.name === 'UpdateLayoutTree' || e.name === 'ParseHTML' || e.name === 'EvaluateScript' || e.name === 'FunctionCall' || e.name === 'Paint')) {
+      const b = by.get(k) ?? { wall: 0, cpu: 0 };
+      b.wall += e.dur!;
+      b.cpu += e.tdur ?? e.dur!;
+      by.set(k, b);
+    }
   }
-  const parts = [...by].sort((a, b) => b[1] - a[1]).slice(0, 6).map(([k, d]) => `${k} ${(d / 1000).toFixed(0)}`).join(', ');
+  const ms = (us: number) => (us / 1000).toFixed(0);
+  const parts = [...by]
+    .sort((a, b) => (byCpu ? b[1].cpu - a[1].cpu : b[1].wall - a[1].wall))
+    .slice(0, 6)
+    .map(([k, d]) => `${k} ${ms(d.wall)}${byCpu ? `/${ms(d.cpu)}` : ''}`)
+    .join(', ');
   // tdur: the thread's CPU time in the task (wall time minus the time the machine ran something else).
   console.log(`${(t.dur! / 1000).toFixed(0).padStart(5)} ms at ${((t.ts - t0) / 1000).toFixed(0).padStart(6)} ms (CPU ${((t.tdur ?? t.dur!) / 1000).toFixed(0)}): ${parts}`);
   // TRACE_EVENTS=1: the longest events inside (what a task whose CPU time is far below its wall time waited in).
