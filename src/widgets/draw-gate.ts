@@ -13,9 +13,13 @@
  * only follow a drag (charts, the R), so that the view being dragged gets the machine.
  *
  * And every gate of the page shares one budget per animation frame ({@link FRAME_BUDGET_MS}): once the
- * frame's script has run that long, a gate whose turn comes draws in the next frame instead, and then
- * draws whatever that frame holds (it waits one frame at most). The first draw of an explorer (two
- * charts, the timeline, two 3-D views) or a heavy edit is then several short frames, not one long task.
+ * frame's script has run that long, a gate whose turn comes draws in a later frame instead. A frame
+ * draws its first gate, the others that start within the budget, and one gate that has already waited
+ * past it, whatever the budget says: with k gates waiting none waits more than k frames, even behind a
+ * view that spends every frame (the playing object), and a frame never holds more than two draws that
+ * overran the budget. The first draw of an explorer (two charts, the timeline, two 3-D views) or a heavy
+ * edit (the heaviest configuration: twelve curves of 5,000 frames, 200 keys) is then several short
+ * frames, not one long task: four waiting gates all drew in one frame before.
  */
 import { isSoftwareWebGL } from '../scene/webgl.ts';
 
@@ -26,17 +30,27 @@ import { isSoftwareWebGL } from '../scene/webgl.ts';
  */
 export const FRAME_BUDGET_MS = 8;
 
-/** The animation frame the gates are drawing in (its timestamp) and how many have drawn in it. */
+/**
+ * The animation frame the gates are drawing in (its timestamp), how many have drawn in it, and whether a
+ * gate that had waited for the budget has drawn in it.
+ */
 let frameStamp = Number.NaN;
 let drawsInFrame = 0;
+let waitedDrawn = false;
 
-/** True if a gate may draw in the frame of timestamp `t`: the first of the frame always may, later ones within the budget. */
-function frameHasRoom(t: number): boolean {
+/**
+ * True if a gate may draw in the frame of timestamp `t`: the first of the frame always may, later ones
+ * within the budget, and past it the first gate of the frame that has `waited` for an earlier one.
+ */
+function frameHasRoom(t: number, waited: boolean): boolean {
   if (t !== frameStamp) {
     frameStamp = t;
     drawsInFrame = 0;
+    waitedDrawn = false;
   }
-  return drawsInFrame === 0 || performance.now() - t < FRAME_BUDGET_MS;
+  const room = drawsInFrame === 0 || performance.now() - t < FRAME_BUDGET_MS || (waited && !waitedDrawn);
+  if (room && waited) waitedDrawn = true;
+  return room;
 }
 
 export class DrawGate {
@@ -53,7 +67,7 @@ export class DrawGate {
   #overdue = false;
   /** When the last draw ran (performance.now()). */
   #lastRun = -Infinity;
-  /** This draw already gave its turn to the frame budget once: it runs in the next frame it is due. */
+  /** This draw already gave its turn to the frame budget: past the budget, it may be its frame's one waited draw. */
   #deferred = false;
 
   /**
@@ -123,9 +137,10 @@ export class DrawGate {
       }, left);
       return;
     }
-    if (!this.#deferred && !frameHasRoom(frameTime)) {
-      // This frame's budget is spent by the gates before: draw in the next one, whatever it holds then
-      // (a view that draws every frame, as the playing object does, would otherwise always come first).
+    if (!frameHasRoom(frameTime, this.#deferred)) {
+      // This frame's budget is spent by the gates before (and its one waited draw, if this one has
+      // waited too): try the next frame, where having waited gives a turn past the budget (a view that
+      // draws every frame, as the playing object does, would otherwise always come first).
       this.#deferred = true;
       this.#frame = requestAnimationFrame((t) => {
         this.#frame = 0;

@@ -153,6 +153,28 @@ describe('DrawGate', () => {
     player.dispose();
   });
 
+  it('a frame draws one gate that has waited past the budget, not every one: k waiting gates, at most k frames', () => {
+    const { frame, pending } = manualFrames();
+    const drawn: string[][] = [];
+    const gate = (name: string) =>
+      new DrawGate(() => {
+        drawn[drawn.length - 1]!.push(name);
+        vi.advanceTimersByTime(FRAME_BUDGET_MS + 5);
+      }, () => false);
+    // Four heavy views asking in one frame (an edit of the heaviest configuration): each draw overruns the budget.
+    const gates = ['velocity', 'energy', 'sphere', 'timeline'].map(gate);
+    for (const g of gates) g.request();
+    const run = () => {
+      drawn.push([]);
+      frame();
+      vi.advanceTimersByTime(FRAME);
+    };
+    for (let k = 0; k < 5; k++) run();
+    // One heavy draw a frame: the first frame's first gate, then each frame the first that waited.
+    expect(drawn).toEqual([['velocity'], ['energy'], ['sphere'], ['timeline'], []]);
+    expect(pending()).toBe(0);
+  });
+
   it('flush draws a pending request at once; dispose forgets it', () => {
     const draws: number[] = [];
     const gate = new DrawGate(() => draws.push(performance.now()), () => true);
