@@ -90,7 +90,9 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
   if (ownsSvg) target.appendChild(svgEl);
   const svg = select(svgEl).attr('class', 'quat-chart quat-energy-chart').attr('role', 'img');
   svg.append('title').text(opts.title ?? 'Spring energy per iteration, log scale');
-  const root = svg.append('g');
+  // Hidden until the first draw places the axes and labels (they are created at the origin, on top of
+  // each other; a widget's first draw can come some frames after it is shown, draw-gate.ts).
+  const root = svg.append('g').attr('visibility', 'hidden');
   const gx = root.append('g').attr('class', 'axis axis-x');
   const gy = root.append('g').attr('class', 'axis axis-y');
   const xLabel = root.append('text').attr('class', 'axis-label').attr('text-anchor', 'middle').text('iteration');
@@ -116,7 +118,7 @@ export function createEnergyChart(target: HTMLElement | SVGSVGElement, opts: Ene
     if (measured < 0) return;
     const width = Math.max(200, measured || 400);
     svg.attr('width', width).attr('height', height).attr('viewBox', `0 0 ${width} ${height}`);
-    root.attr('transform', `translate(${MARGIN.left},${MARGIN.top})`);
+    root.attr('transform', `translate(${MARGIN.left},${MARGIN.top})`).attr('visibility', null);
     const w = width - MARGIN.left - MARGIN.right;
     const h = height - MARGIN.top - MARGIN.bottom;
     const pts = data.series.map(positivePoints);

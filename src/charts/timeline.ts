@@ -91,7 +91,8 @@ export function createTimelineChart(target: HTMLElement, opts: TimelineChartOpti
   const svgEl = document.createElementNS(SVG_NS, 'svg') as SVGSVGElement;
   target.append(svgEl);
   const svg = select(svgEl).attr('class', 'quat-chart quat-timeline').attr('height', HEIGHT);
-  const root = svg.append('g').attr('transform', `translate(${MARGIN.left},${MARGIN.top})`);
+  // Hidden until the first draw places the axis and its label (see energy.ts).
+  const root = svg.append('g').attr('transform', `translate(${MARGIN.left},${MARGIN.top})`).attr('visibility', 'hidden');
   const track = root.append('line').attr('class', 'track').attr('stroke', '#9aa3b1').attr('stroke-width', 2);
   const gx = root.append('g').attr('class', 'axis axis-x');
   const label = root.append('text').attr('class', 'axis-label').attr('text-anchor', 'middle');
@@ -109,6 +110,7 @@ export function createTimelineChart(target: HTMLElement, opts: TimelineChartOpti
     const known = opts.onResize && !force ? size.known : size.read();
     if (known < 0) return;
     drawn = true;
+    root.attr('visibility', null);
     width = Math.max(160, known || 480);
     svg.attr('width', width).attr('viewBox', `0 0 ${width} ${HEIGHT}`);
     const w = width - MARGIN.left - MARGIN.right;

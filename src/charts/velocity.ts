@@ -147,7 +147,8 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
   const svg = select(svgEl).attr('class', 'quat-chart quat-velocity-chart').attr('role', 'img');
   svg.append('title').text(opts.title ?? 'Angular velocity V(qᵢ) against frame index');
 
-  const root = svg.append('g');
+  // Hidden until the first draw places the axes, labels and legend (created at the origin; see energy.ts).
+  const root = svg.append('g').attr('visibility', 'hidden');
   const gx = root.append('g').attr('class', 'axis axis-x');
   const gy = root.append('g').attr('class', 'axis axis-y');
   const xLabel = root.append('text').attr('class', 'axis-label').attr('text-anchor', 'middle').text('frame i');
@@ -210,7 +211,7 @@ export function createVelocityChart(target: HTMLElement | SVGSVGElement, opts: V
     // The legend first: a legend wider than the plot wraps into rows, and each further row takes
     // LEGEND_ROW of the plot's height (the rows stay above the plot, clear of the y axis's labels).
     const top = MARGIN.top + LEGEND_ROW * (drawLegend(w) - 1);
-    root.attr('transform', `translate(${MARGIN.left},${top})`);
+    root.attr('transform', `translate(${MARGIN.left},${top})`).attr('visibility', null);
     const h = height - top - MARGIN.bottom;
     const n = frameCount();
     let vmax = 0;
