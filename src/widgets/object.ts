@@ -18,6 +18,8 @@ const OMEGA_LENGTH = 1.45;
 
 /** Playback rate at speed 1: frames of the curve per second. */
 const BASE_FPS = 60;
+/** Longest wait, ms from the view's start, of an autoplay for the page to settle (`autoplayWhenSettled`). */
+const AUTOPLAY_LATEST_MS = 3000;
 
 export class QuatObjectElement extends QuatElement {
   static override get observedAttributes(): string[] {
@@ -45,6 +47,8 @@ export class QuatObjectElement extends QuatElement {
   #webgl: boolean | undefined;
   #ro: ResizeObserver | undefined;
   #autoplayPending = true;
+  /** Stops an autoplay still waiting for the page to settle (`autoplayWhenSettled`). */
+  #autoplayCancel: (() => void) | undefined;
   /** Frames drawn by playback since the last reset (the benchmark reads it). */
   framesDrawn = 0;
 
@@ -243,8 +247,48 @@ export class QuatObjectElement extends QuatElement {
     }
     this.showFrame();
     const autoplay = this.getAttribute('autoplay') !== 'off';
-    if (this.#autoplayPending && autoplay && !this.reducedMotion()) this.playPlayback();
+    if (this.#autoplayPending && autoplay && !this.reducedMotion()) this.autoplayWhenSettled();
     this.#autoplayPending = false;
+  }
+
+  /**
+   * Autoplay, once the page has settled: when the widget's curves are all final (Spring's included, or
+   * failed), at the browser's next idle moment, and at the latest AUTOPLAY_LATEST_MS after the view
+   * started. Playback draws a picture every animation frame, and without a GPU each one is drawn by
+   * the CPU (about 20 ms of the GPU process's time at 1280 wide, near two cores' worth at 56 pictures a
+   * second); started at once, it competed with the page's own set-up for the cores: in the heaviest
+   * configuration (200 keys, 5,000 frames, every method) tasks of 50–60 ms of CPU took 500–600 ms.
+   * Play or Pause before then cancel it; the view leaving the screen puts it off until the view is back.
+   */
+  private autoplayWhenSettled(): void {
+    this.#autoplayCancel?.();
+    const store = this.store;
+    let idle = 0;
+    let latest = 0;
+    let off: (() => void) | undefined;
+    const cancel = () => {
+      off?.();
+      off = undefined;
+      clearTimeout(latest);
+      if (idle && typeof cancelIdleCallback === 'function') cancelIdleCallback(idle);
+      else clearTimeout(idle);
+      if (this.#autoplayCancel === cancel) this.#autoplayCancel = undefined;
+    };
+    const go = () => {
+      cancel();
+      if (this.#active && !this.#playing) this.playPlayback();
+    };
+    const whenIdle = () => {
+      off?.();
+      off = undefined;
+      if (idle) return;
+      idle = typeof requestIdleCallback === 'function' ? requestIdleCallback(go, { timeout: 1000 }) : window.setTimeout(go, 200);
+    };
+    const settled = () => !store.computing && store.changeDetail().pending.length === 0;
+    this.#autoplayCancel = cancel;
+    latest = window.setTimeout(go, AUTOPLAY_LATEST_MS);
+    if (settled()) whenIdle();
+    else off = store.on('curves', () => settled() && whenIdle());
   }
 
   private resizeView(): void {
@@ -254,12 +298,18 @@ export class QuatObjectElement extends QuatElement {
 
   protected override pause(): void {
     this.#active = false;
+    // An autoplay that had not begun yet begins when the view is back.
+    if (this.#autoplayCancel) {
+      this.#autoplayCancel();
+      this.#autoplayPending = true;
+    }
     this.pausePlayback();
     this.#view?.suspend();
   }
 
   protected override destroy(): void {
     this.#active = false;
+    this.#autoplayCancel?.();
     this.#gate.dispose();
     this.pausePlayback();
     this.#ro?.disconnect();
@@ -274,6 +324,7 @@ export class QuatObjectElement extends QuatElement {
   }
 
   toggle(): void {
+    this.#autoplayCancel?.();
     if (this.#playing) this.pausePlayback();
     else this.playPlayback();
   }

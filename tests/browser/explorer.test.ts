@@ -150,6 +150,42 @@ describe.skipIf(!hasChromium)('the explorer in Chromium', () => {
     await page3.close();
   });
 
+  it('autoplay begins once every curve is final (Spring included), not while the page is still computing them', async () => {
+    const p = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+    try {
+      // From the first script on: the time of each check, whether playback runs, and whether the
+      // explorer's store still has a method without its final curve.
+      await p.addInitScript(() => {
+        const w = window as unknown as { __autoplay: { t: number; playing: boolean; pending: number }[] };
+        w.__autoplay = [];
+        const look = () => {
+          const el = document.querySelector('quat-explorer') as unknown as { parts?: { object: { playing: boolean } }; store?: { computing: boolean; changeDetail(): { pending: string[] } } } | null;
+          if (el?.parts && el.store) {
+            const pending = el.store.computing ? 1 : el.store.changeDetail().pending.length;
+            w.__autoplay.push({ t: performance.now(), playing: el.parts.object.playing, pending });
+          }
+          if (!w.__autoplay.some((s) => s.playing)) requestAnimationFrame(look);
+        };
+        requestAnimationFrame(look);
+      });
+      await p.goto(`${site.url}#methods=slerp,squad,spring&frames=2000`);
+      await p.waitForFunction(() => (window as unknown as { __autoplay: { playing: boolean }[] }).__autoplay.some((s) => s.playing), undefined, { timeout: 15_000 });
+      const seen = await p.evaluate(() => (window as unknown as { __autoplay: { t: number; playing: boolean; pending: number }[] }).__autoplay);
+      const firstPlaying = seen.findIndex((s) => s.playing);
+      // Curves were still on their way at some check, and playback never ran before the last of them.
+      expect(seen.some((s) => s.pending > 0)).toBe(true);
+      expect(seen.slice(0, firstPlaying).some((s) => s.playing)).toBe(false);
+      const lastPending = seen.map((s) => s.pending > 0).lastIndexOf(true);
+      expect(lastPending).toBeLessThan(firstPlaying);
+      // Pressing Pause stops it for good: no autoplay comes back.
+      await p.locator('quat-explorer quat-object button', { hasText: 'Pause' }).click();
+      await p.waitForTimeout(500);
+      expect(await p.evaluate(() => (document.querySelector('quat-explorer') as unknown as { parts: { object: { playing: boolean } } }).parts.object.playing)).toBe(false);
+    } finally {
+      await p.close();
+    }
+  });
+
   it('reduced motion stops autoplay; Play advances the frame, and the chart and sphere cursors follow it', async () => {
     expect(await page.evaluate(() => (document.querySelector('quat-explorer') as unknown as { parts: { object: { playing: boolean } } }).parts.object.playing)).toBe(false);
     const cursors = () =>
