@@ -1,8 +1,8 @@
 /**
  * The timeline of keys: a time axis from the first key's time to the last's, one mark per key (a
  * diamond, orange when selected; "ω" above a key with a prescribed angular velocity, "tcb" above one
- * with tension/continuity/bias), and the playback cursor. Drawing and hit-testing only: the widget
- * turns drags into key times.
+ * with tension/continuity/bias), the keys' numbers over the marks, and the playback cursor. Drawing
+ * and hit-testing only: the widget turns drags into key times.
  */
 import { axisBottom, scaleLinear, select } from 'd3';
 import { formatNumber } from './format.ts';
@@ -49,32 +49,73 @@ const SVG_NS = 'http://www.w3.org/2000/svg';
 interface MarkState {
   transform: string;
   fill: string;
-  label: string;
   omega: boolean;
   tcb: boolean;
 }
-type MarkElement = SVGGElement & { __mark?: MarkState };
+/** A key's mark: its diamond, and its ω and tcb notes once the key has had them (built then). */
+type MarkElement = SVGGElement & { __mark?: MarkState; __omega?: SVGTextElement; __tcb?: SVGTextElement };
 
-/** A key's mark: the diamond, its number, and the ω and tcb notes above it (hidden until a key has them). */
+/** A key's mark, the diamond alone: 200 keys are 200 clones of one built mark. */
 let markTemplate: SVGGElement | undefined;
 function makeMark(): MarkElement {
   if (!markTemplate) {
     const g = document.createElementNS(SVG_NS, 'g');
     g.setAttribute('class', 'key');
-    const add = (tag: string, attrs: Record<string, string>, text?: string): void => {
-      const e = document.createElementNS(SVG_NS, tag);
-      for (const [a, v] of Object.entries(attrs)) e.setAttribute(a, v);
-      if (text !== undefined) e.textContent = text;
-      g.appendChild(e);
-    };
-    add('path', { d: 'M0,-11L9,0L0,11L-9,0Z', stroke: '#23262d', 'stroke-width': '1.5' });
-    add('text', { class: 'num', 'text-anchor': 'middle', dy: '0.35em', 'font-size': '11' });
-    add('text', { class: 'omega', 'text-anchor': 'middle', y: '-15', 'font-size': '12' }, 'ω');
-    add('text', { class: 'tcb', 'text-anchor': 'middle', 'font-size': '11' }, 'tcb');
+    const diamond = document.createElementNS(SVG_NS, 'path');
+    diamond.setAttribute('d', 'M0,-11L9,0L0,11L-9,0Z');
+    diamond.setAttribute('stroke', '#23262d');
+    diamond.setAttribute('stroke-width', '1.5');
+    g.appendChild(diamond);
     markTemplate = g;
   }
-  // A copy of one built mark: 200 keys are 200 clones, not 1,000 elements and 2,600 attributes built one by one.
   return markTemplate.cloneNode(true) as MarkElement;
+}
+
+/**
+ * The ω or tcb note of a mark, built the first time the key has one. A text in each of 200 marks, even
+ * hidden, cost most of the layout when the marks move (an edit of 200 keys: 17 ms for 200 marks with
+ * three texts each, 11 ms with one, 6 ms with none).
+ */
+function note(el: MarkElement, kind: 'omega' | 'tcb'): SVGTextElement {
+  const have = kind === 'omega' ? el.__omega : el.__tcb;
+  if (have) return have;
+  const t = document.createElementNS(SVG_NS, 'text');
+  t.setAttribute('class', kind);
+  t.setAttribute('text-anchor', 'middle');
+  t.setAttribute('font-size', kind === 'omega' ? '12' : '11');
+  if (kind === 'omega') t.setAttribute('y', '-15');
+  t.textContent = kind === 'omega' ? 'ω' : 'tcb';
+  el.appendChild(t);
+  if (kind === 'omega') el.__omega = t;
+  else el.__tcb = t;
+  return t;
+}
+
+/** Width a key's number takes at the marks' 11 px font, px: about 6.5 per digit (DejaVu Sans), with 3 to spare. */
+const labelWidth = (label: string): number => 6.5 * label.length + 3;
+
+/**
+ * The keys whose number is written, for marks at x (increasing): the selected key's, then from the left
+ * each one clear of the last written and of the selected one. Marks closer than their numbers' width
+ * (200 keys on 1,000 px are 5 px apart) would write the numbers over each other.
+ */
+export function labelledKeys(xs: readonly number[], labels: readonly string[], selected: number): boolean[] {
+  const shown = xs.map(() => false);
+  const clear = (i: number, j: number) => Math.abs(xs[i]! - xs[j]!) >= (labelWidth(labels[i]!) + labelWidth(labels[j]!)) / 2;
+  const sel = selected >= 0 && selected < xs.length ? selected : -1;
+  if (sel >= 0) shown[sel] = true;
+  let last = -1;
+  for (let i = 0; i < xs.length; i++) {
+    if (i === sel) {
+      last = i;
+      continue;
+    }
+    if ((last < 0 || clear(i, last)) && (sel < 0 || clear(i, sel))) {
+      shown[i] = true;
+      last = i;
+    }
+  }
+  return shown;
 }
 
 export interface TimelineChartOptions {
@@ -98,6 +139,8 @@ export function createTimelineChart(target: HTMLElement, opts: TimelineChartOpti
   const label = root.append('text').attr('class', 'axis-label').attr('text-anchor', 'middle');
   const cursor = root.append('line').attr('class', 'cursor').attr('stroke', '#222').attr('stroke-width', 1.5).attr('stroke-dasharray', '3 2');
   const marks = root.append('g').attr('class', 'keys');
+  // The numbers over every diamond (a number inside its own mark was covered by the next mark's diamond).
+  const numbers = root.append('g').attr('class', 'key-numbers').attr('text-anchor', 'middle').attr('font-size', 11).attr('pointer-events', 'none');
   const x = scaleLinear();
   let data: TimelineData = { keys: [], selected: -1, axisLabel: '' };
   let width = 0;
@@ -135,30 +178,59 @@ export function createTimelineChart(target: HTMLElement, opts: TimelineChartOpti
       for (let i = list.length; i < data.keys.length; i++) add.appendChild(makeMark());
       marks.node()!.appendChild(add);
     }
+    const xs = data.keys.map((k) => Math.round(x(k.t) * 10) / 10);
     data.keys.forEach((k, i) => {
       const el = list[i]!;
       const was = el.__mark;
       const now: MarkState = {
-        transform: `translate(${x(k.t).toFixed(1)},${trackY})`,
+        transform: `translate(${xs[i]!.toFixed(1)},${trackY})`,
         fill: i === data.selected ? '#ffb000' : '#ffffff',
-        label: k.label,
         omega: k.omega,
         tcb: k.tcb,
       };
-      const [path, num, omega, tcb] = el.children as unknown as SVGElement[];
       if (was?.transform !== now.transform) el.setAttribute('transform', now.transform);
       if (!was) el.setAttribute('data-key', String(i));
-      if (was?.fill !== now.fill) path!.setAttribute('fill', now.fill);
-      if (was?.label !== now.label) num!.textContent = now.label;
-      if (was?.omega !== now.omega) omega!.setAttribute('display', now.omega ? 'inline' : 'none');
-      if (was?.tcb !== now.tcb || was?.omega !== now.omega) {
-        tcb!.setAttribute('display', now.tcb ? 'inline' : 'none');
-        tcb!.setAttribute('y', now.omega ? '-28' : '-15');
+      if (was?.fill !== now.fill) el.firstElementChild!.setAttribute('fill', now.fill);
+      if (was?.omega !== now.omega && (now.omega || el.__omega)) note(el, 'omega').setAttribute('display', now.omega ? 'inline' : 'none');
+      if ((was?.tcb !== now.tcb || was?.omega !== now.omega) && (now.tcb || el.__tcb)) {
+        const t = note(el, 'tcb');
+        t.setAttribute('display', now.tcb ? 'inline' : 'none');
+        t.setAttribute('y', now.omega ? '-28' : '-15');
       }
       el.__mark = now;
     });
     while (list.length > data.keys.length) list[list.length - 1]!.remove();
+    drawNumbers(xs);
     placeCursor();
+  }
+
+  /**
+   * The written numbers ({@link labelledKeys}), one text each over the marks, moved by `x` and rewritten
+   * only where they changed: a drag redraws the timeline every frame.
+   */
+  function drawNumbers(xs: readonly number[]): void {
+    const labels = data.keys.map((k) => k.label);
+    const shown = labelledKeys(xs, labels, data.selected);
+    const texts = numbers.node()!.children as HTMLCollectionOf<SVGTextElement & { __at?: string }>;
+    let n = 0;
+    for (let i = 0; i < xs.length; i++) {
+      if (!shown[i]) continue;
+      let t = texts[n];
+      if (!t) {
+        t = document.createElementNS(SVG_NS, 'text') as SVGTextElement & { __at?: string };
+        t.setAttribute('y', String(trackY));
+        t.setAttribute('dy', '0.35em');
+        numbers.node()!.appendChild(t);
+      }
+      const at = `${xs[i]}|${labels[i]}`;
+      if (t.__at !== at) {
+        t.__at = at;
+        t.setAttribute('x', String(xs[i]));
+        t.textContent = labels[i]!;
+      }
+      n++;
+    }
+    while (texts.length > n) texts[texts.length - 1]!.remove();
   }
 
   function placeCursor(): void {
