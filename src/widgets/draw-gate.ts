@@ -21,7 +21,7 @@
  * edit (the heaviest configuration: twelve curves of 5,000 frames, 200 keys) is then several short
  * frames, not one long task: four waiting gates all drew in one frame before.
  */
-import { isSoftwareWebGL } from '../scene/webgl.ts';
+import { isSoftwareWebGL, webglKnown } from '../scene/webgl.ts';
 
 /**
  * Script time of one animation frame (ms from the frame's start) after which the next gate's draw waits
@@ -174,10 +174,13 @@ export class DrawGate {
  * Least time between two draws of a view that only follows an edit made elsewhere (the charts, the R,
  * Spring's readout while a key is dragged on the sphere): under software WebGL 50 ms, at most 20
  * draws a second, so that the sphere under the pointer keeps its frame rate on a machine where every
- * picture is drawn by the CPU; with a GPU 0, every frame. The last state is always drawn.
+ * picture is drawn by the CPU; with a GPU 0, every frame. The last state is always drawn. Until the
+ * WebGL probe has run, 0: asking would run it here, creating a context in the middle of a frame (19–25 ms
+ * of the heaviest explorer's first frame, a task of 114–176 ms with the page's first layout), and no 3-D view
+ * exists before it has run (views.ts `afterProbe`); a page of charts alone never needs it.
  */
 export function followerIntervalMs(): number {
-  return isSoftwareWebGL() ? 50 : 0;
+  return webglKnown() && isSoftwareWebGL() ? 50 : 0;
 }
 
 /** True while an iterative method (Spring) of the store is solving: its curve is about to change. */
