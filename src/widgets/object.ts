@@ -258,7 +258,8 @@ export class QuatObjectElement extends QuatElement {
    * the CPU (about 20 ms of the GPU process's time at 1280 wide, near two cores' worth at 56 pictures a
    * second); started at once, it competed with the page's own set-up for the cores: in the heaviest
    * configuration (200 keys, 5,000 frames, every method) tasks of 50–60 ms of CPU took 500–600 ms.
-   * Play or Pause before then cancel it; the view leaving the screen puts it off until the view is back.
+   * Play or Pause (`playPlayback`, `pausePlayback`: the button, the scrubber, the keys) before then cancel
+   * it; the view leaving the screen puts it off until the view is back.
    */
   private autoplayWhenSettled(): void {
     this.#autoplayCancel?.();
@@ -299,17 +300,14 @@ export class QuatObjectElement extends QuatElement {
   protected override pause(): void {
     this.#active = false;
     // An autoplay that had not begun yet begins when the view is back.
-    if (this.#autoplayCancel) {
-      this.#autoplayCancel();
-      this.#autoplayPending = true;
-    }
+    const waiting = this.#autoplayCancel !== undefined;
     this.pausePlayback();
+    if (waiting) this.#autoplayPending = true;
     this.#view?.suspend();
   }
 
   protected override destroy(): void {
     this.#active = false;
-    this.#autoplayCancel?.();
     this.#gate.dispose();
     this.pausePlayback();
     this.#ro?.disconnect();
@@ -324,12 +322,13 @@ export class QuatObjectElement extends QuatElement {
   }
 
   toggle(): void {
-    this.#autoplayCancel?.();
     if (this.#playing) this.pausePlayback();
     else this.playPlayback();
   }
 
+  /** Starts playback (an autoplay still waiting to begin is then not needed). */
   playPlayback(): void {
+    this.#autoplayCancel?.();
     if (this.#playing) return;
     const n = this.store.state.frames;
     if (this.#position >= n - 1) this.#position = 0;
@@ -358,7 +357,10 @@ export class QuatObjectElement extends QuatElement {
     this.#raf = requestAnimationFrame(tick);
   }
 
+  /** Stops playback, and an autoplay still waiting to begin or not yet asked for (the view not started). */
   pausePlayback(): void {
+    this.#autoplayCancel?.();
+    this.#autoplayPending = false;
     if (!this.#playing) return;
     this.#playing = false;
     cancelAnimationFrame(this.#raf);

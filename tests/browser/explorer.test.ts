@@ -181,6 +181,12 @@ describe.skipIf(!hasChromium)('the explorer in Chromium', () => {
       await p.locator('quat-explorer quat-object button', { hasText: 'Pause' }).click();
       await p.waitForTimeout(500);
       expect(await p.evaluate(() => (document.querySelector('quat-explorer') as unknown as { parts: { object: { playing: boolean } } }).parts.object.playing)).toBe(false);
+      // A script's pausePlayback() before the autoplay began cancels it too (the browser bench pauses so).
+      await p.reload();
+      await p.waitForFunction(() => !!(document.querySelector('quat-explorer') as unknown as { parts?: object } | null)?.parts);
+      await p.evaluate(() => (document.querySelector('quat-explorer') as unknown as { parts: { object: { pausePlayback(): void } } }).parts.object.pausePlayback());
+      await p.waitForTimeout(4000);
+      expect(await p.evaluate(() => (document.querySelector('quat-explorer') as unknown as { parts: { object: { playing: boolean } } }).parts.object.playing)).toBe(false);
     } finally {
       await p.close();
     }
