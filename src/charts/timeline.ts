@@ -10,7 +10,7 @@ import { watchWidth } from './width.ts';
 
 export interface TimelineKey {
   readonly t: number;
-  /** Text inside the mark (the key's number, 1-based). */
+  /** Text written over the mark where there is room (the key's number, 1-based; see `labelledKeys`). */
   readonly label: string;
   readonly omega: boolean;
   readonly tcb: boolean;
@@ -73,8 +73,8 @@ function makeMark(): MarkElement {
 
 /**
  * The ω or tcb note of a mark, built the first time the key has one. A text in each of 200 marks, even
- * hidden, cost most of the layout when the marks move (an edit of 200 keys: 17 ms for 200 marks with
- * three texts each, 11 ms with one, 6 ms with none).
+ * hidden, cost most of the layout when the marks move (an edit of 200 keys: 16–25 ms for 200 marks with
+ * three texts each, 11–12 ms with one, 6–7 ms with none).
  */
 function note(el: MarkElement, kind: 'omega' | 'tcb'): SVGTextElement {
   const have = kind === 'omega' ? el.__omega : el.__tcb;
